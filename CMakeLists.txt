@@ -1,0 +1,32 @@
+cmake_minimum_required(VERSION 3.18)
+project(cogform LANGUAGES CXX)
+
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+if(NOT CMAKE_BUILD_TYPE)
+  set(CMAKE_BUILD_TYPE Release)
+endif()
+list(APPEND CMAKE_MODULE_PATH /usr/lib/x86_64-linux-gnu/cmake/OpenVDB)
+
+option(COGFORM_BUILD_TESTS "Build the tests" ON)
+option(COGFORM_BUILD_GUI "Build cogform-gui when Dear ImGui and GLFW are present" ON)
+
+find_package(Ceres REQUIRED)
+find_package(Eigen3 REQUIRED NO_MODULE)
+find_package(OpenVDB REQUIRED)
+find_package(embree 3 REQUIRED)
+find_package(TBB REQUIRED)
+find_package(nlohmann_json 3 REQUIRED)
+
+add_subdirectory(core)
+add_subdirectory(tools)
+
+if(COGFORM_BUILD_TESTS)
+  enable_testing()
+  find_package(GTest REQUIRED)
+  add_subdirectory(tests)
+endif()
+
+if(COGFORM_BUILD_GUI AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/gui/CMakeLists.txt)
+  add_subdirectory(gui)
+endif()

@@ -1,0 +1,28 @@
+# cogform_core: no OpenGL, no ImGui, no GLFW, ever (the GUI depends on core, never the reverse).
+add_library(cogform_core STATIC
+  constraints/constraint_term.cc
+  constraints/expand_template.cc
+  geometry/exact_shape.cc
+  geometry/mesh.cc
+  geometry/mesh_check.cc
+  geometry/sdf_grid.cc
+  geometry/surface_samples.cc
+  geometry/target_shape.cc
+  io/design_json.cc
+  io/edit_script.cc
+  io/json_util.cc
+  io/mesh_io.cc
+  io/template_json.cc
+  model/component_kind.cc
+  model/connection_rules.cc
+  model/design.cc
+  model/mechanism_template.cc
+  session/session.cc
+  solver/mechanism_solver.cc
+  solver/solver_options.cc
+)
+target_include_directories(cogform_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(cogform_core
+  PUBLIC Ceres::ceres Eigen3::Eigen nlohmann_json::nlohmann_json
+  PRIVATE OpenVDB::openvdb embree TBB::tbb)
+target_compile_options(cogform_core PRIVATE -Wall -Wextra -Wno-unused-parameter)

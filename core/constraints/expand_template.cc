@@ -1,0 +1,293 @@
+#include "constraints/expand_template.h"
+
+#include <algorithm>
+#include <deque>
+#include <map>
+#include <set>
+
+#include "constraints/at_axle_end.h"
+#include "constraints/axle_capacity.h"
+#include "constraints/collision_pair.h"
+#include "constraints/containment.h"
+#include "constraints/gear_mesh.h"
+#include "constraints/gear_module.h"
+#include "constraints/linear_speed.h"
+#include "constraints/midplane_symmetry.h"
+#include "constraints/parallel_axes.h"
+#include "constraints/perpendicular_axes.h"
+#include "constraints/point_on_axis.h"
+#include "constraints/scalar_at_least.h"
+#include "constraints/user_placement.h"
+#include "constraints/wheel_on_ground.h"
+
+namespace cogform {
+namespace {
+
+using K = ComponentKind;
+
+BlockRef X(int c) { return {c, Block::kPosition}; }
+BlockRef D(int c) { return {c, Block::kAxis}; }
+BlockRef S(int c) { return {c, Block::kScalars}; }
+
+ConstraintTerm Term(std::string name, std::string functor, ConstraintCategory cat,
+                    std::vector<int> comps, ceres::CostFunction* cost, std::vector<BlockRef> blocks,
+                    std::string json_path = "") {
+  ConstraintTerm t;
+  t.name = std::move(name);
+  t.functor = std::move(functor);
+  t.category = cat;
+  t.components = std::move(comps);
+  t.cost.reset(cost);
+  t.blocks = std::move(blocks);
+  t.json_path = std::move(json_path);
+  return t;
+}
+
+// Axle the component is mounted on by FIX or SLIDE, -1 when none.
+int AxleOf(const MechanismTemplate& t, int part) {
+  for (const auto& c : t.connections)
+    if ((c.type == ConnectionType::kFix || c.type == ConnectionType::kSlide) && c.a == part &&
+        t.components[c.b].kind == K::kAxle)
+      return c.b;
+  return -1;
+}
+
+}  // namespace
+
+Result<std::vector<std::pair<int, int>>> FindGearTrain(const MechanismTemplate& t, int motor, int wheel) {
+  int start = AxleOf(t, motor), goal = AxleOf(t, wheel);
+  const std::string& m = t.components[motor].id;
+  const std::string& w = t.components[wheel].id;
+  if (start < 0) return MakeError(t.source + ": driver '" + m + "' is not FIX to an axle");
+  if (goal < 0) return MakeError(t.source + ": wheel '" + w + "' is not mounted on an axle");
+  // Breadth-first over axles; an edge is a meshing pair between gears on two axles.
+  std::map<int, std::pair<int, std::pair<int, int>>> came_from;  // axle -> (previous axle, pair)
+  std::deque<int> queue{start};
+  came_from[start] = {-1, {-1, -1}};
+  while (!queue.empty()) {
+    int axle = queue.front();
+    queue.pop_front();
+    if (axle == goal) break;
+    for (const auto& c : t.connections) {
+      if (c.type != ConnectionType::kTouch || t.components[c.a].kind != K::kSpurGear) continue;
+      for (auto [g1, g2] : {std::pair{c.a, c.b}, std::pair{c.b, c.a}}) {
+        if (AxleOf(t, g1) != axle) continue;
+        int next = AxleOf(t, g2);
+        if (next < 0 || came_from.count(next)) continue;
+        came_from[next] = {axle, {g1, g2}};
+        queue.push_back(next);
+      }
+    }
+  }
+  if (!came_from.count(goal))
+    return MakeError(t.source + ": no gear train connects driver '" + m + "' to wheel '" + w + "'");
+  std::vector<std::pair<int, int>> pairs;
+  for (int a = goal; came_from[a].first >= 0; a = came_from[a].first) pairs.push_back(came_from[a].second);
+  std::reverse(pairs.begin(), pairs.end());
+  return pairs;
+}
+
+Result<std::vector<ConstraintTerm>> ExpandHardConstraints(const MechanismTemplate& t) {
+  std::vector<ConstraintTerm> out;
+  const auto mech = ConstraintCategory::kMechanical;
+  const auto func = ConstraintCategory::kFunctional;
+  const double eps = 1e-3;  // smallest size, mm
+
+  // Unary validity.
+  for (size_t i = 0; i < t.components.size(); ++i) {
+    const auto& c = t.components[i];
+    int ci = static_cast<int>(i);
+    if (c.kind == K::kGroundPlane) continue;
+    for (size_t s = 0; s < KindInfo(c.kind).scalars.size(); ++s) {
+      if (c.kind == K::kSpurGear && static_cast<int>(s) == slot::kTeeth) {
+        out.push_back(Term(c.id + ": teeth >= " + std::to_string(static_cast<int>(t.fabrication.min_teeth)),
+                           "scalar_at_least", mech, {ci}, ScalarAtLeast::Create(slot::kTeeth, t.fabrication.min_teeth), {S(ci)}, c.json_path));
+      } else {
+        out.push_back(Term(c.id + ": " + KindInfo(c.kind).scalars[s] + " > 0", "scalar_at_least", mech, {ci},
+                           ScalarAtLeast::Create(static_cast<int>(s), eps), {S(ci)}, c.json_path));
+      }
+    }
+    if (c.kind == K::kSpurGear)
+      out.push_back(Term(c.id + ": pitch radius = module * teeth / 2", "gear_module", mech, {ci},
+                         GearModule::Create(), {S(ci)}, c.json_path));
+  }
+  // Axle capacity: everything mounted on an axle fits along it.
+  for (size_t i = 0; i < t.components.size(); ++i) {
+    if (t.components[i].kind != K::kAxle) continue;
+    std::vector<int> mounted;
+    for (const auto& c : t.connections)
+      if (c.b == static_cast<int>(i) && (c.type == ConnectionType::kFix || c.type == ConnectionType::kSlide) &&
+          (t.components[c.a].kind == K::kSpurGear || t.components[c.a].kind == K::kWheel))
+        mounted.push_back(c.a);
+    if (mounted.size() < 2) continue;
+    int ai = static_cast<int>(i);
+    std::vector<BlockRef> blocks{S(ai)};
+    std::vector<int> comps{ai};
+    for (int m : mounted) blocks.push_back(S(m)), comps.push_back(m);
+    out.push_back(Term(t.components[i].id + ": long enough for its " + std::to_string(mounted.size()) + " parts",
+                       "axle_capacity", mech, comps, AxleCapacity::Create(static_cast<int>(mounted.size()), t.fabrication.min_gap),
+                       blocks, t.components[i].json_path));
+  }
+  // Binary: the connections.
+  for (const auto& c : t.connections) {
+    const auto& a = t.components[c.a];
+    const auto& b = t.components[c.b];
+    std::string name = std::string(ConnectionTypeName(c.type)) + " " + a.id + " / " + b.id;
+    if (c.type == ConnectionType::kTouch) {
+      if (a.kind == K::kSpurGear)
+        out.push_back(Term(name + ": gears mesh", "gear_mesh", mech, {c.a, c.b}, GearMesh::Create(),
+                           {X(c.a), D(c.a), S(c.a), X(c.b), D(c.b), S(c.b)}, c.json_path));
+      else
+        out.push_back(Term(name + ": wheel on the ground", "wheel_on_ground", mech, {c.a, c.b}, WheelOnGround::Create(),
+                           {X(c.a), D(c.a), S(c.a), X(c.b), D(c.b)}, c.json_path));
+      continue;
+    }
+    // FIX and SLIDE: b is the axle.
+    auto on_axis = [&](double k, int length_slot, double margin, const std::string& what) {
+      out.push_back(Term(name + ": " + what, "point_on_axis", mech, {c.b, c.a},
+                         PointOnAxis::Create(k, length_slot, margin),
+                         {X(c.b), D(c.b), S(c.b), X(c.a), D(c.a), S(c.a)}, c.json_path));
+    };
+    auto parallel = [&]() {
+      out.push_back(Term(name + ": axes parallel", "parallel_axes", mech, {c.a, c.b}, ParallelAxes::Create(),
+                         {D(c.a), D(c.b)}, c.json_path));
+    };
+    if (a.kind == K::kSpurGear || a.kind == K::kWheel) {
+      parallel();
+      on_axis(0, slot::kLength, 1, "on the axle, within its length");
+      if (c.at == "end+" || c.at == "end-")
+        out.push_back(Term(name + ": flush with the axle's " + c.at, "at_axle_end", mech, {c.b, c.a},
+                           AtAxleEnd::Create(c.at == "end+" ? 1 : -1), {X(c.b), D(c.b), S(c.b), X(c.a), S(c.a)}, c.json_path));
+    } else if (a.kind == K::kMotor) {
+      parallel();
+      on_axis(1, slot::kLength, 0, "shaft leaves the motor's face");
+    } else if (a.kind == K::kSteering) {
+      if (c.at == "center") {
+        out.push_back(Term(name + ": beam across the shaft", "perpendicular_axes", mech, {c.a, c.b},
+                           PerpendicularAxes::Create(), {D(c.a), D(c.b)}, c.json_path));
+        on_axis(0, slot::kBeamLength, 0, "beam centre on the shaft");
+      } else {
+        parallel();
+        on_axis(c.at == "end+" ? 1 : -1, slot::kBeamLength, 0, "beam end carries the axle");
+      }
+    }
+  }
+  // Functional.
+  for (const auto& f : t.functionals) {
+    std::vector<std::string> ids;
+    for (int p : f.parts) ids.push_back(t.components[p].id);
+    switch (f.type) {
+      case FunctionalType::kParallel:
+        out.push_back(Term("parallel " + ids[0] + " / " + ids[1], "parallel_axes", func, f.parts,
+                           ParallelAxes::Create(), {D(f.parts[0]), D(f.parts[1])}, f.json_path));
+        break;
+      case FunctionalType::kPerpendicular:
+        out.push_back(Term("perpendicular " + ids[0] + " / " + ids[1], "perpendicular_axes", func, f.parts,
+                           PerpendicularAxes::Create(), {D(f.parts[0]), D(f.parts[1])}, f.json_path));
+        break;
+      case FunctionalType::kCoaxial:
+        out.push_back(Term("coaxial " + ids[0] + " / " + ids[1] + ": parallel", "parallel_axes", func, f.parts,
+                           ParallelAxes::Create(), {D(f.parts[0]), D(f.parts[1])}, f.json_path));
+        out.push_back(Term("coaxial " + ids[0] + " / " + ids[1] + ": on one line", "point_on_axis", func, f.parts,
+                           PointOnAxis::Create(0, slot::kLength, -1e6),  // no span limit
+                           {X(f.parts[0]), D(f.parts[0]), S(f.parts[0]), X(f.parts[1]), D(f.parts[1]), S(f.parts[1])},
+                           f.json_path));
+        break;
+      case FunctionalType::kMidplane:
+        out.push_back(Term(ids[0] + " centred between " + ids[1] + " and " + ids[2], "midplane_symmetry", func,
+                           f.parts, MidplaneSymmetry::Create(), {X(f.parts[0]), X(f.parts[1]), X(f.parts[2])},
+                           f.json_path));
+        break;
+      case FunctionalType::kEqualLinearSpeed: {
+        std::vector<std::vector<std::pair<int, int>>> trains;
+        for (int w : f.parts) {
+          auto train = FindGearTrain(t, f.driver, w);
+          if (!train) return MakeError(train.error().message + " (" + f.json_path + ")");
+          trains.push_back(*train);
+        }
+        auto blocks_of = [&](int w, const std::vector<std::pair<int, int>>& train,
+                             std::vector<BlockRef>* blocks, std::vector<int>* comps) {
+          blocks->push_back(S(w));
+          comps->push_back(w);
+          for (auto [g1, g2] : train) {
+            blocks->push_back(S(g1));
+            blocks->push_back(S(g2));
+            comps->push_back(g1);
+            comps->push_back(g2);
+          }
+        };
+        if (f.speed > 0) {
+          for (size_t k = 0; k < f.parts.size(); ++k) {
+            std::vector<BlockRef> blocks;
+            std::vector<int> comps;
+            blocks_of(f.parts[k], trains[k], &blocks, &comps);
+            out.push_back(Term(ids[k] + " rolls at " + std::to_string(f.speed) + " mm per motor radian", "linear_speed",
+                               func, comps, LinearSpeed::Create(static_cast<int>(trains[k].size()), -1, f.speed),
+                               blocks, f.json_path));
+          }
+        } else {
+          for (size_t k = 1; k < f.parts.size(); ++k) {
+            std::vector<BlockRef> blocks;
+            std::vector<int> comps;
+            blocks_of(f.parts[k], trains[k], &blocks, &comps);
+            blocks_of(f.parts[0], trains[0], &blocks, &comps);
+            out.push_back(Term(ids[k] + " rolls as fast as " + ids[0], "linear_speed", func, comps,
+                               LinearSpeed::Create(static_cast<int>(trains[k].size()), static_cast<int>(trains[0].size()), 0),
+                               blocks, f.json_path));
+          }
+        }
+        break;
+      }
+    }
+  }
+  return out;
+}
+
+std::vector<std::pair<int, int>> UnconnectedPairs(const MechanismTemplate& t) {
+  std::set<std::pair<int, int>> connected;
+  for (const auto& c : t.connections) connected.insert({std::min(c.a, c.b), std::max(c.a, c.b)});
+  std::vector<std::pair<int, int>> pairs;
+  int n = static_cast<int>(t.components.size());
+  for (int a = 0; a < n; ++a)
+    for (int b = a + 1; b < n; ++b)
+      if (!connected.count({a, b})) pairs.push_back({a, b});
+  return pairs;
+}
+
+ConstraintTerm MakeCollisionTerm(const MechanismTemplate& t, const Design& design, int a, int b) {
+  // The ground has no samples of its own, so keep it second: a's samples face its half-space.
+  if (t.components[a].kind == K::kGroundPlane) std::swap(a, b);
+  auto samples = [&](int i) {
+    const auto& s = design.parts[i].s;
+    double r, h;
+    ProxyDimensions(t.components[i].kind, s, &r, &h);
+    return MakeSamples(t.components[i].kind, 2 * h, r);
+  };
+  CollisionPair pair{t.components[a].kind, t.components[b].kind, samples(a), samples(b), t.fabrication.min_gap};
+  return Term("COLLISION " + t.components[a].id + " / " + t.components[b].id, "collision_pair",
+              ConstraintCategory::kCollision, {a, b}, CollisionPair::Create(std::move(pair)),
+              {X(a), D(a), S(a), X(b), D(b), S(b)});
+}
+
+ConstraintTerm MakeContainmentTerm(const MechanismTemplate& t, const Design& design, int i,
+                                   const SdfGrid* grid, double clearance, double weight) {
+  double r, h;
+  ProxyDimensions(t.components[i].kind, design.parts[i].s, &r, &h);
+  Containment term{grid, t.components[i].kind, MakeSamples(t.components[i].kind, 2 * h, r), clearance,
+                   std::sqrt(weight)};
+  ConstraintTerm ct = Term(t.components[i].id + " inside the shape", "containment", ConstraintCategory::kContainment,
+                           {i}, Containment::Create(std::move(term)), {X(i), D(i), S(i)}, t.components[i].json_path);
+  ct.is_hard = false;
+  return ct;
+}
+
+ConstraintTerm MakeUserTerm(const MechanismTemplate& t, const UserConstraint& u) {
+  double target[3] = {u.target.x(), u.target.y(), u.target.z()};
+  ConstraintTerm ct = Term(t.components[u.component].id + " placed by the user", "user_placement",
+                           ConstraintCategory::kUser, {u.component},
+                           UserPlacement::Create(target, std::sqrt(u.priority)), {X(u.component)});
+  ct.is_hard = false;
+  return ct;
+}
+
+}  // namespace cogform

@@ -1,0 +1,30 @@
+// The expansion of a template's connections and functional specs into constraint terms
+// (paper 4.1), and the makers of the terms that depend on the design's surroundings:
+// collision pairs, containment and user placements.
+#pragma once
+
+#include <vector>
+
+#include "constraints/constraint_term.h"
+#include "geometry/sdf_grid.h"
+#include "model/design.h"
+#include "util/result.h"
+
+namespace cogform {
+
+// Mechanical (unary and binary) and functional hard constraints.
+Result<std::vector<ConstraintTerm>> ExpandHardConstraints(const MechanismTemplate& t);
+
+// Pairs of components that are not connected, so COLLISION applies between them.
+std::vector<std::pair<int, int>> UnconnectedPairs(const MechanismTemplate& t);
+
+ConstraintTerm MakeCollisionTerm(const MechanismTemplate& t, const Design& design, int a, int b);
+// clearance: d_O + d_gap + safety margin (mm); weight: lambda of Eq. 6.
+ConstraintTerm MakeContainmentTerm(const MechanismTemplate& t, const Design& design, int i,
+                                   const SdfGrid* grid, double clearance, double weight);
+ConstraintTerm MakeUserTerm(const MechanismTemplate& t, const UserConstraint& u);
+
+// The gear train from a driver motor to a wheel: meshing pairs (driver gear, driven gear).
+Result<std::vector<std::pair<int, int>>> FindGearTrain(const MechanismTemplate& t, int motor, int wheel);
+
+}  // namespace cogform

@@ -1,0 +1,153 @@
+#include "geometry/exact_shape.h"
+
+#include <embree3/rtcore.h>
+
+#include <limits>
+
+namespace cogform {
+
+struct ExactShape::Impl {
+  RTCDevice device = nullptr;
+  RTCScene scene = nullptr;
+  Mesh mesh;
+};
+
+namespace {
+
+struct ClosestQuery {
+  const Mesh* mesh;
+  Eigen::Vector3d point;
+  Eigen::Vector3d best;
+  double best_sq = std::numeric_limits<double>::infinity();
+};
+
+bool ClosestPointCallback(RTCPointQueryFunctionArguments* args) {
+  auto* q = static_cast<ClosestQuery*>(args->userPtr);
+  const auto& t = q->mesh->triangles[args->primID];
+  Eigen::Vector3d c = ClosestPointOnTriangle(q->point, q->mesh->vertices[t[0]],
+                                             q->mesh->vertices[t[1]], q->mesh->vertices[t[2]]);
+  double sq = (c - q->point).squaredNorm();
+  if (sq < q->best_sq) {
+    q->best_sq = sq;
+    q->best = c;
+    args->query->radius = static_cast<float>(std::sqrt(sq)) * 1.0001f + 1e-6f;
+    return true;  // the query radius shrank
+  }
+  return false;
+}
+
+}  // namespace
+
+Eigen::Vector3d ClosestPointOnTriangle(const Eigen::Vector3d& p, const Eigen::Vector3d& a,
+                                       const Eigen::Vector3d& b, const Eigen::Vector3d& c) {
+  Eigen::Vector3d ab = b - a, ac = c - a, ap = p - a;
+  double d1 = ab.dot(ap), d2 = ac.dot(ap);
+  if (d1 <= 0 && d2 <= 0) return a;
+  Eigen::Vector3d bp = p - b;
+  double d3 = ab.dot(bp), d4 = ac.dot(bp);
+  if (d3 >= 0 && d4 <= d3) return b;
+  double vc = d1 * d4 - d3 * d2;
+  if (vc <= 0 && d1 >= 0 && d3 <= 0) return a + ab * (d1 / (d1 - d3));
+  Eigen::Vector3d cp = p - c;
+  double d5 = ab.dot(cp), d6 = ac.dot(cp);
+  if (d6 >= 0 && d5 <= d6) return c;
+  double vb = d5 * d2 - d1 * d6;
+  if (vb <= 0 && d2 >= 0 && d6 <= 0) return a + ac * (d2 / (d2 - d6));
+  double va = d3 * d6 - d5 * d4;
+  if (va <= 0 && (d4 - d3) >= 0 && (d5 - d6) >= 0) return b + (c - b) * ((d4 - d3) / ((d4 - d3) + (d5 - d6)));
+  double denom = 1.0 / (va + vb + vc);
+  return a + ab * (vb * denom) + ac * (vc * denom);
+}
+
+Result<std::unique_ptr<ExactShape>> ExactShape::Build(const Mesh& mesh) {
+  if (mesh.triangles.empty()) return MakeError("cannot build exact queries: the mesh is empty");
+  std::unique_ptr<ExactShape> shape(new ExactShape);
+  shape->impl_ = std::make_unique<Impl>();
+  Impl& impl = *shape->impl_;
+  impl.mesh = mesh;
+  impl.device = rtcNewDevice("threads=1");
+  if (!impl.device) return MakeError("Embree could not create a device");
+  impl.scene = rtcNewScene(impl.device);
+  RTCGeometry geom = rtcNewGeometry(impl.device, RTC_GEOMETRY_TYPE_TRIANGLE);
+  auto* vb = static_cast<float*>(rtcSetNewGeometryBuffer(geom, RTC_BUFFER_TYPE_VERTEX, 0, RTC_FORMAT_FLOAT3,
+                                                         3 * sizeof(float), mesh.vertices.size()));
+  for (size_t i = 0; i < mesh.vertices.size(); ++i)
+    for (int k = 0; k < 3; ++k) vb[3 * i + k] = static_cast<float>(mesh.vertices[i][k]);
+  auto* ib = static_cast<unsigned*>(rtcSetNewGeometryBuffer(geom, RTC_BUFFER_TYPE_INDEX, 0, RTC_FORMAT_UINT3,
+                                                            3 * sizeof(unsigned), mesh.triangles.size()));
+  for (size_t i = 0; i < mesh.triangles.size(); ++i)
+    for (int k = 0; k < 3; ++k) ib[3 * i + k] = static_cast<unsigned>(mesh.triangles[i][k]);
+  rtcSetGeometryPointQueryFunction(geom, ClosestPointCallback);
+  rtcCommitGeometry(geom);
+  rtcAttachGeometry(impl.scene, geom);
+  rtcReleaseGeometry(geom);
+  rtcCommitScene(impl.scene);
+  return shape;
+}
+
+ExactShape::~ExactShape() {
+  if (impl_) {
+    if (impl_->scene) rtcReleaseScene(impl_->scene);
+    if (impl_->device) rtcReleaseDevice(impl_->device);
+  }
+}
+
+Eigen::Vector3d ExactShape::ClosestPoint(const Eigen::Vector3d& p, double* distance) const {
+  ClosestQuery q{&impl_->mesh, p, p};
+  RTCPointQuery query;
+  query.x = static_cast<float>(p.x());
+  query.y = static_cast<float>(p.y());
+  query.z = static_cast<float>(p.z());
+  query.radius = std::numeric_limits<float>::infinity();
+  query.time = 0;
+  RTCPointQueryContext context;
+  rtcInitPointQueryContext(&context);
+  rtcPointQuery(impl_->scene, &query, &context, nullptr, &q);
+  if (distance) *distance = std::sqrt(q.best_sq);
+  return q.best;
+}
+
+bool ExactShape::Raycast(const Eigen::Vector3d& origin, const Eigen::Vector3d& direction, double* t) const {
+  RTCIntersectContext context;
+  rtcInitIntersectContext(&context);
+  RTCRayHit rh;
+  rh.ray.org_x = float(origin.x()); rh.ray.org_y = float(origin.y()); rh.ray.org_z = float(origin.z());
+  rh.ray.dir_x = float(direction.x()); rh.ray.dir_y = float(direction.y()); rh.ray.dir_z = float(direction.z());
+  rh.ray.tnear = 0;
+  rh.ray.tfar = std::numeric_limits<float>::infinity();
+  rh.ray.mask = 0xFFFFFFFF;
+  rh.ray.flags = 0;
+  rh.ray.time = 0;
+  rh.hit.geomID = RTC_INVALID_GEOMETRY_ID;
+  rtcIntersect1(impl_->scene, &context, &rh);
+  if (rh.hit.geomID == RTC_INVALID_GEOMETRY_ID) return false;
+  if (t) *t = rh.ray.tfar;
+  return true;
+}
+
+bool ExactShape::IsInside(const Eigen::Vector3d& p) const {
+  static const Eigen::Vector3d kDirections[5] = {
+      Eigen::Vector3d(0.5773, 0.5774, 0.5775).normalized(), Eigen::Vector3d(-0.3141, 0.8660, -0.3889).normalized(),
+      Eigen::Vector3d(0.7071, -0.6124, 0.3536).normalized(), Eigen::Vector3d(-0.2673, -0.5345, -0.8018).normalized(),
+      Eigen::Vector3d(0.9129, 0.1826, -0.3651).normalized()};
+  int inside_votes = 0;
+  for (const auto& dir : kDirections) {
+    int crossings = 0;
+    Eigen::Vector3d origin = p;
+    double t;
+    for (int guard = 0; guard < 10000 && Raycast(origin, dir, &t); ++guard) {
+      ++crossings;
+      origin += dir * (t + 1e-5);
+    }
+    if (crossings % 2 == 1) ++inside_votes;
+  }
+  return inside_votes >= 3;
+}
+
+double ExactShape::SignedDistance(const Eigen::Vector3d& p) const {
+  double d;
+  ClosestPoint(p, &d);
+  return IsInside(p) ? -d : d;
+}
+
+}  // namespace cogform

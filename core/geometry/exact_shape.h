@@ -1,0 +1,40 @@
+// Exact queries on the target mesh through Embree: closest point, inside/outside and signed
+// distance. Used to verify what the solver found (the report's containment figures), for
+// picking, and as a fallback while a new distance grid is being built.
+#pragma once
+
+#include <memory>
+
+#include "geometry/mesh.h"
+#include "util/result.h"
+
+namespace cogform {
+
+class ExactShape {
+ public:
+  static Result<std::unique_ptr<ExactShape>> Build(const Mesh& mesh);
+  ~ExactShape();
+  ExactShape(const ExactShape&) = delete;
+  ExactShape& operator=(const ExactShape&) = delete;
+
+  // Closest point on the surface and its unsigned distance (mm).
+  Eigen::Vector3d ClosestPoint(const Eigen::Vector3d& p, double* distance = nullptr) const;
+  // Parity of ray crossings, voted over five directions: a single ray through a vertex or an
+  // edge counts every triangle there, so one vote alone is unreliable.
+  bool IsInside(const Eigen::Vector3d& p) const;
+  // Negative inside, mm.
+  double SignedDistance(const Eigen::Vector3d& p) const;
+  // First hit along a ray; returns false when nothing is hit.
+  bool Raycast(const Eigen::Vector3d& origin, const Eigen::Vector3d& direction, double* t) const;
+
+ private:
+  ExactShape() = default;
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
+
+// Closest point on triangle abc to p (Ericson, Real-Time Collision Detection, 5.1.5).
+Eigen::Vector3d ClosestPointOnTriangle(const Eigen::Vector3d& p, const Eigen::Vector3d& a,
+                                       const Eigen::Vector3d& b, const Eigen::Vector3d& c);
+
+}  // namespace cogform

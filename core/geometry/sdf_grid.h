@@ -1,0 +1,61 @@
+// The target shape's signed distance field (mm, negative inside), built with OpenVDB and kept as
+// a dense array for fast, thread-safe trilinear sampling inside Ceres cost functions. Unlike a
+// plain narrow band, the interior holds true distances all the way to the medial axis.
+#pragma once
+
+#include <vector>
+
+#include "geometry/mesh.h"
+#include "util/result.h"
+#include "util/scalar.h"
+
+namespace cogform {
+
+struct SdfGridOptions {
+  double voxel_size_mm = 0;         // 0: longest side of the bounding box / max_voxels_per_side
+  int max_voxels_per_side = 256;
+  double exterior_margin_mm = 30;   // true distances are kept this far outside the shape
+};
+
+class SdfGrid {
+ public:
+  // The mesh must be closed (see CheckMesh); an open mesh is refused with an error.
+  static Result<SdfGrid> Build(const Mesh& mesh, const SdfGridOptions& options = {});
+
+  double voxel_size() const { return voxel_; }
+  const Eigen::Vector3d& origin() const { return origin_; }
+  const int* dims() const { return dims_; }
+
+  // Trilinear interpolation of the distance at p (mm); on Jets the derivative is the exact
+  // gradient of the interpolant. Outside the stored box the field is linearly extrapolated.
+  template <typename T>
+  T Distance(const T p[3]) const {
+    T g[3];
+    int i[3];
+    for (int k = 0; k < 3; ++k) {
+      g[k] = (p[k] - T(origin_[k])) / voxel_;
+      double gs = ScalarOf(g[k]);
+      int ik = static_cast<int>(std::floor(gs));
+      i[k] = ik < 0 ? 0 : (ik > dims_[k] - 2 ? dims_[k] - 2 : ik);
+    }
+    T fx = g[0] - T(i[0]), fy = g[1] - T(i[1]), fz = g[2] - T(i[2]);
+    auto v = [&](int a, int b, int c) {
+      return static_cast<double>(data_[(static_cast<size_t>(i[2] + c) * dims_[1] + (i[1] + b)) * dims_[0] + (i[0] + a)]);
+    };
+    T c00 = v(0, 0, 0) * (T(1) - fx) + v(1, 0, 0) * fx;
+    T c10 = v(0, 1, 0) * (T(1) - fx) + v(1, 1, 0) * fx;
+    T c01 = v(0, 0, 1) * (T(1) - fx) + v(1, 0, 1) * fx;
+    T c11 = v(0, 1, 1) * (T(1) - fx) + v(1, 1, 1) * fx;
+    T c0 = c00 * (T(1) - fy) + c10 * fy;
+    T c1 = c01 * (T(1) - fy) + c11 * fy;
+    return c0 * (T(1) - fz) + c1 * fz;
+  }
+
+ private:
+  double voxel_ = 1;
+  Eigen::Vector3d origin_ = Eigen::Vector3d::Zero();  // world position of voxel (0,0,0)
+  int dims_[3] = {0, 0, 0};
+  std::vector<float> data_;
+};
+
+}  // namespace cogform

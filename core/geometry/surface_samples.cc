@@ -1,0 +1,42 @@
+#include "geometry/surface_samples.h"
+
+#include <algorithm>
+#include <cmath>
+
+namespace cogform {
+
+std::vector<SampleCoefficients> MakeSamples(ComponentKind kind, double initial_length_mm,
+                                            double initial_radius_mm, int density) {
+  std::vector<SampleCoefficients> out;
+  const double pi = 3.14159265358979323846;
+  if (KindInfo(kind).proxy == ProxyShape::kHalfSpace) return out;
+  bool slender = kind == ComponentKind::kAxle || kind == ComponentKind::kSteering ||
+                 initial_length_mm > 4 * initial_radius_mm;
+  if (slender && (kind == ComponentKind::kAxle || kind == ComponentKind::kSteering)) {
+    // A chain of balls along the axis, spaced by at most 1.5 ball radii (and 3 mm), with room to
+    // grow: the length may double while solving.
+    double spacing = std::min(3.0, 1.5 * std::max(initial_radius_mm, 0.5));
+    int n = std::max(3, static_cast<int>(std::ceil(2 * initial_length_mm / spacing)) * density + 1);
+    double reach = kind == ComponentKind::kSteering ? 1.0 : 1.0;
+    for (int i = 0; i < n; ++i) out.push_back({reach * (-1 + 2.0 * i / (n - 1)), 0, 0, 1});
+    return out;
+  }
+  // Wide parts: rings on both rims and along the side, and discs on both faces.
+  int angles = 16 * density;
+  int rings = std::max(2, static_cast<int>(std::ceil(initial_length_mm / std::max(initial_radius_mm, 1.0) * 2))) * density;
+  for (int j = 0; j <= rings; ++j) {
+    double along = -1 + 2.0 * j / rings;
+    for (int a = 0; a < angles; ++a) out.push_back({along, 1, 2 * pi * (a + 0.5 * (j % 2)) / angles, 0});
+  }
+  for (double along : {-1.0, 1.0}) {
+    out.push_back({along, 0, 0, 0});
+    for (int ring = 1; ring < 2 * density + 1; ++ring) {
+      double radial = static_cast<double>(ring) / (2 * density + 1);
+      int n = 6 * ring;
+      for (int a = 0; a < n; ++a) out.push_back({along, radial, 2 * pi * a / n, 0});
+    }
+  }
+  return out;
+}
+
+}  // namespace cogform

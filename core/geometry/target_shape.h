@@ -1,0 +1,46 @@
+// The target shape prepared for retargeting: read, checked, normalised (unit, up axis, lowest
+// point on the ground, footprint centred at the origin), with its distance grid and exact
+// queries.
+#pragma once
+
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "geometry/exact_shape.h"
+#include "geometry/mesh_check.h"
+#include "geometry/sdf_grid.h"
+#include "util/result.h"
+
+namespace cogform {
+
+struct ShapeOptions {
+  double size_mm = 0;    // > 0: scale uniformly so the longest bounding-box side is this long
+  char up = 'z';         // the file's up axis: 'x', 'y' or 'z'; cogform's +Z is up
+  double yaw_deg = std::numeric_limits<double>::quiet_NaN();  // NaN: align lengths automatically
+  SdfGridOptions grid;
+};
+
+Result<char> ParseUpAxis(const std::string& text);
+
+struct TargetShape {
+  std::string source;
+  Mesh mesh;  // normalised, mm
+  MeshCheck check;
+  std::string repairs;  // what was repaired on load, empty when nothing
+  Eigen::Matrix3d rotation = Eigen::Matrix3d::Identity();  // file -> cogform frame
+  double scale = 1;
+  Eigen::Vector3d translation = Eigen::Vector3d::Zero();
+  std::unique_ptr<SdfGrid> grid;
+  std::unique_ptr<ExactShape> exact;
+};
+
+// footprint: the mechanism's horizontal extent (x, y) used to pick the yaw that aligns the
+// shape's long side with the mechanism's; ignored when options.yaw_deg is set.
+Result<std::unique_ptr<TargetShape>> PrepareTargetShape(const Mesh& mesh, const std::string& source,
+                                                        const ShapeOptions& options,
+                                                        const Eigen::Vector2d& footprint);
+Result<std::unique_ptr<TargetShape>> LoadTargetShape(const std::string& path, const ShapeOptions& options,
+                                                     const Eigen::Vector2d& footprint);
+
+}  // namespace cogform

@@ -1,0 +1,116 @@
+#include "io/edit_script.h"
+
+#include <fstream>
+#include <sstream>
+
+#include "io/json_util.h"
+
+namespace cogform {
+
+using nlohmann::json;
+
+Result<std::vector<Edit>> ParseEditScript(const std::string& text, const std::string& source,
+                                          const MechanismTemplate& t) {
+  auto parsed = ParseJsonText(text, source);
+  if (!parsed) return parsed.error();
+  JsonReader r(source);
+  const json& root = *parsed;
+  if (!root.is_object() || !root.contains("edits") || !root["edits"].is_array())
+    return r.Fail("$", "an edit script is an object with an array \"edits\"");
+  std::vector<Edit> edits;
+  const json& list = root["edits"];
+  auto component = [&](const json& j, const std::string& path) -> Result<int> {
+    auto id = r.String(j, path);
+    if (!id) return id.error();
+    int i = t.IndexOf(*id);
+    if (i < 0) return r.Fail(path, "the template has no component '" + *id + "'");
+    return i;
+  };
+  for (size_t i = 0; i < list.size(); ++i) {
+    std::string path = "edits[" + std::to_string(i) + "]";
+    const json& e = list[i];
+    if (!e.is_object()) return r.Fail(path, "an edit must be an object");
+    Edit edit;
+    edit.json_path = path;
+    if (e.contains("drag")) {
+      edit.kind = Edit::Kind::kDrag;
+      auto c = component(e["drag"], path + ".drag");
+      if (!c) return c.error();
+      edit.component = *c;
+      const json& to = e.value("to", json());
+      if (!to.is_array() || to.empty()) return r.Fail(path + ".to", "expected a list of [x, y, z] targets");
+      // A single point is allowed too: "to": [x, y, z].
+      if (to[0].is_number()) {
+        auto p = r.Vector3(to, path + ".to");
+        if (!p) return p.error();
+        edit.path.push_back(*p);
+      } else {
+        for (size_t k = 0; k < to.size(); ++k) {
+          auto p = r.Vector3(to[k], path + ".to[" + std::to_string(k) + "]");
+          if (!p) return p.error();
+          edit.path.push_back(*p);
+        }
+      }
+      if (e.contains("steps")) {
+        // Subdivide the polyline from the first target into this many equal steps per segment.
+        if (!e["steps"].is_number_integer() || e["steps"].get<int>() < 1)
+          return r.Fail(path + ".steps", "expected a positive integer");
+        int steps = e["steps"].get<int>();
+        std::vector<Eigen::Vector3d> dense{edit.path.front()};
+        for (size_t k = 1; k < edit.path.size(); ++k)
+          for (int s = 1; s <= steps; ++s) dense.push_back(edit.path[k - 1] + (edit.path[k] - edit.path[k - 1]) * (double(s) / steps));
+        edit.path = dense;
+      }
+      if (e.contains("release")) {
+        if (!e["release"].is_boolean()) return r.Fail(path + ".release", "expected true or false");
+        edit.release = e["release"].get<bool>();
+      }
+    } else if (e.contains("remove_user_constraint")) {
+      edit.kind = Edit::Kind::kRemoveUserConstraint;
+      auto c = component(e["remove_user_constraint"], path + ".remove_user_constraint");
+      if (!c) return c.error();
+      edit.component = *c;
+    } else if (e.contains("set")) {
+      edit.kind = Edit::Kind::kSet;
+      const json& s = e["set"];
+      auto c = component(s.value("component", json()), path + ".set.component");
+      if (!c) return c.error();
+      edit.component = *c;
+      auto name = r.String(s.value("param", json()), path + ".set.param");
+      if (!name) return name.error();
+      const auto& info = KindInfo(t.components[*c].kind);
+      for (size_t k = 0; k < info.scalars.size(); ++k)
+        if (*name == info.scalars[k]) edit.slot = static_cast<int>(k);
+      if (edit.slot < 0) return r.Fail(path + ".set.param", std::string("a ") + info.name + " has no parameter '" + *name + "'");
+      auto v = r.Number(s.value("value", json()), path + ".set.value");
+      if (!v) return v.error();
+      edit.value = *v;
+    } else if (e.contains("priority")) {
+      edit.kind = Edit::Kind::kPriority;
+      const json& s = e["priority"];
+      auto c = component(s.value("component", json()), path + ".priority.component");
+      if (!c) return c.error();
+      edit.component = *c;
+      auto v = r.Number(s.value("weight", json()), path + ".priority.weight");
+      if (!v) return v.error();
+      if (*v <= 0) return r.Fail(path + ".priority.weight", "must be positive");
+      edit.value = *v;
+    } else if (e.contains("solve")) {
+      edit.kind = Edit::Kind::kSolve;
+    } else {
+      return r.Fail(path, "unknown edit (drag, remove_user_constraint, set, priority, solve)");
+    }
+    edits.push_back(edit);
+  }
+  return edits;
+}
+
+Result<std::vector<Edit>> LoadEditScript(const std::string& path, const MechanismTemplate& t) {
+  std::ifstream in(path);
+  if (!in) return MakeError(path + ": cannot open the edit script");
+  std::stringstream ss;
+  ss << in.rdbuf();
+  return ParseEditScript(ss.str(), path, t);
+}
+
+}  // namespace cogform

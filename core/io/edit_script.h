@@ -1,0 +1,29 @@
+// Edit scripts: the same edits a user makes with the mouse, as JSON (format in
+// templates/FORMAT.md, "Edit scripts").
+#pragma once
+
+#include <Eigen/Core>
+#include <string>
+#include <vector>
+
+#include "model/mechanism_template.h"
+#include "util/result.h"
+
+namespace cogform {
+
+struct Edit {
+  enum class Kind { kDrag, kRemoveUserConstraint, kSet, kPriority, kSolve };
+  Kind kind;
+  int component = -1;
+  std::vector<Eigen::Vector3d> path;  // drag: the targets of successive drag steps (mm)
+  bool release = true;                // drag: release at the end
+  int slot = -1;                      // set: which scalar
+  double value = 0;                   // set: the new value; priority: the weight
+  std::string json_path;
+};
+
+Result<std::vector<Edit>> ParseEditScript(const std::string& json_text, const std::string& source,
+                                          const MechanismTemplate& t);
+Result<std::vector<Edit>> LoadEditScript(const std::string& path, const MechanismTemplate& t);
+
+}  // namespace cogform

@@ -1,0 +1,76 @@
+#include "io/json_util.h"
+
+#include <Eigen/Core>
+#include <cmath>
+#include <cstdio>
+#include <fstream>
+#include <sstream>
+
+namespace cogform {
+
+Result<nlohmann::json> ParseJsonText(const std::string& text, const std::string& source) {
+  try {
+    return nlohmann::json::parse(text);
+  } catch (const nlohmann::json::parse_error& e) {
+    size_t offset = std::min(e.byte == 0 ? 0 : e.byte - 1, text.size());
+    int line = 1, column = 1;
+    for (size_t i = 0; i < offset; ++i) {
+      if (text[i] == '\n') ++line, column = 1;
+      else ++column;
+    }
+    std::string what = e.what();
+    auto pos = what.find("parse error");
+    return MakeError(source + ":" + std::to_string(line) + ":" + std::to_string(column) +
+                     ": invalid JSON (" + (pos == std::string::npos ? what : what.substr(pos)) + ")");
+  }
+}
+
+Result<nlohmann::json> ReadJsonFile(const std::string& path) {
+  std::ifstream in(path);
+  if (!in) return MakeError(path + ": cannot open the file");
+  std::stringstream ss;
+  ss << in.rdbuf();
+  return ParseJsonText(ss.str(), path);
+}
+
+Result<double> JsonReader::Number(const nlohmann::json& j, const std::string& path) const {
+  if (!j.is_number()) return Fail(path, j.is_null() ? "missing number" : "expected a number, got " + j.dump());
+  double v = j.get<double>();
+  if (!std::isfinite(v)) return Fail(path, "the number is not finite");
+  return v;
+}
+
+Result<Eigen::Vector3d> JsonReader::Vector3(const nlohmann::json& j, const std::string& path) const {
+  if (!j.is_array()) return Fail(path, j.is_null() ? "missing [x, y, z]" : "expected [x, y, z], got " + j.dump());
+  if (j.size() != 3) return Fail(path, "expected 3 numbers, got " + std::to_string(j.size()));
+  Eigen::Vector3d v;
+  for (int k = 0; k < 3; ++k) {
+    auto n = Number(j[k], path + "[" + std::to_string(k) + "]");
+    if (!n) return n.error();
+    v[k] = *n;
+  }
+  return v;
+}
+
+Result<std::string> JsonReader::String(const nlohmann::json& j, const std::string& path) const {
+  if (!j.is_string()) return Fail(path, j.is_null() ? "missing string" : "expected a string, got " + j.dump());
+  return j.get<std::string>();
+}
+
+Status WriteFileAtomically(const std::string& path, const std::string& text) {
+  std::string tmp = path + ".tmp";
+  {
+    std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
+    if (!out) return MakeError(path + ": cannot write the file");
+    out << text;
+    out.flush();
+    if (!out) return MakeError(path + ": write failed (disk full?)");
+  }
+  if (std::rename(tmp.c_str(), path.c_str()) != 0) {
+    std::remove(tmp.c_str());
+    return MakeError(path + ": cannot replace the file");
+  }
+  return Ok{};
+}
+
+}  // namespace cogform

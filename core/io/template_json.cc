@@ -1,0 +1,234 @@
+#include "io/template_json.h"
+
+#include <fstream>
+#include <set>
+#include <sstream>
+
+#include "io/json_util.h"
+#include "model/connection_rules.h"
+
+namespace cogform {
+namespace {
+
+using nlohmann::json;
+
+#define COGFORM_CONCAT_INNER(a, b) a##b
+#define COGFORM_CONCAT(a, b) COGFORM_CONCAT_INNER(a, b)
+#define COGFORM_TRY_ASSIGN(lhs, expr) COGFORM_TRY_ASSIGN_IMPL(lhs, expr, COGFORM_CONCAT(result_, __LINE__))
+#define COGFORM_TRY_ASSIGN_IMPL(lhs, expr, tmp) \
+  auto tmp = (expr);                            \
+  if (!tmp) return tmp.error();                 \
+  lhs = *tmp
+
+Result<int> ComponentRef(const MechanismTemplate& t, const JsonReader& r, const json& j,
+                         const std::string& path) {
+  auto id = r.String(j, path);
+  if (!id) return id.error();
+  int i = t.IndexOf(*id);
+  if (i < 0) return r.Fail(path, "no component has id '" + *id + "'");
+  return i;
+}
+
+Result<ComponentSpec> ParseComponent(const JsonReader& r, const json& j, const std::string& path) {
+  if (!j.is_object()) return r.Fail(path, "a component must be an object");
+  ComponentSpec c;
+  c.json_path = path;
+  COGFORM_TRY_ASSIGN(c.id, r.String(j.value("id", json()), path + ".id"));
+  if (c.id.empty()) return r.Fail(path + ".id", "the id is empty");
+  std::string type;
+  COGFORM_TRY_ASSIGN(type, r.String(j.value("type", json()), path + ".type"));
+  auto kind = KindFromName(type);
+  if (!kind) {
+    if (IsReservedKindName(type))
+      return r.Fail(path + ".type", "component type '" + type + "' is part of the format but not implemented in this build yet");
+    std::string known;
+    for (const auto& k : AllKinds()) known += std::string(known.empty() ? "" : ", ") + k.name;
+    return r.Fail(path + ".type", "unknown component type '" + type + "' (known: " + known + ")");
+  }
+  c.kind = *kind;
+  COGFORM_TRY_ASSIGN(c.position, r.Vector3(j.value("position", json()), path + ".position"));
+  COGFORM_TRY_ASSIGN(c.axis, r.Vector3(j.value("axis", json()), path + ".axis"));
+  if (c.axis.norm() < 1e-9) return r.Fail(path + ".axis", "the axis is the zero vector");
+  c.axis.normalize();
+  const auto& info = KindInfo(c.kind);
+  for (size_t s = 0; s < info.scalars.size(); ++s) {
+    std::string name = info.scalars[s];
+    COGFORM_TRY_ASSIGN(c.scalars[s], r.Number(j.value(name, json()), path + "." + name));
+  }
+  if (j.contains("bounds")) {
+    const json& b = j["bounds"];
+    if (!b.is_object()) return r.Fail(path + ".bounds", "expected an object of [lo, hi] pairs");
+    for (auto it = b.begin(); it != b.end(); ++it) {
+      std::string bp = path + ".bounds." + it.key();
+      int s = -1;
+      for (size_t k = 0; k < info.scalars.size(); ++k)
+        if (it.key() == info.scalars[k]) s = static_cast<int>(k);
+      if (s < 0) return r.Fail(bp, "a " + type + " has no parameter '" + it.key() + "'");
+      if (!it->is_array() || it->size() != 2) return r.Fail(bp, "expected [lo, hi]");
+      double lo, hi;
+      COGFORM_TRY_ASSIGN(lo, r.Number((*it)[0], bp + "[0]"));
+      COGFORM_TRY_ASSIGN(hi, r.Number((*it)[1], bp + "[1]"));
+      if (lo > hi) return r.Fail(bp, "lower bound above upper bound");
+      if (c.scalars[s] < lo || c.scalars[s] > hi)
+        return r.Fail(bp, "the value " + std::to_string(c.scalars[s]) + " lies outside its bounds");
+      c.bounds[s] = {lo, hi};
+    }
+  }
+  for (auto it = j.begin(); it != j.end(); ++it) {
+    static const std::set<std::string> common = {"id", "type", "position", "axis", "bounds", "inside", "note"};
+    bool known = common.count(it.key()) > 0;
+    for (const char* s : info.scalars) known |= it.key() == s;
+    if (!known) return r.Fail(path + "." + it.key(), "a " + type + " has no parameter '" + it.key() + "'");
+  }
+  if (j.contains("inside")) {
+    if (!j["inside"].is_boolean()) return r.Fail(path + ".inside", "expected true or false");
+    c.is_inside = j["inside"].get<bool>();
+  }
+  return c;
+}
+
+}  // namespace
+
+Result<MechanismTemplate> ParseTemplate(const std::string& text, const std::string& source) {
+  auto parsed = ParseJsonText(text, source);
+  if (!parsed) return parsed.error();
+  const json& root = *parsed;
+  JsonReader r(source);
+  MechanismTemplate t;
+  t.source = source;
+  if (!root.is_object()) return r.Fail("$", "a template must be a JSON object");
+  t.name = root.value("name", std::string("unnamed"));
+
+  if (root.contains("fabrication")) {
+    const json& f = root["fabrication"];
+    auto read = [&](const char* key, double* out) -> Status {
+      if (!f.contains(key)) return Ok{};
+      auto v = r.Number(f[key], std::string("fabrication.") + key);
+      if (!v) return v.error();
+      if (*v < 0) return r.Fail(std::string("fabrication.") + key, "must not be negative");
+      *out = *v;
+      return Ok{};
+    };
+    for (auto [key, out] : {std::pair{"shell_thickness", &t.fabrication.shell_thickness},
+                            std::pair{"min_gap", &t.fabrication.min_gap},
+                            std::pair{"min_teeth", &t.fabrication.min_teeth},
+                            std::pair{"gear_module", &t.fabrication.gear_module}}) {
+      auto s = read(key, out);
+      if (!s) return s.error();
+    }
+  }
+
+  const json& comps = root.value("components", json());
+  if (!comps.is_array() || comps.empty()) return r.Fail("components", "expected a non-empty array of components");
+  for (size_t i = 0; i < comps.size(); ++i) {
+    std::string path = "components[" + std::to_string(i) + "]";
+    auto c = ParseComponent(r, comps[i], path);
+    if (!c) return c.error();
+    if (t.IndexOf(c->id) >= 0) return r.Fail(path + ".id", "duplicate id '" + c->id + "'");
+    t.components.push_back(*c);
+  }
+  int grounds = 0;
+  for (const auto& c : t.components) grounds += c.kind == ComponentKind::kGroundPlane;
+  if (grounds > 1) return r.Fail("components", "more than one ground_plane");
+
+  const json& conns = root.value("connections", json::array());
+  if (!conns.is_array()) return r.Fail("connections", "expected an array");
+  for (size_t i = 0; i < conns.size(); ++i) {
+    std::string path = "connections[" + std::to_string(i) + "]";
+    const json& cj = conns[i];
+    if (!cj.is_object()) return r.Fail(path, "a connection must be an object");
+    Connection c;
+    c.json_path = path;
+    std::string type;
+    COGFORM_TRY_ASSIGN(type, r.String(cj.value("type", json()), path + ".type"));
+    if (type == "FIX") c.type = ConnectionType::kFix;
+    else if (type == "SLIDE") c.type = ConnectionType::kSlide;
+    else if (type == "TOUCH") c.type = ConnectionType::kTouch;
+    else if (type == "COLLISION") return r.Fail(path + ".type", "COLLISION is the default between unconnected parts: leave the pair unconnected");
+    else return r.Fail(path + ".type", "unknown connection type '" + type + "' (FIX, SLIDE or TOUCH)");
+    COGFORM_TRY_ASSIGN(c.a, ComponentRef(t, r, cj.value("a", json()), path + ".a"));
+    COGFORM_TRY_ASSIGN(c.b, ComponentRef(t, r, cj.value("b", json()), path + ".b"));
+    if (c.a == c.b) return r.Fail(path, "a component cannot connect to itself");
+    if (cj.contains("at")) {
+      COGFORM_TRY_ASSIGN(c.at, r.String(cj["at"], path + ".at"));
+    }
+    std::string problem = ConnectionProblem(c.type, t.components[c.a].kind, t.components[c.b].kind, c.at);
+    if (!problem.empty()) return r.Fail(path, problem);
+    t.connections.push_back(c);
+  }
+
+  const json& funcs = root.value("functional", json::array());
+  if (!funcs.is_array()) return r.Fail("functional", "expected an array");
+  for (size_t i = 0; i < funcs.size(); ++i) {
+    std::string path = "functional[" + std::to_string(i) + "]";
+    const json& fj = funcs[i];
+    if (!fj.is_object()) return r.Fail(path, "a functional constraint must be an object");
+    FunctionalSpec f;
+    f.json_path = path;
+    std::string type;
+    COGFORM_TRY_ASSIGN(type, r.String(fj.value("type", json()), path + ".type"));
+    auto refs = [&](std::initializer_list<const char*> keys) -> Status {
+      for (const char* k : keys) {
+        int idx;
+        COGFORM_TRY_ASSIGN(idx, ComponentRef(t, r, fj.value(k, json()), path + "." + k));
+        f.parts.push_back(idx);
+      }
+      return Ok{};
+    };
+    Status s = Ok{};
+    if (type == "parallel" || type == "perpendicular" || type == "coaxial") {
+      f.type = type == "parallel" ? FunctionalType::kParallel
+               : type == "perpendicular" ? FunctionalType::kPerpendicular : FunctionalType::kCoaxial;
+      s = refs({"a", "b"});
+      if (s && type == "coaxial")
+        for (int p : f.parts)
+          if (t.components[p].kind != ComponentKind::kAxle) s = r.Fail(path, "coaxial relates two axles");
+    } else if (type == "midplane") {
+      f.type = FunctionalType::kMidplane;
+      s = refs({"part", "a", "b"});
+    } else if (type == "equal_linear_speed") {
+      f.type = FunctionalType::kEqualLinearSpeed;
+      const json& wheels = fj.value("wheels", json());
+      if (!wheels.is_array() || wheels.empty()) return r.Fail(path + ".wheels", "expected a non-empty array of wheel ids");
+      for (size_t k = 0; k < wheels.size(); ++k) {
+        int idx;
+        COGFORM_TRY_ASSIGN(idx, ComponentRef(t, r, wheels[k], path + ".wheels[" + std::to_string(k) + "]"));
+        if (t.components[idx].kind != ComponentKind::kWheel)
+          return r.Fail(path + ".wheels[" + std::to_string(k) + "]", "'" + t.components[idx].id + "' is not a wheel");
+        f.parts.push_back(idx);
+      }
+      COGFORM_TRY_ASSIGN(f.driver, ComponentRef(t, r, fj.value("driver", json()), path + ".driver"));
+      if (fj.contains("speed")) {
+        COGFORM_TRY_ASSIGN(f.speed, r.Number(fj["speed"], path + ".speed"));
+      }
+      if (f.parts.size() < 2 && f.speed <= 0)
+        return r.Fail(path, "one wheel needs a target 'speed' (mm per motor radian)");
+    } else {
+      return r.Fail(path + ".type", "unknown functional constraint '" + type +
+                                        "' (parallel, perpendicular, coaxial, midplane, equal_linear_speed)");
+    }
+    if (!s) return s.error();
+    t.functionals.push_back(f);
+  }
+
+  const json& drivers = root.value("drivers", json::array());
+  if (!drivers.is_array()) return r.Fail("drivers", "expected an array");
+  for (size_t i = 0; i < drivers.size(); ++i) {
+    std::string path = "drivers[" + std::to_string(i) + "]";
+    Driver d;
+    COGFORM_TRY_ASSIGN(d.component, ComponentRef(t, r, drivers[i].value("component", json()), path + ".component"));
+    d.role = drivers[i].value("role", std::string("drive"));
+    t.drivers.push_back(d);
+  }
+  return t;
+}
+
+Result<MechanismTemplate> LoadTemplate(const std::string& path) {
+  std::ifstream in(path);
+  if (!in) return MakeError(path + ": cannot open the template");
+  std::stringstream ss;
+  ss << in.rdbuf();
+  return ParseTemplate(ss.str(), path);
+}
+
+}  // namespace cogform

@@ -1,0 +1,37 @@
+#include "model/component_kind.h"
+
+#include <algorithm>
+
+namespace cogform {
+
+const std::vector<ComponentKindInfo>& AllKinds() {
+  static const std::vector<ComponentKindInfo> kinds = {
+      {ComponentKind::kAxle, "axle", {"radius", "length"}, ProxyShape::kCylinder},
+      {ComponentKind::kSpurGear, "spur_gear", {"pitch_radius", "thickness", "teeth", "module"}, ProxyShape::kCylinder},
+      {ComponentKind::kWheel, "wheel", {"radius", "thickness"}, ProxyShape::kCylinder},
+      {ComponentKind::kMotor, "motor", {"radius", "length"}, ProxyShape::kCylinder},
+      {ComponentKind::kSteering, "steering", {"length", "thickness"}, ProxyShape::kCapsule},
+      {ComponentKind::kGroundPlane, "ground_plane", {}, ProxyShape::kHalfSpace},
+  };
+  return kinds;
+}
+
+const ComponentKindInfo& KindInfo(ComponentKind kind) {
+  for (const auto& k : AllKinds())
+    if (k.kind == kind) return k;
+  return AllKinds().front();
+}
+
+std::optional<ComponentKind> KindFromName(const std::string& name) {
+  for (const auto& k : AllKinds())
+    if (name == k.name) return k.kind;
+  return std::nullopt;
+}
+
+bool IsReservedKindName(const std::string& name) {
+  static const char* reserved[] = {"bevel_gear", "elliptic_gear", "propeller", "driving_disk", "bar",
+                                   "pin",        "rod",           "handle",    "split_board"};
+  return std::any_of(std::begin(reserved), std::end(reserved), [&](const char* r) { return name == r; });
+}
+
+}  // namespace cogform

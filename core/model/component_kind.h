@@ -1,0 +1,64 @@
+// The component types cogform knows, and the meaning of each component's parameter blocks.
+// Every component owns three Ceres parameter blocks: position x (3, mm), axis d (3, unit, on a
+// sphere manifold) and kScalarCount type scalars s (mm, teeth, ...). Unused scalars are constant.
+#pragma once
+
+#include <array>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "util/scalar.h"
+
+namespace cogform {
+
+constexpr int kScalarCount = 4;
+
+enum class ComponentKind { kAxle, kSpurGear, kWheel, kMotor, kSteering, kGroundPlane };
+
+// The collision and containment proxy of a kind.
+enum class ProxyShape { kCylinder, kCapsule, kHalfSpace };
+
+struct ComponentKindInfo {
+  ComponentKind kind;
+  const char* name;
+  std::vector<const char*> scalars;  // names of the used scalars, in slot order
+  ProxyShape proxy;
+};
+
+const ComponentKindInfo& KindInfo(ComponentKind kind);
+std::optional<ComponentKind> KindFromName(const std::string& name);
+// Types of the format (templates/FORMAT.md) that this build does not implement yet.
+bool IsReservedKindName(const std::string& name);
+const std::vector<ComponentKindInfo>& AllKinds();
+
+// Scalar slots by meaning, shared by the constraint functors.
+namespace slot {
+constexpr int kRadius = 0;      // axle, wheel, motor radius; gear pitch radius (mm)
+constexpr int kLength = 1;      // axle and motor length, gear and wheel thickness (mm)
+constexpr int kTeeth = 2;       // gear teeth (continuous while solving)
+constexpr int kModule = 3;      // gear module (mm per tooth)
+constexpr int kBeamLength = 0;  // steering beam length (mm)
+constexpr int kBeamWidth = 1;   // steering beam thickness (mm)
+}  // namespace slot
+
+// Proxy dimensions: the radius and the half length along the axis (mm). For a capsule the half
+// length is that of its core segment.
+template <typename T>
+void ProxyDimensions(ComponentKind kind, const T* s, T* radius, T* half_length) {
+  switch (kind) {
+    case ComponentKind::kSpurGear:
+      *radius = s[slot::kRadius] + s[slot::kModule];  // addendum circle
+      *half_length = s[slot::kLength] * 0.5;
+      return;
+    case ComponentKind::kSteering:
+      *radius = s[slot::kBeamWidth] * 0.5;
+      *half_length = s[slot::kBeamLength] * 0.5;
+      return;
+    default:
+      *radius = s[slot::kRadius];
+      *half_length = s[slot::kLength] * 0.5;
+  }
+}
+
+}  // namespace cogform

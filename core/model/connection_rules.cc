@@ -1,0 +1,35 @@
+#include "model/connection_rules.h"
+
+namespace cogform {
+
+std::string ConnectionProblem(ConnectionType type, ComponentKind a, ComponentKind b,
+                              const std::string& at) {
+  using K = ComponentKind;
+  std::string pair = std::string("a ") + ConnectionTypeName(type) + " connection between '" +
+                     KindInfo(a).name + "' and '" + KindInfo(b).name + "' is not possible";
+  bool mountable = a == K::kSpurGear || a == K::kWheel;
+  switch (type) {
+    case ConnectionType::kFix:
+      if (b != K::kAxle) return pair + " (FIX mounts a part on an axle: b must be the axle)";
+      if (mountable) {
+        if (!at.empty() && at != "end+" && at != "end-") return "FIX of a " + std::string(KindInfo(a).name) + " takes at = \"end+\" or \"end-\"";
+        return "";
+      }
+      if (a == K::kMotor) return at.empty() ? "" : "FIX of a motor to its shaft takes no 'at'";
+      if (a == K::kSteering) {
+        if (at != "center" && at != "end+" && at != "end-") return "FIX of a steering beam needs at = \"center\", \"end+\" or \"end-\"";
+        return "";
+      }
+      return pair;
+    case ConnectionType::kSlide:
+      if (b == K::kAxle && mountable && at.empty()) return "";
+      return pair + " (SLIDE lets a gear or wheel slide along an axle)";
+    case ConnectionType::kTouch:
+      if (a == K::kSpurGear && b == K::kSpurGear) return "";
+      if (a == K::kWheel && b == K::kGroundPlane) return "";
+      return pair + " (TOUCH is gear-gear or wheel-ground_plane)";
+  }
+  return pair;
+}
+
+}  // namespace cogform

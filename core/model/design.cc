@@ -1,0 +1,22 @@
+#include "model/design.h"
+
+namespace cogform {
+
+Design Design::FromTemplate(const MechanismTemplate& t) {
+  Design design;
+  for (const auto& c : t.components) {
+    ComponentState s;
+    for (int k = 0; k < 3; ++k) s.x[k] = c.position[k], s.d[k] = c.axis[k];
+    for (int k = 0; k < kScalarCount; ++k) s.s[k] = c.scalars[k];
+    design.parts.push_back(s);
+  }
+  return design;
+}
+
+int Design::UserConstraintOf(int component) const {
+  for (size_t i = 0; i < user.size(); ++i)
+    if (user[i].component == component) return static_cast<int>(i);
+  return -1;
+}
+
+}  // namespace cogform

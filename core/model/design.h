@@ -1,0 +1,38 @@
+// The current values of every parameter of a retargeted mechanism (the state vector p of the
+// paper), plus the user's placement constraints. Plain data: copyable for undo and last-valid.
+#pragma once
+
+#include <Eigen/Core>
+#include <string>
+#include <vector>
+
+#include "model/mechanism_template.h"
+
+namespace cogform {
+
+struct ComponentState {
+  double x[3];             // position, mm
+  double d[3];             // unit axis
+  double s[kScalarCount];  // type scalars
+};
+
+struct UserConstraint {
+  int component = -1;
+  Eigen::Vector3d target = Eigen::Vector3d::Zero();  // mm
+  double priority = 1;  // weight of this preference against the others (paper 8.3.1)
+};
+
+struct Design {
+  std::vector<ComponentState> parts;
+  std::vector<UserConstraint> user;
+
+  static Design FromTemplate(const MechanismTemplate& t);
+  Eigen::Vector3d position(int i) const { return {parts[i].x[0], parts[i].x[1], parts[i].x[2]}; }
+  Eigen::Vector3d axis(int i) const { return {parts[i].d[0], parts[i].d[1], parts[i].d[2]}; }
+  void SetPosition(int i, const Eigen::Vector3d& p) {
+    for (int k = 0; k < 3; ++k) parts[i].x[k] = p[k];
+  }
+  int UserConstraintOf(int component) const;  // index into user, -1 when none
+};
+
+}  // namespace cogform

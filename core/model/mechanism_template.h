@@ -1,0 +1,77 @@
+// A mechanical template (paper Section 4): components, their connections, the functional
+// constraints, the drivers and the fabrication defaults. Immutable once loaded.
+#pragma once
+
+#include <Eigen/Core>
+#include <array>
+#include <string>
+#include <vector>
+
+#include "model/component_kind.h"
+
+namespace cogform {
+
+struct ScalarBound {
+  double lo = -1e300, hi = 1e300;
+  bool is_fixed() const { return lo == hi; }
+};
+
+struct ComponentSpec {
+  std::string id;
+  ComponentKind kind;
+  Eigen::Vector3d position = Eigen::Vector3d::Zero();  // mm
+  Eigen::Vector3d axis = Eigen::Vector3d::UnitZ();     // unit
+  std::array<double, kScalarCount> scalars{};          // slot meaning: KindInfo(kind).scalars
+  std::array<ScalarBound, kScalarCount> bounds{};
+  bool is_inside = false;  // must lie inside the target shape
+  std::string json_path;   // where it was declared, for messages
+};
+
+enum class ConnectionType { kFix, kSlide, kTouch };
+const char* ConnectionTypeName(ConnectionType type);
+
+struct Connection {
+  ConnectionType type;
+  int a = -1, b = -1;    // component indices; for FIX/SLIDE b is the axle
+  std::string at;        // FIX: "end+" / "end-" (flush with an axle end), "center" (steering)
+  std::string json_path;
+};
+
+enum class FunctionalType { kParallel, kPerpendicular, kCoaxial, kEqualLinearSpeed, kMidplane };
+const char* FunctionalTypeName(FunctionalType type);
+
+struct FunctionalSpec {
+  FunctionalType type;
+  std::vector<int> parts;  // parallel/perpendicular/coaxial: 2; midplane: part, a, b;
+                           // equal_linear_speed: the wheels
+  int driver = -1;         // equal_linear_speed: the motor the trains start from
+  double speed = 0;        // equal_linear_speed: target mm per motor radian, 0 = only equal
+  std::string json_path;
+};
+
+struct Fabrication {
+  double shell_thickness = 1.2;  // d_O, mm
+  double min_gap = 0.5;          // d_gap, mm
+  double min_teeth = 8;
+  double gear_module = 1.0;      // mm
+};
+
+struct Driver {
+  int component = -1;
+  std::string role;
+};
+
+struct MechanismTemplate {
+  std::string name;
+  std::vector<ComponentSpec> components;
+  std::vector<Connection> connections;
+  std::vector<FunctionalSpec> functionals;
+  std::vector<Driver> drivers;
+  Fabrication fabrication;
+  std::string source;  // file it came from
+
+  int IndexOf(const std::string& id) const;
+  int ground() const;  // index of the ground plane, -1 when none
+};
+
+}  // namespace cogform

@@ -1,0 +1,184 @@
+#include "session/session.h"
+
+#include <cstdio>
+
+#include "constraints/expand_template.h"
+#include "geometry/surface_samples.h"
+#include "io/template_json.h"
+
+namespace cogform {
+namespace {
+
+Box3 InsideBox(const MechanismTemplate& t, bool inside_only) {
+  Box3 box;
+  for (const auto& c : t.components) {
+    if (c.kind == ComponentKind::kGroundPlane || (inside_only && !c.is_inside)) continue;
+    double r, h;
+    ProxyDimensions(c.kind, c.scalars.data(), &r, &h);
+    double reach = std::sqrt(r * r + h * h);
+    box.Extend(c.position + Eigen::Vector3d::Constant(reach));
+    box.Extend(c.position - Eigen::Vector3d::Constant(reach));
+  }
+  return box;
+}
+
+std::string Mm(double v) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%.0f", v);
+  return buf;
+}
+
+}  // namespace
+
+Eigen::Vector2d MechanismFootprint(const MechanismTemplate& t) {
+  Box3 box = InsideBox(t, false);
+  return box.size().head<2>();
+}
+
+Result<std::unique_ptr<Session>> Session::Open(const std::string& template_path, const std::string& shape_path,
+                                               const SessionOptions& options) {
+  auto t = LoadTemplate(template_path);
+  if (!t) return t.error();
+  return Open(std::move(*t), shape_path, options);
+}
+
+Result<std::unique_ptr<Session>> Session::Open(MechanismTemplate t, const std::string& shape_path,
+                                               const SessionOptions& options) {
+  std::unique_ptr<Session> s(new Session);
+  s->options_ = options;
+  s->template_ = std::make_unique<MechanismTemplate>(std::move(t));
+  MechanismTemplate& mech = *s->template_;
+  auto shape = LoadTargetShape(shape_path, options.shape, MechanismFootprint(mech));
+  if (!shape) return shape.error();
+  s->shape_ = std::move(*shape);
+  if (!s->shape_->repairs.empty()) s->warnings_.push_back(shape_path + ": repaired: " + s->shape_->repairs);
+
+  // Initial placement: the ground plane at the shape's lowest point (z = 0 after normalising),
+  // the mechanism centred in the shape's footprint, then the user's offset.
+  Box3 all = InsideBox(mech, false);
+  Eigen::Vector3d shift(-all.center().x(), -all.center().y(), 0);
+  int ground = mech.ground();
+  if (ground >= 0) shift.z() = -mech.components[ground].position.z();
+  if (options.has_offset) shift += options.offset;
+  for (auto& c : mech.components)
+    if (c.kind != ComponentKind::kGroundPlane) c.position += shift;
+  if (ground >= 0) mech.components[ground].position.z() = 0;
+
+  Box3 inside = InsideBox(mech, true), body = BoundingBox(s->shape_->mesh);
+  if (!inside.empty()) {
+    Eigen::Vector3d need = inside.size(), have = body.size();
+    if ((need.array() > have.array()).any())
+      s->warnings_.push_back("the template's inside parts span " + Mm(need.x()) + " x " + Mm(need.y()) + " x " +
+                             Mm(need.z()) + " mm but the shape is " + Mm(have.x()) + " x " + Mm(have.y()) + " x " +
+                             Mm(have.z()) + " mm: it cannot fit; check the unit (--shape-size MM) and the up axis (--shape-up)");
+  }
+
+  Design design = Design::FromTemplate(mech);
+  auto solver = MechanismSolver::Create(mech, design, s->shape_->grid.get(), options.solver);
+  if (!solver) return solver.error();
+  s->solver_ = std::move(*solver);
+  // The template's own state must satisfy the hard constraints; repair it by projection if not.
+  double before = 0;
+  for (const auto& v : s->solver_->Evaluate())
+    if (v.term->is_hard) before = std::max(before, v.max_abs_residual);
+  if (before > options.solver.hard_tolerance_mm) {
+    StepReport r = s->solver_->Project();
+    s->Record("repair initial state", r);
+    if (!r.is_accepted) {
+      std::string names;
+      for (size_t i = 0; i < r.violated.size() && i < 5; ++i) names += (i ? "; " : "") + r.violated[i];
+      return MakeError(mech.source + ": the template's initial state violates hard constraints that a projection "
+                       "cannot repair: " + names);
+    }
+    char buf[160];
+    std::snprintf(buf, sizeof buf, "the template's initial state violated hard constraints by up to %.3g; repaired by projection", before);
+    s->warnings_.push_back(mech.source + ": " + buf);
+  }
+  s->initial_ = s->solver_->design();
+  return s;
+}
+
+Status Session::Reset(const Design& design) {
+  auto solver = MechanismSolver::Create(*template_, design, shape_->grid.get(), solver_->options());
+  if (!solver) return solver.error();
+  solver_ = std::move(*solver);
+  log_.clear();
+  return Ok{};
+}
+
+Status Session::Apply(const Edit& edit) {
+  const std::string& id = template_->components[edit.component].id;
+  switch (edit.kind) {
+    case Edit::Kind::kDrag:
+      for (const auto& target : edit.path) Record("drag " + id, solver_->Drag(edit.component, target));
+      if (edit.release) Record("release " + id, solver_->Release(edit.component));
+      return Ok{};
+    case Edit::Kind::kRemoveUserConstraint: {
+      auto s = solver_->RemoveUserConstraint(edit.component);
+      if (!s) return MakeError(edit.json_path + ": " + s.error().message);
+      Record("remove user constraint " + id, solver_->SolveFully());
+      return Ok{};
+    }
+    case Edit::Kind::kSet:
+      Record("set " + id + "." + KindInfo(template_->components[edit.component].kind).scalars[edit.slot],
+             solver_->SetScalar(edit.component, edit.slot, edit.value));
+      return Ok{};
+    case Edit::Kind::kPriority:
+      solver_->SetUserPriority(edit.component, edit.value);
+      Record("priority " + id, solver_->SolveFully());
+      return Ok{};
+    case Edit::Kind::kSolve:
+      Record("solve", solver_->SolveFully());
+      return Ok{};
+  }
+  return Ok{};
+}
+
+Status Session::ApplyAll(const std::vector<Edit>& edits) {
+  for (const auto& e : edits) {
+    auto s = Apply(e);
+    if (!s) return s;
+  }
+  return Ok{};
+}
+
+ContainmentCheck Session::VerifyContainment() const {
+  ContainmentCheck check;
+  const Design& d = design();
+  double need = template_->fabrication.shell_thickness + template_->fabrication.min_gap;
+  for (size_t i = 0; i < template_->components.size(); ++i) {
+    const auto& c = template_->components[i];
+    if (!c.is_inside) continue;
+    double r, h;
+    ProxyDimensions(c.kind, d.parts[i].s, &r, &h);
+    double worst = -1e300;
+    for (const auto& sc : MakeSamples(c.kind, 2 * h, r, 3)) {
+      double p[3], rho;
+      SampleWorld(c.kind, sc, d.parts[i].x, d.parts[i].d, d.parts[i].s, p, &rho);
+      worst = std::max(worst, shape_->exact->SignedDistance(Eigen::Vector3d(p[0], p[1], p[2])) + rho);
+    }
+    double margin = -worst - need;
+    check.margins.push_back({c.id, margin});
+    if (margin < check.min_margin_mm) check.min_margin_mm = margin, check.worst_component = c.id;
+  }
+  check.is_ok = check.min_margin_mm >= 0;
+  return check;
+}
+
+std::vector<std::pair<std::string, double>> Session::WheelSpeeds() const {
+  std::vector<std::pair<std::string, double>> out;
+  const Design& d = design();
+  for (const auto& f : template_->functionals) {
+    if (f.type != FunctionalType::kEqualLinearSpeed) continue;
+    for (int w : f.parts) {
+      auto train = FindGearTrain(*template_, f.driver, w);
+      if (!train) continue;
+      double v = d.parts[w].s[slot::kRadius];
+      for (auto [g1, g2] : *train) v *= d.parts[g1].s[slot::kTeeth] / d.parts[g2].s[slot::kTeeth];
+      out.push_back({template_->components[w].id, v});
+    }
+  }
+  return out;
+}
+
+}  // namespace cogform

@@ -1,0 +1,637 @@
+#include "solver/mechanism_solver.h"
+
+#include <ceres/ceres.h>
+#include <ceres/gradient_problem.h>
+#include <ceres/gradient_problem_solver.h>
+
+#include <algorithm>
+#include <chrono>
+#include <limits>
+#include <map>
+
+#include "constraints/expand_template.h"
+
+namespace cogform {
+namespace {
+
+double NowSeconds() {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count();
+}
+
+double* BlockPointer(Design* d, const BlockRef& b) {
+  auto& p = d->parts[b.component];
+  return b.block == Block::kPosition ? p.x : b.block == Block::kAxis ? p.d : p.s;
+}
+const double* BlockPointer(const Design& d, const BlockRef& b) {
+  const auto& p = d.parts[b.component];
+  return b.block == Block::kPosition ? p.x : b.block == Block::kAxis ? p.d : p.s;
+}
+
+// Largest |r| of a term at state d, and the residuals when asked.
+double TermMaxAbs(const ConstraintTerm& t, const Design& d) {
+  std::vector<const double*> params;
+  for (const auto& b : t.blocks) params.push_back(BlockPointer(d, b));
+  std::vector<double> r(t.cost->num_residuals());
+  if (!t.cost->Evaluate(params.data(), r.data(), nullptr)) return 1e300;
+  double m = 0;
+  for (double v : r) m = std::max(m, std::isfinite(v) ? std::abs(v) : 1e300);
+  return m;
+}
+
+double TermSquaredNorm(const ConstraintTerm& t, const Design& d) {
+  std::vector<const double*> params;
+  for (const auto& b : t.blocks) params.push_back(BlockPointer(d, b));
+  std::vector<double> r(t.cost->num_residuals());
+  if (!t.cost->Evaluate(params.data(), r.data(), nullptr)) return 1e300;
+  double s = 0;
+  for (double v : r) s += v * v;
+  return s;
+}
+
+bool IsScalarFree(const ComponentSpec& c, int k) {
+  return k < static_cast<int>(KindInfo(c.kind).scalars.size()) && !c.bounds[k].is_fixed();
+}
+
+// Stops Levenberg-Marquardt as soon as the cost proves every residual is below the tolerance.
+class StopWhenFeasible : public ceres::IterationCallback {
+ public:
+  explicit StopWhenFeasible(double cost) : cost_(cost) {}
+  ceres::CallbackReturnType operator()(const ceres::IterationSummary& s) override {
+    return s.cost < cost_ ? ceres::SOLVER_TERMINATE_SUCCESSFULLY : ceres::SOLVER_CONTINUE;
+  }
+
+ private:
+  double cost_;
+};
+
+}  // namespace
+
+struct MechanismSolver::Problems {
+  ceres::Problem::Options ProblemOptions() {
+    ceres::Problem::Options o;
+    o.cost_function_ownership = ceres::DO_NOT_TAKE_OWNERSHIP;
+    o.loss_function_ownership = ceres::DO_NOT_TAKE_OWNERSHIP;
+    o.manifold_ownership = ceres::DO_NOT_TAKE_OWNERSHIP;
+    o.enable_fast_removal = true;
+    return o;
+  }
+  Problems() : hard(ProblemOptions()), full(ProblemOptions()) {}
+  ceres::Problem hard;  // the manifold: hard terms and near collision pairs
+  ceres::Problem full;  // Eq. 7 as penalties: weighted hard terms, containment, user terms
+  std::unique_ptr<ceres::LossFunction> hard_weight;
+  std::vector<std::unique_ptr<ceres::Manifold>> manifolds;
+  std::map<const ConstraintTerm*, std::pair<ceres::ResidualBlockId, ceres::ResidualBlockId>> collision_ids;
+  std::vector<ceres::ResidualBlockId> soft_ids;
+};
+
+MechanismSolver::~MechanismSolver() = default;
+
+Result<std::unique_ptr<MechanismSolver>> MechanismSolver::Create(const MechanismTemplate& t, const Design& initial,
+                                                                 const SdfGrid* grid, const SolverOptions& options) {
+  auto valid = options.Validate();
+  if (!valid) return valid.error();
+  if (initial.parts.size() != t.components.size())
+    return MakeError("the design has " + std::to_string(initial.parts.size()) + " components, the template " +
+                     std::to_string(t.components.size()));
+  auto hard = ExpandHardConstraints(t);
+  if (!hard) return hard.error();
+  std::unique_ptr<MechanismSolver> s(new MechanismSolver);
+  s->template_ = &t;
+  s->grid_ = grid;
+  s->options_ = options;
+  s->work_ = initial;
+  s->valid_ = initial;
+  s->hard_ = std::move(*hard);
+  for (auto [a, b] : UnconnectedPairs(t)) s->collisions_.push_back(MakeCollisionTerm(t, initial, a, b));
+  s->collision_active_.assign(s->collisions_.size(), 0);
+  double clearance = t.fabrication.shell_thickness + t.fabrication.min_gap + options.containment_safety_mm;
+  if (grid)
+    for (size_t i = 0; i < t.components.size(); ++i)
+      if (t.components[i].is_inside)
+        s->containment_.push_back(MakeContainmentTerm(t, initial, static_cast<int>(i), grid, clearance,
+                                                      options.containment_weight));
+
+  s->problems_ = std::make_unique<Problems>();
+  Problems& P = *s->problems_;
+  P.hard_weight = std::make_unique<ceres::ScaledLoss>(nullptr, options.hard_weight, ceres::DO_NOT_TAKE_OWNERSHIP);
+  // Parameter blocks, with their manifolds, bounds and constant parts, in both problems.
+  for (size_t i = 0; i < t.components.size(); ++i) {
+    const auto& c = t.components[i];
+    auto& p = s->work_.parts[i];
+    std::vector<int> constant;
+    for (int k = 0; k < kScalarCount; ++k)
+      if (!IsScalarFree(c, k)) constant.push_back(k);
+    ceres::Manifold* scalar_manifold = nullptr;
+    if (!constant.empty() && constant.size() < kScalarCount) {
+      P.manifolds.push_back(std::make_unique<ceres::SubsetManifold>(kScalarCount, constant));
+      scalar_manifold = P.manifolds.back().get();
+    }
+    P.manifolds.push_back(std::make_unique<ceres::SphereManifold<3>>());
+    ceres::Manifold* sphere = P.manifolds.back().get();
+    for (ceres::Problem* problem : {&P.hard, &P.full}) {
+      problem->AddParameterBlock(p.x, 3);
+      problem->AddParameterBlock(p.d, 3, sphere);
+      problem->AddParameterBlock(p.s, kScalarCount, scalar_manifold);
+      if (c.kind == ComponentKind::kGroundPlane) {
+        problem->SetParameterBlockConstant(p.x);
+        problem->SetParameterBlockConstant(p.d);
+      }
+      if (constant.size() == kScalarCount) problem->SetParameterBlockConstant(p.s);
+      for (int k = 0; k < kScalarCount; ++k) {
+        if (!IsScalarFree(c, k)) continue;
+        if (c.bounds[k].lo > -1e299) problem->SetParameterLowerBound(p.s, k, c.bounds[k].lo);
+        if (c.bounds[k].hi < 1e299) problem->SetParameterUpperBound(p.s, k, c.bounds[k].hi);
+      }
+    }
+  }
+  for (auto& term : s->hard_) {
+    std::vector<double*> blocks;
+    for (const auto& b : term.blocks) blocks.push_back(BlockPointer(&s->work_, b));
+    P.hard.AddResidualBlock(term.cost.get(), nullptr, blocks);
+    P.full.AddResidualBlock(term.cost.get(), P.hard_weight.get(), blocks);
+  }
+  s->RebuildSoftTerms();
+  s->UpdateCollisionSet();
+  return s;
+}
+
+void MechanismSolver::RebuildSoftTerms() {
+  Problems& P = *problems_;
+  for (auto id : P.soft_ids) P.full.RemoveResidualBlock(id);
+  P.soft_ids.clear();
+  user_terms_.clear();
+  for (const auto& u : work_.user) user_terms_.push_back(MakeUserTerm(*template_, u));
+  for (auto* terms : {&containment_, &user_terms_})
+    for (auto& term : *terms) {
+      std::vector<double*> blocks;
+      for (const auto& b : term.blocks) blocks.push_back(BlockPointer(&work_, b));
+      P.soft_ids.push_back(P.full.AddResidualBlock(term.cost.get(), nullptr, blocks));
+    }
+}
+
+void MechanismSolver::UpdateCollisionSet() {
+  Problems& P = *problems_;
+  const auto& comps = template_->components;
+  auto bounding = [&](int i, Eigen::Vector3d* centre) {
+    double r, h;
+    ProxyDimensions(comps[i].kind, work_.parts[i].s, &r, &h);
+    *centre = work_.position(i);
+    return std::sqrt(r * r + h * h);
+  };
+  for (size_t k = 0; k < collisions_.size(); ++k) {
+    const auto& term = collisions_[k];
+    int a = term.components[0], b = term.components[1];
+    bool near;
+    Eigen::Vector3d ca, cb;
+    double ra = bounding(a, &ca);
+    double gap = template_->fabrication.min_gap + options_.broad_phase_margin_mm;
+    if (comps[b].kind == ComponentKind::kGroundPlane) {
+      near = (ca - work_.position(b)).dot(work_.axis(b)) < ra + gap;
+    } else {
+      double rb = bounding(b, &cb);
+      near = (ca - cb).norm() < ra + rb + gap;
+    }
+    if (near == static_cast<bool>(collision_active_[k])) continue;
+    collision_active_[k] = near;
+    if (near) {
+      std::vector<double*> blocks;
+      for (const auto& bl : term.blocks) blocks.push_back(BlockPointer(&work_, bl));
+      auto h = P.hard.AddResidualBlock(term.cost.get(), nullptr, blocks);
+      auto f = P.full.AddResidualBlock(term.cost.get(), P.hard_weight.get(), blocks);
+      P.collision_ids[&term] = {h, f};
+    } else {
+      auto ids = P.collision_ids[&term];
+      P.hard.RemoveResidualBlock(ids.first);
+      P.full.RemoveResidualBlock(ids.second);
+      P.collision_ids.erase(&term);
+    }
+  }
+}
+
+int MechanismSolver::active_collision_pairs() const {
+  return static_cast<int>(std::count(collision_active_.begin(), collision_active_.end(), 1));
+}
+
+void MechanismSolver::Pin(int component, bool pinned) {
+  if (component < 0) return;
+  double* x = work_.parts[component].x;
+  for (ceres::Problem* p : {&problems_->hard, &problems_->full}) {
+    if (pinned) p->SetParameterBlockConstant(x);
+    else p->SetParameterBlockVariable(x);
+  }
+  pinned_ = pinned ? component : -1;
+}
+
+int MechanismSolver::ProjectWithCeres() {
+  ceres::Solver::Options o;
+  o.linear_solver_type = ceres::SPARSE_NORMAL_CHOLESKY;
+  o.trust_region_strategy_type = ceres::LEVENBERG_MARQUARDT;
+  o.max_num_iterations = options_.max_iterations;
+  o.function_tolerance = 1e-14;
+  o.gradient_tolerance = 1e-16;
+  o.parameter_tolerance = 1e-14;
+  o.num_threads = 1;
+  o.logging_type = ceres::SILENT;
+  double tol = 0.1 * options_.hard_tolerance_mm;
+  StopWhenFeasible stop(0.5 * tol * tol);
+  o.callbacks.push_back(&stop);
+  ceres::Solver::Summary summary;
+  ceres::Solve(o, &problems_->hard, &summary);
+  return static_cast<int>(summary.iterations.size());
+}
+
+// The paper's projection: BFGS on the squared norm of the hard residuals (the norm itself of
+// Eq. 8 has no gradient at its minimiser). Axes are ambient here and kept unit by a penalty;
+// bounds become hinge terms, since BFGS knows neither manifolds nor bounds.
+int MechanismSolver::ProjectWithBfgs() {
+  struct Entry {
+    int component;
+    Block block;
+    int index;
+  };
+  std::vector<Entry> free;
+  const auto& comps = template_->components;
+  for (size_t i = 0; i < comps.size(); ++i) {
+    int c = static_cast<int>(i);
+    if (comps[i].kind == ComponentKind::kGroundPlane) continue;
+    if (c != pinned_)
+      for (int k = 0; k < 3; ++k) free.push_back({c, Block::kPosition, k});
+    for (int k = 0; k < 3; ++k) free.push_back({c, Block::kAxis, k});
+    for (int k = 0; k < kScalarCount; ++k)
+      if (IsScalarFree(comps[i], k)) free.push_back({c, Block::kScalars, k});
+  }
+  std::vector<const ConstraintTerm*> terms;
+  for (const auto& t : hard_) terms.push_back(&t);
+  for (size_t k = 0; k < collisions_.size(); ++k)
+    if (collision_active_[k]) terms.push_back(&collisions_[k]);
+
+  class Objective : public ceres::FirstOrderFunction {
+   public:
+    Objective(MechanismSolver* s, std::vector<Entry> free, std::vector<const ConstraintTerm*> terms)
+        : s_(s), free_(std::move(free)), terms_(std::move(terms)), scratch_(s->work_) {
+      for (size_t i = 0; i < free_.size(); ++i) index_[Key(free_[i].component, free_[i].block, free_[i].index)] = static_cast<int>(i);
+    }
+    int NumParameters() const override { return static_cast<int>(free_.size()); }
+    bool Evaluate(const double* p, double* cost, double* gradient) const override {
+      for (size_t i = 0; i < free_.size(); ++i) BlockPointer(&scratch_, {free_[i].component, free_[i].block})[free_[i].index] = p[i];
+      *cost = 0;
+      if (gradient) std::fill(gradient, gradient + free_.size(), 0.0);
+      std::vector<double> r, jac;
+      for (const ConstraintTerm* t : terms_) {
+        int m = t->cost->num_residuals();
+        r.assign(m, 0);
+        std::vector<const double*> params;
+        std::vector<std::vector<double>> jacobians(t->blocks.size());
+        std::vector<double*> jac_ptrs;
+        for (size_t b = 0; b < t->blocks.size(); ++b) {
+          params.push_back(BlockPointer(scratch_, t->blocks[b]));
+          jacobians[b].assign(m * t->cost->parameter_block_sizes()[b], 0);
+          jac_ptrs.push_back(jacobians[b].data());
+        }
+        if (!t->cost->Evaluate(params.data(), r.data(), gradient ? jac_ptrs.data() : nullptr)) return false;
+        for (double v : r) *cost += 0.5 * v * v;
+        if (!gradient) continue;
+        for (size_t b = 0; b < t->blocks.size(); ++b) {
+          int size = t->cost->parameter_block_sizes()[b];
+          for (int k = 0; k < size; ++k) {
+            auto it = index_.find(Key(t->blocks[b].component, t->blocks[b].block, k));
+            if (it == index_.end()) continue;
+            double g = 0;
+            for (int row = 0; row < m; ++row) g += jacobians[b][row * size + k] * r[row];
+            gradient[it->second] += g;
+          }
+        }
+      }
+      const auto& comps = s_->template_->components;
+      for (size_t i = 0; i < comps.size(); ++i) {
+        const double* d = scratch_.parts[i].d;
+        double e = d[0] * d[0] + d[1] * d[1] + d[2] * d[2] - 1;
+        *cost += 0.5 * e * e;
+        for (int k = 0; k < 3 && gradient; ++k) {
+          auto it = index_.find(Key(static_cast<int>(i), Block::kAxis, k));
+          if (it != index_.end()) gradient[it->second] += e * 2 * d[k];
+        }
+        for (int k = 0; k < kScalarCount; ++k) {
+          if (!IsScalarFree(comps[i], k)) continue;
+          double v = scratch_.parts[i].s[k];
+          double lo = comps[i].bounds[k].lo, hi = comps[i].bounds[k].hi;
+          double viol = v < lo ? v - lo : v > hi ? v - hi : 0;
+          *cost += 0.5 * viol * viol;
+          auto it = index_.find(Key(static_cast<int>(i), Block::kScalars, k));
+          if (gradient && it != index_.end()) gradient[it->second] += viol;
+        }
+      }
+      return true;
+    }
+
+   private:
+    static long Key(int c, Block b, int k) { return (static_cast<long>(c) * 3 + static_cast<int>(b)) * 8 + k; }
+    MechanismSolver* s_;
+    std::vector<Entry> free_;
+    std::vector<const ConstraintTerm*> terms_;
+    mutable Design scratch_;
+    std::map<long, int> index_;
+  };
+
+  std::vector<double> p(free.size());
+  for (size_t i = 0; i < free.size(); ++i) p[i] = BlockPointer(&work_, {free[i].component, free[i].block})[free[i].index];
+  ceres::GradientProblem problem(new Objective(this, free, terms));
+  ceres::GradientProblemSolver::Options o;
+  o.line_search_direction_type = ceres::BFGS;
+  o.max_num_iterations = options_.max_iterations * 5;
+  o.function_tolerance = 1e-16;
+  o.gradient_tolerance = 1e-14;
+  o.parameter_tolerance = 1e-16;
+  o.logging_type = ceres::SILENT;
+  ceres::GradientProblemSolver::Summary summary;
+  ceres::Solve(o, problem, p.data(), &summary);
+  for (size_t i = 0; i < free.size(); ++i) BlockPointer(&work_, {free[i].component, free[i].block})[free[i].index] = p[i];
+  for (auto& part : work_.parts) {
+    double n = std::sqrt(part.d[0] * part.d[0] + part.d[1] * part.d[1] + part.d[2] * part.d[2]);
+    for (double& v : part.d) v /= n;
+  }
+  return static_cast<int>(summary.iterations.size());
+}
+
+int MechanismSolver::ProjectWork(double*) {
+  int iterations = 0;
+  // Near pairs may change as parts move: re-solve while the broad phase finds new ones.
+  for (int round = 0; round < 3; ++round) {
+    UpdateCollisionSet();
+    int before = active_collision_pairs();
+    iterations += options_.method == ProjectionMethod::kFast ? ProjectWithCeres() : ProjectWithBfgs();
+    UpdateCollisionSet();
+    if (active_collision_pairs() <= before && MaxHardResidual(work_, nullptr) <= options_.hard_tolerance_mm) break;
+  }
+  return iterations;
+}
+
+int MechanismSolver::SolveFullWork() {
+  UpdateCollisionSet();
+  ceres::Solver::Options o;
+  o.linear_solver_type = ceres::SPARSE_NORMAL_CHOLESKY;
+  o.trust_region_strategy_type = ceres::LEVENBERG_MARQUARDT;
+  o.max_num_iterations = options_.max_iterations;
+  o.function_tolerance = 1e-10;
+  o.num_threads = 1;
+  o.logging_type = ceres::SILENT;
+  ceres::Solver::Summary summary;
+  ceres::Solve(o, &problems_->full, &summary);
+  return static_cast<int>(summary.iterations.size());
+}
+
+double MechanismSolver::MaxHardResidual(const Design& d, std::vector<std::string>* violated) const {
+  std::vector<std::pair<double, std::string>> bad;
+  double worst = 0;
+  auto visit = [&](const ConstraintTerm& t) {
+    double m = TermMaxAbs(t, d);
+    worst = std::max(worst, m);
+    if (m > options_.hard_tolerance_mm) bad.push_back({m, t.name});
+  };
+  for (const auto& t : hard_) visit(t);
+  for (const auto& t : collisions_) visit(t);
+  if (violated) {
+    std::sort(bad.rbegin(), bad.rend());
+    violated->clear();
+    for (auto& b : bad) {
+      char buf[64];
+      std::snprintf(buf, sizeof buf, " (off by %.3g)", b.first);
+      violated->push_back(b.second + buf);
+    }
+  }
+  return worst;
+}
+
+double MechanismSolver::ContainmentEnergy(const Design& d) const {
+  double e = 0;
+  for (const auto& t : containment_) e += TermSquaredNorm(t, d);
+  return e / options_.containment_weight;
+}
+
+double MechanismSolver::UserEnergy(const Design& d, int skip) const {
+  double e = 0;
+  for (const auto& u : d.user)
+    if (u.component != skip) e += u.priority * (d.position(u.component) - u.target).squaredNorm();
+  return e;
+}
+
+// The containment step of 5.2: move along minus the gradient of the containment energy, scaled
+// so that the largest coordinate change is step_mm.
+void MechanismSolver::ContainmentGradientStep(double step_mm, int pinned) {
+  std::map<double*, std::array<double, kScalarCount>> gradient;
+  const auto& comps = template_->components;
+  for (const auto& t : containment_) {
+    int m = t.cost->num_residuals();
+    std::vector<double> r(m);
+    std::vector<const double*> params;
+    std::vector<std::vector<double>> jac(t.blocks.size());
+    std::vector<double*> jp;
+    for (size_t b = 0; b < t.blocks.size(); ++b) {
+      params.push_back(BlockPointer(work_, t.blocks[b]));
+      jac[b].assign(m * t.cost->parameter_block_sizes()[b], 0);
+      jp.push_back(jac[b].data());
+    }
+    t.cost->Evaluate(params.data(), r.data(), jp.data());
+    for (size_t b = 0; b < t.blocks.size(); ++b) {
+      if (t.blocks[b].block == Block::kAxis) continue;  // axes move with the projection
+      if (t.blocks[b].block == Block::kPosition && t.blocks[b].component == pinned) continue;
+      int size = t.cost->parameter_block_sizes()[b];
+      auto& g = gradient[BlockPointer(&work_, t.blocks[b])];
+      for (int k = 0; k < size; ++k) {
+        if (t.blocks[b].block == Block::kScalars && !IsScalarFree(comps[t.blocks[b].component], k)) continue;
+        for (int row = 0; row < m; ++row) g[k] += jac[b][row * size + k] * r[row];
+      }
+    }
+  }
+  double biggest = 0;
+  for (auto& [ptr, g] : gradient)
+    for (double v : g) biggest = std::max(biggest, std::abs(v));
+  if (biggest <= 0) return;
+  double scale = step_mm / biggest;
+  for (auto& [ptr, g] : gradient)
+    for (int k = 0; k < kScalarCount; ++k) ptr[k] -= scale * g[k];
+  // Keep scalars within their bounds.
+  for (size_t i = 0; i < comps.size(); ++i)
+    for (int k = 0; k < kScalarCount; ++k)
+      if (IsScalarFree(comps[i], k))
+        work_.parts[i].s[k] = std::clamp(work_.parts[i].s[k], comps[i].bounds[k].lo, comps[i].bounds[k].hi);
+}
+
+StepReport MechanismSolver::Finish(StepReport r, double start) {
+  r.milliseconds = (NowSeconds() - start) * 1e3;
+  work_.user = valid_.user;
+  if (!r.is_accepted) {
+    // The last valid state stays; the working memory goes back to it.
+    work_.parts = valid_.parts;
+  }
+  r.max_hard_residual = MaxHardResidual(valid_, nullptr);
+  r.containment_energy = ContainmentEnergy(valid_);
+  r.energy = UserEnergy(valid_, -1) + options_.containment_weight * r.containment_energy;
+  return r;
+}
+
+StepReport MechanismSolver::Project() {
+  double start = NowSeconds();
+  StepReport r;
+  r.iterations = ProjectWork();
+  double worst = MaxHardResidual(work_, &r.violated);
+  r.is_accepted = worst <= options_.hard_tolerance_mm;
+  if (r.is_accepted) {
+    valid_.parts = work_.parts;
+    r.message = "projected onto the constraints";
+  } else {
+    r.message = "the hard constraints cannot all be met from this state";
+  }
+  return Finish(r, start);
+}
+
+StepReport MechanismSolver::Drag(int component, const Eigen::Vector3d& target) {
+  double start = NowSeconds();
+  StepReport r;
+  if (component < 0 || component >= static_cast<int>(work_.parts.size()) ||
+      template_->components[component].kind == ComponentKind::kGroundPlane) {
+    r.message = "this component cannot be dragged";
+    return Finish(r, start);
+  }
+  if (!target.allFinite()) {
+    r.message = "the drag target is not a finite point";
+    return Finish(r, start);
+  }
+  if (pinned_ != component) {
+    Pin(pinned_, false);
+    Pin(component, true);
+  }
+  double step = options_.initial_step_mm;
+  Design best;
+  double best_energy = 1e300;
+  bool found = false;
+  std::vector<std::string> violated;
+  while (true) {
+    work_.parts = valid_.parts;
+    work_.SetPosition(component, target);
+    ContainmentGradientStep(step, component);
+    r.iterations += ProjectWork();
+    double worst = MaxHardResidual(work_, &violated);
+    if (worst <= options_.hard_tolerance_mm) {
+      double e = ContainmentEnergy(work_);
+      if (e < best_energy) {
+        best_energy = e;
+        best = work_;
+        found = true;
+      }
+      if (e <= 1e-12) break;
+    }
+    if (step / 2 < options_.min_step_mm) break;
+    step /= 2;
+    ++r.halvings;
+  }
+  if (found) {
+    valid_.parts = best.parts;
+    r.is_accepted = true;
+    r.message = best_energy > 1e-12 ? "moved; some parts still poke out of the shape" : "moved";
+  } else {
+    r.violated = violated;
+    r.message = "rejected: the mechanism cannot follow this drag";
+  }
+  return Finish(r, start);
+}
+
+StepReport MechanismSolver::Release(int component) {
+  double start = NowSeconds();
+  Pin(pinned_, false);
+  if (component >= 0 && component < static_cast<int>(valid_.parts.size())) {
+    int u = valid_.UserConstraintOf(component);
+    UserConstraint uc;
+    uc.component = component;
+    uc.target = valid_.position(component);
+    if (u >= 0) uc.priority = valid_.user[u].priority, valid_.user[u] = uc;
+    else valid_.user.push_back(uc);
+  }
+  StepReport r = SolveFully();
+  r.milliseconds = (NowSeconds() - start) * 1e3;
+  return r;
+}
+
+StepReport MechanismSolver::SolveFully() {
+  double start = NowSeconds();
+  Pin(pinned_, false);
+  StepReport r;
+  work_.parts = valid_.parts;
+  work_.user = valid_.user;
+  RebuildSoftTerms();
+  r.iterations += SolveFullWork();
+  r.iterations += ProjectWork();
+  double worst = MaxHardResidual(work_, &r.violated);
+  if (worst <= options_.hard_tolerance_mm) {
+    valid_.parts = work_.parts;
+    r.is_accepted = true;
+    r.message = "solved";
+  } else {
+    // The penalty solve went somewhere the projection cannot repair: keep the last state.
+    work_.parts = valid_.parts;
+    r.is_accepted = false;
+    r.message = "the full solve could not meet every hard constraint; kept the last valid state";
+  }
+  return Finish(r, start);
+}
+
+StepReport MechanismSolver::SetScalar(int component, int slot, double value) {
+  double start = NowSeconds();
+  StepReport r;
+  if (component < 0 || component >= static_cast<int>(work_.parts.size()) || slot < 0 || slot >= kScalarCount ||
+      !IsScalarFree(template_->components[component], slot)) {
+    r.message = "this parameter is fixed by the template";
+    return Finish(r, start);
+  }
+  const auto& c = template_->components[component];
+  if (!std::isfinite(value) || value < c.bounds[slot].lo || value > c.bounds[slot].hi) {
+    r.message = "value outside the parameter's bounds";
+    return Finish(r, start);
+  }
+  work_.parts = valid_.parts;
+  work_.parts[component].s[slot] = value;
+  // Hold the new value while projecting by narrowing its bounds, then restore them.
+  double* s = work_.parts[component].s;
+  ceres::Problem& hard = problems_->hard;
+  hard.SetParameterLowerBound(s, slot, value - 1e-9);
+  hard.SetParameterUpperBound(s, slot, value + 1e-9);
+  r.iterations += ProjectWork();
+  if (c.bounds[slot].lo > -1e299) hard.SetParameterLowerBound(s, slot, c.bounds[slot].lo);
+  else hard.SetParameterLowerBound(s, slot, -std::numeric_limits<double>::max());
+  if (c.bounds[slot].hi < 1e299) hard.SetParameterUpperBound(s, slot, c.bounds[slot].hi);
+  else hard.SetParameterUpperBound(s, slot, std::numeric_limits<double>::max());
+  double worst = MaxHardResidual(work_, &r.violated);
+  r.is_accepted = worst <= options_.hard_tolerance_mm;
+  if (r.is_accepted) {
+    valid_.parts = work_.parts;
+    r.message = "set; the mechanism re-solved around it (now " + std::to_string(work_.parts[component].s[slot]) + ")";
+  } else {
+    r.message = "rejected: no valid mechanism with that value";
+  }
+  return Finish(r, start);
+}
+
+Status MechanismSolver::RemoveUserConstraint(int component) {
+  int u = valid_.UserConstraintOf(component);
+  if (u < 0) return MakeError("component '" + template_->components[component].id + "' has no user constraint");
+  valid_.user.erase(valid_.user.begin() + u);
+  work_.user = valid_.user;
+  RebuildSoftTerms();
+  return Ok{};
+}
+
+void MechanismSolver::SetUserPriority(int component, double priority) {
+  int u = valid_.UserConstraintOf(component);
+  if (u >= 0) valid_.user[u].priority = priority;
+  work_.user = valid_.user;
+  RebuildSoftTerms();
+}
+
+std::vector<TermValue> MechanismSolver::Evaluate() const {
+  std::vector<TermValue> out;
+  for (auto* terms : {&hard_, &collisions_, &containment_, &user_terms_})
+    for (const auto& t : *terms) out.push_back({&t, TermMaxAbs(t, valid_)});
+  return out;
+}
+
+}  // namespace cogform

@@ -1,0 +1,100 @@
+// Differential manipulation (paper 5.2 and 6.1) of one design. The Ceres problems are built once
+// per design and reused between steps; only the set of near collision pairs changes. A state
+// whose hard residual exceeds the tolerance is never kept: the step is rejected and the report
+// names the constraints that stayed violated.
+#pragma once
+
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "constraints/constraint_term.h"
+#include "geometry/sdf_grid.h"
+#include "model/design.h"
+#include "solver/solver_options.h"
+#include "util/result.h"
+
+namespace cogform {
+
+struct StepReport {
+  bool is_accepted = false;
+  std::string message;                 // plain words, for the CLI and the GUI
+  std::vector<std::string> violated;   // hard constraints above the tolerance, worst first
+  double max_hard_residual = 0;        // mm, of the state that is kept
+  double energy = 0;                   // E of Eq. 6 (user + lambda * containment)
+  double containment_energy = 0;       // its containment part, without lambda
+  int iterations = 0;                  // solver iterations over all attempts
+  int halvings = 0;                    // times Delta was halved
+  double milliseconds = 0;
+};
+
+struct TermValue {
+  const ConstraintTerm* term;
+  double max_abs_residual;  // hard: violation in mm (or the term's unit); soft: largest excess
+};
+
+class MechanismSolver {
+ public:
+  // grid may be null (no containment). The template must outlive the solver.
+  static Result<std::unique_ptr<MechanismSolver>> Create(const MechanismTemplate& t, const Design& initial,
+                                                          const SdfGrid* grid, const SolverOptions& options);
+  ~MechanismSolver();
+
+  const Design& design() const { return valid_; }
+  const MechanismTemplate& mechanism() const { return *template_; }
+  const SolverOptions& options() const { return options_; }
+  void set_method(ProjectionMethod m) { options_.method = m; }
+
+  // Projects the current state onto the hard-constraint manifold (repairs a loaded state).
+  StepReport Project();
+  // One drag step: the component's position is pinned at target, the rest re-solved.
+  StepReport Drag(int component, const Eigen::Vector3d& target);
+  // End of a drag: unpin, keep a sticky user constraint at the target, solve fully.
+  StepReport Release(int component);
+  // Full solve of Eq. 7 from the current state (after removing a constraint, a set, ...).
+  StepReport SolveFully();
+  // Sets one scalar parameter (a radius, a length ...) and re-solves; rejected if infeasible.
+  StepReport SetScalar(int component, int slot, double value);
+  Status RemoveUserConstraint(int component);
+  void SetUserPriority(int component, double priority);
+
+  // Every term with its current residual, including all collision pairs (not only near ones).
+  std::vector<TermValue> Evaluate() const;
+  const std::vector<ConstraintTerm>& hard_terms() const { return hard_; }
+  int active_collision_pairs() const;
+  // E of Eq. 6 at the current valid state, and its containment part without lambda.
+  double Energy() const { return UserEnergy(valid_, -1) + options_.containment_weight * ContainmentEnergy(valid_); }
+  double ContainmentEnergy() const { return ContainmentEnergy(valid_); }
+
+ private:
+  MechanismSolver() = default;
+  struct Problems;
+
+  void RebuildSoftTerms();
+  void UpdateCollisionSet();
+  int ProjectWork(double* seconds_unused = nullptr);  // returns iterations
+  int ProjectWithCeres();
+  int ProjectWithBfgs();
+  int SolveFullWork();
+  double MaxHardResidual(const Design& d, std::vector<std::string>* violated) const;
+  double ContainmentEnergy(const Design& d) const;
+  double UserEnergy(const Design& d, int skip_component) const;
+  void ContainmentGradientStep(double step_mm, int pinned);
+  void Pin(int component, bool pinned);
+  StepReport Finish(StepReport r, double start_seconds);
+
+  const MechanismTemplate* template_ = nullptr;
+  const SdfGrid* grid_ = nullptr;
+  SolverOptions options_;
+  Design work_;   // parameter memory the Ceres problems point into
+  Design valid_;  // last state that satisfied every hard constraint
+  std::vector<ConstraintTerm> hard_;         // mechanical + functional
+  std::vector<ConstraintTerm> collisions_;   // every unconnected pair
+  std::vector<ConstraintTerm> containment_;  // one per inside component
+  std::vector<ConstraintTerm> user_terms_;
+  std::vector<char> collision_active_;
+  int pinned_ = -1;
+  std::unique_ptr<Problems> problems_;
+};
+
+}  // namespace cogform

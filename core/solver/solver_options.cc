@@ -1,0 +1,19 @@
+#include "solver/solver_options.h"
+
+namespace cogform {
+
+const char* ProjectionMethodName(ProjectionMethod m) {
+  return m == ProjectionMethod::kFast ? "fast" : "paper";
+}
+
+Status SolverOptions::Validate() const {
+  if (!(hard_tolerance_mm > 0)) return MakeError("solver: hard_tolerance_mm must be positive");
+  if (!(containment_weight > 0)) return MakeError("solver: containment_weight must be positive");
+  if (!(initial_step_mm >= min_step_mm && min_step_mm > 0))
+    return MakeError("solver: need initial_step_mm >= min_step_mm > 0");
+  if (max_iterations < 1) return MakeError("solver: max_iterations must be at least 1");
+  if (broad_phase_margin_mm < 0) return MakeError("solver: broad_phase_margin_mm must not be negative");
+  return Ok{};
+}
+
+}  // namespace cogform

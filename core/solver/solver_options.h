@@ -1,0 +1,30 @@
+// Options of the differential-manipulation solver, with units, and their validation.
+#pragma once
+
+#include <string>
+
+#include "util/result.h"
+
+namespace cogform {
+
+enum class ProjectionMethod {
+  kFast,   // Ceres Levenberg-Marquardt on the block-sparse Jacobian, warm started
+  kPaper,  // the paper's BFGS on Eq. 8 (ceres::GradientProblemSolver), kept as a baseline
+};
+const char* ProjectionMethodName(ProjectionMethod m);
+
+struct SolverOptions {
+  ProjectionMethod method = ProjectionMethod::kFast;
+  double hard_tolerance_mm = 1e-6;     // a state is valid when every hard residual is below this
+  double containment_weight = 100;     // lambda of Eq. 6
+  double containment_safety_mm = 0.15; // extra clearance so the exact check agrees with the grid
+  double initial_step_mm = 2.0;        // Delta: the largest move of the containment step
+  double min_step_mm = 0.125;          // halving stops below this
+  int max_iterations = 200;            // per Ceres solve
+  double broad_phase_margin_mm = 6;    // pairs closer than this (bounding spheres) get residuals
+  double hard_weight = 1e3;            // weight of hard terms in the full (release) solve
+
+  Status Validate() const;
+};
+
+}  // namespace cogform

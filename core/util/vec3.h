@@ -1,0 +1,57 @@
+// Tiny templated 3-vector operations on raw arrays, for autodiff functors.
+#pragma once
+
+#include "util/scalar.h"
+
+namespace cogform {
+
+template <typename T>
+T Dot3(const T a[3], const T b[3]) {
+  return a[0] * b[0] + a[1] * b[1] + a[2] * b[2];
+}
+template <typename T>
+void Cross3(const T a[3], const T b[3], T out[3]) {
+  out[0] = a[1] * b[2] - a[2] * b[1];
+  out[1] = a[2] * b[0] - a[0] * b[2];
+  out[2] = a[0] * b[1] - a[1] * b[0];
+}
+template <typename T>
+void Sub3(const T a[3], const T b[3], T out[3]) {
+  for (int k = 0; k < 3; ++k) out[k] = a[k] - b[k];
+}
+template <typename T>
+T Abs(const T& v) {
+  return ScalarOf(v) < 0 ? -v : v;
+}
+template <typename T>
+T Max0(const T& v) {
+  return ScalarOf(v) > 0 ? v : T(0) * v;
+}
+template <typename T>
+T MaxOf(const T& a, const T& b) {
+  return ScalarOf(a) > ScalarOf(b) ? a : b;
+}
+template <typename T>
+T MinOf(const T& a, const T& b) {
+  return ScalarOf(a) < ScalarOf(b) ? a : b;
+}
+
+// Two unit vectors u, v with (u, v, d) right-handed, for a unit d. The helper axis is the world
+// axis least aligned with d, so the frame is well conditioned for every d.
+template <typename T>
+void PerpendicularFrame(const T d[3], T u[3], T v[3]) {
+  int k = 0;
+  double best = 2;
+  for (int i = 0; i < 3; ++i) {
+    double a = std::abs(ScalarOf(d[i]));
+    if (a < best) best = a, k = i;
+  }
+  T e[3] = {T(0), T(0), T(0)};
+  e[k] = T(1);
+  Cross3(d, e, u);
+  T n = SafeNorm3(u);
+  for (int i = 0; i < 3; ++i) u[i] /= n;
+  Cross3(d, u, v);
+}
+
+}  // namespace cogform

@@ -1,0 +1,218 @@
+// cogform: the headless command line. Thin by design: parse arguments, call core, print, and
+// map failures to exit codes (0 ok, 1 bad input, 2 bad usage, 3 the result is not valid).
+#include <cstdio>
+#include <cstring>
+#include <filesystem>
+#include <map>
+#include <string>
+#include <vector>
+
+#include "io/design_json.h"
+#include "io/json_util.h"
+#include "session/session.h"
+
+using namespace cogform;
+
+namespace {
+
+constexpr int kBadInput = 1, kBadUsage = 2, kInvalidResult = 3;
+
+const char* kUsage =
+    "usage:\n"
+    "  cogform retarget --template T --shape MESH [--shape-size MM] [--shape-up x|y|z] [--shape-yaw DEG]\n"
+    "                   [--offset X,Y,Z] [--edits EDITS.json] [--method fast|paper] --out DIR\n"
+    "  cogform profile  --template T --shape MESH [shape options] --edits EDITS.json\n"
+    "                   [--method fast|paper|both] [--json FILE]\n";
+
+struct Args {
+  std::map<std::string, std::string> values;
+  std::string error;
+};
+
+Args ParseArgs(int argc, char** argv, const std::vector<std::string>& known) {
+  Args a;
+  for (int i = 2; i < argc; ++i) {
+    std::string k = argv[i];
+    bool ok = false;
+    for (const auto& n : known) ok |= k == "--" + n;
+    if (!ok) {
+      a.error = "unknown option '" + k + "'";
+      return a;
+    }
+    if (i + 1 >= argc) {
+      a.error = "option '" + k + "' needs a value";
+      return a;
+    }
+    a.values[k.substr(2)] = argv[++i];
+  }
+  return a;
+}
+
+int Fail(int code, const std::string& message) {
+  std::fprintf(stderr, "cogform: %s\n", message.c_str());
+  return code;
+}
+
+Result<SessionOptions> SessionOptionsFrom(const Args& a) {
+  SessionOptions o;
+  auto number = [&](const std::string& key, double* out) -> Status {
+    auto it = a.values.find(key);
+    if (it == a.values.end()) return Ok{};
+    char* end = nullptr;
+    *out = std::strtod(it->second.c_str(), &end);
+    if (end == it->second.c_str() || *end != '\0' || !std::isfinite(*out))
+      return MakeError("--" + key + " takes a number, not '" + it->second + "'");
+    return Ok{};
+  };
+  for (auto [key, out] : {std::pair{"shape-size", &o.shape.size_mm}, std::pair{"shape-yaw", &o.shape.yaw_deg}}) {
+    auto s = number(key, out);
+    if (!s) return s.error();
+  }
+  if (a.values.count("shape-size") && !(o.shape.size_mm > 0)) return MakeError("--shape-size must be positive");
+  if (a.values.count("shape-up")) {
+    auto up = ParseUpAxis(a.values.at("shape-up"));
+    if (!up) return up.error();
+    o.shape.up = *up;
+  }
+  if (a.values.count("offset")) {
+    double v[3];
+    if (std::sscanf(a.values.at("offset").c_str(), "%lf,%lf,%lf", &v[0], &v[1], &v[2]) != 3)
+      return MakeError("--offset takes X,Y,Z in mm");
+    o.has_offset = true;
+    o.offset = Eigen::Vector3d(v[0], v[1], v[2]);
+  }
+  if (a.values.count("method")) {
+    const std::string& m = a.values.at("method");
+    if (m == "fast") o.solver.method = ProjectionMethod::kFast;
+    else if (m == "paper") o.solver.method = ProjectionMethod::kPaper;
+    else if (m != "both") return MakeError("--method takes fast, paper or both, not '" + m + "'");
+  }
+  return o;
+}
+
+Result<std::unique_ptr<Session>> OpenSession(const Args& a, const SessionOptions& o) {
+  if (!a.values.count("template")) return MakeError("--template is required");
+  if (!a.values.count("shape")) return MakeError("--shape is required");
+  return Session::Open(a.values.at("template"), a.values.at("shape"), o);
+}
+
+void PrintWarnings(const Session& s) {
+  for (const auto& w : s.warnings()) std::fprintf(stderr, "cogform: warning: %s\n", w.c_str());
+}
+
+int Retarget(int argc, char** argv) {
+  Args a = ParseArgs(argc, argv, {"template", "shape", "shape-size", "shape-up", "shape-yaw", "offset", "edits", "out", "method"});
+  if (!a.error.empty()) return Fail(kBadUsage, a.error + "\n" + kUsage);
+  if (!a.values.count("out")) return Fail(kBadUsage, std::string("--out is required\n") + kUsage);
+  auto options = SessionOptionsFrom(a);
+  if (!options) return Fail(kBadUsage, options.error().message);
+  auto session = OpenSession(a, *options);
+  if (!session) return Fail(kBadInput, session.error().message);
+  Session& s = **session;
+  PrintWarnings(s);
+  if (a.values.count("edits")) {
+    auto edits = LoadEditScript(a.values.at("edits"), s.mechanism());
+    if (!edits) return Fail(kBadInput, edits.error().message);
+    auto applied = s.ApplyAll(*edits);
+    if (!applied) return Fail(kBadInput, applied.error().message);
+  } else {
+    s.Apply({Edit::Kind::kSolve});
+  }
+  std::error_code ec;
+  std::filesystem::create_directories(a.values.at("out"), ec);
+  if (ec) return Fail(kBadInput, a.values.at("out") + ": cannot create the folder (" + ec.message() + ")");
+  nlohmann::json j = DesignToJson(s);
+  std::string path = a.values.at("out") + "/design.json";
+  auto written = WriteFileAtomically(path, j.dump(2) + "\n");
+  if (!written) return Fail(kBadInput, written.error().message);
+
+  const auto& sum = j["summary"];
+  int rejected = sum["drag_steps"]["rejected"].get<int>();
+  std::printf("%s in %s: %zu components; %d mechanical, %d functional terms (%d connections, %d functional specs), "
+              "%d containment, %d collision pairs\n",
+              s.mechanism().name.c_str(), s.shape().source.c_str(), s.mechanism().components.size(),
+              sum["counts"]["mechanical_terms"].get<int>(), sum["counts"]["functional_terms"].get<int>(),
+              sum["counts"]["connections"].get<int>(), sum["counts"]["functional_specs"].get<int>(),
+              sum["counts"]["containment_components"].get<int>(), sum["counts"]["collision_pairs"].get<int>());
+  std::printf("steps: %d drag steps (median %.2f ms, %d rejected), %d releases\n", sum["drag_steps"]["count"].get<int>(),
+              sum["drag_steps"]["median_ms"].get<double>(), rejected, sum["releases"]["count"].get<int>());
+  std::printf("max hard residual %.3g mm, energy %.4g, containment %s by Embree (min margin %.3f mm at %s)\n",
+              sum["max_hard_residual"].get<double>(), sum["energy"].get<double>(),
+              sum["containment_ok"].get<bool>() ? "ok" : "VIOLATED", sum["min_containment_margin"].get<double>(),
+              sum["worst_contained_component"].get<std::string>().c_str());
+  for (auto& [id, v] : sum["wheel_speeds_mm_per_driver_rad"].items())
+    std::printf("  %s rolls %.4f mm per driver radian\n", id.c_str(), v.get<double>());
+  std::printf("wrote %s\n", path.c_str());
+  bool valid = sum["max_hard_residual"].get<double>() <= s.solver().options().hard_tolerance_mm;
+  if (!valid) return Fail(kInvalidResult, "the result violates hard constraints (see design.json)");
+  if (!sum["containment_ok"].get<bool>())
+    return Fail(kInvalidResult, "the mechanism does not fit inside the shape: " +
+                                    sum["worst_contained_component"].get<std::string>() + " is short of clearance");
+  return 0;
+}
+
+int Profile(int argc, char** argv) {
+  Args a = ParseArgs(argc, argv, {"template", "shape", "shape-size", "shape-up", "shape-yaw", "offset", "edits", "method", "json"});
+  if (!a.error.empty()) return Fail(kBadUsage, a.error + "\n" + kUsage);
+  if (!a.values.count("edits")) return Fail(kBadUsage, std::string("--edits is required\n") + kUsage);
+  auto options = SessionOptionsFrom(a);
+  if (!options) return Fail(kBadUsage, options.error().message);
+  std::string method = a.values.count("method") ? a.values.at("method") : "fast";
+  auto session = OpenSession(a, *options);
+  if (!session) return Fail(kBadInput, session.error().message);
+  Session& s = **session;
+  PrintWarnings(s);
+  auto edits = LoadEditScript(a.values.at("edits"), s.mechanism());
+  if (!edits) return Fail(kBadInput, edits.error().message);
+  std::vector<ProjectionMethod> methods;
+  if (method == "both" || method == "fast") methods.push_back(ProjectionMethod::kFast);
+  if (method == "both" || method == "paper") methods.push_back(ProjectionMethod::kPaper);
+  Design start = s.initial_design();
+  nlohmann::json out = nlohmann::json::object();
+  std::map<ProjectionMethod, double> medians;
+  for (ProjectionMethod m : methods) {
+    auto reset = s.Reset(start);
+    if (!reset) return Fail(kBadInput, reset.error().message);
+    s.solver().set_method(m);
+    auto applied = s.ApplyAll(*edits);
+    if (!applied) return Fail(kBadInput, applied.error().message);
+    nlohmann::json drag = StepStatistics(s.log(), "drag");
+    nlohmann::json rel = StepStatistics(s.log(), "release");
+    double max_hard = 0;
+    for (const auto& v : s.solver().Evaluate())
+      if (v.term->is_hard) max_hard = std::max(max_hard, v.max_abs_residual);
+    ContainmentCheck check = s.VerifyContainment();
+    std::printf("%-5s drag step: min %.2f  median %.2f  max %.2f ms over %d steps; %d iterations, %d halvings, %d rejected; "
+                "release median %.2f ms; final max hard residual %.3g mm, containment %s (margin %.3f mm)\n",
+                ProjectionMethodName(m), drag["min_ms"].get<double>(), drag["median_ms"].get<double>(),
+                drag["max_ms"].get<double>(), drag["count"].get<int>(), drag["iterations"].get<int>(),
+                drag["halvings"].get<int>(), drag["rejected"].get<int>(), rel["median_ms"].get<double>(), max_hard,
+                check.is_ok ? "ok" : "violated", check.min_margin_mm);
+    medians[m] = drag["median_ms"].get<double>();
+    out[ProjectionMethodName(m)] = {{"drag_steps", drag}, {"releases", rel}, {"max_hard_residual", max_hard},
+                                    {"containment_ok", check.is_ok}, {"min_containment_margin", check.min_margin_mm}};
+  }
+  if (medians.size() == 2 && medians[ProjectionMethod::kFast] > 0) {
+    double ratio = medians[ProjectionMethod::kPaper] / medians[ProjectionMethod::kFast];
+    std::printf("median drag step ratio paper / fast: %.1fx\n", ratio);
+    out["median_ratio_paper_over_fast"] = ratio;
+  }
+  if (a.values.count("json")) {
+    auto w = WriteFileAtomically(a.values.at("json"), out.dump(2) + "\n");
+    if (!w) return Fail(kBadInput, w.error().message);
+  }
+  return 0;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  if (argc < 2 || !std::strcmp(argv[1], "--help") || !std::strcmp(argv[1], "-h")) {
+    std::fputs(kUsage, argc < 2 ? stderr : stdout);
+    return argc < 2 ? kBadUsage : 0;
+  }
+  std::string command = argv[1];
+  if (command == "retarget") return Retarget(argc, argv);
+  if (command == "profile") return Profile(argc, argv);
+  return Fail(kBadUsage, "unknown command '" + command + "'\n" + kUsage);
+}
