@@ -1,6 +1,7 @@
 #include "constraints/expand_template.h"
 
 #include <algorithm>
+#include <cstdio>
 #include <deque>
 #include <map>
 #include <set>
@@ -17,6 +18,7 @@
 #include "constraints/perpendicular_axes.h"
 #include "constraints/point_on_axis.h"
 #include "constraints/scalar_at_least.h"
+#include "constraints/scalar_within_bounds.h"
 #include "constraints/user_placement.h"
 #include "constraints/wheel_on_ground.h"
 
@@ -106,6 +108,14 @@ Result<std::vector<ConstraintTerm>> ExpandHardConstraints(const MechanismTemplat
         out.push_back(Term(c.id + ": " + KindInfo(c.kind).scalars[s] + " > 0", "scalar_at_least", mech, {ci},
                            ScalarAtLeast::Create(static_cast<int>(s), eps), {S(ci)}, c.json_path));
       }
+    }
+    for (size_t s = 0; s < KindInfo(c.kind).scalars.size(); ++s) {
+      const ScalarBound& b = c.bounds[s];
+      if (b.is_fixed() || (b.lo < -1e299 && b.hi > 1e299)) continue;
+      char range[64];
+      std::snprintf(range, sizeof range, " in [%g, %g]", b.lo, b.hi);
+      out.push_back(Term(c.id + ": " + KindInfo(c.kind).scalars[s] + range, "scalar_within_bounds", mech, {ci},
+                         ScalarWithinBounds::Create(static_cast<int>(s), b.lo, b.hi), {S(ci)}, c.json_path));
     }
     if (c.kind == K::kSpurGear)
       out.push_back(Term(c.id + ": pitch radius = module * teeth / 2", "gear_module", mech, {ci},

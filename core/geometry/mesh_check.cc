@@ -1,6 +1,8 @@
 #include "geometry/mesh_check.h"
 
 #include <algorithm>
+#include <map>
+#include <tuple>
 #include <unordered_map>
 
 namespace cogform {
@@ -10,8 +12,12 @@ uint64_t EdgeKey(int a, int b) {
   return (static_cast<uint64_t>(std::min(a, b)) << 32) | static_cast<uint32_t>(std::max(a, b));
 }
 
+bool HasRepeatedIndex(const std::array<int, 3>& t) {
+  return t[0] == t[1] || t[1] == t[2] || t[0] == t[2];
+}
+
 bool IsDegenerate(const Mesh& mesh, const std::array<int, 3>& t) {
-  if (t[0] == t[1] || t[1] == t[2] || t[0] == t[2]) return true;
+  if (HasRepeatedIndex(t)) return true;
   const auto& a = mesh.vertices[t[0]];
   Eigen::Vector3d n = (mesh.vertices[t[1]] - a).cross(mesh.vertices[t[2]] - a);
   return n.norm() <= 1e-14 * std::max(1.0, (mesh.vertices[t[1]] - a).squaredNorm());
@@ -25,10 +31,9 @@ MeshCheck CheckMesh(const Mesh& mesh) {
   std::unordered_map<uint64_t, std::pair<int, int>> edges;
   edges.reserve(mesh.triangles.size() * 2);
   for (const auto& t : mesh.triangles) {
-    if (IsDegenerate(mesh, t)) {
-      ++check.degenerate_triangles;
-      continue;
-    }
+    // Zero-area slivers still close the surface; only collapsed index triples carry no edges.
+    if (IsDegenerate(mesh, t)) ++check.degenerate_triangles;
+    if (HasRepeatedIndex(t)) continue;
     for (int k = 0; k < 3; ++k) {
       int a = t[k], b = t[(k + 1) % 3];
       auto& e = edges[EdgeKey(a, b)];
@@ -62,12 +67,21 @@ std::string MeshCheck::Describe() const {
 
 std::string RepairMesh(Mesh* mesh) {
   std::string done;
+  // Weld vertices at identical coordinates, then drop the triangles that collapsed. Zero-area
+  // triangles with distinct corners stay: removing them would open the surface.
+  std::map<std::tuple<double, double, double>, int> first;
+  std::vector<int> remap(mesh->vertices.size());
+  for (size_t i = 0; i < mesh->vertices.size(); ++i) {
+    const auto& v = mesh->vertices[i];
+    remap[i] = first.emplace(std::make_tuple(v.x(), v.y(), v.z()), static_cast<int>(i)).first->second;
+  }
+  for (auto& t : mesh->triangles)
+    for (int& k : t) k = remap[k];
   size_t before = mesh->triangles.size();
-  mesh->triangles.erase(std::remove_if(mesh->triangles.begin(), mesh->triangles.end(),
-                                       [&](const auto& t) { return IsDegenerate(*mesh, t); }),
+  mesh->triangles.erase(std::remove_if(mesh->triangles.begin(), mesh->triangles.end(), HasRepeatedIndex),
                         mesh->triangles.end());
   if (mesh->triangles.size() != before)
-    done += "dropped " + std::to_string(before - mesh->triangles.size()) + " degenerate triangles";
+    done += "dropped " + std::to_string(before - mesh->triangles.size()) + " collapsed triangles";
   if (SignedVolume(*mesh) < 0) {
     for (auto& t : mesh->triangles) std::swap(t[1], t[2]);
     done += std::string(done.empty() ? "" : "; ") + "flipped an inside-out mesh";

@@ -5,11 +5,14 @@
 #include <ceres/gradient_problem_solver.h>
 
 #include <algorithm>
+#include <cstdio>
+#include <cstdlib>
 #include <chrono>
 #include <limits>
 #include <map>
 
 #include "constraints/expand_template.h"
+#include "solver/unit_axis_manifold.h"
 
 namespace cogform {
 namespace {
@@ -126,7 +129,7 @@ Result<std::unique_ptr<MechanismSolver>> MechanismSolver::Create(const Mechanism
       P.manifolds.push_back(std::make_unique<ceres::SubsetManifold>(kScalarCount, constant));
       scalar_manifold = P.manifolds.back().get();
     }
-    P.manifolds.push_back(std::make_unique<ceres::SphereManifold<3>>());
+    P.manifolds.emplace_back(UnitAxisPlus::Create());
     ceres::Manifold* sphere = P.manifolds.back().get();
     for (ceres::Problem* problem : {&P.hard, &P.full}) {
       problem->AddParameterBlock(p.x, 3);
@@ -137,11 +140,6 @@ Result<std::unique_ptr<MechanismSolver>> MechanismSolver::Create(const Mechanism
         problem->SetParameterBlockConstant(p.d);
       }
       if (constant.size() == kScalarCount) problem->SetParameterBlockConstant(p.s);
-      for (int k = 0; k < kScalarCount; ++k) {
-        if (!IsScalarFree(c, k)) continue;
-        if (c.bounds[k].lo > -1e299) problem->SetParameterLowerBound(p.s, k, c.bounds[k].lo);
-        if (c.bounds[k].hi < 1e299) problem->SetParameterUpperBound(p.s, k, c.bounds[k].hi);
-      }
     }
   }
   for (auto& term : s->hard_) {
@@ -227,22 +225,38 @@ int MechanismSolver::ProjectWithCeres() {
   o.linear_solver_type = ceres::SPARSE_NORMAL_CHOLESKY;
   o.trust_region_strategy_type = ceres::LEVENBERG_MARQUARDT;
   o.max_num_iterations = options_.max_iterations;
+  // A projection starts near the manifold: a huge first trust region only sends LM far away
+  // into other collision contacts before it shrinks back.
+  o.initial_trust_region_radius = 1.0;
+  // Directions the constraints barely see (a beam's length along a collinear axle, ...) get
+  // a real damping term: with Ceres' default 1e-6 LM took steps of tens of mm along them and
+  // crawled for hundreds of iterations; 1e-2 converges in about 15 on DRIVETRAIN.
+  o.min_lm_diagonal = 1e-2;
   o.function_tolerance = 1e-14;
   o.gradient_tolerance = 1e-16;
   o.parameter_tolerance = 1e-14;
   o.num_threads = 1;
   o.logging_type = ceres::SILENT;
+  if (std::getenv("COGFORM_TRACE")) o.minimizer_progress_to_stdout = true, o.logging_type = ceres::PER_MINIMIZER_ITERATION;
   double tol = 0.1 * options_.hard_tolerance_mm;
   StopWhenFeasible stop(0.5 * tol * tol);
   o.callbacks.push_back(&stop);
   ceres::Solver::Summary summary;
   ceres::Solve(o, &problems_->hard, &summary);
+  if (std::getenv("COGFORM_DEBUG")) {
+    std::fprintf(stderr, "projection: %s\n", summary.BriefReport().c_str());
+    for (auto* terms : {&hard_, &collisions_})
+      for (const auto& t : *terms) {
+        double m = TermMaxAbs(t, work_);
+        if (m > 1e-7) std::fprintf(stderr, "   %-60s %.3g\n", t.name.c_str(), m);
+      }
+  }
   return static_cast<int>(summary.iterations.size());
 }
 
 // The paper's projection: BFGS on the squared norm of the hard residuals (the norm itself of
-// Eq. 8 has no gradient at its minimiser). Axes are ambient here and kept unit by a penalty;
-// bounds become hinge terms, since BFGS knows neither manifolds nor bounds.
+// Eq. 8 has no gradient at its minimiser). Axes are ambient here and kept unit by a penalty,
+// since BFGS knows no manifolds; bounds are hinge terms among the hard terms already.
 int MechanismSolver::ProjectWithBfgs() {
   struct Entry {
     int component;
@@ -311,15 +325,6 @@ int MechanismSolver::ProjectWithBfgs() {
           auto it = index_.find(Key(static_cast<int>(i), Block::kAxis, k));
           if (it != index_.end()) gradient[it->second] += e * 2 * d[k];
         }
-        for (int k = 0; k < kScalarCount; ++k) {
-          if (!IsScalarFree(comps[i], k)) continue;
-          double v = scratch_.parts[i].s[k];
-          double lo = comps[i].bounds[k].lo, hi = comps[i].bounds[k].hi;
-          double viol = v < lo ? v - lo : v > hi ? v - hi : 0;
-          *cost += 0.5 * viol * viol;
-          auto it = index_.find(Key(static_cast<int>(i), Block::kScalars, k));
-          if (gradient && it != index_.end()) gradient[it->second] += viol;
-        }
       }
       return true;
     }
@@ -373,10 +378,12 @@ int MechanismSolver::SolveFullWork() {
   o.trust_region_strategy_type = ceres::LEVENBERG_MARQUARDT;
   o.max_num_iterations = options_.max_iterations;
   o.function_tolerance = 1e-10;
+  o.min_lm_diagonal = 1e-2;
   o.num_threads = 1;
   o.logging_type = ceres::SILENT;
   ceres::Solver::Summary summary;
   ceres::Solve(o, &problems_->full, &summary);
+  if (std::getenv("COGFORM_DEBUG")) std::fprintf(stderr, "full: %s\n", summary.BriefReport().c_str());
   return static_cast<int>(summary.iterations.size());
 }
 
@@ -596,10 +603,9 @@ StepReport MechanismSolver::SetScalar(int component, int slot, double value) {
   hard.SetParameterLowerBound(s, slot, value - 1e-9);
   hard.SetParameterUpperBound(s, slot, value + 1e-9);
   r.iterations += ProjectWork();
-  if (c.bounds[slot].lo > -1e299) hard.SetParameterLowerBound(s, slot, c.bounds[slot].lo);
-  else hard.SetParameterLowerBound(s, slot, -std::numeric_limits<double>::max());
-  if (c.bounds[slot].hi < 1e299) hard.SetParameterUpperBound(s, slot, c.bounds[slot].hi);
-  else hard.SetParameterUpperBound(s, slot, std::numeric_limits<double>::max());
+  // Template bounds are hinge terms, not Ceres bounds: lift the temporary ones completely.
+  hard.SetParameterLowerBound(s, slot, -std::numeric_limits<double>::max());
+  hard.SetParameterUpperBound(s, slot, std::numeric_limits<double>::max());
   double worst = MaxHardResidual(work_, &r.violated);
   r.is_accepted = worst <= options_.hard_tolerance_mm;
   if (r.is_accepted) {

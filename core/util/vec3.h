@@ -36,18 +36,13 @@ T MinOf(const T& a, const T& b) {
   return ScalarOf(a) < ScalarOf(b) ? a : b;
 }
 
-// Two unit vectors u, v with (u, v, d) right-handed, for a unit d. The helper axis is the world
-// axis least aligned with d, so the frame is well conditioned for every d.
+// Two unit vectors u, v with (u, v, d) right-handed, for a unit d. The helper axis is world X
+// unless d is close to X: the frame jumps only where |d_x| crosses 0.9, far from the axis-aligned
+// poses parts usually take, so sample positions stay continuous while solving.
 template <typename T>
 void PerpendicularFrame(const T d[3], T u[3], T v[3]) {
-  int k = 0;
-  double best = 2;
-  for (int i = 0; i < 3; ++i) {
-    double a = std::abs(ScalarOf(d[i]));
-    if (a < best) best = a, k = i;
-  }
   T e[3] = {T(0), T(0), T(0)};
-  e[k] = T(1);
+  e[std::abs(ScalarOf(d[0])) > 0.9 ? 1 : 0] = T(1);
   Cross3(d, e, u);
   T n = SafeNorm3(u);
   for (int i = 0; i < 3; ++i) u[i] /= n;
