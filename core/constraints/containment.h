@@ -1,8 +1,7 @@
 #pragma once
-#include <ceres/autodiff_cost_function.h>
-
 #include <vector>
 
+#include "constraints/sample_hinge_cost.h"
 #include "geometry/sdf_grid.h"
 #include "geometry/surface_samples.h"
 
@@ -16,27 +15,28 @@ namespace cogform {
 // margin: a small safety so that the exact (Embree) check passes where the grid says 0.
 // blocks: x (3), d (3), s (4)
 struct Containment {
+  static constexpr int kNumBlocks = 3;
+  static constexpr int kBlockSizes[kNumBlocks] = {3, 3, 4};
+  static constexpr int kParameters = 10;
+
   const SdfGrid* grid;
   ComponentKind kind;
   std::vector<SampleCoefficients> samples;
   double clearance;  // d_O + d_gap + margin, mm
   double sqrt_weight;
 
+  int num_residuals() const { return static_cast<int>(samples.size()); }
+
   template <typename T>
-  bool operator()(const T* x, const T* d, const T* s, T* r) const {
+  T Residual(int i, T const* const* b) const {
     T p[3], rho;
-    for (size_t i = 0; i < samples.size(); ++i) {
-      SampleWorld(kind, samples[i], x, d, s, p, &rho);
-      T excess = grid->Distance(p) + rho + clearance;
-      r[i] = ScalarOf(excess) > 0 ? excess * sqrt_weight : T(0) * excess;
-    }
-    return true;
+    SampleWorld(kind, samples[i], b[0], b[1], b[2], p, &rho);
+    T excess = grid->Distance(p) + rho + clearance;
+    return ScalarOf(excess) > 0 ? excess * sqrt_weight : T(0) * excess;
   }
 
   static ceres::CostFunction* Create(Containment term) {
-    auto* f = new Containment(std::move(term));
-    return new ceres::AutoDiffCostFunction<Containment, ceres::DYNAMIC, 3, 3, 4>(
-        f, static_cast<int>(f->samples.size()));
+    return new SampleHingeCost<Containment>(std::make_unique<Containment>(std::move(term)));
   }
 };
 

@@ -26,7 +26,7 @@ Result<SdfGrid> SdfGrid::Build(const Mesh& mesh, const SdfGridOptions& options) 
     auto xform = openvdb::math::Transform::createLinearTransform(voxel);
     std::vector<openvdb::Vec3s> points;
     points.reserve(mesh.vertices.size());
-    for (const auto& v : mesh.vertices) points.emplace_back(xform->worldToIndex(openvdb::Vec3d(v.x(), v.y(), v.z())));
+    for (const auto& v : mesh.vertices) points.emplace_back(v.x(), v.y(), v.z());  // world space, mm
     std::vector<openvdb::Vec3I> triangles;
     triangles.reserve(mesh.triangles.size());
     for (const auto& t : mesh.triangles) triangles.emplace_back(t[0], t[1], t[2]);

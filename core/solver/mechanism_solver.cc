@@ -376,7 +376,7 @@ int MechanismSolver::SolveFullWork() {
   ceres::Solver::Options o;
   o.linear_solver_type = ceres::SPARSE_NORMAL_CHOLESKY;
   o.trust_region_strategy_type = ceres::LEVENBERG_MARQUARDT;
-  o.max_num_iterations = options_.max_iterations;
+  o.max_num_iterations = options_.max_full_iterations;
   o.function_tolerance = 1e-10;
   o.min_lm_diagonal = 1e-2;
   o.num_threads = 1;
@@ -422,11 +422,17 @@ double MechanismSolver::UserEnergy(const Design& d, int skip) const {
   return e;
 }
 
-// The containment step of 5.2: move along minus the gradient of the containment energy, scaled
-// so that the largest coordinate change is step_mm.
-void MechanismSolver::ContainmentGradientStep(double step_mm, int pinned) {
+// The containment step of 5.2: move along minus the gradient of the energy (containment, and
+// the user terms when asked), scaled so that the largest coordinate change is step_mm.
+void MechanismSolver::EnergyGradientStep(double step_mm, int pinned, bool with_user) {
   std::map<double*, std::array<double, kScalarCount>> gradient;
   const auto& comps = template_->components;
+  if (with_user)
+    for (const auto& u : work_.user) {
+      if (u.component == pinned) continue;
+      auto& g = gradient[work_.parts[u.component].x];
+      for (int k = 0; k < 3; ++k) g[k] += u.priority * (work_.parts[u.component].x[k] - u.target[k]) / options_.containment_weight;
+    }
   for (const auto& t : containment_) {
     int m = t.cost->num_residuals();
     std::vector<double> r(m);
@@ -516,7 +522,7 @@ StepReport MechanismSolver::Drag(int component, const Eigen::Vector3d& target) {
   while (true) {
     work_.parts = valid_.parts;
     work_.SetPosition(component, target);
-    ContainmentGradientStep(step, component);
+    EnergyGradientStep(step, component, false);
     r.iterations += ProjectWork();
     double worst = MaxHardResidual(work_, &violated);
     if (worst <= options_.hard_tolerance_mm) {
@@ -566,19 +572,36 @@ StepReport MechanismSolver::SolveFully() {
   work_.parts = valid_.parts;
   work_.user = valid_.user;
   RebuildSoftTerms();
+  auto energy = [&](const Design& d) { return UserEnergy(d, -1) + options_.containment_weight * ContainmentEnergy(d); };
+  double best = energy(valid_);
+  // 1. Eq. 7 with the hard constraints as heavy penalties, then projected back onto them: a
+  //    long jump that is kept only if it lowers E.
   r.iterations += SolveFullWork();
   r.iterations += ProjectWork();
-  double worst = MaxHardResidual(work_, &r.violated);
-  if (worst <= options_.hard_tolerance_mm) {
+  if (MaxHardResidual(work_, nullptr) <= options_.hard_tolerance_mm && energy(work_) < best) {
+    best = energy(work_);
     valid_.parts = work_.parts;
-    r.is_accepted = true;
-    r.message = "solved";
-  } else {
-    // The penalty solve went somewhere the projection cannot repair: keep the last state.
-    work_.parts = valid_.parts;
-    r.is_accepted = false;
-    r.message = "the full solve could not meet every hard constraint; kept the last valid state";
   }
+  // 2. Differential manipulation without a pin: gradient steps on E, each projected onto the
+  //    manifold, growing while they succeed and halving when they do not.
+  double step = options_.initial_step_mm;
+  for (int k = 0; k < options_.max_descent_steps && best > 1e-12 && step >= options_.min_step_mm; ++k) {
+    work_.parts = valid_.parts;
+    EnergyGradientStep(step, -1, true);
+    r.iterations += ProjectWork();
+    double e = energy(work_);
+    if (MaxHardResidual(work_, nullptr) <= options_.hard_tolerance_mm && e < best - 1e-12) {
+      best = e;
+      valid_.parts = work_.parts;
+      step = std::min(step * 1.5, 4 * options_.initial_step_mm);
+    } else {
+      step /= 2;
+      ++r.halvings;
+    }
+  }
+  work_.parts = valid_.parts;
+  r.is_accepted = true;  // valid_ satisfied the hard constraints before and after
+  r.message = ContainmentEnergy(valid_) > 1e-12 ? "solved; some parts still poke out of the shape" : "solved";
   return Finish(r, start);
 }
 

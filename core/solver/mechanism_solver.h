@@ -79,7 +79,7 @@ class MechanismSolver {
   double MaxHardResidual(const Design& d, std::vector<std::string>* violated) const;
   double ContainmentEnergy(const Design& d) const;
   double UserEnergy(const Design& d, int skip_component) const;
-  void ContainmentGradientStep(double step_mm, int pinned);
+  void EnergyGradientStep(double step_mm, int pinned, bool with_user);
   void Pin(int component, bool pinned);
   StepReport Finish(StepReport r, double start_seconds);
 

@@ -23,6 +23,8 @@ struct SolverOptions {
   int max_iterations = 200;            // per Ceres solve
   double broad_phase_margin_mm = 6;    // pairs closer than this (bounding spheres) get residuals
   double hard_weight = 1e3;            // weight of hard terms in the full (release) solve
+  int max_full_iterations = 60;        // of the penalty solve on release
+  int max_descent_steps = 40;          // projected gradient steps on release
 
   Status Validate() const;
 };
