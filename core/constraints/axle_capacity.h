@@ -11,15 +11,16 @@ namespace cogform {
 struct AxleCapacity {
   int mounted;
   double gap;
+  double slack;  // the solver aims this far inside the bound (see constraint_term.h)
   template <typename T>
   bool operator()(T const* const* blocks, T* r) const {
     T room = blocks[0][1] - T((mounted - 1) * gap);
     for (int i = 0; i < mounted; ++i) room -= blocks[1 + i][1];
-    r[0] = Hinge(room);
+    r[0] = Hinge(room - slack);
     return true;
   }
-  static ceres::CostFunction* Create(int mounted, double gap) {
-    auto* f = new ceres::DynamicAutoDiffCostFunction<AxleCapacity, 4>(new AxleCapacity{mounted, gap});
+  static ceres::CostFunction* Create(int mounted, double gap, double slack = 0) {
+    auto* f = new ceres::DynamicAutoDiffCostFunction<AxleCapacity, 4>(new AxleCapacity{mounted, gap, slack});
     for (int i = 0; i <= mounted; ++i) f->AddParameterBlock(4);
     f->SetNumResiduals(1);
     return f;

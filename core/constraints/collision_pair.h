@@ -18,7 +18,7 @@ struct CollisionPair {
 
   ComponentKind kind_a, kind_b;
   std::vector<SampleCoefficients> samples_a, samples_b;
-  double gap;
+  double gap;  // d_gap, plus the solver slack when solving (see constraint_term.h)
 
   int num_residuals() const { return static_cast<int>(samples_a.size() + samples_b.size()); }
 

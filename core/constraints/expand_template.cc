@@ -31,6 +31,7 @@ BlockRef X(int c) { return {c, Block::kPosition}; }
 BlockRef D(int c) { return {c, Block::kAxis}; }
 BlockRef S(int c) { return {c, Block::kScalars}; }
 
+// A term whose solve and check cost functions are the same (no inequality inside).
 ConstraintTerm Term(std::string name, std::string functor, ConstraintCategory cat,
                     std::vector<int> comps, ceres::CostFunction* cost, std::vector<BlockRef> blocks,
                     std::string json_path = "") {
@@ -40,8 +41,19 @@ ConstraintTerm Term(std::string name, std::string functor, ConstraintCategory ca
   t.category = cat;
   t.components = std::move(comps);
   t.cost.reset(cost);
+  t.check = t.cost;
   t.blocks = std::move(blocks);
   t.json_path = std::move(json_path);
+  return t;
+}
+
+// A term with hinges: make(slack) builds its cost function; the solver gets kSolverSlack.
+template <typename Make>
+ConstraintTerm HingeTerm(std::string name, std::string functor, ConstraintCategory cat, std::vector<int> comps,
+                         Make make, std::vector<BlockRef> blocks, std::string json_path = "") {
+  ConstraintTerm t = Term(std::move(name), std::move(functor), cat, std::move(comps), make(kSolverSlack),
+                          std::move(blocks), std::move(json_path));
+  t.check.reset(make(0.0));
   return t;
 }
 
@@ -102,11 +114,14 @@ Result<std::vector<ConstraintTerm>> ExpandHardConstraints(const MechanismTemplat
     if (c.kind == K::kGroundPlane) continue;
     for (size_t s = 0; s < KindInfo(c.kind).scalars.size(); ++s) {
       if (c.kind == K::kSpurGear && static_cast<int>(s) == slot::kTeeth) {
-        out.push_back(Term(c.id + ": teeth >= " + std::to_string(static_cast<int>(t.fabrication.min_teeth)),
-                           "scalar_at_least", mech, {ci}, ScalarAtLeast::Create(slot::kTeeth, t.fabrication.min_teeth), {S(ci)}, c.json_path));
+        double min_teeth = t.fabrication.min_teeth;
+        out.push_back(HingeTerm(c.id + ": teeth >= " + std::to_string(static_cast<int>(min_teeth)), "scalar_at_least", mech,
+                                {ci}, [&](double sl) { return ScalarAtLeast::Create(slot::kTeeth, min_teeth, sl); }, {S(ci)},
+                                c.json_path));
       } else {
-        out.push_back(Term(c.id + ": " + KindInfo(c.kind).scalars[s] + " > 0", "scalar_at_least", mech, {ci},
-                           ScalarAtLeast::Create(static_cast<int>(s), eps), {S(ci)}, c.json_path));
+        out.push_back(HingeTerm(c.id + ": " + KindInfo(c.kind).scalars[s] + " > 0", "scalar_at_least", mech, {ci},
+                                [&](double sl) { return ScalarAtLeast::Create(static_cast<int>(s), eps, sl); }, {S(ci)},
+                                c.json_path));
       }
     }
     for (size_t s = 0; s < KindInfo(c.kind).scalars.size(); ++s) {
@@ -114,8 +129,9 @@ Result<std::vector<ConstraintTerm>> ExpandHardConstraints(const MechanismTemplat
       if (b.is_fixed() || (b.lo < -1e299 && b.hi > 1e299)) continue;
       char range[64];
       std::snprintf(range, sizeof range, " in [%g, %g]", b.lo, b.hi);
-      out.push_back(Term(c.id + ": " + KindInfo(c.kind).scalars[s] + range, "scalar_within_bounds", mech, {ci},
-                         ScalarWithinBounds::Create(static_cast<int>(s), b.lo, b.hi), {S(ci)}, c.json_path));
+      out.push_back(HingeTerm(c.id + ": " + KindInfo(c.kind).scalars[s] + range, "scalar_within_bounds", mech, {ci},
+                              [&](double sl) { return ScalarWithinBounds::Create(static_cast<int>(s), b.lo, b.hi, sl); },
+                              {S(ci)}, c.json_path));
     }
     if (c.kind == K::kSpurGear)
       out.push_back(Term(c.id + ": pitch radius = module * teeth / 2", "gear_module", mech, {ci},
@@ -134,9 +150,11 @@ Result<std::vector<ConstraintTerm>> ExpandHardConstraints(const MechanismTemplat
     std::vector<BlockRef> blocks{S(ai)};
     std::vector<int> comps{ai};
     for (int m : mounted) blocks.push_back(S(m)), comps.push_back(m);
-    out.push_back(Term(t.components[i].id + ": long enough for its " + std::to_string(mounted.size()) + " parts",
-                       "axle_capacity", mech, comps, AxleCapacity::Create(static_cast<int>(mounted.size()), t.fabrication.min_gap),
-                       blocks, t.components[i].json_path));
+    int n = static_cast<int>(mounted.size());
+    double gap = t.fabrication.min_gap;
+    out.push_back(HingeTerm(t.components[i].id + ": long enough for its " + std::to_string(n) + " parts", "axle_capacity",
+                            mech, comps, [&](double sl) { return AxleCapacity::Create(n, gap, sl); }, blocks,
+                            t.components[i].json_path));
   }
   // Binary: the connections.
   for (const auto& c : t.connections) {
@@ -154,9 +172,9 @@ Result<std::vector<ConstraintTerm>> ExpandHardConstraints(const MechanismTemplat
     }
     // FIX and SLIDE: b is the axle.
     auto on_axis = [&](double k, int length_slot, double margin, const std::string& what) {
-      out.push_back(Term(name + ": " + what, "point_on_axis", mech, {c.b, c.a},
-                         PointOnAxis::Create(k, length_slot, margin),
-                         {X(c.b), D(c.b), S(c.b), X(c.a), D(c.a), S(c.a)}, c.json_path));
+      out.push_back(HingeTerm(name + ": " + what, "point_on_axis", mech, {c.b, c.a},
+                              [&](double sl) { return PointOnAxis::Create(k, length_slot, margin, sl); },
+                              {X(c.b), D(c.b), S(c.b), X(c.a), D(c.a), S(c.a)}, c.json_path));
     };
     auto parallel = [&]() {
       out.push_back(Term(name + ": axes parallel", "parallel_axes", mech, {c.a, c.b}, ParallelAxes::Create(),
@@ -164,8 +182,11 @@ Result<std::vector<ConstraintTerm>> ExpandHardConstraints(const MechanismTemplat
     };
     if (a.kind == K::kSpurGear || a.kind == K::kWheel) {
       parallel();
-      on_axis(0, slot::kLength, 1, "on the axle, within its length");
-      if (c.at == "end+" || c.at == "end-")
+      // Flush with an end already places the part within the axle; a span hinge on top would
+      // sit exactly at its bound.
+      bool flush = c.at == "end+" || c.at == "end-";
+      on_axis(0, slot::kLength, flush ? -1e6 : 1, flush ? "on the axle's line" : "on the axle, within its length");
+      if (flush)
         out.push_back(Term(name + ": flush with the axle's " + c.at, "at_axle_end", mech, {c.b, c.a},
                            AtAxleEnd::Create(c.at == "end+" ? 1 : -1), {X(c.b), D(c.b), S(c.b), X(c.a), S(c.a)}, c.json_path));
     } else if (a.kind == K::kMotor) {
@@ -274,9 +295,14 @@ ConstraintTerm MakeCollisionTerm(const MechanismTemplate& t, const Design& desig
     return MakeSamples(t.components[i].kind, 2 * h, r);
   };
   CollisionPair pair{t.components[a].kind, t.components[b].kind, samples(a), samples(b), t.fabrication.min_gap};
-  return Term("COLLISION " + t.components[a].id + " / " + t.components[b].id, "collision_pair",
-              ConstraintCategory::kCollision, {a, b}, CollisionPair::Create(std::move(pair)),
-              {X(a), D(a), S(a), X(b), D(b), S(b)});
+  return HingeTerm("COLLISION " + t.components[a].id + " / " + t.components[b].id, "collision_pair",
+                   ConstraintCategory::kCollision, {a, b},
+                   [&](double sl) {
+                     CollisionPair p = pair;
+                     p.gap += sl;
+                     return CollisionPair::Create(std::move(p));
+                   },
+                   {X(a), D(a), S(a), X(b), D(b), S(b)});
 }
 
 ConstraintTerm MakeContainmentTerm(const MechanismTemplate& t, const Design& design, int i,

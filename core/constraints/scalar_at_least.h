@@ -10,13 +10,14 @@ namespace cogform {
 struct ScalarAtLeast {
   int slot;
   double minimum;
+  double slack;  // the solver aims this far inside the bound (see constraint_term.h)
   template <typename T>
   bool operator()(const T* s, T* r) const {
-    r[0] = Hinge(s[slot] - minimum);
+    r[0] = Hinge(s[slot] - minimum - slack);
     return true;
   }
-  static ceres::CostFunction* Create(int slot, double minimum) {
-    return new ceres::AutoDiffCostFunction<ScalarAtLeast, 1, 4>(new ScalarAtLeast{slot, minimum});
+  static ceres::CostFunction* Create(int slot, double minimum, double slack = 0) {
+    return new ceres::AutoDiffCostFunction<ScalarAtLeast, 1, 4>(new ScalarAtLeast{slot, minimum, slack});
   }
 };
 

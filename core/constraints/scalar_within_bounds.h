@@ -12,14 +12,15 @@ namespace cogform {
 struct ScalarWithinBounds {
   int slot;
   double lo, hi;
+  double slack;  // the solver aims this far inside the bounds (see constraint_term.h)
   template <typename T>
   bool operator()(const T* s, T* r) const {
-    r[0] = Hinge(s[slot] - lo);
-    r[1] = Hinge(T(hi) - s[slot]);
+    r[0] = Hinge(s[slot] - lo - slack);
+    r[1] = Hinge(T(hi) - s[slot] - slack);
     return true;
   }
-  static ceres::CostFunction* Create(int slot, double lo, double hi) {
-    return new ceres::AutoDiffCostFunction<ScalarWithinBounds, 2, 4>(new ScalarWithinBounds{slot, lo, hi});
+  static ceres::CostFunction* Create(int slot, double lo, double hi, double slack = 0) {
+    return new ceres::AutoDiffCostFunction<ScalarWithinBounds, 2, 4>(new ScalarWithinBounds{slot, lo, hi, slack});
   }
 };
 

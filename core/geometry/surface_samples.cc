@@ -22,7 +22,7 @@ std::vector<SampleCoefficients> MakeSamples(ComponentKind kind, double initial_l
     return out;
   }
   // Wide parts: rings on both rims and along the side, and discs on both faces.
-  int angles = 16 * density;
+  int angles = 12 * density;
   int rings = std::max(2, static_cast<int>(std::ceil(initial_length_mm / std::max(initial_radius_mm, 1.0) * 2))) * density;
   for (int j = 0; j <= rings; ++j) {
     double along = -1 + 2.0 * j / rings;

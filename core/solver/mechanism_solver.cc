@@ -9,9 +9,11 @@
 #include <cstdlib>
 #include <chrono>
 #include <limits>
+#include <functional>
 #include <map>
 
 #include "constraints/expand_template.h"
+#include "constraints/proximal_anchor.h"
 #include "solver/unit_axis_manifold.h"
 
 namespace cogform {
@@ -34,8 +36,8 @@ const double* BlockPointer(const Design& d, const BlockRef& b) {
 double TermMaxAbs(const ConstraintTerm& t, const Design& d) {
   std::vector<const double*> params;
   for (const auto& b : t.blocks) params.push_back(BlockPointer(d, b));
-  std::vector<double> r(t.cost->num_residuals());
-  if (!t.cost->Evaluate(params.data(), r.data(), nullptr)) return 1e300;
+  std::vector<double> r(t.check->num_residuals());
+  if (!t.check->Evaluate(params.data(), r.data(), nullptr)) return 1e300;
   double m = 0;
   for (double v : r) m = std::max(m, std::isfinite(v) ? std::abs(v) : 1e300);
   return m;
@@ -55,16 +57,23 @@ bool IsScalarFree(const ComponentSpec& c, int k) {
   return k < static_cast<int>(KindInfo(c.kind).scalars.size()) && !c.bounds[k].is_fixed();
 }
 
-// Stops Levenberg-Marquardt as soon as the cost proves every residual is below the tolerance.
+// Stops Levenberg-Marquardt as soon as the state is valid: either the cost proves every residual
+// is below the tolerance, or the check terms (without the solver's slack) all hold.
 class StopWhenFeasible : public ceres::IterationCallback {
  public:
-  explicit StopWhenFeasible(double cost) : cost_(cost) {}
+  StopWhenFeasible(double cost, std::function<bool()> is_valid) : cost_(cost), is_valid_(std::move(is_valid)) {}
   ceres::CallbackReturnType operator()(const ceres::IterationSummary& s) override {
-    return s.cost < cost_ ? ceres::SOLVER_TERMINATE_SUCCESSFULLY : ceres::SOLVER_CONTINUE;
+    if (s.cost < cost_) return ceres::SOLVER_TERMINATE_SUCCESSFULLY;
+    // Check validity once the solver has (nearly) settled: the proximal anchor leaves a small
+    // cost even at a valid state, and a check costs about as much as an evaluation.
+    bool settled = s.cost < 1e-6 || s.cost_change < 1e-3 * s.cost;
+    if (s.step_is_successful && s.iteration > 0 && settled && is_valid_()) return ceres::SOLVER_TERMINATE_SUCCESSFULLY;
+    return ceres::SOLVER_CONTINUE;
   }
 
  private:
   double cost_;
+  std::function<bool()> is_valid_;
 };
 
 }  // namespace
@@ -85,6 +94,7 @@ struct MechanismSolver::Problems {
   std::vector<std::unique_ptr<ceres::Manifold>> manifolds;
   std::map<const ConstraintTerm*, std::pair<ceres::ResidualBlockId, ceres::ResidualBlockId>> collision_ids;
   std::vector<ceres::ResidualBlockId> soft_ids;
+  std::vector<std::unique_ptr<ceres::CostFunction>> anchors;
 };
 
 MechanismSolver::~MechanismSolver() = default;
@@ -142,6 +152,22 @@ Result<std::unique_ptr<MechanismSolver>> MechanismSolver::Create(const Mechanism
       if (constant.size() == kScalarCount) problem->SetParameterBlockConstant(p.s);
     }
   }
+  // The proximal anchors of the projection problem: every block is pulled weakly to the
+  // projection's start, s->anchor_, which ProjectWithCeres refreshes.
+  s->anchor_ = s->work_;
+  if (options.proximal_weight > 0)
+    for (size_t i = 0; i < t.components.size(); ++i) {
+      if (t.components[i].kind == ComponentKind::kGroundPlane) continue;
+      auto& p = s->work_.parts[i];
+      auto& a = s->anchor_.parts[i];
+      P.anchors.emplace_back(new ProximalAnchor<3>(a.x, options.proximal_weight));
+      P.hard.AddResidualBlock(P.anchors.back().get(), nullptr, p.x);
+      P.anchors.emplace_back(new ProximalAnchor<3>(a.d, options.proximal_weight));
+      P.hard.AddResidualBlock(P.anchors.back().get(), nullptr, p.d);
+      if (P.hard.IsParameterBlockConstant(p.s)) continue;
+      P.anchors.emplace_back(new ProximalAnchor<kScalarCount>(a.s, options.proximal_weight));
+      P.hard.AddResidualBlock(P.anchors.back().get(), nullptr, p.s);
+    }
   for (auto& term : s->hard_) {
     std::vector<double*> blocks;
     for (const auto& b : term.blocks) blocks.push_back(BlockPointer(&s->work_, b));
@@ -221,30 +247,33 @@ void MechanismSolver::Pin(int component, bool pinned) {
 }
 
 int MechanismSolver::ProjectWithCeres() {
+  anchor_.parts = work_.parts;
   ceres::Solver::Options o;
   o.linear_solver_type = ceres::SPARSE_NORMAL_CHOLESKY;
-  o.trust_region_strategy_type = ceres::LEVENBERG_MARQUARDT;
+  // Dogleg, measured on the DRIVETRAIN car script (28 drag steps, with the proximal anchor):
+  // 337 iterations in all and a 5.4 ms median step, against 2957 iterations and 46 ms for
+  // Levenberg-Marquardt, which crawled along the kinks of active hinges (bounds, spans, contacts).
+  o.trust_region_strategy_type = ceres::DOGLEG;
   o.max_num_iterations = options_.max_iterations;
-  // A projection starts near the manifold: a huge first trust region only sends LM far away
-  // into other collision contacts before it shrinks back.
+  // A projection starts near the manifold: a huge first trust region only sends the solver far
+  // away into other collision contacts before it shrinks back.
   o.initial_trust_region_radius = 1.0;
-  // Directions the constraints barely see (a beam's length along a collinear axle, ...) get
-  // a real damping term: with Ceres' default 1e-6 LM took steps of tens of mm along them and
-  // crawled for hundreds of iterations; 1e-2 converges in about 15 on DRIVETRAIN.
-  o.min_lm_diagonal = 1e-2;
-  o.function_tolerance = 1e-14;
+  // The anchored optimum has a small non-zero cost: stop there and let the next round (anchored
+  // at that point, so nearly free) take the residuals to zero.
+  o.function_tolerance = 1e-5;
   o.gradient_tolerance = 1e-16;
   o.parameter_tolerance = 1e-14;
   o.num_threads = 1;
   o.logging_type = ceres::SILENT;
   if (std::getenv("COGFORM_TRACE")) o.minimizer_progress_to_stdout = true, o.logging_type = ceres::PER_MINIMIZER_ITERATION;
   double tol = 0.1 * options_.hard_tolerance_mm;
-  StopWhenFeasible stop(0.5 * tol * tol);
+  StopWhenFeasible stop(0.5 * tol * tol, [this] { return IsValidNearSet(); });
   o.callbacks.push_back(&stop);
+  o.update_state_every_iteration = true;
   ceres::Solver::Summary summary;
   ceres::Solve(o, &problems_->hard, &summary);
   if (std::getenv("COGFORM_DEBUG")) {
-    std::fprintf(stderr, "projection: %s\n", summary.BriefReport().c_str());
+    std::fprintf(stderr, "projection: %s\n", std::getenv("COGFORM_FULL") ? summary.FullReport().c_str() : summary.BriefReport().c_str());
     for (auto* terms : {&hard_, &collisions_})
       for (const auto& t : *terms) {
         double m = TermMaxAbs(t, work_);
@@ -387,6 +416,14 @@ int MechanismSolver::SolveFullWork() {
   return static_cast<int>(summary.iterations.size());
 }
 
+bool MechanismSolver::IsValidNearSet() const {
+  for (const auto& t : hard_)
+    if (TermMaxAbs(t, work_) > options_.hard_tolerance_mm) return false;
+  for (size_t k = 0; k < collisions_.size(); ++k)
+    if (collision_active_[k] && TermMaxAbs(collisions_[k], work_) > options_.hard_tolerance_mm) return false;
+  return true;
+}
+
 double MechanismSolver::MaxHardResidual(const Design& d, std::vector<std::string>* violated) const {
   std::vector<std::pair<double, std::string>> bad;
   double worst = 0;
@@ -396,7 +433,10 @@ double MechanismSolver::MaxHardResidual(const Design& d, std::vector<std::string
     if (m > options_.hard_tolerance_mm) bad.push_back({m, t.name});
   };
   for (const auto& t : hard_) visit(t);
-  for (const auto& t : collisions_) visit(t);
+  // Pairs outside the near set are farther apart (bounding spheres) than d_gap plus the
+  // broad-phase margin, so they cannot collide; the set is current after every projection.
+  for (size_t k = 0; k < collisions_.size(); ++k)
+    if (collision_active_[k] || &d != &work_) visit(collisions_[k]);
   if (violated) {
     std::sort(bad.rbegin(), bad.rend());
     violated->clear();
@@ -471,15 +511,15 @@ void MechanismSolver::EnergyGradientStep(double step_mm, int pinned, bool with_u
 }
 
 StepReport MechanismSolver::Finish(StepReport r, double start) {
-  r.milliseconds = (NowSeconds() - start) * 1e3;
+  // The working memory goes back to the kept state (a no-op when the step was accepted), so the
+  // figures are measured on it with the near set that is current for it.
   work_.user = valid_.user;
-  if (!r.is_accepted) {
-    // The last valid state stays; the working memory goes back to it.
-    work_.parts = valid_.parts;
-  }
-  r.max_hard_residual = MaxHardResidual(valid_, nullptr);
+  work_.parts = valid_.parts;
+  UpdateCollisionSet();
+  r.max_hard_residual = MaxHardResidual(work_, nullptr);
   r.containment_energy = ContainmentEnergy(valid_);
   r.energy = UserEnergy(valid_, -1) + options_.containment_weight * r.containment_energy;
+  r.milliseconds = (NowSeconds() - start) * 1e3;
   return r;
 }
 
@@ -519,6 +559,9 @@ StepReport MechanismSolver::Drag(int component, const Eigen::Vector3d& target) {
   double best_energy = 1e300;
   bool found = false;
   std::vector<std::string> violated;
+  // Containment energy before the step: a step that makes it worse is the oscillation the
+  // paper's halving of Delta is there to damp; one that does not is taken at once.
+  double before = ContainmentEnergy(valid_);
   while (true) {
     work_.parts = valid_.parts;
     work_.SetPosition(component, target);
@@ -532,7 +575,7 @@ StepReport MechanismSolver::Drag(int component, const Eigen::Vector3d& target) {
         best = work_;
         found = true;
       }
-      if (e <= 1e-12) break;
+      if (e <= 1e-12 || e <= before) break;
     }
     if (step / 2 < options_.min_step_mm) break;
     step /= 2;

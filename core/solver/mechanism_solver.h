@@ -77,6 +77,8 @@ class MechanismSolver {
   int ProjectWithBfgs();
   int SolveFullWork();
   double MaxHardResidual(const Design& d, std::vector<std::string>* violated) const;
+  // The hard terms and the near collision pairs hold at work_ (what one projection can see).
+  bool IsValidNearSet() const;
   double ContainmentEnergy(const Design& d) const;
   double UserEnergy(const Design& d, int skip_component) const;
   void EnergyGradientStep(double step_mm, int pinned, bool with_user);
@@ -88,6 +90,7 @@ class MechanismSolver {
   SolverOptions options_;
   Design work_;   // parameter memory the Ceres problems point into
   Design valid_;  // last state that satisfied every hard constraint
+  Design anchor_; // where the current projection started (ProximalAnchor reads it)
   std::vector<ConstraintTerm> hard_;         // mechanical + functional
   std::vector<ConstraintTerm> collisions_;   // every unconnected pair
   std::vector<ConstraintTerm> containment_;  // one per inside component

@@ -18,10 +18,11 @@ struct SolverOptions {
   double hard_tolerance_mm = 1e-6;     // a state is valid when every hard residual is below this
   double containment_weight = 100;     // lambda of Eq. 6
   double containment_safety_mm = 0.15; // extra clearance so the exact check agrees with the grid
-  double initial_step_mm = 2.0;        // Delta: the largest move of the containment step
+  double initial_step_mm = 0.5;        // Delta: the largest move of the containment step
   double min_step_mm = 0.125;          // halving stops below this
   int max_iterations = 200;            // per Ceres solve
-  double broad_phase_margin_mm = 6;    // pairs closer than this (bounding spheres) get residuals
+  double broad_phase_margin_mm = 3;    // pairs closer than this (bounding spheres) get residuals
+  double proximal_weight = 1e-3;             // pull towards the projection's start (0: none)
   double hard_weight = 1e3;            // weight of hard terms in the full (release) solve
   int max_full_iterations = 60;        // of the penalty solve on release
   int max_descent_steps = 40;          // projected gradient steps on release

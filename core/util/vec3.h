@@ -49,4 +49,15 @@ void PerpendicularFrame(const T d[3], T u[3], T v[3]) {
   Cross3(d, u, v);
 }
 
+// The part of b perpendicular to the unit axis a, in a's tangent frame (2 numbers). Zero exactly
+// when b is parallel to a. Two residuals of full rank, where a x b would give three of rank two
+// whose third row vanishes to first order and slows Gauss-Newton down.
+template <typename T>
+void PerpendicularPart(const T a[3], const T b[3], T out[2]) {
+  T u[3], v[3];
+  PerpendicularFrame(a, u, v);
+  out[0] = Dot3(u, b);
+  out[1] = Dot3(v, b);
+}
+
 }  // namespace cogform
