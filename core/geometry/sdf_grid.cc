@@ -3,6 +3,7 @@
 #include <openvdb/openvdb.h>
 #include <openvdb/tools/MeshToVolume.h>
 
+#include <algorithm>
 #include <limits>
 
 #include "geometry/mesh_check.h"
@@ -31,13 +32,15 @@ Result<SdfGrid> SdfGrid::Build(const Mesh& mesh, const SdfGridOptions& options) 
     triangles.reserve(mesh.triangles.size());
     for (const auto& t : mesh.triangles) triangles.emplace_back(t[0], t[1], t[2]);
     std::vector<openvdb::Vec4I> quads;
-    float exterior = static_cast<float>(options.exterior_margin_mm / voxel + 2);
+    // The exterior is kept to a quarter of the shape's size at most, so a tiny shape does not get
+    // a band of thousands of voxels.
+    double pad = std::min(options.exterior_margin_mm, 0.25 * box.size().maxCoeff());
+    float exterior = static_cast<float>(pad / voxel + 2);
     float interior = std::numeric_limits<float>::max();  // true distances all the way in
     auto vdb = openvdb::tools::meshToSignedDistanceField<openvdb::FloatGrid>(
         *xform, points, triangles, quads, exterior, interior);
 
     // Dense copy over the bounding box grown by the exterior margin.
-    double pad = options.exterior_margin_mm;
     openvdb::Coord lo = xform->worldToIndexCellCentered(openvdb::Vec3d(box.min.x() - pad, box.min.y() - pad, box.min.z() - pad));
     openvdb::Coord hi = xform->worldToIndexCellCentered(openvdb::Vec3d(box.max.x() + pad, box.max.y() + pad, box.max.z() + pad));
     for (int k = 0; k < 3; ++k) grid.dims_[k] = hi[k] - lo[k] + 1;
@@ -49,10 +52,12 @@ Result<SdfGrid> SdfGrid::Build(const Mesh& mesh, const SdfGridOptions& options) 
     for (int z = 0; z < grid.dims_[2]; ++z)
       for (int y = 0; y < grid.dims_[1]; ++y)
         for (int x = 0; x < grid.dims_[0]; ++x) {
-          float v = accessor.getValue(openvdb::Coord(lo.x() + x, lo.y() + y, lo.z() + z));
-          // Inactive voxels read +/- background; the sign is right, the magnitude is a bound.
-          if (std::abs(v) >= background) v = v < 0 ? -background : background;
-          grid.data_[n++] = v;  // OpenVDB SDF values are world units already
+          float v;
+          // Active voxels hold true distances (in mm: OpenVDB SDFs are in world units), however
+          // deep. Inactive ones read +/- background: the sign is right, the magnitude a bound.
+          if (!accessor.probeValue(openvdb::Coord(lo.x() + x, lo.y() + y, lo.z() + z), v))
+            v = v < 0 ? -background : background;
+          grid.data_[n++] = v;
         }
   } catch (const std::exception& e) {
     return MakeError(std::string("OpenVDB failed to build the distance field: ") + e.what());

@@ -22,6 +22,11 @@ Result<nlohmann::json> ParseJsonText(const std::string& text, const std::string&
     auto pos = what.find("parse error");
     return MakeError(source + ":" + std::to_string(line) + ":" + std::to_string(column) +
                      ": invalid JSON (" + (pos == std::string::npos ? what : what.substr(pos)) + ")");
+  } catch (const nlohmann::json::exception& e) {
+    // e.g. a number too large for a double ("1e999"): the parser gives no position for it.
+    std::string what = e.what();
+    auto pos = what.find("] ");
+    return MakeError(source + ": invalid JSON (" + (pos == std::string::npos ? what : what.substr(pos + 2)) + ")");
   }
 }
 

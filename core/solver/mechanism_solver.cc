@@ -76,6 +76,22 @@ class StopWhenFeasible : public ceres::IterationCallback {
   std::function<bool()> is_valid_;
 };
 
+// Holds one scalar at a value: r = w (s[slot] - value).
+class HoldScalar : public ceres::SizedCostFunction<1, kScalarCount> {
+ public:
+  HoldScalar(int slot, double value, double weight) : slot_(slot), value_(value), weight_(weight) {}
+  bool Evaluate(double const* const* p, double* r, double** j) const override {
+    r[0] = weight_ * (p[0][slot_] - value_);
+    if (j && j[0])
+      for (int k = 0; k < kScalarCount; ++k) j[0][k] = k == slot_ ? weight_ : 0.0;
+    return true;
+  }
+
+ private:
+  int slot_;
+  double value_, weight_;
+};
+
 }  // namespace
 
 struct MechanismSolver::Problems {
@@ -661,17 +677,24 @@ StepReport MechanismSolver::SetScalar(int component, int slot, double value) {
     r.message = "value outside the parameter's bounds";
     return Finish(r, start);
   }
+  // Continuation: walk the value there in steps of at most one unit (a tooth, a millimetre),
+  // projecting after each, so that a large change follows the manifold instead of jumping.
   work_.parts = valid_.parts;
-  work_.parts[component].s[slot] = value;
-  // Hold the new value while projecting by narrowing its bounds, then restore them.
+  double from = work_.parts[component].s[slot];
+  int steps = std::max(1, static_cast<int>(std::ceil(std::abs(value - from))));
   double* s = work_.parts[component].s;
   ceres::Problem& hard = problems_->hard;
-  hard.SetParameterLowerBound(s, slot, value - 1e-9);
-  hard.SetParameterUpperBound(s, slot, value + 1e-9);
-  r.iterations += ProjectWork();
-  // Template bounds are hinge terms, not Ceres bounds: lift the temporary ones completely.
-  hard.SetParameterLowerBound(s, slot, -std::numeric_limits<double>::max());
-  hard.SetParameterUpperBound(s, slot, std::numeric_limits<double>::max());
+  for (int k = 1; k <= steps; ++k) {
+    double v = from + (value - from) * k / steps;
+    s[slot] = v;
+    // Hold the value with a stiff residual while projecting (Ceres bounds would clip the steps
+    // and crawl, as they did for the template bounds).
+    HoldScalar hold(slot, v, 1e4);
+    auto id = hard.AddResidualBlock(&hold, nullptr, s);
+    r.iterations += ProjectWork();
+    hard.RemoveResidualBlock(id);
+    if (MaxHardResidual(work_, nullptr) > options_.hard_tolerance_mm) break;
+  }
   double worst = MaxHardResidual(work_, &r.violated);
   r.is_accepted = worst <= options_.hard_tolerance_mm;
   if (r.is_accepted) {

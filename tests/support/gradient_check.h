@@ -1,48 +1,38 @@
-// Compares a cost function's Jacobians with central finite differences (our own check, so the
-// tolerance and the step can be stated per test).
+// ceres::GradientChecker on one cost function at one state, with the tolerance stated per test.
 #pragma once
 
-#include <ceres/cost_function.h>
+#include <ceres/gradient_checker.h>
+#include <gtest/gtest.h>
 
-#include <cmath>
-#include <string>
 #include <vector>
 
 namespace cogform::testing {
 
-// Largest |J_autodiff - J_numeric| / max(1, |J|) over all entries; blocks point at the state.
-inline double JacobianError(const ceres::CostFunction& cost, std::vector<double*> blocks, double step = 1e-6,
-                            std::string* where = nullptr) {
-  int m = cost.num_residuals();
-  const auto& sizes = cost.parameter_block_sizes();
-  std::vector<std::vector<double>> jac(sizes.size());
-  std::vector<double*> jp;
-  for (size_t b = 0; b < sizes.size(); ++b) {
-    jac[b].assign(m * sizes[b], 0);
-    jp.push_back(jac[b].data());
-  }
-  std::vector<double> r(m), rp(m), rm(m);
-  cost.Evaluate(blocks.data(), r.data(), jp.data());
-  double worst = 0;
-  for (size_t b = 0; b < sizes.size(); ++b)
-    for (int k = 0; k < sizes[b]; ++k) {
-      double saved = blocks[b][k];
-      blocks[b][k] = saved + step;
-      cost.Evaluate(blocks.data(), rp.data(), nullptr);
-      blocks[b][k] = saved - step;
-      cost.Evaluate(blocks.data(), rm.data(), nullptr);
-      blocks[b][k] = saved;
-      for (int i = 0; i < m; ++i) {
-        double numeric = (rp[i] - rm[i]) / (2 * step);
-        double analytic = jac[b][i * sizes[b] + k];
-        double err = std::abs(numeric - analytic) / std::max(1.0, std::abs(analytic));
-        if (err > worst) {
-          worst = err;
-          if (where) *where = "block " + std::to_string(b) + " entry " + std::to_string(k) + " residual " + std::to_string(i);
-        }
-      }
-    }
-  return worst;
+// True when the Jacobians agree with central finite differences within relative_precision.
+inline ::testing::AssertionResult GradientsAgree(const ceres::CostFunction* cost, std::vector<double*> blocks,
+                                                 double relative_precision = 1e-6) {
+  ceres::NumericDiffOptions options;
+  // GradientChecker extrapolates with Ridders' method, whose first step is 1% of the value by
+  // default: that crosses the kink of a hinge 1 mm away. Start well inside the smooth piece.
+  options.ridders_relative_initial_step_size = 1e-5;
+  const std::vector<const ceres::Manifold*>* no_manifolds = nullptr;
+  ceres::GradientChecker checker(cost, no_manifolds, options);
+  ceres::GradientChecker::ProbeResults results;
+  if (checker.Probe(blocks.data(), relative_precision, &results)) return ::testing::AssertionSuccess();
+  return ::testing::AssertionFailure() << results.error_log;
+}
+
+// Residuals of a cost function at a state.
+inline std::vector<double> Residuals(const ceres::CostFunction* cost, std::vector<double*> blocks) {
+  std::vector<double> r(cost->num_residuals());
+  cost->Evaluate(blocks.data(), r.data(), nullptr);
+  return r;
+}
+
+inline double MaxAbs(const std::vector<double>& v) {
+  double m = 0;
+  for (double x : v) m = std::max(m, std::abs(x));
+  return m;
 }
 
 }  // namespace cogform::testing

@@ -1,0 +1,55 @@
+#include "constraints/collision_pair.h"
+
+#include <memory>
+
+#include "support/gradient_check.h"
+
+namespace cogform {
+namespace {
+using testing::GradientsAgree;
+using testing::MaxAbs;
+using testing::Residuals;
+
+// Two 4 mm thick gears (addendum radius 11) on parallel axes along Y.
+CollisionPair Gears(double gap) {
+  auto samples = MakeSamples(ComponentKind::kSpurGear, 4, 11);
+  return CollisionPair{ComponentKind::kSpurGear, ComponentKind::kSpurGear, samples, samples, gap};
+}
+
+TEST(CollisionPair, ZeroWhenApartByMoreThanTheGap) {
+  std::unique_ptr<ceres::CostFunction> f(CollisionPair::Create(Gears(0.4)));
+  double xa[3] = {0, 0, 0}, d[3] = {0, 1, 0}, s[4] = {10, 4, 20, 1};
+  double xb[3] = {0, 4.5, 0};  // faces 0.5 mm apart, coaxial
+  EXPECT_EQ(MaxAbs(Residuals(f.get(), {xa, d, s, xb, d, s})), 0);
+}
+
+TEST(CollisionPair, PenetrationDepthOnAKnownOverlap) {
+  std::unique_ptr<ceres::CostFunction> f(CollisionPair::Create(Gears(0.4)));
+  double xa[3] = {0, 0, 0}, d[3] = {0, 1, 0}, s[4] = {10, 4, 20, 1};
+  double xb[3] = {0, 3, 0};  // 1 mm overlap of the faces: the face samples are 1 mm deep
+  // deepest sample: 1 mm inside the other gear plus the 0.4 mm gap
+  EXPECT_NEAR(MaxAbs(Residuals(f.get(), {xa, d, s, xb, d, s})), 1.4, 1e-9);
+}
+
+TEST(CollisionPair, GradientMatchesFiniteDifferencesWhileOverlapping) {
+  std::unique_ptr<ceres::CostFunction> f(CollisionPair::Create(Gears(0.4)));
+  // Separate scalar blocks: one array passed twice would be perturbed for both gears at once.
+  double xa[3] = {0.1, 0, 0.2}, da[3] = {0.02, 0.999, 0.03}, sa[4] = {10, 4, 20, 1};
+  double xb[3] = {15, 1.3, 8}, db[3] = {-0.01, 0.999, 0.02}, sb[4] = {10, 4, 20, 1};
+  auto r = Residuals(f.get(), {xa, da, sa, xb, db, sb});
+  ASSERT_GT(MaxAbs(r), 0.1) << "the configuration must overlap for the check to mean something";
+  EXPECT_TRUE(GradientsAgree(f.get(), {xa, da, sa, xb, db, sb}, 1e-5));
+}
+
+TEST(CollisionPair, AxleBallChainAgainstTheGround) {
+  auto chain = MakeSamples(ComponentKind::kAxle, 80, 1.5);
+  CollisionPair pair{ComponentKind::kAxle, ComponentKind::kGroundPlane, chain, {}, 0.4};
+  std::unique_ptr<ceres::CostFunction> f(CollisionPair::Create(pair));
+  double xa[3] = {0, 0, 1.0}, da[3] = {0, 1, 0}, sa[4] = {1.5, 80, 0, 0};
+  double xg[3] = {0, 0, 0}, dg[3] = {0, 0, 1}, sg[4] = {0, 0, 0, 0};
+  // Every ball of radius 1.5 at height 1 dips 0.5 mm below the ground, plus the gap.
+  EXPECT_NEAR(MaxAbs(Residuals(f.get(), {xa, da, sa, xg, dg, sg})), 0.9, 1e-12);
+}
+
+}  // namespace
+}  // namespace cogform

@@ -1,0 +1,48 @@
+#include "io/edit_script.h"
+
+#include <gtest/gtest.h>
+
+#include "io/template_json.h"
+
+namespace cogform {
+namespace {
+
+MechanismTemplate Drivetrain() {
+  auto t = LoadTemplate(std::string(COGFORM_SOURCE_DIR) + "/templates/drivetrain.json");
+  EXPECT_TRUE(t.ok());
+  return *t;
+}
+
+TEST(EditScript, DragWithSubdividedPath) {
+  auto e = ParseEditScript(R"({"edits": [{"drag": "wheel_rr", "to": [[0, 0, 0], [6, 0, 0]], "steps": 3},
+                                         {"remove_user_constraint": "wheel_rr"},
+                                         {"set": {"component": "gear_a", "param": "teeth", "value": 22}}]})",
+                           "e.json", Drivetrain());
+  ASSERT_TRUE(e.ok()) << e.error().message;
+  ASSERT_EQ(e->size(), 3u);
+  ASSERT_EQ((*e)[0].path.size(), 4u);
+  EXPECT_NEAR((*e)[0].path[1].x(), 2, 1e-12);
+  EXPECT_TRUE((*e)[0].release);
+  EXPECT_EQ((*e)[2].slot, 2);
+}
+
+TEST(EditScript, ErrorsNameThePath) {
+  auto t = Drivetrain();
+  auto unknown = ParseEditScript(R"({"edits": [{"drag": "wheel_xx", "to": [1, 2, 3]}]})", "e.json", t);
+  ASSERT_FALSE(unknown.ok());
+  EXPECT_NE(unknown.error().message.find("e.json: edits[0].drag: the template has no component 'wheel_xx'"),
+            std::string::npos)
+      << unknown.error().message;
+  auto param = ParseEditScript(R"({"edits": [{"set": {"component": "wheel_rr", "param": "teeth", "value": 3}}]})",
+                               "e.json", t);
+  ASSERT_FALSE(param.ok());
+  EXPECT_NE(param.error().message.find("edits[0].set.param"), std::string::npos);
+  auto shape = ParseEditScript(R"({"edits": {}})", "e.json", t);
+  EXPECT_FALSE(shape.ok());
+  auto bad = ParseEditScript(R"({"edits": [{"drag": "wheel_rr", "to": [[1, 2]]}]})", "e.json", t);
+  ASSERT_FALSE(bad.ok());
+  EXPECT_NE(bad.error().message.find("edits[0].to[0]: expected 3 numbers"), std::string::npos) << bad.error().message;
+}
+
+}  // namespace
+}  // namespace cogform

@@ -1,0 +1,111 @@
+#include "io/mesh_io.h"
+
+#include <gtest/gtest.h>
+
+#include <cstdint>
+#include <cstring>
+#include <fstream>
+
+#include "geometry/mesh_check.h"
+#include "support/shapes.h"
+
+namespace cogform {
+namespace {
+
+std::string Temp(const std::string& name) { return ::testing::TempDir() + "/cogform_" + name; }
+void WriteText(const std::string& path, const std::string& text) { std::ofstream(path, std::ios::binary) << text; }
+
+TEST(MeshIo, ObjRoundTrip) {
+  Mesh box = testing::MakeBox({0, 0, 0}, {1, 2, 3});
+  ASSERT_TRUE(WriteObj(box, Temp("box.obj")).ok());
+  auto back = ReadMesh(Temp("box.obj"));
+  ASSERT_TRUE(back.ok()) << back.error().message;
+  EXPECT_EQ(back->triangles.size(), 12u);
+  EXPECT_NEAR(SignedVolume(*back), 6, 1e-9);
+}
+
+TEST(MeshIo, BinaryStlRoundTripWeldsCorners) {
+  Mesh box = testing::MakeBox({0, 0, 0}, {1, 2, 3});
+  ASSERT_TRUE(WriteBinaryStl(box, Temp("box.stl")).ok());
+  auto back = ReadMesh(Temp("box.stl"));
+  ASSERT_TRUE(back.ok()) << back.error().message;
+  EXPECT_EQ(back->vertices.size(), 8u);
+  EXPECT_TRUE(CheckMesh(*back).is_valid_solid());
+}
+
+TEST(MeshIo, AsciiStlPlyAndOff) {
+  WriteText(Temp("tri.stl"),
+            "solid t\nfacet normal 0 0 1\nouter loop\nvertex 0 0 0\nvertex 1 0 0\nvertex 0 1 0\nendloop\nendfacet\nendsolid t\n");
+  auto stl = ReadMesh(Temp("tri.stl"));
+  ASSERT_TRUE(stl.ok()) << stl.error().message;
+  EXPECT_EQ(stl->triangles.size(), 1u);
+  WriteText(Temp("quad.ply"),
+            "ply\nformat ascii 1.0\nelement vertex 4\nproperty float x\nproperty float y\nproperty float z\n"
+            "element face 1\nproperty list uchar int vertex_indices\nend_header\n0 0 0\n1 0 0\n1 1 0\n0 1 0\n4 0 1 2 3\n");
+  auto ply = ReadMesh(Temp("quad.ply"));
+  ASSERT_TRUE(ply.ok()) << ply.error().message;
+  EXPECT_EQ(ply->triangles.size(), 2u);
+  WriteText(Temp("quad.off"), "OFF\n4 1 0\n0 0 0\n1 0 0\n1 1 0\n0 1 0\n4 0 1 2 3\n");
+  auto off = ReadMesh(Temp("quad.off"));
+  ASSERT_TRUE(off.ok()) << off.error().message;
+  EXPECT_EQ(off->triangles.size(), 2u);
+}
+
+TEST(MeshIo, BinaryPly) {
+  std::string header =
+      "ply\nformat binary_little_endian 1.0\nelement vertex 3\nproperty float x\nproperty float y\nproperty float z\n"
+      "element face 1\nproperty list uchar int vertex_indices\nend_header\n";
+  std::string body;
+  float v[9] = {0, 0, 0, 1, 0, 0, 0, 1, 0};
+  body.append(reinterpret_cast<char*>(v), sizeof v);
+  unsigned char n = 3;
+  int32_t idx[3] = {0, 1, 2};
+  body.push_back(static_cast<char>(n));
+  body.append(reinterpret_cast<char*>(idx), sizeof idx);
+  WriteText(Temp("tri.ply"), header + body);
+  auto ply = ReadMesh(Temp("tri.ply"));
+  ASSERT_TRUE(ply.ok()) << ply.error().message;
+  EXPECT_EQ(ply->triangles.size(), 1u);
+  WriteText(Temp("cut.ply"), header + body.substr(0, 20));
+  auto cut = ReadMesh(Temp("cut.ply"));
+  ASSERT_FALSE(cut.ok());
+  EXPECT_NE(cut.error().message.find("cut short"), std::string::npos) << cut.error().message;
+}
+
+TEST(MeshIo, BinaryStlCutShortIsAClearError) {
+  Mesh box = testing::MakeBox({0, 0, 0}, {1, 1, 1});
+  ASSERT_TRUE(WriteBinaryStl(box, Temp("full.stl")).ok());
+  std::ifstream in(Temp("full.stl"), std::ios::binary);
+  std::string bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  WriteText(Temp("short.stl"), bytes.substr(0, bytes.size() - 30));
+  auto r = ReadMesh(Temp("short.stl"));
+  ASSERT_FALSE(r.ok());
+  EXPECT_NE(r.error().message.find("cut short"), std::string::npos) << r.error().message;
+  EXPECT_NE(r.error().message.find("short.stl"), std::string::npos);
+}
+
+TEST(MeshIo, BadInputsNameTheFileAndLine) {
+  WriteText(Temp("empty.obj"), "# nothing here\n");
+  auto empty = ReadMesh(Temp("empty.obj"));
+  ASSERT_FALSE(empty.ok());
+  EXPECT_NE(empty.error().message.find("no triangles"), std::string::npos);
+
+  WriteText(Temp("nan.obj"), "v 0 0 0\nv 1 0 0\nv nan 1 0\nf 1 2 3\n");
+  auto nan = ReadMesh(Temp("nan.obj"));
+  ASSERT_FALSE(nan.ok());
+  EXPECT_NE(nan.error().message.find("nan.obj:3"), std::string::npos) << nan.error().message;
+
+  WriteText(Temp("dangling.obj"), "v 0 0 0\nv 1 0 0\nf 1 2 7\n");
+  auto dangling = ReadMesh(Temp("dangling.obj"));
+  ASSERT_FALSE(dangling.ok());
+  EXPECT_NE(dangling.error().message.find("dangling.obj:3"), std::string::npos) << dangling.error().message;
+
+  EXPECT_FALSE(ReadMesh(Temp("does_not_exist.obj")).ok());
+  WriteText(Temp("model.xyz"), "1 2 3\n");
+  auto unknown = ReadMesh(Temp("model.xyz"));
+  ASSERT_FALSE(unknown.ok());
+  EXPECT_NE(unknown.error().message.find("unknown mesh format"), std::string::npos);
+}
+
+}  // namespace
+}  // namespace cogform

@@ -1,0 +1,111 @@
+#include "io/template_json.h"
+
+#include <gtest/gtest.h>
+
+#include <fstream>
+#include <sstream>
+
+namespace cogform {
+namespace {
+
+std::string DrivetrainText() {
+  std::ifstream in(std::string(COGFORM_SOURCE_DIR) + "/templates/drivetrain.json");
+  std::stringstream ss;
+  ss << in.rdbuf();
+  return ss.str();
+}
+
+// Replaces the first occurrence of from with to (the test's edit of a valid template).
+std::string Edit(std::string text, const std::string& from, const std::string& to) {
+  auto at = text.find(from);
+  EXPECT_NE(at, std::string::npos) << from;
+  return text.replace(at, from.size(), to);
+}
+
+std::string ErrorOf(const std::string& text) {
+  auto t = ParseTemplate(text, "t.json");
+  EXPECT_FALSE(t.ok());
+  return t.ok() ? "" : t.error().message;
+}
+
+TEST(TemplateJson, DrivetrainLoadsWithThePapersCounts) {
+  auto t = ParseTemplate(DrivetrainText(), "drivetrain.json");
+  ASSERT_TRUE(t.ok()) << t.error().message;
+  int axles = 0, gears = 0, wheels = 0, motors = 0, steering = 0, ground = 0, inside = 0;
+  for (const auto& c : t->components) {
+    axles += c.kind == ComponentKind::kAxle;
+    gears += c.kind == ComponentKind::kSpurGear;
+    wheels += c.kind == ComponentKind::kWheel;
+    motors += c.kind == ComponentKind::kMotor;
+    steering += c.kind == ComponentKind::kSteering;
+    ground += c.kind == ComponentKind::kGroundPlane;
+    inside += c.is_inside;
+  }
+  EXPECT_EQ(t->components.size(), 18u);
+  EXPECT_EQ(axles, 6);
+  EXPECT_EQ(gears, 4);
+  EXPECT_EQ(wheels, 4);
+  EXPECT_EQ(motors, 2);
+  EXPECT_EQ(steering, 1);
+  EXPECT_EQ(ground, 1);
+  EXPECT_GT(inside, 0);
+  EXPECT_EQ(t->drivers.size(), 2u);
+}
+
+TEST(TemplateJson, BrokenJsonNamesLineAndColumn) {
+  std::string e = ErrorOf("{\n  \"components\": [\n    {\"id\": \"a\",, }\n  ]\n}\n");
+  EXPECT_NE(e.find("t.json:3:"), std::string::npos) << e;
+  EXPECT_NE(e.find("invalid JSON"), std::string::npos) << e;
+}
+
+TEST(TemplateJson, NanAndOverflowAreInvalidJsonNotACrash) {
+  EXPECT_NE(ErrorOf(Edit(DrivetrainText(), "\"radius\": 20,", "\"radius\": NaN,")).find("invalid JSON"), std::string::npos);
+  std::string e = ErrorOf(Edit(DrivetrainText(), "\"radius\": 20,", "\"radius\": 1e999,"));
+  EXPECT_NE(e.find("t.json: invalid JSON (number overflow"), std::string::npos) << e;
+  std::string s = ErrorOf(Edit(DrivetrainText(), "\"radius\": 20,", "\"radius\": \"big\","));
+  EXPECT_NE(s.find("components[2].radius: expected a number"), std::string::npos) << s;
+}
+
+TEST(TemplateJson, UnknownTypeListsTheKnownOnes) {
+  std::string e = ErrorOf(Edit(DrivetrainText(), "\"type\": \"wheel\"", "\"type\": \"wheeel\""));
+  EXPECT_NE(e.find("components[2].type: unknown component type 'wheeel'"), std::string::npos) << e;
+  EXPECT_NE(e.find("spur_gear"), std::string::npos);
+  std::string r = ErrorOf(Edit(DrivetrainText(), "\"type\": \"wheel\"", "\"type\": \"bevel_gear\""));
+  EXPECT_NE(r.find("not implemented in this build yet"), std::string::npos) << r;
+}
+
+TEST(TemplateJson, DanglingIdInAConnection) {
+  std::string e = ErrorOf(Edit(DrivetrainText(), "\"b\": \"axle_mid\"", "\"b\": \"axle_middle\""));
+  EXPECT_NE(e.find("connections[3].b: no component has id 'axle_middle'"), std::string::npos) << e;
+}
+
+TEST(TemplateJson, WrongVectorSizeMissingParameterAndZeroAxis) {
+  EXPECT_NE(ErrorOf(Edit(DrivetrainText(), "\"position\": [55, 0, 20]", "\"position\": [55, 0]"))
+                .find("components[1].position: expected 3 numbers, got 2"),
+            std::string::npos);
+  EXPECT_NE(ErrorOf(Edit(DrivetrainText(), "\"radius\": 1.5, \"length\": 80,", "\"radius\": 1.5,"))
+                .find("components[1].length: missing number"),
+            std::string::npos);
+  EXPECT_NE(ErrorOf(Edit(DrivetrainText(), "\"axis\": [0, 1, 0]", "\"axis\": [0, 0, 0]")).find("zero vector"),
+            std::string::npos);
+}
+
+TEST(TemplateJson, ImpossibleConnectionAndDuplicateId) {
+  std::string e = ErrorOf(Edit(DrivetrainText(), "{\"type\": \"TOUCH\", \"a\": \"pinion\", \"b\": \"gear_a\"}",
+                               "{\"type\": \"TOUCH\", \"a\": \"pinion\", \"b\": \"motor_drive\"}"));
+  EXPECT_NE(e.find("a TOUCH connection between 'spur_gear' and 'motor' is not possible"), std::string::npos) << e;
+  std::string d = ErrorOf(Edit(DrivetrainText(), "\"id\": \"wheel_rr\"", "\"id\": \"wheel_rl\""));
+  EXPECT_NE(d.find("duplicate id 'wheel_rl'"), std::string::npos) << d;
+}
+
+TEST(TemplateJson, ValueOutsideItsBoundsAndUnknownParameter) {
+  EXPECT_NE(ErrorOf(Edit(DrivetrainText(), "\"radius\": 20, \"thickness\": 10,", "\"radius\": 40, \"thickness\": 10,"))
+                .find("outside its bounds"),
+            std::string::npos);
+  EXPECT_NE(ErrorOf(Edit(DrivetrainText(), "\"radius\": 20, \"thickness\": 10,", "\"radius\": 20, \"thickness\": 10, \"teeth\": 3,"))
+                .find("a wheel has no parameter 'teeth'"),
+            std::string::npos);
+}
+
+}  // namespace
+}  // namespace cogform

@@ -1,0 +1,65 @@
+// The expansion of connections into constraints, and the connection rules.
+#include "constraints/expand_template.h"
+
+#include <gtest/gtest.h>
+
+#include "io/template_json.h"
+#include "model/connection_rules.h"
+
+namespace cogform {
+namespace {
+
+MechanismTemplate Load(const std::string& name) {
+  auto t = LoadTemplate(std::string(COGFORM_SOURCE_DIR) + "/templates/" + name);
+  EXPECT_TRUE(t.ok()) << (t.ok() ? "" : t.error().message);
+  return *t;
+}
+
+TEST(ExpandTemplate, DrivetrainTermsHoldAtTheTemplatesOwnState) {
+  MechanismTemplate t = Load("drivetrain.json");
+  auto terms = ExpandHardConstraints(t);
+  ASSERT_TRUE(terms.ok()) << terms.error().message;
+  Design d = Design::FromTemplate(t);
+  int functional = 0;
+  for (const auto& term : *terms) {
+    functional += term.category == ConstraintCategory::kFunctional;
+    std::vector<const double*> blocks;
+    for (const auto& b : term.blocks) {
+      const auto& p = d.parts[b.component];
+      blocks.push_back(b.block == Block::kPosition ? p.x : b.block == Block::kAxis ? p.d : p.s);
+    }
+    std::vector<double> r(term.check->num_residuals());
+    ASSERT_TRUE(term.check->Evaluate(blocks.data(), r.data(), nullptr));
+    for (double v : r) EXPECT_LT(std::abs(v), 1e-4) << term.name;  // the file rounds to 4 digits
+  }
+  EXPECT_EQ(functional, 7);
+}
+
+TEST(ExpandTemplate, GearTrainFromMotorToWheel) {
+  MechanismTemplate t = Load("drivetrain.json");
+  auto train = FindGearTrain(t, t.IndexOf("motor_drive"), t.IndexOf("wheel_rl"));
+  ASSERT_TRUE(train.ok()) << train.error().message;
+  ASSERT_EQ(train->size(), 2u);
+  EXPECT_EQ((*train)[0], std::make_pair(t.IndexOf("pinion"), t.IndexOf("gear_a")));
+  EXPECT_EQ((*train)[1], std::make_pair(t.IndexOf("gear_b"), t.IndexOf("gear_rear")));
+  EXPECT_FALSE(FindGearTrain(t, t.IndexOf("motor_drive"), t.IndexOf("wheel_fl")).ok());
+}
+
+TEST(ExpandTemplate, UnconnectedPairsExcludeConnectedOnes) {
+  MechanismTemplate t = Load("gear_train.json");
+  auto pairs = UnconnectedPairs(t);
+  int n = static_cast<int>(t.components.size());
+  EXPECT_EQ(pairs.size(), static_cast<size_t>(n * (n - 1) / 2 - 7));
+}
+
+TEST(ConnectionRules, PlainReasons) {
+  using K = ComponentKind;
+  EXPECT_EQ(ConnectionProblem(ConnectionType::kTouch, K::kSpurGear, K::kSpurGear, ""), "");
+  EXPECT_EQ(ConnectionProblem(ConnectionType::kFix, K::kWheel, K::kAxle, "end+"), "");
+  EXPECT_NE(ConnectionProblem(ConnectionType::kFix, K::kAxle, K::kWheel, ""), "");
+  EXPECT_NE(ConnectionProblem(ConnectionType::kSlide, K::kMotor, K::kAxle, ""), "");
+  EXPECT_NE(ConnectionProblem(ConnectionType::kFix, K::kSteering, K::kAxle, ""), "");
+}
+
+}  // namespace
+}  // namespace cogform

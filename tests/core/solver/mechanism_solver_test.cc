@@ -1,0 +1,129 @@
+#include "solver/mechanism_solver.h"
+
+#include <gtest/gtest.h>
+
+#include <random>
+
+#include "io/template_json.h"
+
+namespace cogform {
+namespace {
+
+class DrivetrainSolver : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    auto t = LoadTemplate(std::string(COGFORM_SOURCE_DIR) + "/templates/drivetrain.json");
+    ASSERT_TRUE(t.ok()) << t.error().message;
+    template_ = *t;
+  }
+  std::unique_ptr<MechanismSolver> Make(const Design& d, ProjectionMethod m = ProjectionMethod::kFast) {
+    SolverOptions o;
+    o.method = m;
+    auto s = MechanismSolver::Create(template_, d, nullptr, o);
+    EXPECT_TRUE(s.ok()) << s.error().message;
+    return std::move(*s);
+  }
+  double MaxHard(const MechanismSolver& s) {
+    double m = 0;
+    for (const auto& v : s.Evaluate())
+      if (v.term->is_hard) m = std::max(m, v.max_abs_residual);
+    return m;
+  }
+  int Index(const std::string& id) { return template_.IndexOf(id); }
+  MechanismTemplate template_;
+};
+
+TEST_F(DrivetrainSolver, ProjectionRepairsAPerturbedState) {
+  Design d = Design::FromTemplate(template_);
+  std::mt19937 rng(7);
+  std::normal_distribution<double> noise(0, 0.3);
+  for (size_t i = 1; i < d.parts.size(); ++i)
+    for (int k = 0; k < 3; ++k) d.parts[i].x[k] += noise(rng);
+  auto s = Make(d);
+  EXPECT_GT(MaxHard(*s), 0.1);
+  StepReport r = s->Project();
+  EXPECT_TRUE(r.is_accepted) << r.message;
+  EXPECT_LE(MaxHard(*s), 1e-6);
+}
+
+TEST_F(DrivetrainSolver, DragPinsThePartAtTheTargetAndKeepsEveryHardConstraint) {
+  auto s = Make(Design::FromTemplate(template_));
+  ASSERT_TRUE(s->Project().is_accepted);
+  int wheel = Index("wheel_rr");
+  Eigen::Vector3d target = s->design().position(wheel) + Eigen::Vector3d(3, 1, 1);
+  StepReport r = s->Drag(wheel, target);
+  ASSERT_TRUE(r.is_accepted) << r.message;
+  EXPECT_LT((s->design().position(wheel) - target).norm(), 1e-12);
+  EXPECT_LE(r.max_hard_residual, 1e-6);
+  // The wheel stands on the ground with the new radius, and its twin follows on the axle.
+  EXPECT_NEAR(s->design().parts[wheel].s[slot::kRadius], target.z(), 1e-6);
+  EXPECT_NEAR(s->design().parts[Index("wheel_rl")].s[slot::kRadius], target.z(), 1e-5);
+}
+
+TEST_F(DrivetrainSolver, InfeasibleDragIsRejectedWithTheConstraintsThatRefused) {
+  auto s = Make(Design::FromTemplate(template_));
+  ASSERT_TRUE(s->Project().is_accepted);
+  int wheel = Index("wheel_rr");
+  Design before = s->design();
+  // A wheel centre 5 mm above the ground needs a 5 mm radius; the template allows 12 at least.
+  StepReport r = s->Drag(wheel, Eigen::Vector3d(55, 35, 5));
+  EXPECT_FALSE(r.is_accepted);
+  ASSERT_FALSE(r.violated.empty());
+  bool names_the_radius_or_ground = false;
+  for (const auto& v : r.violated)
+    names_the_radius_or_ground |= v.find("wheel") != std::string::npos;
+  EXPECT_TRUE(names_the_radius_or_ground) << r.violated.front();
+  for (size_t i = 0; i < before.parts.size(); ++i)
+    for (int k = 0; k < 3; ++k) EXPECT_EQ(s->design().parts[i].x[k], before.parts[i].x[k]);
+}
+
+TEST_F(DrivetrainSolver, ReleaseKeepsAStickyUserConstraintThatCanBeRemoved) {
+  auto s = Make(Design::FromTemplate(template_));
+  ASSERT_TRUE(s->Project().is_accepted);
+  int wheel = Index("wheel_fr");
+  Eigen::Vector3d target = s->design().position(wheel) + Eigen::Vector3d(-2, 0, 0);
+  ASSERT_TRUE(s->Drag(wheel, target).is_accepted);
+  StepReport r = s->Release(wheel);
+  EXPECT_TRUE(r.is_accepted) << r.message;
+  ASSERT_EQ(s->design().user.size(), 1u);
+  EXPECT_EQ(s->design().user[0].component, wheel);
+  EXPECT_LE(r.max_hard_residual, 1e-6);
+  EXPECT_LT((s->design().position(wheel) - target).norm(), 1e-3);
+  EXPECT_TRUE(s->RemoveUserConstraint(wheel).ok());
+  EXPECT_TRUE(s->design().user.empty());
+  EXPECT_FALSE(s->RemoveUserConstraint(wheel).ok());
+}
+
+TEST_F(DrivetrainSolver, TeethChangeKeepsTheLinearSpeed) {
+  auto s = Make(Design::FromTemplate(template_));
+  ASSERT_TRUE(s->Project().is_accepted);
+  int gear = Index("gear_a");
+  StepReport r = s->SetScalar(gear, slot::kTeeth, 24);
+  ASSERT_TRUE(r.is_accepted) << r.message;
+  const auto& p = s->design().parts;
+  double v = p[Index("wheel_rl")].s[slot::kRadius] * p[Index("pinion")].s[slot::kTeeth] / p[gear].s[slot::kTeeth] *
+             p[Index("gear_b")].s[slot::kTeeth] / p[Index("gear_rear")].s[slot::kTeeth];
+  EXPECT_NEAR(p[gear].s[slot::kTeeth], 24, 1e-6);
+  EXPECT_NEAR(v, 5.5555555556, 1e-6);
+  EXPECT_FALSE(s->SetScalar(gear, slot::kTeeth, 80).is_accepted);  // outside [10, 50]
+  EXPECT_FALSE(s->SetScalar(gear, slot::kModule, 2).is_accepted);  // fixed by the template
+}
+
+TEST_F(DrivetrainSolver, ThePapersBfgsProjectionIsABaselineThatAlsoWorks) {
+  Design d = Design::FromTemplate(template_);
+  for (size_t i = 1; i < d.parts.size(); ++i) d.parts[i].x[0] += 0.05 * static_cast<double>(i % 3);
+  auto s = Make(d, ProjectionMethod::kPaper);
+  StepReport r = s->Project();
+  EXPECT_TRUE(r.is_accepted) << r.message;
+  EXPECT_LE(MaxHard(*s), 1e-6);
+}
+
+TEST(SolverOptions, ValidateThemselves) {
+  SolverOptions o;
+  EXPECT_TRUE(o.Validate().ok());
+  o.min_step_mm = 0;
+  EXPECT_FALSE(o.Validate().ok());
+}
+
+}  // namespace
+}  // namespace cogform

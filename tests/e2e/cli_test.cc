@@ -1,0 +1,143 @@
+// End-to-end: the cogform CLI on real files, checked through its exit code and design.json.
+#include <gtest/gtest.h>
+#include <sys/wait.h>
+
+#include <array>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
+
+namespace {
+
+std::string Source(const std::string& p) { return std::string(COGFORM_SOURCE_DIR) + "/" + p; }
+std::string Temp(const std::string& p) { return ::testing::TempDir() + "/cogform_e2e_" + p; }
+
+struct CliRun {
+  int code;
+  std::string output;  // stdout and stderr
+};
+
+CliRun Cli(const std::string& args) {
+  std::string cmd = std::string(COGFORM_CLI) + " " + args + " 2>&1";
+  FILE* pipe = popen(cmd.c_str(), "r");
+  std::string out;
+  std::array<char, 4096> buf;
+  while (pipe && fgets(buf.data(), buf.size(), pipe)) out += buf.data();
+  int status = pipe ? pclose(pipe) : -1;
+  return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, out};
+}
+
+nlohmann::json ReadDesign(const std::string& dir) {
+  std::ifstream in(dir + "/design.json");
+  return nlohmann::json::parse(in);
+}
+
+void ExpectValidDrivetrain(const nlohmann::json& d) {
+  const auto& s = d["summary"];
+  EXPECT_LE(s["max_hard_residual"].get<double>(), 1e-6);
+  EXPECT_TRUE(s["containment_ok"].get<bool>());
+  EXPECT_GE(s["min_containment_margin"].get<double>(), 0);
+  double rl = s["wheel_speeds_mm_per_driver_rad"]["wheel_rl"].get<double>();
+  double rr = s["wheel_speeds_mm_per_driver_rad"]["wheel_rr"].get<double>();
+  EXPECT_NEAR(rl, rr, 1e-6);
+  int on_ground = 0;
+  for (const auto& c : d["constraints"]) {
+    if (c["functor"] == "wheel_on_ground") {
+      EXPECT_LE(c["residual"].get<double>(), 1e-6) << c["name"];
+      ++on_ground;
+    }
+  }
+  EXPECT_EQ(on_ground, 4);
+  EXPECT_GE(s["drag_steps"]["count"].get<int>(), 20);
+}
+
+TEST(Cli, RetargetsDrivetrainIntoTheProjectsCar) {
+  std::string out = Temp("car");
+  CliRun r = Cli("retarget --template " + Source("templates/drivetrain.json") + " --shape " + Source("assets/car.obj") +
+              " --edits " + Source("templates/edits/drivetrain_car.json") + " --out " + out);
+  ASSERT_EQ(r.code, 0) << r.output;
+  EXPECT_NE(r.output.find("containment ok by Embree"), std::string::npos) << r.output;
+  ExpectValidDrivetrain(ReadDesign(out));
+}
+
+TEST(Cli, RetargetsDrivetrainIntoTheSportsCar) {
+  std::string mesh = COGFORM_SHARED_MESHES "/car_sports.obj";
+  if (!std::filesystem::exists(mesh)) GTEST_SKIP() << "shared meshes are not here";
+  std::string out = Temp("car_sports");
+  CliRun r = Cli("retarget --template " + Source("templates/drivetrain.json") + " --shape " + mesh +
+              " --shape-size 200 --shape-up y --edits " + Source("templates/edits/drivetrain_car_sports.json") +
+              " --out " + out);
+  ASSERT_EQ(r.code, 0) << r.output;
+  nlohmann::json d = ReadDesign(out);
+  ExpectValidDrivetrain(d);
+  // The rear wheels ended at the rear wheel arches (x = 64, y = +-38.7) within a few mm.
+  for (const auto& c : d["components"])
+    if (c["id"] == "wheel_rr") {
+      EXPECT_NEAR(c["position"][0].get<double>(), 64, 3);
+      EXPECT_NEAR(c["position"][1].get<double>(), 38.7, 1.5);
+    }
+}
+
+TEST(Cli, ProfileComparesBothMethodsOnTheSameSteps) {
+  std::string json = Temp("profile.json");
+  CliRun r = Cli("profile --template " + Source("templates/gear_train.json") + " --shape " + Source("assets/gearbox.obj") +
+              " --edits " + Source("templates/edits/gear_train_gearbox.json") + " --method both --json " + json);
+  ASSERT_EQ(r.code, 0) << r.output;
+  EXPECT_NE(r.output.find("median drag step ratio paper / fast"), std::string::npos) << r.output;
+  std::ifstream in(json);
+  nlohmann::json p = nlohmann::json::parse(in);
+  EXPECT_GT(p["fast"]["drag_steps"]["count"].get<int>(), 0);
+  EXPECT_LE(p["fast"]["max_hard_residual"].get<double>(), 1e-6);
+  EXPECT_TRUE(p.contains("median_ratio_paper_over_fast"));
+}
+
+// Each kind of broken input: a non-zero exit code and one line that says what and where.
+class CliBadInput : public ::testing::Test {
+ protected:
+  static void SetUpTestSuite() {
+    std::ofstream(Temp("broken.json")) << "{\n  \"components\": [\n    {\"id\": \"a\" \"type\": \"axle\"}\n  ]\n}\n";
+    std::ofstream(Temp("empty.obj")) << "# no faces\n";
+    std::ofstream(Temp("short.stl"), std::ios::binary) << std::string(80, ' ') << std::string("\x0c\x00\x00\x00", 4)
+                                                        << std::string(100, '\0');
+  }
+  CliRun Retarget(const std::string& tmpl, const std::string& shape, const std::string& extra = "") {
+    return Cli("retarget --template " + tmpl + " --shape " + shape + " --out " + Temp("bad_out") + " " + extra);
+  }
+};
+
+TEST_F(CliBadInput, BrokenTemplateJson) {
+  CliRun r = Retarget(Temp("broken.json"), Source("assets/gearbox.obj"));
+  EXPECT_EQ(r.code, 1);
+  EXPECT_NE(r.output.find("broken.json:3:"), std::string::npos) << r.output;
+}
+
+TEST_F(CliBadInput, OpenEmptyAndTruncatedMeshes) {
+  CliRun open = Retarget(Source("templates/gear_train.json"), Source("tests/data/open_box.obj"));
+  EXPECT_EQ(open.code, 1);
+  EXPECT_NE(open.output.find("the mesh is open"), std::string::npos) << open.output;
+  CliRun empty = Retarget(Source("templates/gear_train.json"), Temp("empty.obj"));
+  EXPECT_EQ(empty.code, 1);
+  EXPECT_NE(empty.output.find("no triangles"), std::string::npos) << empty.output;
+  CliRun cut = Retarget(Source("templates/gear_train.json"), Temp("short.stl"));
+  EXPECT_EQ(cut.code, 1);
+  EXPECT_NE(cut.output.find("cut short"), std::string::npos) << cut.output;
+}
+
+TEST_F(CliBadInput, UsageErrors) {
+  EXPECT_EQ(Cli("retarget --template x").code, 2);
+  EXPECT_EQ(Cli("retarget --frobnicate 1").code, 2);
+  EXPECT_EQ(Cli("launch").code, 2);
+  CliRun up = Retarget(Source("templates/gear_train.json"), Source("assets/gearbox.obj"), "--shape-up w");
+  EXPECT_EQ(up.code, 2);
+  EXPECT_NE(up.output.find("--shape-up takes x, y or z"), std::string::npos);
+}
+
+TEST_F(CliBadInput, UnknownComponentInTheEditScript) {
+  std::ofstream(Temp("edits.json")) << R"({"edits": [{"drag": "flywheel", "to": [0, 0, 0]}]})";
+  CliRun r = Retarget(Source("templates/gear_train.json"), Source("assets/gearbox.obj"), "--edits " + Temp("edits.json"));
+  EXPECT_EQ(r.code, 1);
+  EXPECT_NE(r.output.find("edits[0].drag: the template has no component 'flywheel'"), std::string::npos) << r.output;
+}
+
+}  // namespace
