@@ -9,6 +9,7 @@
 
 #include "io/design_json.h"
 #include "io/json_util.h"
+#include "io/template_json.h"
 #include "session/session.h"
 
 using namespace cogform;
@@ -90,10 +91,19 @@ Result<SessionOptions> SessionOptionsFrom(const Args& a) {
   return o;
 }
 
-Result<std::unique_ptr<Session>> OpenSession(const Args& a, const SessionOptions& o) {
+// Loads the template and the edit script (when given) before the shape, so that a broken
+// script is reported at once instead of after the distance grid is built.
+Result<std::unique_ptr<Session>> OpenSession(const Args& a, const SessionOptions& o, std::vector<Edit>* edits) {
   if (!a.values.count("template")) return MakeError("--template is required");
   if (!a.values.count("shape")) return MakeError("--shape is required");
-  return Session::Open(a.values.at("template"), a.values.at("shape"), o);
+  auto t = LoadTemplate(a.values.at("template"));
+  if (!t) return t.error();
+  if (a.values.count("edits")) {
+    auto e = LoadEditScript(a.values.at("edits"), *t);
+    if (!e) return e.error();
+    *edits = std::move(*e);
+  }
+  return Session::Open(std::move(*t), a.values.at("shape"), o);
 }
 
 void PrintWarnings(const Session& s) {
@@ -106,14 +116,13 @@ int Retarget(int argc, char** argv) {
   if (!a.values.count("out")) return Fail(kBadUsage, std::string("--out is required\n") + kUsage);
   auto options = SessionOptionsFrom(a);
   if (!options) return Fail(kBadUsage, options.error().message);
-  auto session = OpenSession(a, *options);
+  std::vector<Edit> edits;
+  auto session = OpenSession(a, *options, &edits);
   if (!session) return Fail(kBadInput, session.error().message);
   Session& s = **session;
   PrintWarnings(s);
   if (a.values.count("edits")) {
-    auto edits = LoadEditScript(a.values.at("edits"), s.mechanism());
-    if (!edits) return Fail(kBadInput, edits.error().message);
-    auto applied = s.ApplyAll(*edits);
+    auto applied = s.ApplyAll(edits);
     if (!applied) return Fail(kBadInput, applied.error().message);
   } else {
     s.Apply({Edit::Kind::kSolve});
@@ -158,12 +167,12 @@ int Profile(int argc, char** argv) {
   auto options = SessionOptionsFrom(a);
   if (!options) return Fail(kBadUsage, options.error().message);
   std::string method = a.values.count("method") ? a.values.at("method") : "fast";
-  auto session = OpenSession(a, *options);
+  std::vector<Edit> edit_list;
+  auto session = OpenSession(a, *options, &edit_list);
   if (!session) return Fail(kBadInput, session.error().message);
   Session& s = **session;
   PrintWarnings(s);
-  auto edits = LoadEditScript(a.values.at("edits"), s.mechanism());
-  if (!edits) return Fail(kBadInput, edits.error().message);
+  const std::vector<Edit>* edits = &edit_list;
   std::vector<ProjectionMethod> methods;
   if (method == "both" || method == "fast") methods.push_back(ProjectionMethod::kFast);
   if (method == "both" || method == "paper") methods.push_back(ProjectionMethod::kPaper);

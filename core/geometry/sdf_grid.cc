@@ -32,9 +32,9 @@ Result<SdfGrid> SdfGrid::Build(const Mesh& mesh, const SdfGridOptions& options) 
     triangles.reserve(mesh.triangles.size());
     for (const auto& t : mesh.triangles) triangles.emplace_back(t[0], t[1], t[2]);
     std::vector<openvdb::Vec4I> quads;
-    // The exterior is kept to a quarter of the shape's size at most, so a tiny shape does not get
-    // a band of thousands of voxels.
-    double pad = std::min(options.exterior_margin_mm, 0.25 * box.size().maxCoeff());
+    // The exterior is kept to a quarter of the shape's size and 32 voxels at most, so a small
+    // shape does not get a band (and a dense copy) of millions of voxels.
+    double pad = std::min({options.exterior_margin_mm, 0.25 * box.size().maxCoeff(), 32 * voxel});
     float exterior = static_cast<float>(pad / voxel + 2);
     float interior = std::numeric_limits<float>::max();  // true distances all the way in
     auto vdb = openvdb::tools::meshToSignedDistanceField<openvdb::FloatGrid>(

@@ -14,7 +14,7 @@ namespace cogform {
 struct SdfGridOptions {
   double voxel_size_mm = 0;         // 0: longest side of the bounding box / max_voxels_per_side
   int max_voxels_per_side = 256;
-  double exterior_margin_mm = 30;   // true distances are kept this far outside the shape
+  double exterior_margin_mm = 12;   // true distances are kept this far outside (at most 32 voxels)
 };
 
 class SdfGrid {
