@@ -22,16 +22,29 @@ struct CollisionPair {
 
   int num_residuals() const { return static_cast<int>(samples_a.size() + samples_b.size()); }
 
+  // Clearance of sample i beyond d_gap (mm, negative when it collides): the residual before the
+  // hinge.
   template <typename T>
-  T Residual(int i, T const* const* b) const {
+  T Slack(int i, T const* const* b) const {
     T p[3], rho;
     int na = static_cast<int>(samples_a.size());
     if (i < na) {
       SampleWorld(kind_a, samples_a[i], b[0], b[1], b[2], p, &rho);
-      return Hinge(ProxyDistance(kind_b, p, b[3], b[4], b[5]) - rho - gap);
+      return ProxyDistance(kind_b, p, b[3], b[4], b[5]) - rho - gap;
     }
     SampleWorld(kind_b, samples_b[i - na], b[3], b[4], b[5], p, &rho);
-    return Hinge(ProxyDistance(kind_a, p, b[0], b[1], b[2]) - rho - gap);
+    return ProxyDistance(kind_a, p, b[0], b[1], b[2]) - rho - gap;
+  }
+  template <typename T>
+  T Residual(int i, T const* const* b) const {
+    return Hinge(Slack(i, b));
+  }
+  // The same pair restricted to some of its samples (indices as in Residual).
+  CollisionPair Subset(const std::vector<int>& indices) const {
+    CollisionPair p{kind_a, kind_b, {}, {}, gap};
+    int na = static_cast<int>(samples_a.size());
+    for (int i : indices) (i < na ? p.samples_a : p.samples_b).push_back(i < na ? samples_a[i] : samples_b[i - na]);
+    return p;
   }
 
   static ceres::CostFunction* Create(CollisionPair pair) {

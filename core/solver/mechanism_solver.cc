@@ -12,6 +12,7 @@
 #include <functional>
 #include <map>
 
+#include "constraints/collision_pair.h"
 #include "constraints/expand_template.h"
 #include "constraints/proximal_anchor.h"
 #include "solver/unit_axis_manifold.h"
@@ -132,7 +133,8 @@ Result<std::unique_ptr<MechanismSolver>> MechanismSolver::Create(const Mechanism
   s->valid_ = initial;
   s->hard_ = std::move(*hard);
   for (auto [a, b] : UnconnectedPairs(t)) s->collisions_.push_back(MakeCollisionTerm(t, initial, a, b));
-  s->collision_active_.assign(s->collisions_.size(), 0);
+  s->collision_near_.assign(s->collisions_.size(), 0);
+  s->collision_samples_.assign(s->collisions_.size(), {});
   double clearance = t.fabrication.shell_thickness + t.fabrication.min_gap + options.containment_safety_mm;
   if (grid)
     for (size_t i = 0; i < t.components.size(); ++i)
@@ -209,47 +211,67 @@ void MechanismSolver::RebuildSoftTerms() {
     }
 }
 
+// Broad phase, then a narrow one. Pairs whose bounding spheres are closer than d_gap plus the
+// margin are near: they are checked. Of a near pair, only the samples within the margin of
+// contact get residuals in the projection (most samples of most pairs are far from contact, and
+// every row costs in the normal equations); the check always uses all samples, so a sample left
+// out that comes into contact makes the check fail and the next round takes it in.
 void MechanismSolver::UpdateCollisionSet() {
   Problems& P = *problems_;
   const auto& comps = template_->components;
+  const double margin = options_.broad_phase_margin_mm;
   auto bounding = [&](int i, Eigen::Vector3d* centre) {
     double r, h;
     ProxyDimensions(comps[i].kind, work_.parts[i].s, &r, &h);
     *centre = work_.position(i);
     return std::sqrt(r * r + h * h);
   };
+  std::vector<int> wanted;
   for (size_t k = 0; k < collisions_.size(); ++k) {
-    const auto& term = collisions_[k];
+    ConstraintTerm& term = collisions_[k];
     int a = term.components[0], b = term.components[1];
-    bool near;
     Eigen::Vector3d ca, cb;
     double ra = bounding(a, &ca);
-    double gap = template_->fabrication.min_gap + options_.broad_phase_margin_mm;
+    double reach = template_->fabrication.min_gap + margin;
     if (comps[b].kind == ComponentKind::kGroundPlane) {
-      near = (ca - work_.position(b)).dot(work_.axis(b)) < ra + gap;
+      collision_near_[k] = (ca - work_.position(b)).dot(work_.axis(b)) < ra + reach;
     } else {
       double rb = bounding(b, &cb);
-      near = (ca - cb).norm() < ra + rb + gap;
+      collision_near_[k] = (ca - cb).norm() < ra + rb + reach;
     }
-    if (near == static_cast<bool>(collision_active_[k])) continue;
-    collision_active_[k] = near;
-    if (near) {
-      std::vector<double*> blocks;
-      for (const auto& bl : term.blocks) blocks.push_back(BlockPointer(&work_, bl));
-      auto h = P.hard.AddResidualBlock(term.cost.get(), nullptr, blocks);
-      auto f = P.full.AddResidualBlock(term.cost.get(), P.hard_weight.get(), blocks);
-      P.collision_ids[&term] = {h, f};
-    } else {
-      auto ids = P.collision_ids[&term];
-      P.hard.RemoveResidualBlock(ids.first);
-      P.full.RemoveResidualBlock(ids.second);
-      P.collision_ids.erase(&term);
+    wanted.clear();
+    if (collision_near_[k]) {
+      const auto& check = static_cast<const SampleHingeCost<CollisionPair>&>(*term.check).functor();
+      const double* blocks[6];
+      for (int i = 0; i < 6; ++i) blocks[i] = BlockPointer(work_, term.blocks[i]);
+      for (int i = 0; i < check.num_residuals(); ++i)
+        if (check.Slack(i, blocks) < margin) wanted.push_back(i);
     }
+    if (wanted == collision_samples_[k]) continue;
+    auto it = P.collision_ids.find(&term);
+    if (it != P.collision_ids.end()) {
+      P.hard.RemoveResidualBlock(it->second.first);
+      P.full.RemoveResidualBlock(it->second.second);
+      P.collision_ids.erase(it);
+    }
+    collision_samples_[k] = wanted;
+    if (wanted.empty()) continue;
+    const auto& check = static_cast<const SampleHingeCost<CollisionPair>&>(*term.check).functor();
+    CollisionPair subset = check.Subset(wanted);
+    subset.gap += kSolverSlack;
+    term.cost.reset(CollisionPair::Create(std::move(subset)));
+    std::vector<double*> blocks;
+    for (const auto& bl : term.blocks) blocks.push_back(BlockPointer(&work_, bl));
+    auto h = P.hard.AddResidualBlock(term.cost.get(), nullptr, blocks);
+    auto f = P.full.AddResidualBlock(term.cost.get(), P.hard_weight.get(), blocks);
+    P.collision_ids[&term] = {h, f};
   }
 }
 
 int MechanismSolver::active_collision_pairs() const {
-  return static_cast<int>(std::count(collision_active_.begin(), collision_active_.end(), 1));
+  int n = 0;
+  for (const auto& samples : collision_samples_) n += static_cast<int>(samples.size());
+  return n;  // samples with residuals: it grows when new contacts come near
 }
 
 void MechanismSolver::Pin(int component, bool pinned) {
@@ -289,7 +311,7 @@ int MechanismSolver::ProjectWithCeres() {
   ceres::Solver::Summary summary;
   ceres::Solve(o, &problems_->hard, &summary);
   if (std::getenv("COGFORM_DEBUG")) {
-    std::fprintf(stderr, "projection: %s\n", std::getenv("COGFORM_FULL") ? summary.FullReport().c_str() : summary.BriefReport().c_str());
+    std::fprintf(stderr, "projection: %s\n", summary.BriefReport().c_str());
     for (auto* terms : {&hard_, &collisions_})
       for (const auto& t : *terms) {
         double m = TermMaxAbs(t, work_);
@@ -322,7 +344,7 @@ int MechanismSolver::ProjectWithBfgs() {
   std::vector<const ConstraintTerm*> terms;
   for (const auto& t : hard_) terms.push_back(&t);
   for (size_t k = 0; k < collisions_.size(); ++k)
-    if (collision_active_[k]) terms.push_back(&collisions_[k]);
+    if (!collision_samples_[k].empty()) terms.push_back(&collisions_[k]);
 
   class Objective : public ceres::FirstOrderFunction {
    public:
@@ -436,7 +458,7 @@ bool MechanismSolver::IsValidNearSet() const {
   for (const auto& t : hard_)
     if (TermMaxAbs(t, work_) > options_.hard_tolerance_mm) return false;
   for (size_t k = 0; k < collisions_.size(); ++k)
-    if (collision_active_[k] && TermMaxAbs(collisions_[k], work_) > options_.hard_tolerance_mm) return false;
+    if (collision_near_[k] && TermMaxAbs(collisions_[k], work_) > options_.hard_tolerance_mm) return false;
   return true;
 }
 
@@ -452,7 +474,7 @@ double MechanismSolver::MaxHardResidual(const Design& d, std::vector<std::string
   // Pairs outside the near set are farther apart (bounding spheres) than d_gap plus the
   // broad-phase margin, so they cannot collide; the set is current after every projection.
   for (size_t k = 0; k < collisions_.size(); ++k)
-    if (collision_active_[k] || &d != &work_) visit(collisions_[k]);
+    if (collision_near_[k] || &d != &work_) visit(collisions_[k]);
   if (violated) {
     std::sort(bad.rbegin(), bad.rend());
     violated->clear();

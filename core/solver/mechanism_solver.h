@@ -61,7 +61,7 @@ class MechanismSolver {
   // Every term with its current residual, including all collision pairs (not only near ones).
   std::vector<TermValue> Evaluate() const;
   const std::vector<ConstraintTerm>& hard_terms() const { return hard_; }
-  int active_collision_pairs() const;
+  int active_collision_pairs() const;  // in samples with residuals
   // E of Eq. 6 at the current valid state, and its containment part without lambda.
   double Energy() const { return UserEnergy(valid_, -1) + options_.containment_weight * ContainmentEnergy(valid_); }
   double ContainmentEnergy() const { return ContainmentEnergy(valid_); }
@@ -95,7 +95,8 @@ class MechanismSolver {
   std::vector<ConstraintTerm> collisions_;   // every unconnected pair
   std::vector<ConstraintTerm> containment_;  // one per inside component
   std::vector<ConstraintTerm> user_terms_;
-  std::vector<char> collision_active_;
+  std::vector<char> collision_near_;               // bounding spheres within reach
+  std::vector<std::vector<int>> collision_samples_;  // samples with residuals, per pair
   int pinned_ = -1;
   std::unique_ptr<Problems> problems_;
 };
