@@ -107,7 +107,10 @@ Status Session::Reset(const Design& design) {
 }
 
 Status Session::Apply(const Edit& edit) {
-  const std::string& id = template_->components[edit.component].id;
+  int n = static_cast<int>(template_->components.size());
+  if (edit.kind != Edit::Kind::kSolve && (edit.component < 0 || edit.component >= n))
+    return MakeError(edit.json_path + ": the edit names no component of the template");
+  const std::string id = edit.kind == Edit::Kind::kSolve ? "" : template_->components[edit.component].id;
   switch (edit.kind) {
     case Edit::Kind::kDrag:
       for (const auto& target : edit.path) Record("drag " + id, solver_->Drag(edit.component, target));

@@ -134,6 +134,12 @@ Result<std::unique_ptr<MechanismSolver>> MechanismSolver::Create(const Mechanism
   s->hard_ = std::move(*hard);
   for (auto [a, b] : UnconnectedPairs(t)) s->collisions_.push_back(MakeCollisionTerm(t, initial, a, b));
   s->collision_near_.assign(s->collisions_.size(), 0);
+  int n = static_cast<int>(t.components.size());
+  s->pair_index_.assign(n * n, -1);
+  for (size_t k = 0; k < s->collisions_.size(); ++k) {
+    int a = s->collisions_[k].components[0], b = s->collisions_[k].components[1];
+    s->pair_index_[a * n + b] = s->pair_index_[b * n + a] = static_cast<int>(k);
+  }
   s->collision_samples_.assign(s->collisions_.size(), {});
   double clearance = t.fabrication.shell_thickness + t.fabrication.min_gap + options.containment_safety_mm;
   if (grid)
@@ -226,19 +232,40 @@ void MechanismSolver::UpdateCollisionSet() {
     *centre = work_.position(i);
     return std::sqrt(r * r + h * h);
   };
+  // Sort and sweep along x: only pairs whose x-intervals overlap are looked at, so the work grows
+  // with the number of close pairs, not with n^2.
+  const double reach = template_->fabrication.min_gap + margin;
+  const int n = static_cast<int>(comps.size());
+  std::vector<Eigen::Vector3d> centre(n);
+  std::vector<double> radius(n);
+  std::vector<int> order;
+  std::fill(collision_near_.begin(), collision_near_.end(), 0);
+  for (int i = 0; i < n; ++i) {
+    if (comps[i].kind == ComponentKind::kGroundPlane) {
+      for (int j = 0; j < n; ++j) {
+        int k = pair_index_[i * n + j];
+        if (k < 0) continue;
+        radius[j] = bounding(j, &centre[j]);
+        collision_near_[k] = (centre[j] - work_.position(i)).dot(work_.axis(i)) < radius[j] + reach;
+      }
+      continue;
+    }
+    radius[i] = bounding(i, &centre[i]);
+    order.push_back(i);
+  }
+  std::sort(order.begin(), order.end(), [&](int a, int b) { return centre[a].x() - radius[a] < centre[b].x() - radius[b]; });
+  for (size_t p = 0; p < order.size(); ++p) {
+    int a = order[p];
+    for (size_t q = p + 1; q < order.size(); ++q) {
+      int b = order[q];
+      if (centre[b].x() - radius[b] > centre[a].x() + radius[a] + reach) break;
+      int k = pair_index_[a * n + b];
+      if (k >= 0) collision_near_[k] = (centre[a] - centre[b]).norm() < radius[a] + radius[b] + reach;
+    }
+  }
   std::vector<int> wanted;
   for (size_t k = 0; k < collisions_.size(); ++k) {
     ConstraintTerm& term = collisions_[k];
-    int a = term.components[0], b = term.components[1];
-    Eigen::Vector3d ca, cb;
-    double ra = bounding(a, &ca);
-    double reach = template_->fabrication.min_gap + margin;
-    if (comps[b].kind == ComponentKind::kGroundPlane) {
-      collision_near_[k] = (ca - work_.position(b)).dot(work_.axis(b)) < ra + reach;
-    } else {
-      double rb = bounding(b, &cb);
-      collision_near_[k] = (ca - cb).norm() < ra + rb + reach;
-    }
     wanted.clear();
     if (collision_near_[k]) {
       const auto& check = static_cast<const SampleHingeCost<CollisionPair>&>(*term.check).functor();

@@ -95,6 +95,7 @@ class MechanismSolver {
   std::vector<ConstraintTerm> collisions_;   // every unconnected pair
   std::vector<ConstraintTerm> containment_;  // one per inside component
   std::vector<ConstraintTerm> user_terms_;
+  std::vector<int> pair_index_;                    // a * n + b -> collision term, -1 if connected
   std::vector<char> collision_near_;               // bounding spheres within reach
   std::vector<std::vector<int>> collision_samples_;  // samples with residuals, per pair
   int pinned_ = -1;

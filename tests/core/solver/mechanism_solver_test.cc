@@ -118,6 +118,27 @@ TEST_F(DrivetrainSolver, ThePapersBfgsProjectionIsABaselineThatAlsoWorks) {
   EXPECT_LE(MaxHard(*s), 1e-6);
 }
 
+TEST_F(DrivetrainSolver, DraggingOnePartIntoAnotherKeepsThemTheGapApart) {
+  auto s = Make(Design::FromTemplate(template_));
+  ASSERT_TRUE(s->Project().is_accepted);
+  int wheel = Index("wheel_rr");
+  // Pull the right rear wheel along its axle towards the rear gear, 2 mm a step.
+  for (double y = 33; y >= 5; y -= 2) s->Drag(wheel, Eigen::Vector3d(55, y, 20));
+  double worst_collision = 0;
+  int pairs = 0;
+  for (const auto& v : s->Evaluate())
+    if (v.term->category == ConstraintCategory::kCollision) {
+      worst_collision = std::max(worst_collision, v.max_abs_residual);
+      ++pairs;
+    }
+  EXPECT_EQ(pairs, 134);  // every unconnected pair is checked, near or not
+  EXPECT_LE(worst_collision, 1e-6);
+  // The wheel got as close as the gear and the gap allow: gear face at |y| >= 2 + 0.4 from it.
+  const auto& p = s->design();
+  double gap = std::abs(p.position(wheel).y() - p.position(Index("gear_rear")).y()) - 5 - 2;
+  EXPECT_GE(gap, 0.4 - 1e-6);
+}
+
 TEST(SolverOptions, ValidateThemselves) {
   SolverOptions o;
   EXPECT_TRUE(o.Validate().ok());
