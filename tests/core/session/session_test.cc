@@ -2,7 +2,11 @@
 
 #include <gtest/gtest.h>
 
+#include <fstream>
+#include <sstream>
+
 #include "io/design_json.h"
+#include "io/template_json.h"
 
 namespace cogform {
 namespace {
@@ -33,6 +37,51 @@ TEST(Session, ShapeTooSmallGetsAPlainWarning) {
   ASSERT_TRUE(s.ok()) << s.error().message;
   ASSERT_FALSE((*s)->warnings().empty());
   EXPECT_NE((*s)->warnings().back().find("cannot fit"), std::string::npos);
+}
+
+std::string GearTrainText() {
+  std::ifstream in(Source("templates/gear_train.json"));
+  std::stringstream ss;
+  ss << in.rdbuf();
+  return ss.str();
+}
+
+TEST(Session, InitialStateOffTheManifoldIsRepairedAndReported) {
+  // The output gear 0.3 mm out of its mesh: the loader reports it and projects it back.
+  std::string text = GearTrainText();
+  text.replace(text.find("[10, -9, 30]"), 12, "[10.3, -9, 30]");
+  auto t = ParseTemplate(text, "nudged.json");
+  ASSERT_TRUE(t.ok()) << t.error().message;
+  auto s = Session::Open(std::move(*t), Source("assets/gearbox.obj"), SessionOptions{});
+  ASSERT_TRUE(s.ok()) << s.error().message;
+  ASSERT_FALSE((*s)->warnings().empty());
+  EXPECT_NE((*s)->warnings().front().find("repaired by projection"), std::string::npos) << (*s)->warnings().front();
+  double worst = 0;
+  for (const auto& v : (*s)->solver().Evaluate())
+    if (v.term->is_hard) worst = std::max(worst, v.max_abs_residual);
+  EXPECT_LE(worst, 1e-6);
+}
+
+TEST(Session, InitialStateThatCannotBeRepairedIsAnError) {
+  // gear_mid with its pitch radius fixed at 10 mm but 25 teeth of module 1 (12.5 mm): no
+  // projection can meet the module relation.
+  std::string text = GearTrainText();
+  auto at = text.find("\"id\": \"gear_mid\"");
+  ASSERT_NE(at, std::string::npos);
+  auto replace_after = [&](const std::string& from, const std::string& to) {
+    auto where = text.find(from, at);
+    ASSERT_NE(where, std::string::npos) << from;
+    text.replace(where, from.size(), to);
+  };
+  replace_after("\"teeth\": 20", "\"teeth\": 25");
+  replace_after("\"pitch_radius\": [5, 20]", "\"pitch_radius\": [10, 10]");
+  replace_after("\"teeth\": [10, 40]", "\"teeth\": [25, 40]");
+  auto t = ParseTemplate(text, "clash.json");
+  ASSERT_TRUE(t.ok()) << t.error().message;
+  auto s = Session::Open(std::move(*t), Source("assets/gearbox.obj"), SessionOptions{});
+  ASSERT_FALSE(s.ok());
+  EXPECT_NE(s.error().message.find("cannot repair"), std::string::npos) << s.error().message;
+  EXPECT_NE(s.error().message.find("gear_mid"), std::string::npos) << s.error().message;
 }
 
 TEST(Session, OpenMeshIsAnErrorNotACrash) {
