@@ -67,6 +67,12 @@ json DesignToJson(Session& session) {
     user.push_back({{"component", t.components[u.component].id}, {"target", {u.target.x(), u.target.y(), u.target.z()}},
                     {"priority", u.priority}});
   root["user_constraints"] = user;
+  json fixed = json::array();
+  for (const auto& f : session.solver().fixed_scalars())
+    fixed.push_back({{"component", t.components[f.component].id},
+                     {"param", KindInfo(t.components[f.component].kind).scalars[f.slot]},
+                     {"value", f.value}});
+  root["fixed_parameters"] = fixed;
 
   json constraints = json::array();
   double max_hard = 0;

@@ -85,6 +85,10 @@ Result<std::vector<Edit>> ParseEditScript(const std::string& text, const std::st
       auto v = r.Number(s.value("value", json()), path + ".set.value");
       if (!v) return v.error();
       edit.value = *v;
+      if (s.contains("fix")) {
+        if (!s["fix"].is_boolean()) return r.Fail(path + ".set.fix", "expected true or false");
+        edit.keep_fixed = s["fix"].get<bool>();
+      }
     } else if (e.contains("priority")) {
       edit.kind = Edit::Kind::kPriority;
       const json& s = e["priority"];
@@ -97,8 +101,10 @@ Result<std::vector<Edit>> ParseEditScript(const std::string& text, const std::st
       edit.value = *v;
     } else if (e.contains("solve")) {
       edit.kind = Edit::Kind::kSolve;
+    } else if (e.contains("round_teeth")) {
+      edit.kind = Edit::Kind::kRoundTeeth;
     } else {
-      return r.Fail(path, "unknown edit (drag, remove_user_constraint, set, priority, solve)");
+      return r.Fail(path, "unknown edit (drag, remove_user_constraint, set, priority, solve, round_teeth)");
     }
     edits.push_back(edit);
   }

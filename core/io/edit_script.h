@@ -12,11 +12,12 @@
 namespace cogform {
 
 struct Edit {
-  enum class Kind { kDrag, kRemoveUserConstraint, kSet, kPriority, kSolve };
+  enum class Kind { kDrag, kRemoveUserConstraint, kSet, kPriority, kSolve, kRoundTeeth };
   Kind kind;
   int component = -1;
   std::vector<Eigen::Vector3d> path;  // drag: the targets of successive drag steps (mm)
   bool release = true;                // drag: release at the end
+  bool keep_fixed = false;            // set: hold the value in later solves ("fix": true)
   int slot = -1;                      // set: which scalar
   double value = 0;                   // set: the new value; priority: the weight
   std::string json_path;

@@ -108,9 +108,10 @@ Status Session::Reset(const Design& design) {
 
 Status Session::Apply(const Edit& edit) {
   int n = static_cast<int>(template_->components.size());
-  if (edit.kind != Edit::Kind::kSolve && (edit.component < 0 || edit.component >= n))
+  bool whole_design = edit.kind == Edit::Kind::kSolve || edit.kind == Edit::Kind::kRoundTeeth;
+  if (!whole_design && (edit.component < 0 || edit.component >= n))
     return MakeError(edit.json_path + ": the edit names no component of the template");
-  const std::string id = edit.kind == Edit::Kind::kSolve ? "" : template_->components[edit.component].id;
+  const std::string id = whole_design ? "" : template_->components[edit.component].id;
   switch (edit.kind) {
     case Edit::Kind::kDrag:
       for (const auto& target : edit.path) Record("drag " + id, solver_->Drag(edit.component, target));
@@ -124,7 +125,10 @@ Status Session::Apply(const Edit& edit) {
     }
     case Edit::Kind::kSet:
       Record("set " + id + "." + KindInfo(template_->components[edit.component].kind).scalars[edit.slot],
-             solver_->SetScalar(edit.component, edit.slot, edit.value));
+             solver_->SetScalar(edit.component, edit.slot, edit.value, edit.keep_fixed));
+      return Ok{};
+    case Edit::Kind::kRoundTeeth:
+      RoundTeeth();
       return Ok{};
     case Edit::Kind::kPriority:
       solver_->SetUserPriority(edit.component, edit.value);
@@ -143,6 +147,44 @@ Status Session::ApplyAll(const std::vector<Edit>& edits) {
     if (!s) return s;
   }
   return Ok{};
+}
+
+// Gears are printed with whole teeth. One gear at a time: try both whole numbers around its
+// teeth, let the still-free gears and everything else re-solve around each (Eq. 7), and keep the
+// one with the lower energy. Rounding all at once would fix the wheel size through the gear
+// ratio, wherever that leaves the drive (measured: gear_rear 1.6 mm out of the car's floor).
+void Session::RoundTeeth() {
+  for (size_t i = 0; i < template_->components.size(); ++i) {
+    if (template_->components[i].kind != ComponentKind::kSpurGear) continue;
+    int g = static_cast<int>(i);
+    const std::string& id = template_->components[g].id;
+    double z = design().parts[g].s[slot::kTeeth];
+    Design before = design();
+    Design best;
+    double best_energy = 1e300, best_teeth = 0;
+    for (double teeth : {std::floor(z), std::ceil(z)}) {
+      if (teeth == best_teeth) continue;
+      solver_->ReleaseScalar(g, slot::kTeeth);
+      solver_->Restore(before);
+      StepReport r = solver_->SetScalar(g, slot::kTeeth, teeth, true);
+      if (!r.is_accepted) continue;
+      StepReport solved = solver_->SolveFully();
+      if (solved.energy < best_energy) best_energy = solved.energy, best = design(), best_teeth = teeth;
+    }
+    solver_->ReleaseScalar(g, slot::kTeeth);
+    solver_->Restore(before);
+    if (best_teeth == 0) {
+      StepReport r;
+      r.message = "no whole number of teeth works for " + id + "; left at " + std::to_string(z);
+      Record("round teeth " + id, r);
+      continue;
+    }
+    StepReport r = solver_->SetScalar(g, slot::kTeeth, best_teeth, true);
+    solver_->Restore(best);
+    r.message = "fixed at " + std::to_string(static_cast<int>(best_teeth)) + " teeth";
+    Record("round teeth " + id, r);
+  }
+  Record("solve", solver_->SolveFully());
 }
 
 ContainmentCheck Session::VerifyContainment() const {

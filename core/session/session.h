@@ -61,6 +61,7 @@ class Session {
  private:
   Session() = default;
   void Record(const std::string& action, const StepReport& r) { log_.push_back({action, r}); }
+  void RoundTeeth();
 
   std::unique_ptr<MechanismTemplate> template_;
   std::unique_ptr<TargetShape> shape_;

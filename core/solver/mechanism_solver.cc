@@ -112,6 +112,13 @@ struct MechanismSolver::Problems {
   std::map<const ConstraintTerm*, std::pair<ceres::ResidualBlockId, ceres::ResidualBlockId>> collision_ids;
   std::vector<ceres::ResidualBlockId> soft_ids;
   std::vector<std::unique_ptr<ceres::CostFunction>> anchors;
+  struct Fixed {
+    int component, slot;
+    double value;
+    std::unique_ptr<ceres::CostFunction> hold;
+    ceres::ResidualBlockId hard_id, full_id;
+  };
+  std::vector<Fixed> fixed;  // scalars the user fixed (integer teeth, ...), held in every solve
 };
 
 MechanismSolver::~MechanismSolver() = default;
@@ -366,7 +373,7 @@ int MechanismSolver::ProjectWithBfgs() {
       for (int k = 0; k < 3; ++k) free.push_back({c, Block::kPosition, k});
     for (int k = 0; k < 3; ++k) free.push_back({c, Block::kAxis, k});
     for (int k = 0; k < kScalarCount; ++k)
-      if (IsScalarFree(comps[i], k)) free.push_back({c, Block::kScalars, k});
+      if (IsScalarFree(comps[i], k) && !IsFixed(c, k)) free.push_back({c, Block::kScalars, k});
   }
   std::vector<const ConstraintTerm*> terms;
   for (const auto& t : hard_) terms.push_back(&t);
@@ -502,6 +509,11 @@ double MechanismSolver::MaxHardResidual(const Design& d, std::vector<std::string
   // broad-phase margin, so they cannot collide; the set is current after every projection.
   for (size_t k = 0; k < collisions_.size(); ++k)
     if (collision_near_[k] || &d != &work_) visit(collisions_[k]);
+  for (const auto& f : problems_->fixed) {
+    double off = std::abs(d.parts[f.component].s[f.slot] - f.value);
+    worst = std::max(worst, off);
+    if (off > options_.hard_tolerance_mm) bad.push_back({off, template_->components[f.component].id + ": fixed parameter"});
+  }
   if (violated) {
     std::sort(bad.rbegin(), bad.rend());
     violated->clear();
@@ -713,7 +725,7 @@ StepReport MechanismSolver::SolveFully() {
   return Finish(r, start);
 }
 
-StepReport MechanismSolver::SetScalar(int component, int slot, double value) {
+StepReport MechanismSolver::SetScalar(int component, int slot, double value, bool keep_fixed) {
   double start = NowSeconds();
   StepReport r;
   if (component < 0 || component >= static_cast<int>(work_.parts.size()) || slot < 0 || slot >= kScalarCount ||
@@ -726,6 +738,7 @@ StepReport MechanismSolver::SetScalar(int component, int slot, double value) {
     r.message = "value outside the parameter's bounds";
     return Finish(r, start);
   }
+  ReleaseScalar(component, slot);
   // Continuation: walk the value there in steps of at most one unit (a tooth, a millimetre),
   // projecting after each, so that a large change follows the manifold instead of jumping.
   work_.parts = valid_.parts;
@@ -745,14 +758,54 @@ StepReport MechanismSolver::SetScalar(int component, int slot, double value) {
     if (MaxHardResidual(work_, nullptr) > options_.hard_tolerance_mm) break;
   }
   double worst = MaxHardResidual(work_, &r.violated);
-  r.is_accepted = worst <= options_.hard_tolerance_mm;
+  r.is_accepted = worst <= options_.hard_tolerance_mm && std::abs(s[slot] - value) <= options_.hard_tolerance_mm;
   if (r.is_accepted) {
     valid_.parts = work_.parts;
-    r.message = "set; the mechanism re-solved around it (now " + std::to_string(work_.parts[component].s[slot]) + ")";
+    r.message = "set; the mechanism re-solved around it";
+    if (keep_fixed) {
+      Problems::Fixed f{component, slot, value, std::make_unique<HoldScalar>(slot, value, 1e4), nullptr, nullptr};
+      f.hard_id = problems_->hard.AddResidualBlock(f.hold.get(), nullptr, s);
+      f.full_id = problems_->full.AddResidualBlock(f.hold.get(), nullptr, s);
+      problems_->fixed.push_back(std::move(f));
+      r.message = "fixed; the mechanism re-solved around it";
+    }
   } else {
     r.message = "rejected: no valid mechanism with that value";
   }
   return Finish(r, start);
+}
+
+void MechanismSolver::Restore(const Design& d) {
+  valid_.parts = d.parts;
+  valid_.user = d.user;
+  work_.parts = d.parts;
+  work_.user = d.user;
+  RebuildSoftTerms();
+  UpdateCollisionSet();
+}
+
+bool MechanismSolver::ReleaseScalar(int component, int slot) {
+  auto& fixed = problems_->fixed;
+  for (auto it = fixed.begin(); it != fixed.end(); ++it) {
+    if (it->component != component || it->slot != slot) continue;
+    problems_->hard.RemoveResidualBlock(it->hard_id);
+    problems_->full.RemoveResidualBlock(it->full_id);
+    fixed.erase(it);
+    return true;
+  }
+  return false;
+}
+
+std::vector<FixedScalar> MechanismSolver::fixed_scalars() const {
+  std::vector<FixedScalar> out;
+  for (const auto& f : problems_->fixed) out.push_back({f.component, f.slot, f.value});
+  return out;
+}
+
+bool MechanismSolver::IsFixed(int component, int slot) const {
+  for (const auto& f : problems_->fixed)
+    if (f.component == component && f.slot == slot) return true;
+  return false;
 }
 
 Status MechanismSolver::RemoveUserConstraint(int component) {

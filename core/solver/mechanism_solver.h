@@ -28,6 +28,11 @@ struct StepReport {
   double milliseconds = 0;
 };
 
+struct FixedScalar {
+  int component, slot;
+  double value;
+};
+
 struct TermValue {
   const ConstraintTerm* term;
   double max_abs_residual;  // hard: violation in mm (or the term's unit); soft: largest excess
@@ -53,8 +58,15 @@ class MechanismSolver {
   StepReport Release(int component);
   // Full solve of Eq. 7 from the current state (after removing a constraint, a set, ...).
   StepReport SolveFully();
-  // Sets one scalar parameter (a radius, a length ...) and re-solves; rejected if infeasible.
-  StepReport SetScalar(int component, int slot, double value);
+  // Sets one scalar parameter (a radius, a length, teeth ...) and re-solves; rejected if
+  // infeasible. With keep_fixed the value is held in every later solve (integer teeth for
+  // printing) until ReleaseScalar.
+  StepReport SetScalar(int component, int slot, double value, bool keep_fixed = false);
+  bool ReleaseScalar(int component, int slot);  // false when it was not fixed
+  // Goes back to a state this solver accepted before (trials that are not kept).
+  void Restore(const Design& valid_state);
+  bool IsFixed(int component, int slot) const;
+  std::vector<FixedScalar> fixed_scalars() const;
   Status RemoveUserConstraint(int component);
   void SetUserPriority(int component, double priority);
 

@@ -30,6 +30,27 @@ TEST(Session, GearTrainInTheGearboxStaysInsideByEmbree) {
   EXPECT_EQ(j["components"].size(), 8u);
 }
 
+TEST(Session, RoundTeethLeavesWholeTeethAndAValidMechanism) {
+  auto s = Session::Open(Source("templates/gear_train.json"), Source("assets/gearbox.obj"), SessionOptions{});
+  ASSERT_TRUE(s.ok()) << s.error().message;
+  Session& session = **s;
+  int gear = session.mechanism().IndexOf("gear_mid");
+  ASSERT_TRUE(session.Apply({Edit::Kind::kSet, gear, {}, true, false, slot::kTeeth, 21.4}).ok());
+  ASSERT_NEAR(session.design().parts[gear].s[slot::kTeeth], 21.4, 1e-6);
+  ASSERT_TRUE(session.Apply({Edit::Kind::kRoundTeeth}).ok());
+  for (size_t i = 0; i < session.mechanism().components.size(); ++i) {
+    if (session.mechanism().components[i].kind != ComponentKind::kSpurGear) continue;
+    double z = session.design().parts[i].s[slot::kTeeth];
+    EXPECT_NEAR(z, std::round(z), 1e-6) << session.mechanism().components[i].id;
+    EXPECT_TRUE(session.solver().IsFixed(static_cast<int>(i), slot::kTeeth));
+  }
+  double worst = 0;
+  for (const auto& v : session.solver().Evaluate())
+    if (v.term->is_hard) worst = std::max(worst, v.max_abs_residual);
+  EXPECT_LE(worst, 1e-6);
+  EXPECT_TRUE(session.VerifyContainment().is_ok);
+}
+
 TEST(Session, ShapeTooSmallGetsAPlainWarning) {
   SessionOptions o;
   o.shape.size_mm = 20;  // the gearbox shrunk to 20 mm cannot hold an 80 mm gear train
