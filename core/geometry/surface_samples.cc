@@ -10,15 +10,12 @@ std::vector<SampleCoefficients> MakeSamples(ComponentKind kind, double initial_l
   std::vector<SampleCoefficients> out;
   const double pi = 3.14159265358979323846;
   if (KindInfo(kind).proxy == ProxyShape::kHalfSpace) return out;
-  bool slender = kind == ComponentKind::kAxle || kind == ComponentKind::kSteering ||
-                 initial_length_mm > 4 * initial_radius_mm;
-  if (slender && (kind == ComponentKind::kAxle || kind == ComponentKind::kSteering)) {
+  if (kind == ComponentKind::kAxle || kind == ComponentKind::kSteering) {
     // A chain of balls along the axis, spaced by at most 1.5 ball radii (and 3 mm), with room to
     // grow: the length may double while solving.
     double spacing = std::min(3.0, 1.5 * std::max(initial_radius_mm, 0.5));
     int n = std::max(3, static_cast<int>(std::ceil(2 * initial_length_mm / spacing)) * density + 1);
-    double reach = kind == ComponentKind::kSteering ? 1.0 : 1.0;
-    for (int i = 0; i < n; ++i) out.push_back({reach * (-1 + 2.0 * i / (n - 1)), 0, 0, 1});
+    for (int i = 0; i < n; ++i) out.push_back({-1 + 2.0 * i / (n - 1), 0, 0, 1});
     return out;
   }
   // Wide parts: rings on both rims and along the side, and discs on both faces.

@@ -33,22 +33,26 @@ const double* BlockPointer(const Design& d, const BlockRef& b) {
   return b.block == Block::kPosition ? p.x : b.block == Block::kAxis ? p.d : p.s;
 }
 
-// Largest |r| of a term at state d, and the residuals when asked.
-double TermMaxAbs(const ConstraintTerm& t, const Design& d) {
+// The residuals of a term's check cost function at state d; empty when it cannot be evaluated.
+std::vector<double> CheckResiduals(const ConstraintTerm& t, const Design& d) {
   std::vector<const double*> params;
   for (const auto& b : t.blocks) params.push_back(BlockPointer(d, b));
   std::vector<double> r(t.check->num_residuals());
-  if (!t.check->Evaluate(params.data(), r.data(), nullptr)) return 1e300;
+  if (!t.check->Evaluate(params.data(), r.data(), nullptr)) return {};
+  return r;
+}
+
+double TermMaxAbs(const ConstraintTerm& t, const Design& d) {
+  std::vector<double> r = CheckResiduals(t, d);
+  if (r.empty() && t.check->num_residuals() > 0) return 1e300;
   double m = 0;
   for (double v : r) m = std::max(m, std::isfinite(v) ? std::abs(v) : 1e300);
   return m;
 }
 
 double TermSquaredNorm(const ConstraintTerm& t, const Design& d) {
-  std::vector<const double*> params;
-  for (const auto& b : t.blocks) params.push_back(BlockPointer(d, b));
-  std::vector<double> r(t.cost->num_residuals());
-  if (!t.cost->Evaluate(params.data(), r.data(), nullptr)) return 1e300;
+  std::vector<double> r = CheckResiduals(t, d);
+  if (r.empty() && t.check->num_residuals() > 0) return 1e300;
   double s = 0;
   for (double v : r) s += v * v;
   return s;
@@ -459,7 +463,7 @@ int MechanismSolver::ProjectWithBfgs() {
   return static_cast<int>(summary.iterations.size());
 }
 
-int MechanismSolver::ProjectWork(double*) {
+int MechanismSolver::ProjectWork() {
   int iterations = 0;
   // Near pairs may change as parts move: re-solve while the broad phase finds new ones.
   for (int round = 0; round < 3; ++round) {

@@ -84,7 +84,7 @@ class MechanismSolver {
 
   void RebuildSoftTerms();
   void UpdateCollisionSet();
-  int ProjectWork(double* seconds_unused = nullptr);  // returns iterations
+  int ProjectWork();  // projection rounds until the near set settles; returns iterations
   int ProjectWithCeres();
   int ProjectWithBfgs();
   int SolveFullWork();
