@@ -154,9 +154,13 @@ Status Session::ApplyAll(const std::vector<Edit>& edits) {
 // one with the lower energy. Rounding all at once would fix the wheel size through the gear
 // ratio, wherever that leaves the drive (measured: gear_rear 1.6 mm out of the car's floor).
 void Session::RoundTeeth() {
-  for (size_t i = 0; i < template_->components.size(); ++i) {
-    if (template_->components[i].kind != ComponentKind::kSpurGear) continue;
-    int g = static_cast<int>(i);
+  // Two passes: a gear that cannot be rounded while others are free may be once they are fixed.
+  std::vector<int> gears;
+  for (size_t i = 0; i < template_->components.size(); ++i)
+    if (template_->components[i].kind == ComponentKind::kSpurGear) gears.push_back(static_cast<int>(i));
+  for (int pass = 0; pass < 2; ++pass)
+  for (int g : gears) {
+    if (solver_->IsFixed(g, slot::kTeeth)) continue;
     const std::string& id = template_->components[g].id;
     double z = design().parts[g].s[slot::kTeeth];
     Design before = design();
@@ -168,8 +172,10 @@ void Session::RoundTeeth() {
       solver_->Restore(before);
       StepReport r = solver_->SetScalar(g, slot::kTeeth, teeth, true);
       if (!r.is_accepted) continue;
+      // Fitting inside the shape comes first, the user's placements second.
       StepReport solved = solver_->SolveFully();
-      if (solved.energy < best_energy) best_energy = solved.energy, best = design(), best_teeth = teeth;
+      double score = solved.energy + 1e6 * solved.containment_energy;
+      if (score < best_energy) best_energy = score, best = design(), best_teeth = teeth;
     }
     solver_->ReleaseScalar(g, slot::kTeeth);
     solver_->Restore(before);

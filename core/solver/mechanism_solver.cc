@@ -81,22 +81,6 @@ class StopWhenFeasible : public ceres::IterationCallback {
   std::function<bool()> is_valid_;
 };
 
-// Holds one scalar at a value: r = w (s[slot] - value).
-class HoldScalar : public ceres::SizedCostFunction<1, kScalarCount> {
- public:
-  HoldScalar(int slot, double value, double weight) : slot_(slot), value_(value), weight_(weight) {}
-  bool Evaluate(double const* const* p, double* r, double** j) const override {
-    r[0] = weight_ * (p[0][slot_] - value_);
-    if (j && j[0])
-      for (int k = 0; k < kScalarCount; ++k) j[0][k] = k == slot_ ? weight_ : 0.0;
-    return true;
-  }
-
- private:
-  int slot_;
-  double value_, weight_;
-};
-
 }  // namespace
 
 struct MechanismSolver::Problems {
@@ -116,13 +100,7 @@ struct MechanismSolver::Problems {
   std::map<const ConstraintTerm*, std::pair<ceres::ResidualBlockId, ceres::ResidualBlockId>> collision_ids;
   std::vector<ceres::ResidualBlockId> soft_ids;
   std::vector<std::unique_ptr<ceres::CostFunction>> anchors;
-  struct Fixed {
-    int component, slot;
-    double value;
-    std::unique_ptr<ceres::CostFunction> hold;
-    ceres::ResidualBlockId hard_id, full_id;
-  };
-  std::vector<Fixed> fixed;  // scalars the user fixed (integer teeth, ...), held in every solve
+  std::vector<FixedScalar> fixed;  // scalars the user fixed (integer teeth, ...), held in every solve
 };
 
 MechanismSolver::~MechanismSolver() = default;
@@ -743,40 +721,53 @@ StepReport MechanismSolver::SetScalar(int component, int slot, double value, boo
     return Finish(r, start);
   }
   ReleaseScalar(component, slot);
-  // Continuation: walk the value there in steps of at most one unit (a tooth, a millimetre),
-  // projecting after each, so that a large change follows the manifold instead of jumping.
+  // Continuation: walk the value there in steps of at most a quarter unit (tooth, millimetre),
+  // projecting after each with the value held exactly (a subset manifold), so that a large change
+  // follows the manifold instead of jumping.
   work_.parts = valid_.parts;
   double from = work_.parts[component].s[slot];
-  int steps = std::max(1, static_cast<int>(std::ceil(std::abs(value - from))));
+  int steps = std::max(1, static_cast<int>(std::ceil(4 * std::abs(value - from))));
   double* s = work_.parts[component].s;
-  ceres::Problem& hard = problems_->hard;
+  HoldScalars(component, slot);
   for (int k = 1; k <= steps; ++k) {
-    double v = from + (value - from) * k / steps;
-    s[slot] = v;
-    // Hold the value with a stiff residual while projecting (Ceres bounds would clip the steps
-    // and crawl, as they did for the template bounds).
-    HoldScalar hold(slot, v, 1e4);
-    auto id = hard.AddResidualBlock(&hold, nullptr, s);
+    s[slot] = from + (value - from) * k / steps;
     r.iterations += ProjectWork();
-    hard.RemoveResidualBlock(id);
     if (MaxHardResidual(work_, nullptr) > options_.hard_tolerance_mm) break;
   }
   double worst = MaxHardResidual(work_, &r.violated);
-  r.is_accepted = worst <= options_.hard_tolerance_mm && std::abs(s[slot] - value) <= options_.hard_tolerance_mm;
+  r.is_accepted = worst <= options_.hard_tolerance_mm && s[slot] == value;
   if (r.is_accepted) {
     valid_.parts = work_.parts;
-    r.message = "set; the mechanism re-solved around it";
-    if (keep_fixed) {
-      Problems::Fixed f{component, slot, value, std::make_unique<HoldScalar>(slot, value, 1e4), nullptr, nullptr};
-      f.hard_id = problems_->hard.AddResidualBlock(f.hold.get(), nullptr, s);
-      f.full_id = problems_->full.AddResidualBlock(f.hold.get(), nullptr, s);
-      problems_->fixed.push_back(std::move(f));
-      r.message = "fixed; the mechanism re-solved around it";
-    }
+    r.message = keep_fixed ? "fixed; the mechanism re-solved around it" : "set; the mechanism re-solved around it";
+    if (keep_fixed) problems_->fixed.push_back({component, slot, value});
   } else {
     r.message = "rejected: no valid mechanism with that value";
   }
+  HoldScalars(component, -1);
   return Finish(r, start);
+}
+
+// Which scalars of a component the solver may move: the template's free ones, less the fixed
+// ones and the one being set (extra_slot, -1 for none). Held exactly through a subset manifold.
+void MechanismSolver::HoldScalars(int component, int extra_slot) {
+  const auto& c = template_->components[component];
+  std::vector<int> constant;
+  for (int k = 0; k < kScalarCount; ++k)
+    if (!IsScalarFree(c, k) || k == extra_slot || IsFixed(component, k)) constant.push_back(k);
+  double* s = work_.parts[component].s;
+  ceres::Manifold* manifold = nullptr;
+  if (!constant.empty() && constant.size() < kScalarCount) {
+    problems_->manifolds.push_back(std::make_unique<ceres::SubsetManifold>(kScalarCount, constant));
+    manifold = problems_->manifolds.back().get();
+  }
+  for (ceres::Problem* p : {&problems_->hard, &problems_->full}) {
+    if (constant.size() == kScalarCount) {
+      p->SetParameterBlockConstant(s);
+    } else {
+      p->SetParameterBlockVariable(s);
+      p->SetManifold(s, manifold);
+    }
+  }
 }
 
 void MechanismSolver::Restore(const Design& d) {
@@ -792,19 +783,14 @@ bool MechanismSolver::ReleaseScalar(int component, int slot) {
   auto& fixed = problems_->fixed;
   for (auto it = fixed.begin(); it != fixed.end(); ++it) {
     if (it->component != component || it->slot != slot) continue;
-    problems_->hard.RemoveResidualBlock(it->hard_id);
-    problems_->full.RemoveResidualBlock(it->full_id);
     fixed.erase(it);
+    HoldScalars(component, -1);
     return true;
   }
   return false;
 }
 
-std::vector<FixedScalar> MechanismSolver::fixed_scalars() const {
-  std::vector<FixedScalar> out;
-  for (const auto& f : problems_->fixed) out.push_back({f.component, f.slot, f.value});
-  return out;
-}
+std::vector<FixedScalar> MechanismSolver::fixed_scalars() const { return problems_->fixed; }
 
 bool MechanismSolver::IsFixed(int component, int slot) const {
   for (const auto& f : problems_->fixed)

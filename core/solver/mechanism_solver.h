@@ -95,6 +95,7 @@ class MechanismSolver {
   double UserEnergy(const Design& d, int skip_component) const;
   void EnergyGradientStep(double step_mm, int pinned, bool with_user);
   void Pin(int component, bool pinned);
+  void HoldScalars(int component, int extra_slot);
   StepReport Finish(StepReport r, double start_seconds);
 
   const MechanismTemplate* template_ = nullptr;

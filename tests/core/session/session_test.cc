@@ -95,7 +95,7 @@ TEST(Session, InitialStateThatCannotBeRepairedIsAnError) {
     text.replace(where, from.size(), to);
   };
   replace_after("\"teeth\": 20", "\"teeth\": 25");
-  replace_after("\"pitch_radius\": [5, 20]", "\"pitch_radius\": [10, 10]");
+  replace_after("\"pitch_radius\": [4, 20]", "\"pitch_radius\": [10, 10]");
   replace_after("\"teeth\": [10, 40]", "\"teeth\": [25, 40]");
   auto t = ParseTemplate(text, "clash.json");
   ASSERT_TRUE(t.ok()) << t.error().message;
