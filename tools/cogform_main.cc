@@ -21,7 +21,8 @@ constexpr int kBadInput = 1, kBadUsage = 2, kInvalidResult = 3;
 const char* kUsage =
     "usage:\n"
     "  cogform retarget --template T --shape MESH [--shape-size MM] [--shape-up x|y|z] [--shape-yaw DEG]\n"
-    "                   [--offset X,Y,Z] [--edits EDITS.json] [--method fast|paper] --out DIR\n"
+    "                   [--offset X,Y,Z] [--design DESIGN.json] [--edits EDITS.json] [--method fast|paper]\n"
+    "                   --out DIR\n"
     "  cogform profile  --template T --shape MESH [shape options] --edits EDITS.json\n"
     "                   [--method fast|paper|both] [--json FILE]\n";
 
@@ -82,6 +83,7 @@ Result<SessionOptions> SessionOptionsFrom(const Args& a) {
     o.has_offset = true;
     o.offset = Eigen::Vector3d(v[0], v[1], v[2]);
   }
+  if (a.values.count("design")) o.design_path = a.values.at("design");
   if (a.values.count("method")) {
     const std::string& m = a.values.at("method");
     if (m == "fast") o.solver.method = ProjectionMethod::kFast;
@@ -111,7 +113,7 @@ void PrintWarnings(const Session& s) {
 }
 
 int Retarget(int argc, char** argv) {
-  Args a = ParseArgs(argc, argv, {"template", "shape", "shape-size", "shape-up", "shape-yaw", "offset", "edits", "out", "method"});
+  Args a = ParseArgs(argc, argv, {"template", "shape", "shape-size", "shape-up", "shape-yaw", "offset", "design", "edits", "out", "method"});
   if (!a.error.empty()) return Fail(kBadUsage, a.error + "\n" + kUsage);
   if (!a.values.count("out")) return Fail(kBadUsage, std::string("--out is required\n") + kUsage);
   auto options = SessionOptionsFrom(a);
@@ -161,7 +163,7 @@ int Retarget(int argc, char** argv) {
 }
 
 int Profile(int argc, char** argv) {
-  Args a = ParseArgs(argc, argv, {"template", "shape", "shape-size", "shape-up", "shape-yaw", "offset", "edits", "method", "json"});
+  Args a = ParseArgs(argc, argv, {"template", "shape", "shape-size", "shape-up", "shape-yaw", "offset", "design", "edits", "method", "json"});
   if (!a.error.empty()) return Fail(kBadUsage, a.error + "\n" + kUsage);
   if (!a.values.count("edits")) return Fail(kBadUsage, std::string("--edits is required\n") + kUsage);
   auto options = SessionOptionsFrom(a);

@@ -46,6 +46,9 @@ json DesignToJson(Session& session) {
   root["shape"] = {{"file", session.shape().source},
                    {"scale", session.shape().scale},
                    {"translation", {session.shape().translation.x(), session.shape().translation.y(), session.shape().translation.z()}},
+                   {"rotation", {{session.shape().rotation(0, 0), session.shape().rotation(0, 1), session.shape().rotation(0, 2)},
+                                 {session.shape().rotation(1, 0), session.shape().rotation(1, 1), session.shape().rotation(1, 2)},
+                                 {session.shape().rotation(2, 0), session.shape().rotation(2, 1), session.shape().rotation(2, 2)}}},
                    {"triangles", session.shape().mesh.triangles.size()}};
   root["fabrication"] = {{"shell_thickness", t.fabrication.shell_thickness}, {"min_gap", t.fabrication.min_gap},
                          {"min_teeth", t.fabrication.min_teeth}, {"gear_module", t.fabrication.gear_module}};

@@ -4,6 +4,7 @@
 
 #include "constraints/expand_template.h"
 #include "geometry/surface_samples.h"
+#include "io/json_util.h"
 #include "io/template_json.h"
 
 namespace cogform {
@@ -26,6 +27,29 @@ std::string Mm(double v) {
   char buf[32];
   std::snprintf(buf, sizeof buf, "%.0f", v);
   return buf;
+}
+
+// A design's coordinates are in the frame of the shape as it was placed: refuse to continue it
+// in a shape placed differently (another --shape-size, --shape-up or mesh).
+Status SameShapePlacement(const std::string& design_path, const TargetShape& shape) {
+  auto j = ReadJsonFile(design_path);
+  if (!j) return j.error();
+  const auto& recorded = (*j).value("shape", nlohmann::json::object());
+  if (!recorded.contains("scale") || !recorded.contains("translation")) return Ok{};
+  double scale = recorded["scale"].get<double>();
+  Eigen::Vector3d t(recorded["translation"][0].get<double>(), recorded["translation"][1].get<double>(),
+                    recorded["translation"][2].get<double>());
+  bool rotation_differs = false;
+  if (recorded.contains("rotation"))
+    for (int r = 0; r < 3; ++r)
+      for (int c = 0; c < 3; ++c)
+        rotation_differs |= std::abs(recorded["rotation"][r][c].get<double>() - shape.rotation(r, c)) > 1e-9;
+  if (std::abs(scale - shape.scale) > 1e-9 * std::max(1.0, scale) || (t - shape.translation).norm() > 1e-6 ||
+      rotation_differs)
+    return MakeError(design_path + ": the design was made with the shape placed differently (scale " +
+                     std::to_string(scale) + ", now " + std::to_string(shape.scale) +
+                     "): use the same mesh and --shape-size / --shape-up / --shape-yaw");
+  return Ok{};
 }
 
 }  // namespace
@@ -74,9 +98,24 @@ Result<std::unique_ptr<Session>> Session::Open(MechanismTemplate t, const std::s
   }
 
   Design design = Design::FromTemplate(mech);
+  std::vector<FixedScalar> fixed;
+  if (!options.design_path.empty()) {
+    auto loaded = LoadDesign(options.design_path, mech);
+    if (!loaded) return loaded.error();
+    auto same = SameShapePlacement(options.design_path, *s->shape_);
+    if (!same) return same.error();
+    design = loaded->design;
+    fixed = loaded->fixed;
+  }
   auto solver = MechanismSolver::Create(mech, design, s->shape_->grid.get(), options.solver);
   if (!solver) return solver.error();
   s->solver_ = std::move(*solver);
+  for (const auto& f : fixed) {
+    StepReport r = s->solver_->SetScalar(f.component, f.slot, f.value, true);
+    if (!r.is_accepted)
+      return MakeError(options.design_path + ": fixed parameter of '" + mech.components[f.component].id +
+                       "' cannot be held: " + r.message);
+  }
   // The template's own state must satisfy the hard constraints; repair it by projection if not.
   double before = 0;
   for (const auto& v : s->solver_->Evaluate())

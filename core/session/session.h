@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "geometry/target_shape.h"
+#include "io/design_reader.h"
 #include "io/edit_script.h"
 #include "model/design.h"
 #include "solver/mechanism_solver.h"
@@ -30,6 +31,7 @@ struct SessionOptions {
   SolverOptions solver;
   bool has_offset = false;
   Eigen::Vector3d offset = Eigen::Vector3d::Zero();  // moves the placed mechanism (mm)
+  std::string design_path;  // continue from a design.json written before (same shape options)
 };
 
 class Session {

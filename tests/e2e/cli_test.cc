@@ -79,6 +79,23 @@ TEST(Cli, RetargetsDrivetrainIntoTheSportsCar) {
     }
 }
 
+TEST(Cli, ContinuesFromItsOwnDesignAndRefusesAnotherPlacement) {
+  std::string first = Temp("gear_first"), second = Temp("gear_second");
+  std::string base = "retarget --template " + Source("templates/gear_train.json") + " --shape " + Source("assets/gearbox.obj");
+  CliRun a = Cli(base + " --edits " + Source("templates/edits/gear_train_gearbox.json") + " --out " + first);
+  ASSERT_EQ(a.code, 0) << a.output;
+  CliRun b = Cli(base + " --design " + first + "/design.json --out " + second);
+  ASSERT_EQ(b.code, 0) << b.output;
+  nlohmann::json d1 = ReadDesign(first), d2 = ReadDesign(second);
+  EXPECT_EQ(d2["user_constraints"].size(), d1["user_constraints"].size());
+  for (size_t i = 0; i < d1["components"].size(); ++i)
+    for (int k = 0; k < 3; ++k)
+      EXPECT_NEAR(d2["components"][i]["position"][k].get<double>(), d1["components"][i]["position"][k].get<double>(), 0.05);
+  CliRun c = Cli(base + " --shape-size 100 --design " + first + "/design.json --out " + second);
+  EXPECT_EQ(c.code, 1);
+  EXPECT_NE(c.output.find("placed differently"), std::string::npos) << c.output;
+}
+
 TEST(Cli, ProfileComparesBothMethodsOnTheSameSteps) {
   std::string json = Temp("profile.json");
   CliRun r = Cli("profile --template " + Source("templates/gear_train.json") + " --shape " + Source("assets/gearbox.obj") +

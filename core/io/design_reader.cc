@@ -1,0 +1,104 @@
+#include "io/design_reader.h"
+
+#include <cmath>
+#include <fstream>
+#include <sstream>
+
+#include "io/json_util.h"
+
+namespace cogform {
+
+using nlohmann::json;
+
+Result<LoadedDesign> ParseDesign(const std::string& text, const std::string& source, const MechanismTemplate& t) {
+  auto parsed = ParseJsonText(text, source);
+  if (!parsed) return parsed.error();
+  JsonReader r(source);
+  const json& root = *parsed;
+  if (!root.is_object() || !root.contains("components") || !root["components"].is_array())
+    return r.Fail("$", "a design has an array \"components\"");
+  LoadedDesign out;
+  out.design = Design::FromTemplate(t);
+  std::vector<char> seen(t.components.size(), 0);
+  const json& comps = root["components"];
+  for (size_t i = 0; i < comps.size(); ++i) {
+    std::string path = "components[" + std::to_string(i) + "]";
+    const json& c = comps[i];
+    if (!c.is_object()) return r.Fail(path, "a component must be an object");
+    auto id = r.String(c.value("id", json()), path + ".id");
+    if (!id) return id.error();
+    int k = t.IndexOf(*id);
+    if (k < 0) return r.Fail(path + ".id", "the template " + t.name + " has no component '" + *id + "'");
+    if (seen[k]) return r.Fail(path + ".id", "component '" + *id + "' appears twice");
+    seen[k] = 1;
+    const auto& info = KindInfo(t.components[k].kind);
+    auto type = r.String(c.value("type", json()), path + ".type");
+    if (!type) return type.error();
+    if (*type != info.name)
+      return r.Fail(path + ".type", "'" + *id + "' is a " + info.name + " in the template, not a " + *type);
+    auto x = r.Vector3(c.value("position", json()), path + ".position");
+    if (!x) return x.error();
+    auto d = r.Vector3(c.value("axis", json()), path + ".axis");
+    if (!d) return d.error();
+    if (d->norm() < 1e-9) return r.Fail(path + ".axis", "the axis is the zero vector");
+    // Written axes are unit already; renormalising them would change their last bits.
+    Eigen::Vector3d axis = std::abs(d->norm() - 1) > 1e-12 ? d->normalized() : *d;
+    ComponentState& s = out.design.parts[k];
+    for (int a = 0; a < 3; ++a) s.x[a] = (*x)[a], s.d[a] = axis[a];
+    const json& params = c.value("parameters", json::object());
+    for (size_t p = 0; p < info.scalars.size(); ++p) {
+      auto v = r.Number(params.value(info.scalars[p], json()), path + ".parameters." + info.scalars[p]);
+      if (!v) return v.error();
+      s.s[p] = *v;
+    }
+  }
+  for (size_t k = 0; k < seen.size(); ++k)
+    if (!seen[k]) return r.Fail("components", "component '" + t.components[k].id + "' of the template is missing");
+
+  const json& user = root.value("user_constraints", json::array());
+  for (size_t i = 0; i < user.size(); ++i) {
+    std::string path = "user_constraints[" + std::to_string(i) + "]";
+    auto id = r.String(user[i].value("component", json()), path + ".component");
+    if (!id) return id.error();
+    UserConstraint u;
+    u.component = t.IndexOf(*id);
+    if (u.component < 0) return r.Fail(path + ".component", "no component '" + *id + "'");
+    auto target = r.Vector3(user[i].value("target", json()), path + ".target");
+    if (!target) return target.error();
+    u.target = *target;
+    auto priority = r.Number(user[i].value("priority", json(1.0)), path + ".priority");
+    if (!priority) return priority.error();
+    if (*priority <= 0) return r.Fail(path + ".priority", "must be positive");
+    u.priority = *priority;
+    out.design.user.push_back(u);
+  }
+  const json& fixed = root.value("fixed_parameters", json::array());
+  for (size_t i = 0; i < fixed.size(); ++i) {
+    std::string path = "fixed_parameters[" + std::to_string(i) + "]";
+    auto id = r.String(fixed[i].value("component", json()), path + ".component");
+    if (!id) return id.error();
+    int k = t.IndexOf(*id);
+    if (k < 0) return r.Fail(path + ".component", "no component '" + *id + "'");
+    auto name = r.String(fixed[i].value("param", json()), path + ".param");
+    if (!name) return name.error();
+    int slot = -1;
+    const auto& info = KindInfo(t.components[k].kind);
+    for (size_t p = 0; p < info.scalars.size(); ++p)
+      if (*name == info.scalars[p]) slot = static_cast<int>(p);
+    if (slot < 0) return r.Fail(path + ".param", std::string("a ") + info.name + " has no parameter '" + *name + "'");
+    auto v = r.Number(fixed[i].value("value", json()), path + ".value");
+    if (!v) return v.error();
+    out.fixed.push_back({k, slot, *v});
+  }
+  return out;
+}
+
+Result<LoadedDesign> LoadDesign(const std::string& path, const MechanismTemplate& t) {
+  std::ifstream in(path);
+  if (!in) return MakeError(path + ": cannot open the design");
+  std::stringstream ss;
+  ss << in.rdbuf();
+  return ParseDesign(ss.str(), path, t);
+}
+
+}  // namespace cogform

@@ -1,0 +1,22 @@
+// Reading a design.json back (written by DesignToJson) into a Design for its template, so that a
+// retargeting can be continued where it stopped.
+#pragma once
+
+#include <string>
+
+#include "model/design.h"
+#include "solver/mechanism_solver.h"
+#include "util/result.h"
+
+namespace cogform {
+
+struct LoadedDesign {
+  Design design;
+  std::vector<FixedScalar> fixed;  // "fixed_parameters"
+};
+
+// Every component of the template must appear once, with its type; errors name the JSON path.
+Result<LoadedDesign> ParseDesign(const std::string& json_text, const std::string& source, const MechanismTemplate& t);
+Result<LoadedDesign> LoadDesign(const std::string& path, const MechanismTemplate& t);
+
+}  // namespace cogform
