@@ -72,6 +72,25 @@ Result<LoadedDesign> ParseDesign(const std::string& text, const std::string& sou
     u.priority = *priority;
     out.design.user.push_back(u);
   }
+  const json& shape = root.value("shape", json::object());
+  if (shape.contains("scale") && shape.contains("translation")) {
+    auto scale = r.Number(shape["scale"], "shape.scale");
+    if (!scale) return scale.error();
+    auto t = r.Vector3(shape["translation"], "shape.translation");
+    if (!t) return t.error();
+    out.has_placement = true;
+    out.scale = *scale;
+    out.translation = *t;
+    if (shape.contains("rotation")) {
+      const json& rot = shape["rotation"];
+      if (!rot.is_array() || rot.size() != 3) return r.Fail("shape.rotation", "expected 3 rows of 3 numbers");
+      for (int row = 0; row < 3; ++row) {
+        auto v = r.Vector3(rot[row], "shape.rotation[" + std::to_string(row) + "]");
+        if (!v) return v.error();
+        out.rotation.row(row) = v->transpose();
+      }
+    }
+  }
   const json& fixed = root.value("fixed_parameters", json::array());
   for (size_t i = 0; i < fixed.size(); ++i) {
     std::string path = "fixed_parameters[" + std::to_string(i) + "]";

@@ -13,6 +13,11 @@ namespace cogform {
 struct LoadedDesign {
   Design design;
   std::vector<FixedScalar> fixed;  // "fixed_parameters"
+  // How the shape was placed when the design was written ("shape"); coordinates are in that frame.
+  bool has_placement = false;
+  double scale = 1;
+  Eigen::Vector3d translation = Eigen::Vector3d::Zero();
+  Eigen::Matrix3d rotation = Eigen::Matrix3d::Identity();
 };
 
 // Every component of the template must appear once, with its type; errors name the JSON path.

@@ -4,7 +4,6 @@
 
 #include "constraints/expand_template.h"
 #include "geometry/surface_samples.h"
-#include "io/json_util.h"
 #include "io/template_json.h"
 
 namespace cogform {
@@ -31,23 +30,14 @@ std::string Mm(double v) {
 
 // A design's coordinates are in the frame of the shape as it was placed: refuse to continue it
 // in a shape placed differently (another --shape-size, --shape-up or mesh).
-Status SameShapePlacement(const std::string& design_path, const TargetShape& shape) {
-  auto j = ReadJsonFile(design_path);
-  if (!j) return j.error();
-  const auto& recorded = (*j).value("shape", nlohmann::json::object());
-  if (!recorded.contains("scale") || !recorded.contains("translation")) return Ok{};
-  double scale = recorded["scale"].get<double>();
-  Eigen::Vector3d t(recorded["translation"][0].get<double>(), recorded["translation"][1].get<double>(),
-                    recorded["translation"][2].get<double>());
-  bool rotation_differs = false;
-  if (recorded.contains("rotation"))
-    for (int r = 0; r < 3; ++r)
-      for (int c = 0; c < 3; ++c)
-        rotation_differs |= std::abs(recorded["rotation"][r][c].get<double>() - shape.rotation(r, c)) > 1e-9;
-  if (std::abs(scale - shape.scale) > 1e-9 * std::max(1.0, scale) || (t - shape.translation).norm() > 1e-6 ||
-      rotation_differs)
+Status SameShapePlacement(const std::string& design_path, const LoadedDesign& d, const TargetShape& shape) {
+  if (!d.has_placement) return Ok{};
+  bool differs = std::abs(d.scale - shape.scale) > 1e-9 * std::max(1.0, d.scale) ||
+                 (d.translation - shape.translation).norm() > 1e-6 ||
+                 (d.rotation - shape.rotation).cwiseAbs().maxCoeff() > 1e-9;
+  if (differs)
     return MakeError(design_path + ": the design was made with the shape placed differently (scale " +
-                     std::to_string(scale) + ", now " + std::to_string(shape.scale) +
+                     std::to_string(d.scale) + ", now " + std::to_string(shape.scale) +
                      "): use the same mesh and --shape-size / --shape-up / --shape-yaw");
   return Ok{};
 }
@@ -102,7 +92,7 @@ Result<std::unique_ptr<Session>> Session::Open(MechanismTemplate t, const std::s
   if (!options.design_path.empty()) {
     auto loaded = LoadDesign(options.design_path, mech);
     if (!loaded) return loaded.error();
-    auto same = SameShapePlacement(options.design_path, *s->shape_);
+    auto same = SameShapePlacement(options.design_path, *loaded, *s->shape_);
     if (!same) return same.error();
     design = loaded->design;
     fixed = loaded->fixed;
