@@ -17,6 +17,7 @@
 #include "constraints/parallel_axes.h"
 #include "constraints/perpendicular_axes.h"
 #include "constraints/point_on_axis.h"
+#include "constraints/point_on_line.h"
 #include "constraints/scalar_at_least.h"
 #include "constraints/scalar_within_bounds.h"
 #include "constraints/user_placement.h"
@@ -185,7 +186,12 @@ Result<std::vector<ConstraintTerm>> ExpandHardConstraints(const MechanismTemplat
       // Flush with an end already places the part within the axle; a span hinge on top would
       // sit exactly at its bound.
       bool flush = c.at == "end+" || c.at == "end-";
-      on_axis(0, slot::kLength, flush ? -1e6 : 1, flush ? "on the axle's line" : "on the axle, within its length");
+      if (flush)
+        out.push_back(Term(name + ": on the axle's line", "point_on_line", mech, {c.b, c.a},
+                           PointOnLine::Create(0, slot::kLength), {X(c.b), D(c.b), X(c.a), D(c.a), S(c.a)},
+                           c.json_path));
+      else
+        on_axis(0, slot::kLength, 1, "on the axle, within its length");
       if (flush)
         out.push_back(Term(name + ": flush with the axle's " + c.at, "at_axle_end", mech, {c.b, c.a},
                            AtAxleEnd::Create(c.at == "end+" ? 1 : -1), {X(c.b), D(c.b), S(c.b), X(c.a), S(c.a)}, c.json_path));
@@ -219,10 +225,9 @@ Result<std::vector<ConstraintTerm>> ExpandHardConstraints(const MechanismTemplat
       case FunctionalType::kCoaxial:
         out.push_back(Term("coaxial " + ids[0] + " / " + ids[1] + ": parallel", "parallel_axes", func, f.parts,
                            ParallelAxes::Create(), {D(f.parts[0]), D(f.parts[1])}, f.json_path));
-        out.push_back(Term("coaxial " + ids[0] + " / " + ids[1] + ": on one line", "point_on_axis", func, f.parts,
-                           PointOnAxis::Create(0, slot::kLength, -1e6),  // no span limit
-                           {X(f.parts[0]), D(f.parts[0]), S(f.parts[0]), X(f.parts[1]), D(f.parts[1]), S(f.parts[1])},
-                           f.json_path));
+        out.push_back(Term("coaxial " + ids[0] + " / " + ids[1] + ": on one line", "point_on_line", func, f.parts,
+                           PointOnLine::Create(0, slot::kLength),
+                           {X(f.parts[0]), D(f.parts[0]), X(f.parts[1]), D(f.parts[1]), S(f.parts[1])}, f.json_path));
         break;
       case FunctionalType::kMidplane:
         out.push_back(Term(ids[0] + " centred between " + ids[1] + " and " + ids[2], "midplane_symmetry", func,
