@@ -9,6 +9,7 @@ add_library(cogform_core STATIC
   geometry/surface_samples.cc
   geometry/target_shape.cc
   io/design_json.cc
+  io/component_ref.cc
   io/design_reader.cc
   io/edit_script.cc
   io/json_util.cc

@@ -169,12 +169,11 @@ int Profile(int argc, char** argv) {
   auto options = SessionOptionsFrom(a);
   if (!options) return Fail(kBadUsage, options.error().message);
   std::string method = a.values.count("method") ? a.values.at("method") : "fast";
-  std::vector<Edit> edit_list;
-  auto session = OpenSession(a, *options, &edit_list);
+  std::vector<Edit> edits;
+  auto session = OpenSession(a, *options, &edits);
   if (!session) return Fail(kBadInput, session.error().message);
   Session& s = **session;
   PrintWarnings(s);
-  const std::vector<Edit>* edits = &edit_list;
   std::vector<ProjectionMethod> methods;
   if (method == "both" || method == "fast") methods.push_back(ProjectionMethod::kFast);
   if (method == "both" || method == "paper") methods.push_back(ProjectionMethod::kPaper);
@@ -185,7 +184,7 @@ int Profile(int argc, char** argv) {
     auto reset = s.Reset(start);
     if (!reset) return Fail(kBadInput, reset.error().message);
     s.solver().set_method(m);
-    auto applied = s.ApplyAll(*edits);
+    auto applied = s.ApplyAll(edits);
     if (!applied) return Fail(kBadInput, applied.error().message);
     nlohmann::json drag = StepStatistics(s.log(), "drag");
     nlohmann::json rel = StepStatistics(s.log(), "release");

@@ -1,10 +1,8 @@
 #include "io/design_reader.h"
 
 #include <cmath>
-#include <fstream>
-#include <sstream>
 
-#include "io/json_util.h"
+#include "io/component_ref.h"
 
 namespace cogform {
 
@@ -25,17 +23,17 @@ Result<LoadedDesign> ParseDesign(const std::string& text, const std::string& sou
     std::string path = "components[" + std::to_string(i) + "]";
     const json& c = comps[i];
     if (!c.is_object()) return r.Fail(path, "a component must be an object");
-    auto id = r.String(c.value("id", json()), path + ".id");
-    if (!id) return id.error();
-    int k = t.IndexOf(*id);
-    if (k < 0) return r.Fail(path + ".id", "the template " + t.name + " has no component '" + *id + "'");
-    if (seen[k]) return r.Fail(path + ".id", "component '" + *id + "' appears twice");
+    auto ref = ReadComponentRef(r, t, c.value("id", json()), path + ".id");
+    if (!ref) return ref.error();
+    int k = *ref;
+    const std::string& id = t.components[k].id;
+    if (seen[k]) return r.Fail(path + ".id", "component '" + id + "' appears twice");
     seen[k] = 1;
     const auto& info = KindInfo(t.components[k].kind);
     auto type = r.String(c.value("type", json()), path + ".type");
     if (!type) return type.error();
     if (*type != info.name)
-      return r.Fail(path + ".type", "'" + *id + "' is a " + info.name + " in the template, not a " + *type);
+      return r.Fail(path + ".type", "'" + id + "' is a " + info.name + " in the template, not a " + *type);
     auto x = r.Vector3(c.value("position", json()), path + ".position");
     if (!x) return x.error();
     auto d = r.Vector3(c.value("axis", json()), path + ".axis");
@@ -58,11 +56,10 @@ Result<LoadedDesign> ParseDesign(const std::string& text, const std::string& sou
   const json& user = root.value("user_constraints", json::array());
   for (size_t i = 0; i < user.size(); ++i) {
     std::string path = "user_constraints[" + std::to_string(i) + "]";
-    auto id = r.String(user[i].value("component", json()), path + ".component");
-    if (!id) return id.error();
+    auto component = ReadComponentRef(r, t, user[i].value("component", json()), path + ".component");
+    if (!component) return component.error();
     UserConstraint u;
-    u.component = t.IndexOf(*id);
-    if (u.component < 0) return r.Fail(path + ".component", "no component '" + *id + "'");
+    u.component = *component;
     auto target = r.Vector3(user[i].value("target", json()), path + ".target");
     if (!target) return target.error();
     u.target = *target;
@@ -94,30 +91,21 @@ Result<LoadedDesign> ParseDesign(const std::string& text, const std::string& sou
   const json& fixed = root.value("fixed_parameters", json::array());
   for (size_t i = 0; i < fixed.size(); ++i) {
     std::string path = "fixed_parameters[" + std::to_string(i) + "]";
-    auto id = r.String(fixed[i].value("component", json()), path + ".component");
-    if (!id) return id.error();
-    int k = t.IndexOf(*id);
-    if (k < 0) return r.Fail(path + ".component", "no component '" + *id + "'");
-    auto name = r.String(fixed[i].value("param", json()), path + ".param");
-    if (!name) return name.error();
-    int slot = -1;
-    const auto& info = KindInfo(t.components[k].kind);
-    for (size_t p = 0; p < info.scalars.size(); ++p)
-      if (*name == info.scalars[p]) slot = static_cast<int>(p);
-    if (slot < 0) return r.Fail(path + ".param", std::string("a ") + info.name + " has no parameter '" + *name + "'");
+    auto k = ReadComponentRef(r, t, fixed[i].value("component", json()), path + ".component");
+    if (!k) return k.error();
+    auto slot = ReadScalarSlot(r, t.components[*k].kind, fixed[i].value("param", json()), path + ".param");
+    if (!slot) return slot.error();
     auto v = r.Number(fixed[i].value("value", json()), path + ".value");
     if (!v) return v.error();
-    out.fixed.push_back({k, slot, *v});
+    out.fixed.push_back({*k, *slot, *v});
   }
   return out;
 }
 
 Result<LoadedDesign> LoadDesign(const std::string& path, const MechanismTemplate& t) {
-  std::ifstream in(path);
-  if (!in) return MakeError(path + ": cannot open the design");
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return ParseDesign(ss.str(), path, t);
+  auto text = ReadTextFile(path, "the design");
+  if (!text) return text.error();
+  return ParseDesign(*text, path, t);
 }
 
 }  // namespace cogform

@@ -1,9 +1,7 @@
 #include "io/edit_script.h"
 
-#include <fstream>
-#include <sstream>
 
-#include "io/json_util.h"
+#include "io/component_ref.h"
 
 namespace cogform {
 
@@ -19,13 +17,7 @@ Result<std::vector<Edit>> ParseEditScript(const std::string& text, const std::st
     return r.Fail("$", "an edit script is an object with an array \"edits\"");
   std::vector<Edit> edits;
   const json& list = root["edits"];
-  auto component = [&](const json& j, const std::string& path) -> Result<int> {
-    auto id = r.String(j, path);
-    if (!id) return id.error();
-    int i = t.IndexOf(*id);
-    if (i < 0) return r.Fail(path, "the template has no component '" + *id + "'");
-    return i;
-  };
+  auto component = [&](const json& j, const std::string& path) { return ReadComponentRef(r, t, j, path); };
   for (size_t i = 0; i < list.size(); ++i) {
     std::string path = "edits[" + std::to_string(i) + "]";
     const json& e = list[i];
@@ -76,12 +68,9 @@ Result<std::vector<Edit>> ParseEditScript(const std::string& text, const std::st
       auto c = component(s.value("component", json()), path + ".set.component");
       if (!c) return c.error();
       edit.component = *c;
-      auto name = r.String(s.value("param", json()), path + ".set.param");
-      if (!name) return name.error();
-      const auto& info = KindInfo(t.components[*c].kind);
-      for (size_t k = 0; k < info.scalars.size(); ++k)
-        if (*name == info.scalars[k]) edit.slot = static_cast<int>(k);
-      if (edit.slot < 0) return r.Fail(path + ".set.param", std::string("a ") + info.name + " has no parameter '" + *name + "'");
+      auto slot = ReadScalarSlot(r, t.components[*c].kind, s.value("param", json()), path + ".set.param");
+      if (!slot) return slot.error();
+      edit.slot = *slot;
       auto v = r.Number(s.value("value", json()), path + ".set.value");
       if (!v) return v.error();
       edit.value = *v;
@@ -112,11 +101,9 @@ Result<std::vector<Edit>> ParseEditScript(const std::string& text, const std::st
 }
 
 Result<std::vector<Edit>> LoadEditScript(const std::string& path, const MechanismTemplate& t) {
-  std::ifstream in(path);
-  if (!in) return MakeError(path + ": cannot open the edit script");
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return ParseEditScript(ss.str(), path, t);
+  auto text = ReadTextFile(path, "the edit script");
+  if (!text) return text.error();
+  return ParseEditScript(*text, path, t);
 }
 
 }  // namespace cogform

@@ -30,12 +30,18 @@ Result<nlohmann::json> ParseJsonText(const std::string& text, const std::string&
   }
 }
 
-Result<nlohmann::json> ReadJsonFile(const std::string& path) {
-  std::ifstream in(path);
-  if (!in) return MakeError(path + ": cannot open the file");
+Result<std::string> ReadTextFile(const std::string& path, const std::string& what) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) return MakeError(path + ": cannot open " + what);
   std::stringstream ss;
   ss << in.rdbuf();
-  return ParseJsonText(ss.str(), path);
+  return ss.str();
+}
+
+Result<nlohmann::json> ReadJsonFile(const std::string& path) {
+  auto text = ReadTextFile(path);
+  if (!text) return text.error();
+  return ParseJsonText(*text, path);
 }
 
 Result<double> JsonReader::Number(const nlohmann::json& j, const std::string& path) const {

@@ -9,6 +9,9 @@
 
 namespace cogform {
 
+// The whole file as bytes; what names it in the error ("the template", "the edit script", ...).
+Result<std::string> ReadTextFile(const std::string& path, const std::string& what = "the file");
+
 // Parses text; a syntax error names file:line:column.
 Result<nlohmann::json> ParseJsonText(const std::string& text, const std::string& source);
 Result<nlohmann::json> ReadJsonFile(const std::string& path);

@@ -1,5 +1,7 @@
 #include "io/mesh_io.h"
 
+#include "io/json_util.h"
+
 #include <algorithm>
 #include <cctype>
 #include <cmath>
@@ -327,9 +329,9 @@ Result<Mesh> ReadPly(const std::string& path, const std::string& bytes) {
 }  // namespace
 
 Result<Mesh> ReadMesh(const std::string& path) {
-  std::ifstream file(path, std::ios::binary);
-  if (!file) return MakeError(path + ": cannot open the file");
-  std::string bytes((std::istreambuf_iterator<char>(file)), std::istreambuf_iterator<char>());
+  auto read = ReadTextFile(path);
+  if (!read) return read.error();
+  const std::string& bytes = *read;
   std::string ext = Extension(path);
   Result<Mesh> mesh = MakeError(path + ": unknown mesh format '." + ext + "' (use .obj, .stl, .ply or .off)");
   if (ext == "obj") {

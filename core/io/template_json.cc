@@ -1,8 +1,6 @@
 #include "io/template_json.h"
 
-#include <fstream>
 #include <set>
-#include <sstream>
 
 #include "io/json_util.h"
 #include "model/connection_rules.h"
@@ -60,9 +58,7 @@ Result<ComponentSpec> ParseComponent(const JsonReader& r, const json& j, const s
     if (!b.is_object()) return r.Fail(path + ".bounds", "expected an object of [lo, hi] pairs");
     for (auto it = b.begin(); it != b.end(); ++it) {
       std::string bp = path + ".bounds." + it.key();
-      int s = -1;
-      for (size_t k = 0; k < info.scalars.size(); ++k)
-        if (it.key() == info.scalars[k]) s = static_cast<int>(k);
+      int s = ScalarSlot(c.kind, it.key());
       if (s < 0) return r.Fail(bp, "a " + type + " has no parameter '" + it.key() + "'");
       if (!it->is_array() || it->size() != 2) return r.Fail(bp, "expected [lo, hi]");
       double lo, hi;
@@ -224,11 +220,9 @@ Result<MechanismTemplate> ParseTemplate(const std::string& text, const std::stri
 }
 
 Result<MechanismTemplate> LoadTemplate(const std::string& path) {
-  std::ifstream in(path);
-  if (!in) return MakeError(path + ": cannot open the template");
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return ParseTemplate(ss.str(), path);
+  auto text = ReadTextFile(path, "the template");
+  if (!text) return text.error();
+  return ParseTemplate(*text, path);
 }
 
 }  // namespace cogform

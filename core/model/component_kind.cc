@@ -28,6 +28,13 @@ std::optional<ComponentKind> KindFromName(const std::string& name) {
   return std::nullopt;
 }
 
+int ScalarSlot(ComponentKind kind, const std::string& name) {
+  const auto& scalars = KindInfo(kind).scalars;
+  for (size_t k = 0; k < scalars.size(); ++k)
+    if (name == scalars[k]) return static_cast<int>(k);
+  return -1;
+}
+
 bool IsReservedKindName(const std::string& name) {
   static const char* reserved[] = {"bevel_gear", "elliptic_gear", "propeller", "driving_disk", "bar",
                                    "pin",        "rod",           "handle",    "split_board"};

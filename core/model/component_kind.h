@@ -31,6 +31,8 @@ std::optional<ComponentKind> KindFromName(const std::string& name);
 // Types of the format (templates/FORMAT.md) that this build does not implement yet.
 bool IsReservedKindName(const std::string& name);
 const std::vector<ComponentKindInfo>& AllKinds();
+// The slot of a kind's scalar by name ("teeth" -> 2 for a spur gear), -1 when it has none.
+int ScalarSlot(ComponentKind kind, const std::string& name);
 
 // Scalar slots by meaning, shared by the constraint functors.
 namespace slot {
