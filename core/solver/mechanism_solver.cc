@@ -449,7 +449,8 @@ int MechanismSolver::ProjectWork() {
     int before = active_collision_pairs();
     iterations += options_.method == ProjectionMethod::kFast ? ProjectWithCeres() : ProjectWithBfgs();
     UpdateCollisionSet();
-    if (active_collision_pairs() <= before && MaxHardResidual(work_, nullptr) <= options_.hard_tolerance_mm) break;
+    last_projection_worst_ = MaxHardResidual(work_, nullptr);
+    if (active_collision_pairs() <= before && last_projection_worst_ <= options_.hard_tolerance_mm) break;
   }
   return iterations;
 }
@@ -626,8 +627,7 @@ StepReport MechanismSolver::Drag(int component, const Eigen::Vector3d& target) {
     work_.SetPosition(component, target);
     EnergyGradientStep(step, component, false);
     r.iterations += ProjectWork();
-    double worst = MaxHardResidual(work_, &violated);
-    if (worst <= options_.hard_tolerance_mm) {
+    if (last_projection_worst_ <= options_.hard_tolerance_mm) {
       double e = ContainmentEnergy(work_);
       if (e < best_energy) {
         best_energy = e;
@@ -635,6 +635,8 @@ StepReport MechanismSolver::Drag(int component, const Eigen::Vector3d& target) {
         found = true;
       }
       if (e <= 1e-12 || e <= before) break;
+    } else {
+      MaxHardResidual(work_, &violated);  // names them, for the report if no attempt succeeds
     }
     if (step / 2 < options_.min_step_mm) break;
     step /= 2;
@@ -732,7 +734,7 @@ StepReport MechanismSolver::SetScalar(int component, int slot, double value, boo
   for (int k = 1; k <= steps; ++k) {
     s[slot] = from + (value - from) * k / steps;
     r.iterations += ProjectWork();
-    if (MaxHardResidual(work_, nullptr) > options_.hard_tolerance_mm) break;
+    if (last_projection_worst_ > options_.hard_tolerance_mm) break;
   }
   double worst = MaxHardResidual(work_, &r.violated);
   r.is_accepted = worst <= options_.hard_tolerance_mm && s[slot] == value;

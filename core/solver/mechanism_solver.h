@@ -112,6 +112,7 @@ class MechanismSolver {
   std::vector<char> collision_near_;               // bounding spheres within reach
   std::vector<std::vector<int>> collision_samples_;  // samples with residuals, per pair
   int pinned_ = -1;
+  double last_projection_worst_ = 0;  // max hard residual at work_ after the last ProjectWork
   std::unique_ptr<Problems> problems_;
 };
 
