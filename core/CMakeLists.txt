@@ -2,10 +2,12 @@
 add_library(cogform_core STATIC
   constraints/constraint_term.cc
   constraints/expand_template.cc
+  geometry/component_mesh.cc
   geometry/exact_shape.cc
   geometry/mesh.cc
   geometry/mesh_check.cc
   geometry/sdf_grid.cc
+  geometry/shape_edit.cc
   geometry/surface_samples.cc
   geometry/target_shape.cc
   io/design_json.cc
@@ -19,6 +21,9 @@ add_library(cogform_core STATIC
   model/connection_rules.cc
   model/design.cc
   model/mechanism_template.cc
+  io/session_file.cc
+  io/shape_edit_json.cc
+  session/edit_history.cc
   session/session.cc
   solver/mechanism_solver.cc
   solver/solver_options.cc

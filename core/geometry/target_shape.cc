@@ -7,6 +7,20 @@
 
 namespace cogform {
 
+namespace {
+
+Status BuildShapeQueries(TargetShape* shape, const SdfGridOptions& options) {
+  auto grid = SdfGrid::Build(shape->mesh, options);
+  if (!grid) return MakeError(shape->source + ": " + grid.error().message);
+  shape->grid = std::make_unique<SdfGrid>(std::move(*grid));
+  auto exact = ExactShape::Build(shape->mesh);
+  if (!exact) return MakeError(shape->source + ": " + exact.error().message);
+  shape->exact = std::move(*exact);
+  return Ok{};
+}
+
+}  // namespace
+
 Result<char> ParseUpAxis(const std::string& text) {
   if (text == "x" || text == "y" || text == "z") return text[0];
   return MakeError("--shape-up takes x, y or z, not '" + text + "'");
@@ -49,12 +63,23 @@ Result<std::unique_ptr<TargetShape>> PrepareTargetShape(const Mesh& input, const
   shape->scale = scale;
   shape->translation = translation;
 
-  auto grid = SdfGrid::Build(shape->mesh, options.grid);
-  if (!grid) return MakeError(source + ": " + grid.error().message);
-  shape->grid = std::make_unique<SdfGrid>(std::move(*grid));
-  auto exact = ExactShape::Build(shape->mesh);
-  if (!exact) return MakeError(source + ": " + exact.error().message);
-  shape->exact = std::move(*exact);
+  auto queries = BuildShapeQueries(shape.get(), options.grid);
+  if (!queries) return queries.error();
+  return shape;
+}
+
+Result<std::unique_ptr<TargetShape>> ReshapeTarget(const TargetShape& placed, Mesh edited,
+                                                   const SdfGridOptions& grid_options) {
+  auto shape = std::make_unique<TargetShape>();
+  shape->source = placed.source;
+  shape->repairs = placed.repairs;
+  shape->rotation = placed.rotation;
+  shape->scale = placed.scale;
+  shape->translation = placed.translation;
+  shape->mesh = std::move(edited);
+  shape->check = CheckMesh(shape->mesh);
+  auto queries = BuildShapeQueries(shape.get(), grid_options);
+  if (!queries) return queries.error();
   return shape;
 }
 

@@ -40,6 +40,10 @@ struct TargetShape {
 Result<std::unique_ptr<TargetShape>> PrepareTargetShape(const Mesh& mesh, const std::string& source,
                                                         const ShapeOptions& options,
                                                         const Eigen::Vector2d& footprint);
+// The same placed shape with an edited mesh (already in cogform's frame): placement and source
+// are kept, the grid and the exact queries are rebuilt.
+Result<std::unique_ptr<TargetShape>> ReshapeTarget(const TargetShape& placed, Mesh edited,
+                                                   const SdfGridOptions& grid_options);
 Result<std::unique_ptr<TargetShape>> LoadTargetShape(const std::string& path, const ShapeOptions& options,
                                                      const Eigen::Vector2d& footprint);
 

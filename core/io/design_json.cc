@@ -1,5 +1,7 @@
 #include "io/design_json.h"
 
+#include "io/shape_edit_json.h"
+
 #include <algorithm>
 
 namespace cogform {
@@ -37,7 +39,7 @@ json StepStatistics(const std::vector<StepRecord>& log, const std::string& prefi
   return j;
 }
 
-json DesignToJson(Session& session) {
+json DesignStateToJson(const Session& session) {
   const MechanismTemplate& t = session.mechanism();
   const Design& d = session.design();
   json root;
@@ -49,7 +51,8 @@ json DesignToJson(Session& session) {
                    {"rotation", {{session.shape().rotation(0, 0), session.shape().rotation(0, 1), session.shape().rotation(0, 2)},
                                  {session.shape().rotation(1, 0), session.shape().rotation(1, 1), session.shape().rotation(1, 2)},
                                  {session.shape().rotation(2, 0), session.shape().rotation(2, 1), session.shape().rotation(2, 2)}}},
-                   {"triangles", session.shape().mesh.triangles.size()}};
+                   {"triangles", session.shape().mesh.triangles.size()},
+                   {"edit", ShapeEditToJson(session.shape_edit())}};
   root["fabrication"] = {{"shell_thickness", t.fabrication.shell_thickness}, {"min_gap", t.fabrication.min_gap},
                          {"min_teeth", t.fabrication.min_teeth}, {"gear_module", t.fabrication.gear_module}};
   json comps = json::array();
@@ -76,6 +79,12 @@ json DesignToJson(Session& session) {
                      {"param", KindInfo(t.components[f.component].kind).scalars[f.slot]},
                      {"value", f.value}});
   root["fixed_parameters"] = fixed;
+  return root;
+}
+
+json DesignToJson(Session& session) {
+  const MechanismTemplate& t = session.mechanism();
+  json root = DesignStateToJson(session);
 
   json constraints = json::array();
   double max_hard = 0;

@@ -9,6 +9,9 @@
 namespace cogform {
 
 nlohmann::json DesignToJson(Session& session);
+// The state part alone (template, shape placement, fabrication, components, user constraints,
+// fixed parameters): what ParseDesignJson reads back, without the residuals and the report.
+nlohmann::json DesignStateToJson(const Session& session);
 nlohmann::json StepStatistics(const std::vector<StepRecord>& log, const std::string& action_prefix);
 
 }  // namespace cogform

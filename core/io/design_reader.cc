@@ -11,8 +11,11 @@ using nlohmann::json;
 Result<LoadedDesign> ParseDesign(const std::string& text, const std::string& source, const MechanismTemplate& t) {
   auto parsed = ParseJsonText(text, source);
   if (!parsed) return parsed.error();
+  return ParseDesignJson(*parsed, source, t);
+}
+
+Result<LoadedDesign> ParseDesignJson(const json& root, const std::string& source, const MechanismTemplate& t) {
   JsonReader r(source);
-  const json& root = *parsed;
   if (!root.is_object() || !root.contains("components") || !root["components"].is_array())
     return r.Fail("$", "a design has an array \"components\"");
   LoadedDesign out;

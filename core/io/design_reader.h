@@ -2,6 +2,7 @@
 // retargeting can be continued where it stopped.
 #pragma once
 
+#include <nlohmann/json.hpp>
 #include <string>
 
 #include "model/design.h"
@@ -21,6 +22,7 @@ struct LoadedDesign {
 };
 
 // Every component of the template must appear once, with its type; errors name the JSON path.
+Result<LoadedDesign> ParseDesignJson(const nlohmann::json& root, const std::string& source, const MechanismTemplate& t);
 Result<LoadedDesign> ParseDesign(const std::string& json_text, const std::string& source, const MechanismTemplate& t);
 Result<LoadedDesign> LoadDesign(const std::string& path, const MechanismTemplate& t);
 

@@ -28,9 +28,11 @@ std::string Mm(double v) {
   return buf;
 }
 
+}  // namespace
+
 // A design's coordinates are in the frame of the shape as it was placed: refuse to continue it
 // in a shape placed differently (another --shape-size, --shape-up or mesh).
-Status SameShapePlacement(const std::string& design_path, const LoadedDesign& d, const TargetShape& shape) {
+Status CheckShapePlacement(const std::string& design_path, const LoadedDesign& d, const TargetShape& shape) {
   if (!d.has_placement) return Ok{};
   bool differs = std::abs(d.scale - shape.scale) > 1e-9 * std::max(1.0, d.scale) ||
                  (d.translation - shape.translation).norm() > 1e-6 ||
@@ -41,8 +43,6 @@ Status SameShapePlacement(const std::string& design_path, const LoadedDesign& d,
                      "): use the same mesh and --shape-size / --shape-up / --shape-yaw");
   return Ok{};
 }
-
-}  // namespace
 
 Eigen::Vector2d MechanismFootprint(const MechanismTemplate& t) {
   Box3 box = InsideBox(t, false);
@@ -65,6 +65,7 @@ Result<std::unique_ptr<Session>> Session::Open(MechanismTemplate t, const std::s
   auto shape = LoadTargetShape(shape_path, options.shape, MechanismFootprint(mech));
   if (!shape) return shape.error();
   s->shape_ = std::move(*shape);
+  s->loaded_mesh_ = s->shape_->mesh;
   if (!s->shape_->repairs.empty()) s->warnings_.push_back(shape_path + ": repaired: " + s->shape_->repairs);
 
   // Initial placement: the ground plane at the shape's lowest point (z = 0 after normalising),
@@ -92,7 +93,7 @@ Result<std::unique_ptr<Session>> Session::Open(MechanismTemplate t, const std::s
   if (!options.design_path.empty()) {
     auto loaded = LoadDesign(options.design_path, mech);
     if (!loaded) return loaded.error();
-    auto same = SameShapePlacement(options.design_path, *loaded, *s->shape_);
+    auto same = CheckShapePlacement(options.design_path, *loaded, *s->shape_);
     if (!same) return same.error();
     design = loaded->design;
     fixed = loaded->fixed;
@@ -132,6 +133,89 @@ Status Session::Reset(const Design& design) {
   if (!solver) return solver.error();
   solver_ = std::move(*solver);
   log_.clear();
+  return Ok{};
+}
+
+Result<std::unique_ptr<MechanismSolver>> Session::MakeSolver(const TargetShape& shape, const Design& design,
+                                                            const std::vector<FixedScalar>& fixed) const {
+  Design held = design;
+  for (const auto& f : fixed) held.parts[f.component].s[f.slot] = f.value;
+  auto solver = MechanismSolver::Create(*template_, held, shape.grid.get(), solver_->options());
+  if (!solver) return solver.error();
+  for (const auto& f : fixed) (*solver)->HoldScalar(f.component, f.slot);
+  return solver;
+}
+
+Status Session::EditShape(const ShapeEdit& edit) {
+  if (edit == shape_edit_) return Ok{};
+  auto mesh = ApplyShapeEdit(loaded_mesh_, edit);
+  if (!mesh) return mesh.error();
+  auto shape = ReshapeTarget(*shape_, std::move(*mesh), options_.shape.grid);
+  if (!shape) return shape.error();
+  auto solver = MakeSolver(**shape, design(), solver_->fixed_scalars());
+  if (!solver) return solver.error();
+  // The old solver points into the old grid: swap both together.
+  solver_ = std::move(*solver);
+  shape_ = std::move(*shape);
+  shape_edit_ = edit;
+  Record("edit shape", solver_->SolveFully());
+  return Ok{};
+}
+
+Status Session::SetFabrication(const Fabrication& f) {
+  auto bad = [](const char* what, const std::string& why) { return MakeError(std::string(what) + " " + why); };
+  if (!std::isfinite(f.shell_thickness) || f.shell_thickness < 0 || f.shell_thickness > 20)
+    return bad("shell thickness d_O", "must be between 0 and 20 mm");
+  if (!std::isfinite(f.min_gap) || f.min_gap < 0 || f.min_gap > 10) return bad("minimal gap d_gap", "must be between 0 and 10 mm");
+  if (!std::isfinite(f.min_teeth) || f.min_teeth < 3 || f.min_teeth > 200)
+    return bad("minimum teeth", "must be between 3 and 200");
+  if (!std::isfinite(f.gear_module) || f.gear_module <= 0) return bad("gear module", "must be positive");
+  Fabrication before = template_->fabrication;
+  Design start = design();
+  std::vector<FixedScalar> fixed = solver_->fixed_scalars();
+  template_->fabrication = f;
+  auto solver = MakeSolver(*shape_, start, fixed);
+  if (!solver) {
+    template_->fabrication = before;
+    return solver.error();
+  }
+  StepReport projected = (*solver)->Project();
+  if (!projected.is_accepted) {
+    template_->fabrication = before;
+    std::string names;
+    for (size_t i = 0; i < projected.violated.size() && i < 3; ++i) names += (i ? "; " : "") + projected.violated[i];
+    return MakeError("no valid mechanism with these fabrication parameters (" + names + "); kept the previous ones");
+  }
+  solver_ = std::move(*solver);
+  Record("fabrication", solver_->SolveFully());
+  return Ok{};
+}
+
+SessionState Session::Snapshot() const {
+  return {design(), solver_->fixed_scalars(), template_->fabrication, shape_edit_};
+}
+
+Status Session::RestoreSnapshot(const SessionState& state) {
+  if (state.design.parts.size() != template_->components.size())
+    return MakeError("the saved state has " + std::to_string(state.design.parts.size()) + " components, the template " +
+                     std::to_string(template_->components.size()));
+  std::unique_ptr<TargetShape> shape;
+  if (state.shape_edit != shape_edit_) {
+    auto mesh = ApplyShapeEdit(loaded_mesh_, state.shape_edit);
+    if (!mesh) return mesh.error();
+    auto reshaped = ReshapeTarget(*shape_, std::move(*mesh), options_.shape.grid);
+    if (!reshaped) return reshaped.error();
+    shape = std::move(*reshaped);
+  }
+  Fabrication before = template_->fabrication;
+  template_->fabrication = state.fabrication;
+  auto solver = MakeSolver(shape ? *shape : *shape_, state.design, state.fixed);
+  if (!solver) {
+    template_->fabrication = before;
+    return solver.error();
+  }
+  solver_ = std::move(*solver);
+  if (shape) shape_ = std::move(shape), shape_edit_ = state.shape_edit;
   return Ok{};
 }
 

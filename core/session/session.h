@@ -10,6 +10,7 @@
 #include "io/design_reader.h"
 #include "io/edit_script.h"
 #include "model/design.h"
+#include "session/session_state.h"
 #include "solver/mechanism_solver.h"
 
 namespace cogform {
@@ -45,6 +46,7 @@ class Session {
   const TargetShape& shape() const { return *shape_; }
   const Design& design() const { return solver_->design(); }
   MechanismSolver& solver() { return *solver_; }
+  const MechanismSolver& solver() const { return *solver_; }
   const std::vector<StepRecord>& log() const { return log_; }
   const std::vector<std::string>& warnings() const { return warnings_; }
 
@@ -53,6 +55,19 @@ class Session {
   Status ApplyAll(const std::vector<Edit>& edits);
   // A fresh solver on the same template and shape, started from design (for replays).
   Status Reset(const Design& design);
+
+  // Shape editing (paper 6.2): edit is relative to the shape as loaded. The edited shape gets a
+  // new distance grid and exact queries, and the mechanism is re-solved inside it. An edit that
+  // cannot be applied leaves the session as it was and says why.
+  Status EditShape(const ShapeEdit& edit);
+  const ShapeEdit& shape_edit() const { return shape_edit_; }
+  // Fabrication parameters changed live (d_O, d_gap, minimum teeth): the constraints are rebuilt
+  // and the mechanism re-solved; refused, with the session unchanged, when no valid state exists.
+  Status SetFabrication(const Fabrication& fabrication);
+  // The state undo, redo and session files work with, and its exact restoration (no solve).
+  SessionState Snapshot() const;
+  Status RestoreSnapshot(const SessionState& state);
+  const SessionOptions& options() const { return options_; }
 
   // Containment verified with Embree's exact signed distance on a dense sample set.
   ContainmentCheck VerifyContainment() const;
@@ -64,15 +79,24 @@ class Session {
   Session() = default;
   void Record(const std::string& action, const StepReport& r) { log_.push_back({action, r}); }
   void RoundTeeth();
+  // A new solver on the current template and shape at design, holding fixed without solving.
+  Result<std::unique_ptr<MechanismSolver>> MakeSolver(const TargetShape& shape, const Design& design,
+                                                      const std::vector<FixedScalar>& fixed) const;
 
   std::unique_ptr<MechanismTemplate> template_;
   std::unique_ptr<TargetShape> shape_;
+  Mesh loaded_mesh_;       // the placed shape before any shape edit
+  ShapeEdit shape_edit_;
   std::unique_ptr<MechanismSolver> solver_;
   SessionOptions options_;
   Design initial_;
   std::vector<StepRecord> log_;
   std::vector<std::string> warnings_;
 };
+
+// A design's coordinates are in the frame of the shape as it was placed: an error when the
+// design (read from source) was made with the shape placed differently.
+Status CheckShapePlacement(const std::string& source, const LoadedDesign& design, const TargetShape& shape);
 
 // The mechanism's horizontal extent (x, y sizes) over its non-ground parts, mm.
 Eigen::Vector2d MechanismFootprint(const MechanismTemplate& t);

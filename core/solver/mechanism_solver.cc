@@ -792,6 +792,13 @@ bool MechanismSolver::ReleaseScalar(int component, int slot) {
   return false;
 }
 
+void MechanismSolver::HoldScalar(int component, int slot) {
+  if (IsFixed(component, slot)) return;
+  problems_->fixed.push_back({component, slot, valid_.parts[component].s[slot]});
+  work_.parts[component].s[slot] = valid_.parts[component].s[slot];
+  HoldScalars(component, -1);
+}
+
 std::vector<FixedScalar> MechanismSolver::fixed_scalars() const { return problems_->fixed; }
 
 bool MechanismSolver::IsFixed(int component, int slot) const {
@@ -812,6 +819,20 @@ Status MechanismSolver::RemoveUserConstraint(int component) {
 void MechanismSolver::SetUserPriority(int component, double priority) {
   int u = valid_.UserConstraintOf(component);
   if (u >= 0) valid_.user[u].priority = priority;
+  work_.user = valid_.user;
+  RebuildSoftTerms();
+}
+
+void MechanismSolver::SetUserTarget(int component, const Eigen::Vector3d& target) {
+  int u = valid_.UserConstraintOf(component);
+  if (u >= 0) {
+    valid_.user[u].target = target;
+  } else {
+    UserConstraint uc;
+    uc.component = component;
+    uc.target = target;
+    valid_.user.push_back(uc);
+  }
   work_.user = valid_.user;
   RebuildSoftTerms();
 }

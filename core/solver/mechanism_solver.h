@@ -63,12 +63,17 @@ class MechanismSolver {
   // printing) until ReleaseScalar.
   StepReport SetScalar(int component, int slot, double value, bool keep_fixed = false);
   bool ReleaseScalar(int component, int slot);  // false when it was not fixed
+  // Holds a scalar at its current value without solving (restoring a saved or undone state).
+  void HoldScalar(int component, int slot);
   // Goes back to a state this solver accepted before (trials that are not kept).
   void Restore(const Design& valid_state);
   bool IsFixed(int component, int slot) const;
   std::vector<FixedScalar> fixed_scalars() const;
   Status RemoveUserConstraint(int component);
   void SetUserPriority(int component, double priority);
+  // Sets or moves a component's sticky user constraint without solving (placements made while
+  // the optimisation is paused; the next SolveFully honours them).
+  void SetUserTarget(int component, const Eigen::Vector3d& target);
 
   // Every term with its current residual, including all collision pairs (not only near ones).
   std::vector<TermValue> Evaluate() const;

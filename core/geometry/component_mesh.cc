@@ -1,0 +1,107 @@
+#include "geometry/component_mesh.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include "util/vec3.h"
+
+namespace cogform {
+namespace {
+
+// A prism along d through centre: profile is a closed polygon in the (u, v) plane, counter-
+// clockwise seen from +d; caps are fans around the centre, which suits the star-shaped profiles
+// used here.
+Mesh Prism(const std::vector<Eigen::Vector2d>& profile, const Eigen::Vector3d& centre, const Eigen::Vector3d& d,
+           double length) {
+  double u[3], v[3], dd[3] = {d.x(), d.y(), d.z()};
+  PerpendicularFrame(dd, u, v);
+  Eigen::Vector3d U(u[0], u[1], u[2]), V(v[0], v[1], v[2]);
+  Mesh m;
+  int n = static_cast<int>(profile.size());
+  for (int side = 0; side < 2; ++side) {
+    Eigen::Vector3d c = centre + (side ? 0.5 : -0.5) * length * d;
+    for (const auto& p : profile) m.vertices.push_back(c + p.x() * U + p.y() * V);
+    m.vertices.push_back(c);
+  }
+  int top = n + 1, bottom_centre = n, top_centre = 2 * n + 1;
+  for (int i = 0; i < n; ++i) {
+    int j = (i + 1) % n;
+    m.triangles.push_back({i, j, top + j});
+    m.triangles.push_back({i, top + j, top + i});
+    m.triangles.push_back({bottom_centre, j, i});
+    m.triangles.push_back({top_centre, top + i, top + j});
+  }
+  return m;
+}
+
+std::vector<Eigen::Vector2d> Circle(double r, int segments) {
+  std::vector<Eigen::Vector2d> p;
+  for (int i = 0; i < segments; ++i) {
+    double a = 2 * M_PI * i / segments;
+    p.emplace_back(r * std::cos(a), r * std::sin(a));
+  }
+  return p;
+}
+
+// Trapezoidal teeth between the root circle (pitch - 1.25 m) and the tip circle (pitch + m).
+std::vector<Eigen::Vector2d> GearProfile(double pitch, double module, double teeth) {
+  int z = std::max(3, static_cast<int>(std::lround(teeth)));
+  double root = std::max(0.2 * pitch, pitch - 1.25 * module), tip = pitch + module;
+  std::vector<Eigen::Vector2d> p;
+  double pitch_angle = 2 * M_PI / z;
+  const double fractions[4] = {0.0, 0.15, 0.35, 0.5};  // root, flank up, tip land, flank down
+  for (int i = 0; i < z; ++i) {
+    double a0 = i * pitch_angle;
+    double radii[4] = {root, tip, tip, root};
+    for (int k = 0; k < 4; ++k) {
+      double a = a0 + fractions[k] * pitch_angle;
+      p.emplace_back(radii[k] * std::cos(a), radii[k] * std::sin(a));
+    }
+  }
+  return p;
+}
+
+}  // namespace
+
+Mesh ComponentMesh(ComponentKind kind, const ComponentState& state, int segments) {
+  Eigen::Vector3d x(state.x[0], state.x[1], state.x[2]), d(state.d[0], state.d[1], state.d[2]);
+  if (d.norm() < 1e-12) d = Eigen::Vector3d::UnitZ();
+  d.normalize();
+  const double* s = state.s;
+  switch (kind) {
+    case ComponentKind::kGroundPlane:
+      return {};
+    case ComponentKind::kSpurGear:
+      return Prism(GearProfile(s[slot::kRadius], s[slot::kModule], s[slot::kTeeth]), x, d, s[slot::kLength]);
+    case ComponentKind::kSteering: {
+      double w = 0.5 * s[slot::kBeamWidth];
+      return Prism({{-w, -w}, {w, -w}, {w, w}, {-w, w}}, x, d, s[slot::kBeamLength]);
+    }
+    default:
+      return Prism(Circle(s[slot::kRadius], segments), x, d, s[slot::kLength]);
+  }
+}
+
+bool RayHitsMesh(const Mesh& mesh, const Eigen::Vector3d& origin, const Eigen::Vector3d& direction, double* t_hit) {
+  double best = 1e300;
+  for (const auto& tri : mesh.triangles) {
+    const Eigen::Vector3d& a = mesh.vertices[tri[0]];
+    Eigen::Vector3d e1 = mesh.vertices[tri[1]] - a, e2 = mesh.vertices[tri[2]] - a;
+    Eigen::Vector3d p = direction.cross(e2);
+    double det = e1.dot(p);
+    if (std::abs(det) < 1e-14) continue;
+    Eigen::Vector3d s = origin - a;
+    double u = s.dot(p) / det;
+    if (u < 0 || u > 1) continue;
+    Eigen::Vector3d q = s.cross(e1);
+    double v = direction.dot(q) / det;
+    if (v < 0 || u + v > 1) continue;
+    double t = e2.dot(q) / det;
+    if (t > 0 && t < best) best = t;
+  }
+  if (best == 1e300) return false;
+  *t_hit = best;
+  return true;
+}
+
+}  // namespace cogform

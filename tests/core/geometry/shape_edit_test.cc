@@ -1,0 +1,63 @@
+#include "geometry/shape_edit.h"
+
+#include <gtest/gtest.h>
+
+#include "support/shapes.h"
+
+namespace cogform {
+namespace {
+
+using testing::MakeBox;
+
+TEST(ShapeEdit, NonUniformScaleScalesEachAxisAboutTheOrigin) {
+  Mesh box = MakeBox({-10, -5, 0}, {10, 5, 8});
+  ShapeEdit e;
+  e.scale = {1.5, 2, 0.5};
+  auto out = ApplyShapeEdit(box, e);
+  ASSERT_TRUE(out.ok()) << out.error().message;
+  Box3 b = BoundingBox(*out);
+  EXPECT_DOUBLE_EQ(b.min.x(), -15);
+  EXPECT_DOUBLE_EQ(b.max.y(), 10);
+  EXPECT_DOUBLE_EQ(b.min.z(), 0);  // the ground stays at z = 0
+  EXPECT_DOUBLE_EQ(b.max.z(), 4);
+  EXPECT_NEAR(SignedVolume(*out), 20 * 10 * 8 * 1.5, 1e-9);
+}
+
+TEST(ShapeEdit, SlabStretchMovesTheFarSideAndKeepsTheNearSide) {
+  Mesh box = MakeBox({-10, -5, 0}, {10, 5, 8});
+  ShapeEdit e;
+  e.slabs.push_back({0, 2, 6});  // beyond x = 2 the 8 mm become 14 mm
+  auto out = ApplyShapeEdit(box, e);
+  ASSERT_TRUE(out.ok()) << out.error().message;
+  Box3 b = BoundingBox(*out);
+  EXPECT_DOUBLE_EQ(b.min.x(), -10);
+  EXPECT_DOUBLE_EQ(b.max.x(), 16);
+  EXPECT_NEAR(SignedVolume(*out), 26 * 10 * 8, 1e-9);
+  // Shortening works the same way and stays unfolded.
+  e.slabs[0].amount_mm = -4;
+  out = ApplyShapeEdit(box, e);
+  ASSERT_TRUE(out.ok());
+  EXPECT_DOUBLE_EQ(BoundingBox(*out).max.x(), 6);
+  EXPECT_GT(SignedVolume(*out), 0);
+}
+
+TEST(ShapeEdit, RefusesEditsThatCannotBeApplied) {
+  Mesh box = MakeBox({-10, -5, 0}, {10, 5, 8});
+  ShapeEdit e;
+  e.scale = {0, 1, 1};
+  auto out = ApplyShapeEdit(box, e);
+  ASSERT_FALSE(out.ok());
+  EXPECT_NE(out.error().message.find("scale along x"), std::string::npos);
+  e = {};
+  e.slabs.push_back({1, 9, 1});
+  out = ApplyShapeEdit(box, e);
+  ASSERT_FALSE(out.ok());
+  EXPECT_NE(out.error().message.find("outside the shape"), std::string::npos) << out.error().message;
+  e.slabs[0] = {0, 0, -9.5};
+  out = ApplyShapeEdit(box, e);
+  ASSERT_FALSE(out.ok());
+  EXPECT_NE(out.error().message.find("fold"), std::string::npos) << out.error().message;
+}
+
+}  // namespace
+}  // namespace cogform

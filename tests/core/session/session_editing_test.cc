@@ -1,0 +1,207 @@
+// Live edits of a session: shape edits, fabrication parameters, snapshots (undo) and session
+// files, on the gear train in the project's gearbox.
+#include <gtest/gtest.h>
+
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+
+#include "io/design_json.h"
+#include "io/json_util.h"
+#include "io/session_file.h"
+#include "session/session.h"
+
+namespace cogform {
+namespace {
+
+std::string Source(const std::string& p) { return std::string(COGFORM_SOURCE_DIR) + "/" + p; }
+
+std::unique_ptr<Session> OpenGearbox() {
+  auto s = Session::Open(Source("templates/gear_train.json"), Source("assets/gearbox.obj"), SessionOptions{});
+  EXPECT_TRUE(s.ok()) << s.error().message;
+  return s.ok() ? std::move(*s) : nullptr;
+}
+
+double MaxHard(const Session& s) {
+  double worst = 0;
+  for (const auto& v : s.solver().Evaluate())
+    if (v.term->is_hard) worst = std::max(worst, v.max_abs_residual);
+  return worst;
+}
+
+void ExpectSameDesign(const Design& a, const Design& b) {
+  ASSERT_EQ(a.parts.size(), b.parts.size());
+  for (size_t i = 0; i < a.parts.size(); ++i) {
+    for (int k = 0; k < 3; ++k) EXPECT_EQ(a.parts[i].x[k], b.parts[i].x[k]) << i;
+    for (int k = 0; k < 3; ++k) EXPECT_EQ(a.parts[i].d[k], b.parts[i].d[k]) << i;
+    for (int k = 0; k < kScalarCount; ++k) EXPECT_EQ(a.parts[i].s[k], b.parts[i].s[k]) << i;
+  }
+  ASSERT_EQ(a.user.size(), b.user.size());
+  for (size_t i = 0; i < a.user.size(); ++i) {
+    EXPECT_EQ(a.user[i].component, b.user[i].component);
+    EXPECT_EQ(a.user[i].target, b.user[i].target);
+    EXPECT_EQ(a.user[i].priority, b.user[i].priority);
+  }
+}
+
+void Drag(Session& s, const std::string& id, const Eigen::Vector3d& by) {
+  int c = s.mechanism().IndexOf(id);
+  Eigen::Vector3d start = s.design().position(c);
+  ASSERT_TRUE(s.Apply({Edit::Kind::kDrag, c, {start + 0.5 * by, start + by}, true}).ok());
+}
+
+TEST(SessionEditing, ShapeEditRebuildsContainmentAndKeepsTheMechanismValid) {
+  auto s = OpenGearbox();
+  ASSERT_TRUE(s);
+  Box3 before = BoundingBox(s->shape().mesh);
+  ShapeEdit e;
+  e.scale = {1.1, 1.0, 1.2};
+  e.slabs.push_back({0, 0, 10});
+  ASSERT_TRUE(s->EditShape(e).ok());
+  Box3 after = BoundingBox(s->shape().mesh);
+  EXPECT_NEAR(after.max.z(), before.max.z() * 1.2, 1e-9);
+  EXPECT_NEAR(after.max.x(), before.max.x() * 1.1 + 10, 1e-9);
+  EXPECT_EQ(s->shape_edit(), e);
+  EXPECT_LE(MaxHard(*s), 1e-6);
+  EXPECT_TRUE(s->VerifyContainment().is_ok);
+  // The grid follows the edit: a point just beyond the old top is inside the new shape.
+  Eigen::Vector3d p(0, 0, before.max.z() + 1);
+  EXPECT_LT(s->shape().exact->SignedDistance(p), 0);
+  double q[3] = {p.x(), p.y(), p.z()};
+  EXPECT_LT(s->shape().grid->Distance(q), 0);
+}
+
+TEST(SessionEditing, AnEditThatCannotBeAppliedLeavesTheSessionAsItWas) {
+  auto s = OpenGearbox();
+  ASSERT_TRUE(s);
+  Design before = s->design();
+  ShapeEdit e;
+  e.slabs.push_back({0, 1e4, 5});
+  auto r = s->EditShape(e);
+  ASSERT_FALSE(r.ok());
+  EXPECT_NE(r.error().message.find("outside the shape"), std::string::npos);
+  EXPECT_TRUE(s->shape_edit().is_identity());
+  ExpectSameDesign(before, s->design());
+}
+
+TEST(SessionEditing, FabricationChangeResolvesAndAnImpossibleOneIsRefused) {
+  auto s = OpenGearbox();
+  ASSERT_TRUE(s);
+  Fabrication f = s->mechanism().fabrication;
+  double margin_before = s->VerifyContainment().min_margin_mm;
+  f.min_gap += 0.3;
+  ASSERT_TRUE(s->SetFabrication(f).ok());
+  EXPECT_EQ(s->mechanism().fabrication.min_gap, f.min_gap);
+  EXPECT_LE(MaxHard(*s), 1e-6);
+  ContainmentCheck c = s->VerifyContainment();  // measured against the new d_O + d_gap
+  EXPECT_TRUE(c.is_ok) << c.worst_component << " " << c.min_margin_mm << " (before " << margin_before << ")";
+  Fabrication bad = f;
+  bad.min_gap = -1;
+  auto r = s->SetFabrication(bad);
+  ASSERT_FALSE(r.ok());
+  EXPECT_NE(r.error().message.find("d_gap"), std::string::npos);
+  EXPECT_EQ(s->mechanism().fabrication.min_gap, f.min_gap);
+}
+
+TEST(SessionEditing, SnapshotRestoresDesignFixedParametersFabricationAndShapeExactly) {
+  auto s = OpenGearbox();
+  ASSERT_TRUE(s);
+  SessionState start = s->Snapshot();
+  int gear = s->mechanism().IndexOf("gear_mid");
+  ASSERT_TRUE(s->Apply({Edit::Kind::kSet, gear, {}, true, true, slot::kTeeth, 22}).ok());
+  Drag(*s, "axle_out", {0, 0, 4});
+  ShapeEdit e;
+  e.scale = {1, 1, 1.15};
+  ASSERT_TRUE(s->EditShape(e).ok());
+  SessionState edited = s->Snapshot();
+  ASSERT_EQ(edited.fixed.size(), 1u);
+
+  ASSERT_TRUE(s->RestoreSnapshot(start).ok());
+  ExpectSameDesign(start.design, s->design());
+  EXPECT_TRUE(s->solver().fixed_scalars().empty());
+  EXPECT_TRUE(s->shape_edit().is_identity());
+
+  ASSERT_TRUE(s->RestoreSnapshot(edited).ok());
+  ExpectSameDesign(edited.design, s->design());
+  EXPECT_TRUE(s->solver().IsFixed(gear, slot::kTeeth));
+  EXPECT_EQ(s->shape_edit(), e);
+  EXPECT_LE(MaxHard(*s), 1e-6);
+}
+
+TEST(SessionFile, SaveThenOpenGivesTheSameSessionBitForBit) {
+  auto s = OpenGearbox();
+  ASSERT_TRUE(s);
+  Drag(*s, "axle_out", {0, 0, 4});
+  int gear = s->mechanism().IndexOf("gear_mid");
+  ASSERT_TRUE(s->Apply({Edit::Kind::kSet, gear, {}, true, true, slot::kTeeth, 21}).ok());
+  ShapeEdit e;
+  e.slabs.push_back({2, 5, 4});
+  ASSERT_TRUE(s->EditShape(e).ok());
+  Fabrication f = s->mechanism().fabrication;
+  f.shell_thickness = 1.0;
+  ASSERT_TRUE(s->SetFabrication(f).ok());
+
+  std::string path = (std::filesystem::temp_directory_path() / "cogform_session_test.json").string();
+  nlohmann::json view = {{"camera", {{"yaw", 0.25}, {"distance", 312.5}}}};
+  ASSERT_TRUE(SaveSessionFile(path, *s, view).ok());
+  nlohmann::json view_back;
+  auto back = OpenSessionFile(path, &view_back);
+  ASSERT_TRUE(back.ok()) << back.error().message;
+  ExpectSameDesign(s->design(), (*back)->design());
+  EXPECT_EQ((*back)->shape_edit(), e);
+  EXPECT_EQ((*back)->mechanism().fabrication.shell_thickness, 1.0);
+  EXPECT_TRUE((*back)->solver().IsFixed(gear, slot::kTeeth));
+  EXPECT_EQ(view_back, view);
+  EXPECT_EQ(BoundingBox((*back)->shape().mesh).max, BoundingBox(s->shape().mesh).max);
+  std::remove(path.c_str());
+}
+
+TEST(SessionFile, BrokenFilesGetErrorsThatNameWhereTheyAre) {
+  auto s = OpenGearbox();
+  ASSERT_TRUE(s);
+  std::string path = (std::filesystem::temp_directory_path() / "cogform_session_bad.json").string();
+  nlohmann::json good = SessionToJson(*s, nullptr);
+  auto expect_error = [&](nlohmann::json j, const std::string& needle) {
+    ASSERT_TRUE(WriteFileAtomically(path, j.dump()).ok());
+    auto r = OpenSessionFile(path, nullptr);
+    ASSERT_FALSE(r.ok()) << needle;
+    EXPECT_NE(r.error().message.find(needle), std::string::npos) << r.error().message;
+  };
+  nlohmann::json j = good;
+  j["format"] = "something else";
+  expect_error(j, "not a cogform session");
+  j = good;
+  j["version"] = 7;
+  expect_error(j, "version");
+  j = good;
+  j["shape"] = "/nonexistent/shape.obj";
+  expect_error(j, "/nonexistent/shape.obj");
+  j = good;
+  j["shape_edit"]["slabs"] = {{{"axis", "w"}, {"cut", 0}, {"amount", 1}}};
+  expect_error(j, "shape_edit.slabs[0].axis");
+  j = good;
+  j["design"]["components"][0]["position"] = {0, 0};
+  expect_error(j, "components[0].position");
+  j = good;
+  j["design"]["shape"]["scale"] = 3.0;
+  expect_error(j, "placed differently");
+  // A state that breaks the mechanism and cannot be repaired is refused, not shown as solved.
+  j = good;
+  for (auto& c : j["design"]["components"]) c["position"] = {1e4, 1e4, 1e4};
+  ASSERT_TRUE(WriteFileAtomically(path, j.dump()).ok());
+  auto r = OpenSessionFile(path, nullptr);
+  if (r.ok()) {
+    EXPECT_LE(MaxHard(**r), 1e-6);  // repaired by projection
+  } else {
+    EXPECT_NE(r.error().message.find("violates hard constraints"), std::string::npos) << r.error().message;
+  }
+  // Broken JSON names the line and column.
+  ASSERT_TRUE(WriteFileAtomically(path, "{\n  \"format\": \"cogform-session\",\n  oops\n}").ok());
+  r = OpenSessionFile(path, nullptr);
+  ASSERT_FALSE(r.ok());
+  EXPECT_NE(r.error().message.find(path + ":3:"), std::string::npos) << r.error().message;
+  std::remove(path.c_str());
+}
+
+}  // namespace
+}  // namespace cogform
