@@ -17,16 +17,18 @@ find_package(OpenVDB REQUIRED)
 find_package(embree 3 REQUIRED)
 find_package(TBB REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
+find_package(Threads REQUIRED)
 
 add_subdirectory(core)
 add_subdirectory(tools)
+
+set(COGFORM_HAVE_GUI OFF)
+if(COGFORM_BUILD_GUI)
+  add_subdirectory(gui)
+endif()
 
 if(COGFORM_BUILD_TESTS)
   enable_testing()
   find_package(GTest REQUIRED)
   add_subdirectory(tests)
-endif()
-
-if(COGFORM_BUILD_GUI AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/gui/CMakeLists.txt)
-  add_subdirectory(gui)
 endif()

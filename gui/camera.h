@@ -1,0 +1,44 @@
+// Orbit camera with the conventions of Blender and MeshLab: orbit about a target, pan in the
+// view plane, zoom towards the target; +Z is up. Pure maths, no OpenGL, so tests can use it.
+#pragma once
+
+#include <Eigen/Core>
+#include <Eigen/Geometry>
+#include <nlohmann/json.hpp>
+
+namespace cogform::gui {
+
+class OrbitCamera {
+ public:
+  // Looks at the box from the front-left, above, so the whole box fits a view of this aspect
+  // (width / height).
+  void Frame(const Eigen::Vector3d& lo, const Eigen::Vector3d& hi, double aspect);
+  void Orbit(double dx_pixels, double dy_pixels);
+  void Pan(double dx_pixels, double dy_pixels, int viewport_height);
+  void Zoom(double wheel_steps);
+
+  Eigen::Vector3d eye() const;
+  Eigen::Vector3d forward() const { return (target_ - eye()).normalized(); }
+  Eigen::Vector3d right() const;
+  Eigen::Vector3d up() const { return right().cross(forward()); }
+  Eigen::Matrix4f View() const;
+  Eigen::Matrix4f Projection(double aspect) const;
+  // The ray through a pixel (origin at the eye, unit direction); pixels from the top-left.
+  void Ray(double px, double py, int width, int height, Eigen::Vector3d* origin, Eigen::Vector3d* dir) const;
+  // Where a world point lands in the window (pixels from the top-left); false when behind.
+  bool Project(const Eigen::Vector3d& p, int width, int height, Eigen::Vector2d* pixel) const;
+
+  nlohmann::json ToJson() const;
+  bool FromJson(const nlohmann::json& j);  // false when the object is not a camera
+
+  double distance() const { return distance_; }
+
+ private:
+  Eigen::Vector3d target_ = Eigen::Vector3d::Zero();
+  double distance_ = 400;      // mm
+  double yaw_ = -0.6;          // about +Z, radians
+  double pitch_ = 0.45;        // above the horizon, radians
+  double fov_y_ = 0.7;         // radians
+};
+
+}  // namespace cogform::gui

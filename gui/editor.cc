@@ -1,0 +1,468 @@
+#define GL_GLEXT_PROTOTYPES
+#include "gui/editor.h"
+
+#include <GL/gl.h>
+#include <GLFW/glfw3.h>
+#include <imgui.h>
+#include <imgui_impl_glfw.h>
+#include <imgui_impl_opengl3.h>
+
+#include <algorithm>
+#include <cstdio>
+#include <filesystem>
+
+#include "geometry/component_mesh.h"
+#include "gui/script_player.h"
+#include "io/json_util.h"
+
+namespace cogform::gui {
+namespace {
+
+double Median(std::vector<double> v) {
+  if (v.empty()) return 0;
+  std::sort(v.begin(), v.end());
+  return v[v.size() / 2];
+}
+
+bool IntersectPlane(const Eigen::Vector3d& o, const Eigen::Vector3d& d, const Eigen::Vector3d& p, const Eigen::Vector3d& n,
+                    Eigen::Vector3d* hit) {
+  double den = d.dot(n);
+  if (std::abs(den) < 1e-9) return false;
+  double t = (p - o).dot(n) / den;
+  if (t <= 0) return false;
+  *hit = o + t * d;
+  return true;
+}
+
+// The point of the line (a, u) closest to the ray (o, d).
+Eigen::Vector3d ClosestOnLine(const Eigen::Vector3d& a, const Eigen::Vector3d& u, const Eigen::Vector3d& o,
+                              const Eigen::Vector3d& d) {
+  Eigen::Vector3d w = a - o;
+  double b = u.dot(d), den = 1 - b * b;
+  if (den < 1e-9) return a;
+  double s = (b * d.dot(w) - u.dot(w)) / den;
+  return a + s * u;
+}
+
+}  // namespace
+
+Editor::Editor(EditorOptions options) : options_(std::move(options)) {}
+
+Editor::~Editor() {
+  worker_.reset();
+  gpu_components_.clear();
+  if (window_) {
+    ImGui_ImplOpenGL3_Shutdown();
+    ImGui_ImplGlfw_Shutdown();
+    ImGui::DestroyContext();
+    glfwDestroyWindow(window_);
+    glfwTerminate();
+  }
+}
+
+bool Editor::InitWindow(std::string* error) {
+  glfwSetErrorCallback([](int code, const char* text) { std::fprintf(stderr, "cogform-gui: GLFW error %d: %s\n", code, text); });
+  if (!glfwInit()) {
+    *error = "cannot open a window: GLFW found no display (is DISPLAY set? try xvfb-run)";
+    return false;
+  }
+  glfwWindowHint(GLFW_CONTEXT_VERSION_MAJOR, 3);
+  glfwWindowHint(GLFW_CONTEXT_VERSION_MINOR, 3);
+  glfwWindowHint(GLFW_OPENGL_PROFILE, GLFW_OPENGL_CORE_PROFILE);
+  window_ = glfwCreateWindow(options_.width, options_.height, "cogform", nullptr, nullptr);
+  if (!window_) {
+    *error = "cannot create an OpenGL 3.3 core window";
+    glfwTerminate();
+    return false;
+  }
+  glfwMakeContextCurrent(window_);
+  glfwSwapInterval(options_.script_path.empty() ? 1 : 0);
+  IMGUI_CHECKVERSION();
+  ImGui::CreateContext();
+  ImGui::GetIO().IniFilename = nullptr;  // the layout is fixed; no imgui.ini beside the user's files
+  ImGui::StyleColorsLight();
+  ImGui_ImplGlfw_InitForOpenGL(window_, true);
+  ImGui_ImplOpenGL3_Init("#version 330 core");
+  return renderer_.Init(error);
+}
+
+int Editor::Run() {
+  std::string error;
+  if (!InitWindow(&error)) {
+    std::fprintf(stderr, "cogform-gui: %s\n", error.c_str());
+    return 1;
+  }
+  worker_ = std::make_unique<SolverWorker>();
+  if (!options_.session_path.empty()) {
+    Command c{Command::Kind::kOpenSession};
+    c.path = options_.session_path;
+    worker_->Post(c);
+  } else {
+    Command c{Command::Kind::kOpen};
+    c.template_path = options_.template_path;
+    c.shape_path = options_.shape_path;
+    c.options = options_.session;
+    worker_->Post(c);
+  }
+  std::snprintf(template_buf_, sizeof template_buf_, "%s", options_.template_path.c_str());
+  std::snprintf(shape_buf_, sizeof shape_buf_, "%s", options_.shape_path.c_str());
+  std::snprintf(session_buf_, sizeof session_buf_, "%s",
+                options_.session_path.empty() ? "session.cogform.json" : options_.session_path.c_str());
+  if (!options_.script_path.empty()) {
+    // The script is read once the template is open (it names components by id).
+    worker_->WaitIdle();
+    view_ = worker_->View();
+    if (!view_.has_session) {
+      std::fprintf(stderr, "cogform-gui: %s\n", view_.message.c_str());
+      return 1;
+    }
+  }
+  while (!quit_) {
+    Frame();
+    if (glfwWindowShouldClose(window_)) Quit();
+  }
+  if (!options_.screenshot_path.empty()) {
+    capture_path_ = options_.screenshot_path;
+    Frame();  // the final state, drawn once more to be captured
+  }
+  return exit_code_;
+}
+
+void Editor::Quit() {
+  if (quit_) return;
+  worker_->WaitIdle();
+  view_ = worker_->View();
+  if (!options_.report_path.empty()) {
+    Command c{Command::Kind::kWriteReport};
+    c.path = options_.report_path;
+    c.extra = WindowFigures();
+    worker_->Post(c);
+    worker_->WaitIdle();
+  }
+  std::vector<double> steps = worker_->step_milliseconds();
+  std::printf("cogform-gui: %d frames, median frame %.2f ms; during drags %zu frames, median %.2f ms; "
+              "%zu solver drag steps, median %.2f ms\n",
+              frames_, Median(frame_ms_), drag_frame_ms_.size(), Median(drag_frame_ms_), steps.size(), Median(steps));
+  std::fflush(stdout);
+  quit_ = true;
+}
+
+nlohmann::json Editor::WindowFigures() const {
+  nlohmann::json pixels = nlohmann::json::object();
+  if (view_.mechanism)
+    for (size_t i = 0; i < view_.mechanism->components.size(); ++i) {
+      Eigen::Vector2d p;
+      if (PixelOf(static_cast<int>(i), &p)) pixels[view_.mechanism->components[i].id] = {p.x(), p.y()};
+    }
+  std::vector<double> steps = worker_->step_milliseconds();
+  return {{"frames", frames_},
+          {"frame_ms_median", Median(frame_ms_)},
+          {"drag_frames", drag_frame_ms_.size()},
+          {"drag_frame_ms_median", Median(drag_frame_ms_)},
+          {"solver_drag_steps", steps.size()},
+          {"solver_drag_step_ms_median", Median(steps)},
+          {"window", {width_, height_}},
+          {"component_pixels", pixels},
+          {"camera", camera_.ToJson()},
+          {"paused", view_.is_paused},
+          {"message", view_.message}};
+}
+
+void Editor::Frame() {
+  double start = glfwGetTime();
+  if (last_frame_start_ > 0) {
+    double ms = (start - last_frame_start_) * 1e3;
+    frame_ms_.push_back(ms);
+    if (dragging_ >= 0) drag_frame_ms_.push_back(ms);
+  }
+  last_frame_start_ = start;
+  bool active = dragging_ >= 0 || orbiting_ || panning_ || script_ || view_.is_busy || !options_.script_path.empty();
+  if (active) glfwPollEvents();
+  else glfwWaitEventsTimeout(0.05);
+  glfwGetFramebufferSize(window_, &width_, &height_);
+  vp_x_ = kLeftPanelWidth;
+  vp_y_ = 0;
+  vp_w_ = std::max(1, width_ - kLeftPanelWidth - kRightPanelWidth);
+  vp_h_ = std::max(1, height_ - kStatusBarHeight);
+
+  view_ = worker_->View();
+  if (view_.has_session && !framed_ && view_.shape_mesh) {
+    Box3 b = BoundingBox(*view_.shape_mesh);
+    camera_.Frame(b.min, b.max, double(vp_w_) / vp_h_);
+    framed_ = true;
+  }
+  if (view_.loaded_view_version != applied_view_) {
+    applied_view_ = view_.loaded_view_version;
+    if (view_.loaded_view.is_object() && view_.loaded_view.contains("camera")) camera_.FromJson(view_.loaded_view["camera"]);
+  }
+  RebuildComponentMeshes();
+
+  ImGui_ImplOpenGL3_NewFrame();
+  ImGui_ImplGlfw_NewFrame();
+  ImGui::NewFrame();
+  HandleInput();
+  if (!options_.script_path.empty()) StepScript();
+  DrawPanels();
+  DrawConstraintPanel();
+  DrawStatusBar();
+  ImGui::Render();
+
+  DrawScene();
+  ImGui_ImplOpenGL3_RenderDrawData(ImGui::GetDrawData());
+  frames_++;
+  if (!options_.probe_path.empty() && frames_ % 10 == 0) WriteProbe();
+  if (!capture_path_.empty()) {
+    Screenshot(capture_path_);
+    capture_path_.clear();
+  }
+  glfwSwapBuffers(window_);
+}
+
+void Editor::RebuildComponentMeshes() {
+  if (!view_.mechanism) return;
+  size_t n = view_.mechanism->components.size();
+  if (view_.version == meshes_version_ && component_meshes_.size() == n) return;
+  meshes_version_ = view_.version;
+  component_meshes_.resize(n);
+  while (gpu_components_.size() < n) gpu_components_.push_back(std::make_unique<GpuMesh>());
+  for (size_t i = 0; i < n; ++i) {
+    component_meshes_[i] = ComponentMesh(view_.mechanism->components[i].kind, view_.design.parts[i]);
+    gpu_components_[i]->Upload(component_meshes_[i]);
+  }
+  if (uploaded_shape_ != view_.shape_version && view_.shape_mesh) {
+    uploaded_shape_ = view_.shape_version;
+    gpu_shape_.Upload(*view_.shape_mesh);
+    Box3 b = BoundingBox(*view_.shape_mesh);
+    double pad = 0.25 * b.size().head<2>().maxCoeff(), step = 10;
+    std::vector<Eigen::Vector3f> lines;
+    double x0 = std::floor((b.min.x() - pad) / step) * step, x1 = b.max.x() + pad;
+    double y0 = std::floor((b.min.y() - pad) / step) * step, y1 = b.max.y() + pad;
+    for (double x = x0; x <= x1; x += step) lines.emplace_back(x, y0, 0), lines.emplace_back(x, y1, 0);
+    for (double y = y0; y <= y1; y += step) lines.emplace_back(x0, y, 0), lines.emplace_back(x1, y, 0);
+    gpu_ground_.UploadLines(lines);
+  }
+  // Blue crosses at the user constraints' targets.
+  std::vector<Eigen::Vector3f> marks;
+  for (const auto& u : view_.design.user) {
+    Eigen::Vector3f t = u.target.cast<float>();
+    for (int k = 0; k < 3; ++k) {
+      Eigen::Vector3f e = Eigen::Vector3f::Zero();
+      e[k] = 4;
+      marks.push_back(t - e), marks.push_back(t + e);
+    }
+  }
+  gpu_markers_.UploadLines(marks);
+}
+
+int Editor::Pick(double px, double py, Eigen::Vector3d* hit) const {
+  if (!view_.mechanism || width_ <= 0) return -1;
+  Eigen::Vector3d o, d;
+  camera_.Ray(px - vp_x_, py - vp_y_, vp_w_, vp_h_, &o, &d);
+  int best = -1;
+  double best_t = 1e300;
+  for (size_t i = 0; i < component_meshes_.size(); ++i) {
+    double t;
+    if (RayHitsMesh(component_meshes_[i], o, d, &t) && t < best_t) best_t = t, best = static_cast<int>(i);
+  }
+  if (best >= 0 && hit) *hit = o + best_t * d;
+  return best;
+}
+
+bool Editor::PixelOf(int c, Eigen::Vector2d* pixel) const {
+  if (c < 0 || c >= static_cast<int>(component_meshes_.size()) || component_meshes_[c].vertices.empty()) return false;
+  Eigen::Vector3d centre = view_.design.position(c);
+  std::vector<Eigen::Vector3d> candidates = {centre};
+  for (const auto& v : component_meshes_[c].vertices) candidates.push_back(centre + 0.8 * (v - centre));
+  for (const auto& p : candidates) {
+    Eigen::Vector2d px;
+    if (!camera_.Project(p, vp_w_, vp_h_, &px)) continue;
+    if (px.x() < 2 || px.x() >= vp_w_ - 2 || px.y() < 2 || px.y() >= vp_h_ - 2) continue;  // under a panel
+    px += Eigen::Vector2d(vp_x_, vp_y_);
+    if (Pick(px.x(), px.y(), nullptr) == c) {
+      *pixel = px;
+      return true;
+    }
+  }
+  return false;
+}
+
+void Editor::BeginDrag(int component, const Eigen::Vector3d& grab, bool along_axis) {
+  if (!view_.mechanism || component < 0) return;
+  dragging_ = component;
+  drag_along_axis_ = along_axis;
+  Eigen::Vector3d position = view_.design.position(component);
+  drag_offset_ = position - grab;
+  drag_plane_point_ = grab;
+  drag_plane_normal_ = -camera_.forward();
+  // A wheel stays on the ground: drag it in the horizontal plane unless the view is edge-on.
+  bool on_ground = view_.mechanism->components[component].kind == ComponentKind::kWheel && view_.mechanism->ground() >= 0;
+  if (on_ground && std::abs(camera_.forward().z()) > 0.2) drag_plane_normal_ = Eigen::Vector3d::UnitZ();
+  drag_target_ = position;
+  Command c{Command::Kind::kDragTo};
+  c.component = component;
+  c.target = position;
+  worker_->Post(c);
+}
+
+void Editor::DragTo(const Eigen::Vector3d& target) {
+  if (dragging_ < 0) return;
+  drag_target_ = target;
+  Command c{Command::Kind::kDragTo};
+  c.component = dragging_;
+  c.target = target;
+  worker_->Post(c);
+}
+
+void Editor::EndDrag() {
+  if (dragging_ < 0) return;
+  Command c{Command::Kind::kRelease};
+  c.component = dragging_;
+  c.target = drag_target_;
+  worker_->Post(c);
+  dragging_ = -1;
+}
+
+void Editor::HandleInput() {
+  ImGuiIO& io = ImGui::GetIO();
+  double mx, my;
+  glfwGetCursorPos(window_, &mx, &my);
+  // The framebuffer and the window have the same size here; scale in case they do not.
+  int ww, wh;
+  glfwGetWindowSize(window_, &ww, &wh);
+  if (ww > 0) mx *= double(width_) / ww, my *= double(height_) / wh;
+  bool ctrl = io.KeyCtrl, shift = io.KeyShift;
+
+  if (!io.WantCaptureKeyboard) {
+    if (ctrl && ImGui::IsKeyPressed(GLFW_KEY_Z)) worker_->Post({shift ? Command::Kind::kRedo : Command::Kind::kUndo});
+    if (ctrl && ImGui::IsKeyPressed(GLFW_KEY_Y)) worker_->Post({Command::Kind::kRedo});
+    if (ctrl && ImGui::IsKeyPressed(GLFW_KEY_S)) SaveSession(session_buf_);
+    if (ctrl && ImGui::IsKeyPressed(GLFW_KEY_Q)) Quit();
+    if (!ctrl && ImGui::IsKeyPressed(GLFW_KEY_F) && view_.shape_mesh) {
+      Box3 b = BoundingBox(*view_.shape_mesh);
+      camera_.Frame(b.min, b.max, double(vp_w_) / vp_h_);
+    }
+    if (!ctrl && (ImGui::IsKeyPressed(GLFW_KEY_HOME) || ImGui::IsKeyPressed(GLFW_KEY_R)) && view_.shape_mesh) {
+      camera_ = OrbitCamera();
+      Box3 b = BoundingBox(*view_.shape_mesh);
+      camera_.Frame(b.min, b.max, double(vp_w_) / vp_h_);
+    }
+  }
+
+  if (script_ || forced_hover_ >= 0) {
+    hovered_ = forced_hover_;
+  } else if (!io.WantCaptureMouse && dragging_ < 0 && !orbiting_ && !panning_) {
+    hovered_ = Pick(mx, my, nullptr);
+  } else if (io.WantCaptureMouse && dragging_ < 0) {
+    hovered_ = -1;
+  }
+
+  double dx = mx - last_x_, dy = my - last_y_;
+  last_x_ = mx, last_y_ = my;
+  if (!io.WantCaptureMouse) {
+    if (ImGui::IsMouseClicked(ImGuiMouseButton_Left)) {
+      Eigen::Vector3d hit;
+      int c = Pick(mx, my, &hit);
+      if (c >= 0 && !shift) BeginDrag(c, hit, ctrl);
+      else if (shift) panning_ = true;
+      else orbiting_ = true;
+    }
+    if (ImGui::IsMouseClicked(ImGuiMouseButton_Middle)) panning_ = true;
+    if (ImGui::IsMouseClicked(ImGuiMouseButton_Right) && hovered_ >= 0 && view_.design.UserConstraintOf(hovered_) >= 0) {
+      Command c{Command::Kind::kEdit};
+      c.edit.kind = Edit::Kind::kRemoveUserConstraint;
+      c.edit.component = hovered_;
+      c.edit.json_path = "right click";
+      worker_->Post(c);
+    }
+    if (io.MouseWheel != 0) camera_.Zoom(io.MouseWheel);
+  }
+  if (dragging_ >= 0 && !script_ && (dx != 0 || dy != 0)) {
+    Eigen::Vector3d o, d, p;
+    camera_.Ray(mx - vp_x_, my - vp_y_, vp_w_, vp_h_, &o, &d);
+    if (drag_along_axis_) {
+      Eigen::Vector3d axis = view_.design.axis(dragging_);
+      DragTo(ClosestOnLine(drag_target_, axis, o, d));
+    } else if (IntersectPlane(o, d, drag_plane_point_, drag_plane_normal_, &p)) {
+      DragTo(p + drag_offset_);
+    }
+  }
+  if (orbiting_) camera_.Orbit(dx, dy);
+  if (panning_) camera_.Pan(dx, dy, vp_h_);
+  if (ImGui::IsMouseReleased(ImGuiMouseButton_Left)) {
+    if (dragging_ >= 0 && !script_) EndDrag();
+    orbiting_ = panning_ = false;
+  }
+  if (ImGui::IsMouseReleased(ImGuiMouseButton_Middle)) panning_ = false;
+}
+
+Eigen::Vector4f Editor::ColorOf(int i) const {
+  if (i == hovered_ || i == dragging_) return {0.9f, 0.12f, 0.1f, 1};
+  for (const auto& name : view_.rejected_by)
+    for (const auto& row : view_.terms)
+      if (row.name == name && std::find(row.components.begin(), row.components.end(), i) != row.components.end())
+        return {1.0f, 0.55f, 0.0f, 1};
+  if (view_.design.UserConstraintOf(i) >= 0) return {0.12f, 0.35f, 0.95f, 1};
+  if (i == selected_) return {0.95f, 0.8f, 0.1f, 1};
+  switch (view_.mechanism->components[i].kind) {
+    case ComponentKind::kSpurGear: return {0.78f, 0.62f, 0.25f, 1};
+    case ComponentKind::kWheel: return {0.25f, 0.25f, 0.27f, 1};
+    case ComponentKind::kMotor: return {0.2f, 0.6f, 0.35f, 1};
+    case ComponentKind::kSteering: return {0.55f, 0.4f, 0.3f, 1};
+    default: return {0.62f, 0.64f, 0.68f, 1};
+  }
+}
+
+void Editor::DrawScene() {
+  renderer_.BeginFrame(width_, height_, {vp_x_, height_ - vp_y_ - vp_h_, vp_w_, vp_h_}, camera_.View(),
+                       camera_.Projection(double(vp_w_) / vp_h_));
+  renderer_.DrawLines(gpu_ground_, {0.7f, 0.72f, 0.75f, 1});
+  if (!view_.mechanism) return;
+  for (size_t i = 0; i < component_meshes_.size(); ++i) {
+    if (component_meshes_[i].triangles.empty()) continue;
+    renderer_.DrawOpaque(*gpu_components_[i], ColorOf(static_cast<int>(i)));
+  }
+  renderer_.DrawLines(gpu_markers_, {0.1f, 0.3f, 1.0f, 1});
+  // While paused the dragged part shows where it was placed, as a ghost.
+  if (view_.is_paused && dragging_ >= 0) {
+    ComponentState ghost = view_.design.parts[dragging_];
+    for (int k = 0; k < 3; ++k) ghost.x[k] = drag_target_[k];
+    gpu_ghost_.Upload(ComponentMesh(view_.mechanism->components[dragging_].kind, ghost));
+    renderer_.DrawTransparent(gpu_ghost_, {0.12f, 0.35f, 0.95f, 0.45f});
+  }
+  renderer_.DrawTransparent(gpu_shape_, {0.85f, 0.86f, 0.9f, 0.3f});
+}
+
+void Editor::Screenshot(const std::string& path) {
+  std::string error;
+  if (!WritePng(path, width_, height_, renderer_.ReadPixels(width_, height_), &error))
+    std::fprintf(stderr, "cogform-gui: %s\n", error.c_str());
+}
+
+void Editor::SaveSession(const std::string& path) {
+  Command c{Command::Kind::kSaveSession};
+  c.path = path;
+  c.extra = {{"camera", camera_.ToJson()}};
+  worker_->Post(c);
+}
+
+void Editor::WriteProbe() {
+  nlohmann::json comps = nlohmann::json::object();
+  if (view_.mechanism)
+    for (size_t i = 0; i < view_.mechanism->components.size(); ++i) {
+      Eigen::Vector2d p;
+      if (PixelOf(static_cast<int>(i), &p)) comps[view_.mechanism->components[i].id] = {p.x(), p.y()};
+    }
+  nlohmann::json users = nlohmann::json::array();
+  for (const auto& u : view_.design.user) users.push_back(view_.mechanism->components[u.component].id);
+  nlohmann::json j = {{"ready", view_.has_session && !view_.is_busy && dragging_ < 0},
+                      {"frame", frames_},
+                      {"version", view_.version},
+                      {"hovered", hovered_ >= 0 ? nlohmann::json(view_.mechanism->components[hovered_].id) : nlohmann::json()},
+                      {"dragging", dragging_ >= 0},
+                      {"components", comps},
+                      {"user_constraints", users},
+                      {"message", view_.message}};
+  WriteFileAtomically(options_.probe_path, j.dump());
+}
+
+}  // namespace cogform::gui

@@ -1,0 +1,108 @@
+// The interactive editor: one window, the viewport with direct manipulation (paper 6.1), the
+// panels, and the scripted replay that drives the same drag path the mouse does.
+#pragma once
+
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "gui/camera.h"
+#include "gui/renderer.h"
+#include "gui/solver_worker.h"
+
+struct GLFWwindow;
+
+namespace cogform::gui {
+
+// The fixed layout: panels left and right, a status bar below, the 3D viewport in between (it
+// is drawn only there, which halves the fill work on a software rasteriser).
+constexpr int kLeftPanelWidth = 340, kRightPanelWidth = 290, kStatusBarHeight = 40;
+
+struct EditorOptions {
+  std::string template_path, shape_path, session_path;
+  SessionOptions session;
+  std::string script_path;      // --script: replay an edit script
+  std::string screenshot_path;  // --screenshot: PNG of the final frame
+  std::string report_path;      // --report: design.json of the final state plus the window's figures
+  std::string probe_path;       // --probe: where each component is on screen, for input-driven tests
+  std::string artefact_dir;     // --artefacts: hover, drag and sticky screenshots of the first drag
+  bool exit_after_script = false;
+  int width = 1280, height = 800;
+};
+
+class Editor {
+ public:
+  explicit Editor(EditorOptions options);
+  ~Editor();
+  // Opens the window and runs until it is closed; returns the process exit code.
+  int Run();
+
+  // The drag path, shared by the mouse and the script player.
+  void BeginDrag(int component, const Eigen::Vector3d& grab_point, bool along_axis);
+  void DragTo(const Eigen::Vector3d& target);
+  void EndDrag();
+
+ private:
+  struct ScriptPlayer;
+
+  bool InitWindow(std::string* error);
+  void Frame();
+  void HandleInput();
+  void DrawScene();
+  void DrawPanels();
+  void DrawConstraintPanel();
+  void DrawStatusBar();
+  void StepScript();
+  void WriteProbe();
+  void Screenshot(const std::string& path);
+  void SaveSession(const std::string& path);
+  void Quit();
+  int Pick(double px, double py, Eigen::Vector3d* hit) const;
+  bool PixelOf(int component, Eigen::Vector2d* pixel) const;  // a pixel where picking finds it
+  void RebuildComponentMeshes();
+  Eigen::Vector4f ColorOf(int component) const;
+  nlohmann::json WindowFigures() const;
+
+  EditorOptions options_;
+  GLFWwindow* window_ = nullptr;
+  int width_ = 0, height_ = 0;                 // the window, pixels
+  int vp_x_ = 0, vp_y_ = 0, vp_w_ = 1, vp_h_ = 1;  // the viewport inside it, from the top-left
+  OrbitCamera camera_;
+  Renderer renderer_;
+  std::unique_ptr<SolverWorker> worker_;
+  WorkerView view_;
+  uint64_t meshes_version_ = ~uint64_t(0), uploaded_shape_ = ~uint64_t(0), applied_view_ = 0;
+  std::vector<Mesh> component_meshes_;
+  std::vector<std::unique_ptr<GpuMesh>> gpu_components_;
+  GpuMesh gpu_shape_, gpu_ground_, gpu_markers_, gpu_ghost_;
+  bool framed_ = false;
+
+  // Interaction.
+  int hovered_ = -1, selected_ = -1, dragging_ = -1;
+  int forced_hover_ = -1;  // the script player's hover
+  bool drag_along_axis_ = false;
+  Eigen::Vector3d drag_plane_point_, drag_plane_normal_, drag_offset_, drag_target_;
+  bool orbiting_ = false, panning_ = false;
+  double last_x_ = 0, last_y_ = 0;
+  bool show_only_violated_ = false;
+
+  // Panel fields.
+  char template_buf_[512] = {}, shape_buf_[512] = {}, session_buf_[512] = {};
+  Fabrication fabrication_edit_;
+  uint64_t fabrication_seen_ = ~uint64_t(0);
+  float shape_scale_[3] = {1, 1, 1};
+  int slab_axis_ = 0;
+  float slab_cut_ = 0, slab_amount_ = 10;
+
+  // Figures.
+  std::vector<double> frame_ms_, drag_frame_ms_;
+  double last_frame_start_ = 0;
+  int frames_ = 0;
+  std::string capture_path_;  // a screenshot of this frame is saved here, then cleared
+  bool quit_ = false;
+  int exit_code_ = 0;
+  std::unique_ptr<ScriptPlayer> script_;
+};
+
+}  // namespace cogform::gui

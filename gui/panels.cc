@@ -1,0 +1,210 @@
+// The editor's panels: files and session, undo and redo, pause, fabrication parameters, shape
+// edits, user constraints with priorities, solver figures; the constraint list; the status bar.
+#include <GLFW/glfw3.h>
+#include <imgui.h>
+
+#include <algorithm>
+#include <cstdio>
+
+#include "gui/editor.h"
+
+namespace cogform::gui {
+namespace {
+
+constexpr float kLeftWidth = kLeftPanelWidth, kRightWidth = kRightPanelWidth, kStatusHeight = kStatusBarHeight;
+const ImVec4 kRed(0.8f, 0.1f, 0.1f, 1), kGreen(0.1f, 0.5f, 0.2f, 1), kBlue(0.1f, 0.3f, 0.9f, 1);
+
+}  // namespace
+
+void Editor::DrawPanels() {
+  ImGui::SetNextWindowPos(ImVec2(0, 0));
+  ImGui::SetNextWindowSize(ImVec2(kLeftWidth, height_ - kStatusHeight));
+  ImGui::Begin("cogform", nullptr, ImGuiWindowFlags_NoMove | ImGuiWindowFlags_NoResize | ImGuiWindowFlags_NoCollapse);
+
+  if (ImGui::CollapsingHeader("Template and shape", ImGuiTreeNodeFlags_DefaultOpen)) {
+    ImGui::InputText("template", template_buf_, sizeof template_buf_);
+    ImGui::InputText("shape", shape_buf_, sizeof shape_buf_);
+    if (ImGui::Button("Open")) {
+      Command c{Command::Kind::kOpen};
+      c.template_path = template_buf_;
+      c.shape_path = shape_buf_;
+      c.options = options_.session;
+      worker_->Post(c);
+      framed_ = false;
+    }
+    ImGui::InputText("session", session_buf_, sizeof session_buf_);
+    if (ImGui::Button("Save session (Ctrl+S)")) SaveSession(session_buf_);
+    ImGui::SameLine();
+    if (ImGui::Button("Load session")) {
+      Command c{Command::Kind::kOpenSession};
+      c.path = session_buf_;
+      worker_->Post(c);
+    }
+  }
+
+  ImGui::BeginDisabled(!view_.can_undo);
+  std::string undo = "Undo " + view_.undo_label;
+  if (ImGui::Button(undo.c_str())) worker_->Post({Command::Kind::kUndo});
+  ImGui::EndDisabled();
+  ImGui::SameLine();
+  ImGui::BeginDisabled(!view_.can_redo);
+  std::string redo = "Redo " + view_.redo_label;
+  if (ImGui::Button(redo.c_str())) worker_->Post({Command::Kind::kRedo});
+  ImGui::EndDisabled();
+  bool paused = view_.is_paused;
+  if (ImGui::Checkbox("Pause optimisation", &paused)) {
+    Command c{Command::Kind::kPause};
+    c.value = paused ? 1 : 0;
+    worker_->Post(c);
+  }
+  if (ImGui::IsItemHovered())
+    ImGui::SetTooltip("While paused, drags place user constraints without solving;\nresuming solves with all of them.");
+
+  if (ImGui::CollapsingHeader("Fabrication", ImGuiTreeNodeFlags_DefaultOpen) && view_.has_session) {
+    if (fabrication_seen_ != view_.version && !ImGui::IsAnyItemActive()) {
+      fabrication_edit_ = view_.fabrication;
+      fabrication_seen_ = view_.version;
+    }
+    bool apply = false;
+    ImGui::InputDouble("shell d_O (mm)", &fabrication_edit_.shell_thickness, 0.1, 0.5, "%.2f");
+    apply |= ImGui::IsItemDeactivatedAfterEdit();
+    ImGui::InputDouble("gap d_gap (mm)", &fabrication_edit_.min_gap, 0.1, 0.5, "%.2f");
+    apply |= ImGui::IsItemDeactivatedAfterEdit();
+    ImGui::InputDouble("minimum teeth", &fabrication_edit_.min_teeth, 1, 5, "%.0f");
+    apply |= ImGui::IsItemDeactivatedAfterEdit();
+    if (apply) {
+      Command c{Command::Kind::kFabrication};
+      c.fabrication = fabrication_edit_;
+      worker_->Post(c);
+    }
+  }
+
+  if (ImGui::CollapsingHeader("Shape", ImGuiTreeNodeFlags_DefaultOpen) && view_.has_session) {
+    bool apply = false;
+    ImGui::DragFloat3("scale x y z", shape_scale_, 0.005f, 0.1f, 10.f, "%.3f");
+    apply |= ImGui::IsItemDeactivatedAfterEdit();  // re-solve on mouse-up
+    const char* axes[] = {"x", "y", "z"};
+    ImGui::Combo("stretch axis", &slab_axis_, axes, 3);
+    ImGui::DragFloat("cut at (mm)", &slab_cut_, 0.5f);
+    ImGui::DragFloat("stretch by (mm)", &slab_amount_, 0.5f);
+    ShapeEdit edit = view_.shape_edit;
+    if (ImGui::Button("Add slab stretch")) {
+      edit.slabs.push_back({slab_axis_, slab_cut_, slab_amount_});
+      apply = true;
+    }
+    ImGui::SameLine();
+    if (ImGui::Button("Reset shape")) {
+      edit = ShapeEdit();
+      for (float& s : shape_scale_) s = 1;
+      apply = true;
+    }
+    for (size_t i = 0; i < view_.shape_edit.slabs.size(); ++i) {
+      const auto& s = view_.shape_edit.slabs[i];
+      ImGui::Text("stretch %zu: %s beyond %.1f mm by %.1f mm", i + 1, axes[s.axis], s.cut_mm, s.amount_mm);
+    }
+    if (apply) {
+      edit.scale = Eigen::Vector3d(shape_scale_[0], shape_scale_[1], shape_scale_[2]);
+      Command c{Command::Kind::kShapeEdit};
+      c.shape_edit = edit;
+      worker_->Post(c);
+    }
+  }
+
+  if (ImGui::CollapsingHeader("User constraints", ImGuiTreeNodeFlags_DefaultOpen) && view_.mechanism) {
+    if (view_.design.user.empty()) ImGui::TextDisabled("drag a part to place it; right-click a blue part to free it");
+    for (const auto& u : view_.design.user) {
+      ImGui::PushID(u.component);
+      const std::string& id = view_.mechanism->components[u.component].id;
+      ImGui::TextColored(kBlue, "%s", id.c_str());
+      ImGui::SameLine(140);
+      float priority = static_cast<float>(u.priority);
+      ImGui::SetNextItemWidth(120);
+      ImGui::SliderFloat("##priority", &priority, 0.05f, 20.f, "priority %.2f", ImGuiSliderFlags_Logarithmic);
+      if (ImGui::IsItemDeactivatedAfterEdit()) {
+        Command c{Command::Kind::kEdit};
+        c.edit.kind = Edit::Kind::kPriority;
+        c.edit.component = u.component;
+        c.edit.value = priority;
+        worker_->Post(c);
+      }
+      ImGui::SameLine();
+      if (ImGui::SmallButton("free")) {
+        Command c{Command::Kind::kEdit};
+        c.edit.kind = Edit::Kind::kRemoveUserConstraint;
+        c.edit.component = u.component;
+        worker_->Post(c);
+      }
+      ImGui::PopID();
+    }
+  }
+
+  if (ImGui::CollapsingHeader("Solver", ImGuiTreeNodeFlags_DefaultOpen) && view_.has_session) {
+    const StepReport& r = view_.last_report;
+    ImGui::Text("last: %s", view_.last_action.c_str());
+    ImGui::Text("%.2f ms, %d iterations, %d halvings", r.milliseconds, r.iterations, r.halvings);
+    ImGui::TextColored(view_.max_hard_residual <= 1e-6 ? kGreen : kRed, "max hard residual %.2e mm", view_.max_hard_residual);
+    ImGui::TextColored(view_.containment_ok ? kGreen : kRed, "containment %s, margin %.3f mm (Embree)",
+                       view_.containment_ok ? "ok" : "violated", view_.min_margin);
+    std::vector<double> steps = worker_->step_milliseconds();
+    if (!steps.empty()) {
+      std::sort(steps.begin(), steps.end());
+      ImGui::Text("drag steps: %zu, median %.2f ms", steps.size(), steps[steps.size() / 2]);
+    }
+    ImGui::Text("frame %.1f ms", frame_ms_.empty() ? 0.0 : frame_ms_.back());
+    if (view_.is_busy) ImGui::TextColored(kBlue, "solving...");
+  }
+  ImGui::TextDisabled("drag: move part (Ctrl: along its axis)\nempty space: orbit, Shift/middle: pan, wheel: zoom\n"
+                      "F: frame all, R: reset view, Ctrl+Z / Ctrl+Shift+Z");
+  ImGui::End();
+}
+
+void Editor::DrawConstraintPanel() {
+  ImGui::SetNextWindowPos(ImVec2(width_ - kRightWidth, 0));
+  ImGui::SetNextWindowSize(ImVec2(kRightWidth, height_ - kStatusHeight));
+  ImGui::Begin("Constraints", nullptr, ImGuiWindowFlags_NoMove | ImGuiWindowFlags_NoResize | ImGuiWindowFlags_NoCollapse);
+  ImGui::Checkbox("only violated", &show_only_violated_);
+  std::vector<int> rows;
+  for (size_t i = 0; i < view_.terms.size(); ++i)
+    if (!show_only_violated_ || view_.terms[i].is_violated) rows.push_back(static_cast<int>(i));
+  ImGui::Text("%zu terms, %zu shown", view_.terms.size(), rows.size());
+  if (ImGui::BeginTable("terms", 2, ImGuiTableFlags_ScrollY | ImGuiTableFlags_RowBg | ImGuiTableFlags_BordersInnerV)) {
+    ImGui::TableSetupColumn("constraint", ImGuiTableColumnFlags_WidthStretch);
+    ImGui::TableSetupColumn("residual", ImGuiTableColumnFlags_WidthFixed, 80);
+    ImGui::TableHeadersRow();
+    ImGuiListClipper clipper;
+    clipper.Begin(static_cast<int>(rows.size()));
+    while (clipper.Step())
+      for (int k = clipper.DisplayStart; k < clipper.DisplayEnd; ++k) {
+        const TermRow& t = view_.terms[rows[k]];
+        ImGui::TableNextRow();
+        ImGui::TableSetColumnIndex(0);
+        ImGui::PushID(rows[k]);
+        if (t.is_violated) ImGui::PushStyleColor(ImGuiCol_Text, kRed);
+        bool is_selected = !t.components.empty() && t.components.front() == selected_;
+        if (ImGui::Selectable(t.name.c_str(), is_selected) && !t.components.empty()) selected_ = t.components.front();
+        ImGui::TableSetColumnIndex(1);
+        ImGui::Text("%.1e", t.residual);
+        if (t.is_violated) ImGui::PopStyleColor();
+        ImGui::PopID();
+      }
+    ImGui::EndTable();
+  }
+  ImGui::End();
+}
+
+void Editor::DrawStatusBar() {
+  ImGui::SetNextWindowPos(ImVec2(0, height_ - kStatusHeight));
+  ImGui::SetNextWindowSize(ImVec2(width_, kStatusHeight));
+  ImGui::Begin("status", nullptr,
+               ImGuiWindowFlags_NoDecoration | ImGuiWindowFlags_NoMove | ImGuiWindowFlags_NoSavedSettings);
+  std::string text = view_.message;
+  if (!view_.rejected_by.empty()) {
+    text += " -- refused by: ";
+    for (size_t i = 0; i < view_.rejected_by.size() && i < 3; ++i) text += (i ? "; " : "") + view_.rejected_by[i];
+  }
+  if (view_.is_paused) text = "[paused] " + text;
+  ImGui::TextColored(view_.message_is_error ? kRed : ImVec4(0.15f, 0.15f, 0.15f, 1), "%s", text.c_str());
+  ImGui::End();
+}
+
+}  // namespace cogform::gui

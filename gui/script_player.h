@@ -1,0 +1,22 @@
+// The state of an edit script being replayed by the editor (see script_player.cc).
+#pragma once
+
+#include <vector>
+
+#include "gui/editor.h"
+#include "io/edit_script.h"
+
+namespace cogform::gui {
+
+struct Editor::ScriptPlayer {
+  enum class Phase { kWaitIdle, kHover, kMove, kDone };
+  std::vector<Edit> edits;
+  size_t next = 0;
+  Phase phase = Phase::kWaitIdle;
+  size_t step = 0;
+  int frames_in_phase = 0;
+  int drags_done = 0;
+  bool sticky_pending = false;  // a sticky.png is due once the release has been solved
+};
+
+}  // namespace cogform::gui

@@ -1,0 +1,247 @@
+#include "gui/solver_worker.h"
+
+#include <cstdio>
+#include <fstream>
+
+#include "io/design_json.h"
+#include "io/json_util.h"
+#include "io/session_file.h"
+
+namespace cogform::gui {
+
+SolverWorker::SolverWorker() : thread_([this] { Run(); }) {}
+
+SolverWorker::~SolverWorker() {
+  {
+    std::lock_guard<std::mutex> lock(mutex_);
+    stop_ = true;
+    queue_.clear();
+  }
+  wake_.notify_all();
+  thread_.join();
+}
+
+void SolverWorker::Post(Command c) {
+  {
+    std::lock_guard<std::mutex> lock(mutex_);
+    // Newest target wins: a drag target that has not started yet is replaced, not queued.
+    if (c.kind == Command::Kind::kDragTo && !queue_.empty() && queue_.back().kind == Command::Kind::kDragTo &&
+        queue_.back().component == c.component) {
+      queue_.back().target = c.target;
+    } else {
+      queue_.push_back(std::move(c));
+    }
+    view_.is_busy = true;
+  }
+  wake_.notify_one();
+}
+
+WorkerView SolverWorker::View() const {
+  std::lock_guard<std::mutex> lock(mutex_);
+  return view_;
+}
+
+void SolverWorker::WaitIdle() const {
+  std::unique_lock<std::mutex> lock(mutex_);
+  idle_.wait(lock, [&] { return (queue_.empty() && !running_command_) || stop_; });
+}
+
+std::vector<double> SolverWorker::step_milliseconds() const {
+  std::lock_guard<std::mutex> lock(mutex_);
+  return step_ms_;
+}
+
+void SolverWorker::Run() {
+  for (;;) {
+    Command c;
+    {
+      std::unique_lock<std::mutex> lock(mutex_);
+      wake_.wait(lock, [&] { return stop_ || !queue_.empty(); });
+      if (stop_) break;
+      c = std::move(queue_.front());
+      queue_.pop_front();
+      running_command_ = true;
+    }
+    Execute(c);
+    {
+      std::lock_guard<std::mutex> lock(mutex_);
+      running_command_ = false;
+      view_.is_busy = !queue_.empty();
+    }
+    idle_.notify_all();
+  }
+  idle_.notify_all();
+}
+
+void SolverWorker::Fail(const std::string& message) {
+  std::lock_guard<std::mutex> lock(mutex_);
+  view_.message = message;
+  view_.message_is_error = true;
+  view_.version++;
+}
+
+void SolverWorker::PushHistory(const std::string& label) { history_.Push(session_->Snapshot(), label); }
+
+void SolverWorker::Execute(const Command& c) {
+  using K = Command::Kind;
+  // These may replace the shape; Publish sends the new mesh to the window.
+  if (c.kind == K::kOpen || c.kind == K::kOpenSession || c.kind == K::kShapeEdit || c.kind == K::kUndo ||
+      c.kind == K::kRedo)
+    shape_generation_++;
+  if (c.kind == K::kOpen || c.kind == K::kOpenSession) {
+    nlohmann::json view;
+    auto opened = c.kind == K::kOpen ? Session::Open(c.template_path, c.shape_path, c.options)
+                                     : OpenSessionFile(c.path, &view);
+    if (!opened) return Fail(opened.error().message);
+    session_ = std::move(*opened);
+    history_.Reset(session_->Snapshot());
+    paused_ = false;
+    dragging_ = -1;
+    {
+      std::lock_guard<std::mutex> lock(mutex_);
+      view_.mechanism = std::make_shared<MechanismTemplate>(session_->mechanism());
+      view_.template_path = session_->mechanism().source;
+      view_.shape_path = session_->shape().source;
+      view_.loaded_view = view;
+      view_.loaded_view_version++;
+    }
+    std::string opened_what = c.kind == K::kOpen ? "opened " + c.template_path : "opened session " + c.path;
+    for (const auto& w : session_->warnings()) opened_what += "; warning: " + w;
+    return Publish(opened_what, nullptr);
+  }
+  if (!session_) return Fail("open a template and a shape first");
+  switch (c.kind) {
+    case K::kSaveSession: {
+      auto saved = SaveSessionFile(c.path, *session_, c.extra);
+      if (!saved) return Fail(saved.error().message);
+      return Publish("saved " + c.path, nullptr);
+    }
+    case K::kWriteReport: {
+      nlohmann::json j = DesignToJson(*session_);
+      j["gui"] = c.extra;
+      auto written = WriteFileAtomically(c.path, j.dump(2) + "\n");
+      if (!written) return Fail(written.error().message);
+      return;
+    }
+    case K::kDragTo: {
+      dragging_ = c.component;
+      if (paused_) return;  // the window shows the placement; nothing is solved until resumed
+      StepReport r = session_->solver().Drag(c.component, c.target);
+      {
+        std::lock_guard<std::mutex> lock(mutex_);
+        step_ms_.push_back(r.milliseconds);
+      }
+      return Publish("drag " + session_->mechanism().components[c.component].id, &r);
+    }
+    case K::kRelease: {
+      dragging_ = -1;
+      const std::string& id = session_->mechanism().components[c.component].id;
+      if (paused_) {
+        session_->solver().SetUserTarget(c.component, c.target);
+        PushHistory("place " + id);
+        return Publish("placed " + id + " (optimisation paused)", nullptr);
+      }
+      StepReport r = session_->solver().Release(c.component);
+      PushHistory("drag " + id);
+      return Publish("release " + id, &r);
+    }
+    case K::kEdit: {
+      size_t before = session_->log().size();
+      auto applied = session_->Apply(c.edit);
+      if (!applied) return Fail(applied.error().message);
+      const StepReport* r = session_->log().size() > before ? &session_->log().back().report : nullptr;
+      std::string action = session_->log().size() > before ? session_->log().back().action : "edit";
+      PushHistory(action);
+      return Publish(action, r);
+    }
+    case K::kFabrication: {
+      auto set = session_->SetFabrication(c.fabrication);
+      if (!set) return Fail(set.error().message);
+      PushHistory("fabrication parameters");
+      return Publish("fabrication parameters", &session_->log().back().report);
+    }
+    case K::kShapeEdit: {
+      auto edited = session_->EditShape(c.shape_edit);
+      if (!edited) return Fail(edited.error().message);
+      PushHistory("edit shape");
+      return Publish("edit shape", session_->log().empty() ? nullptr : &session_->log().back().report);
+    }
+    case K::kPause: {
+      bool pause = c.value != 0;
+      if (pause == paused_) return;
+      paused_ = pause;
+      if (pause) return Publish("optimisation paused: drags place user constraints without solving", nullptr);
+      StepReport r = session_->solver().SolveFully();
+      PushHistory("solve after pause");
+      return Publish("optimisation resumed", &r);
+    }
+    case K::kUndo:
+    case K::kRedo: {
+      std::string label;
+      const SessionState* s = c.kind == K::kUndo ? history_.Undo(&label) : history_.Redo(&label);
+      if (!s) return Fail(c.kind == K::kUndo ? "nothing to undo" : "nothing to redo");
+      auto restored = session_->RestoreSnapshot(*s);
+      if (!restored) return Fail(restored.error().message);
+      return Publish((c.kind == K::kUndo ? "undo " : "redo ") + label, nullptr);
+    }
+    default:
+      return;
+  }
+}
+
+void SolverWorker::Publish(const std::string& action, const StepReport* report) {
+  const MechanismSolver& solver = session_->solver();
+  double tol = solver.options().hard_tolerance_mm;
+  std::vector<TermRow> rows;
+  double worst = 0;
+  for (const auto& v : solver.Evaluate()) {
+    TermRow row{v.term->name, v.term->components, v.term->is_hard, false, v.max_abs_residual};
+    row.is_violated = v.term->is_hard ? v.max_abs_residual > tol : v.max_abs_residual > 1e-9;
+    if (v.term->is_hard) worst = std::max(worst, v.max_abs_residual);
+    rows.push_back(std::move(row));
+  }
+  // Containment by Embree's exact distance after whole edits; drag steps keep the last figures.
+  bool is_drag_step = action.rfind("drag ", 0) == 0 && dragging_ >= 0;
+  ContainmentCheck check;
+  if (!is_drag_step) check = session_->VerifyContainment();
+
+  std::lock_guard<std::mutex> lock(mutex_);
+  WorkerView& v = view_;
+  v.has_session = true;
+  v.design = solver.design();
+  v.terms = std::move(rows);
+  v.max_hard_residual = worst;
+  if (!is_drag_step) {
+    v.containment_margins = check.margins;
+    v.containment_ok = check.is_ok;
+    v.min_margin = check.min_margin_mm;
+  }
+  if (published_shape_generation_ != shape_generation_) {
+    v.shape_mesh = std::make_shared<Mesh>(session_->shape().mesh);
+    v.shape_version++;
+    published_shape_generation_ = shape_generation_;
+  }
+  v.fabrication = session_->mechanism().fabrication;
+  v.shape_edit = session_->shape_edit();
+  v.fixed = solver.fixed_scalars();
+  v.last_action = action;
+  v.message = action;
+  v.message_is_error = false;
+  v.rejected_by.clear();
+  if (report) {
+    v.last_report = *report;
+    if (!report->is_accepted) {
+      v.message = action + ": rejected, " + report->message;
+      v.message_is_error = true;
+      v.rejected_by = report->violated;
+    }
+  }
+  v.is_paused = paused_;
+  v.can_undo = history_.can_undo();
+  v.can_redo = history_.can_redo();
+  v.undo_label = history_.next_undo();
+  v.redo_label = history_.next_redo();
+  v.version++;
+}
+
+}  // namespace cogform::gui

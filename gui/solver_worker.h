@@ -1,0 +1,122 @@
+// The solver off the UI thread. The window posts commands; drag targets coalesce (the newest
+// target wins), everything else runs in order. After each command the worker publishes a copy of
+// the last valid state with its figures, so the window never waits and never shows a state that
+// breaks a hard constraint. Undo and redo live here because every edit passes through.
+#pragma once
+
+#include <condition_variable>
+#include <deque>
+#include <memory>
+#include <mutex>
+#include <string>
+#include <thread>
+#include <vector>
+
+#include "io/edit_script.h"
+#include "session/edit_history.h"
+#include "session/session.h"
+
+namespace cogform::gui {
+
+struct TermRow {
+  std::string name;
+  std::vector<int> components;
+  bool is_hard = false;
+  bool is_violated = false;  // hard and above the tolerance, or soft and not zero
+  double residual = 0;
+};
+
+// What the window draws, published by the worker.
+struct WorkerView {
+  uint64_t version = 0;
+  bool has_session = false;
+  std::shared_ptr<const MechanismTemplate> mechanism;  // ids and kinds for drawing
+  Design design;                                       // the last valid state
+  std::vector<TermRow> terms;
+  double max_hard_residual = 0;
+  std::vector<std::pair<std::string, double>> containment_margins;
+  bool containment_ok = true;
+  double min_margin = 0;
+  std::shared_ptr<const Mesh> shape_mesh;  // replaced when the shape changes
+  uint64_t shape_version = 0;
+  Fabrication fabrication;
+  ShapeEdit shape_edit;
+  std::vector<FixedScalar> fixed;
+  // The last step and the messages for the status bar, in plain words.
+  std::string last_action;
+  StepReport last_report;
+  std::string message;
+  bool message_is_error = false;
+  std::vector<std::string> rejected_by;  // constraints that refused the last rejected step
+  bool is_busy = false;                  // commands waiting or running
+  bool is_paused = false;
+  bool can_undo = false, can_redo = false;
+  std::string undo_label, redo_label;
+  std::string template_path, shape_path;
+  nlohmann::json loaded_view;  // the "view" of a session just loaded (camera)
+  uint64_t loaded_view_version = 0;
+};
+
+struct Command {
+  enum class Kind {
+    kOpen,          // template_path + shape_path (+ options)
+    kOpenSession,   // path
+    kSaveSession,   // path + view
+    kWriteReport,   // path + extra (design.json plus the window's figures)
+    kDragTo,        // component + target: one pinned drag step
+    kRelease,       // component (+ target while paused): sticky user constraint, full solve
+    kEdit,          // an edit-script edit: set, remove user constraint, priority, solve, round teeth
+    kFabrication,   // fabrication
+    kShapeEdit,     // shape_edit
+    kPause,         // value != 0 pauses the optimisation; resuming solves with what was placed
+    kUndo,
+    kRedo,
+  };
+  Kind kind;
+  int component = -1;
+  Eigen::Vector3d target = Eigen::Vector3d::Zero();
+  double value = 0;
+  Edit edit{};
+  Fabrication fabrication;
+  ShapeEdit shape_edit;
+  std::string path, template_path, shape_path;
+  SessionOptions options;
+  nlohmann::json extra;
+};
+
+class SolverWorker {
+ public:
+  SolverWorker();
+  ~SolverWorker();
+  void Post(Command c);
+  // A copy of the newest published view (cheap: the big parts are shared).
+  WorkerView View() const;
+  // Blocks until every posted command has run (scripts and the exit path use it).
+  void WaitIdle() const;
+  std::vector<double> step_milliseconds() const;  // every drag step so far
+
+ private:
+  void Run();
+  void Execute(const Command& c);
+  void Publish(const std::string& action, const StepReport* report);
+  void PushHistory(const std::string& label);
+  void Fail(const std::string& message);
+
+  mutable std::mutex mutex_;
+  mutable std::condition_variable wake_, idle_;
+  std::deque<Command> queue_;
+  bool running_command_ = false;
+  bool stop_ = false;
+  WorkerView view_;
+  std::vector<double> step_ms_;
+
+  // Owned by the worker thread only.
+  std::unique_ptr<Session> session_;
+  EditHistory history_;
+  bool paused_ = false;
+  int dragging_ = -1;
+  uint64_t shape_generation_ = 0, published_shape_generation_ = ~uint64_t(0);
+  std::thread thread_;
+};
+
+}  // namespace cogform::gui
