@@ -77,6 +77,12 @@ bool Editor::InitWindow(std::string* error) {
   }
   glfwMakeContextCurrent(window_);
   glfwSwapInterval(options_.script_path.empty() ? 1 : 0);
+  glfwSetWindowUserPointer(window_, this);
+  // Installed before ImGui's, which chains to it.
+  glfwSetKeyCallback(window_, [](GLFWwindow* w, int key, int, int action, int mods) {
+    if (action == GLFW_PRESS || action == GLFW_REPEAT)
+      static_cast<Editor*>(glfwGetWindowUserPointer(w))->key_presses_.push_back({key, mods});
+  });
   IMGUI_CHECKVERSION();
   ImGui::CreateContext();
   ImGui::GetIO().IniFilename = nullptr;  // the layout is fixed; no imgui.ini beside the user's files
@@ -108,8 +114,9 @@ int Editor::Run() {
   std::snprintf(shape_buf_, sizeof shape_buf_, "%s", options_.shape_path.c_str());
   std::snprintf(session_buf_, sizeof session_buf_, "%s",
                 options_.session_path.empty() ? "session.cogform.json" : options_.session_path.c_str());
-  if (!options_.script_path.empty()) {
-    // The script is read once the template is open (it names components by id).
+  if (!options_.script_path.empty() || options_.exit_after_script) {
+    // The script is read once the template is open (it names components by id); an unattended
+    // run that cannot open its files stops with the reason.
     worker_->WaitIdle();
     view_ = worker_->View();
     if (!view_.has_session) {
@@ -132,6 +139,7 @@ void Editor::Quit() {
   if (quit_) return;
   worker_->WaitIdle();
   view_ = worker_->View();
+  RebuildComponentMeshes();  // the figures below describe the final state
   if (!options_.report_path.empty()) {
     Command c{Command::Kind::kWriteReport};
     c.path = options_.report_path;
@@ -140,9 +148,10 @@ void Editor::Quit() {
     worker_->WaitIdle();
   }
   std::vector<double> steps = worker_->step_milliseconds();
-  std::printf("cogform-gui: %d frames, median frame %.2f ms; during drags %zu frames, median %.2f ms; "
-              "%zu solver drag steps, median %.2f ms\n",
-              frames_, Median(frame_ms_), drag_frame_ms_.size(), Median(drag_frame_ms_), steps.size(), Median(steps));
+  std::printf("cogform-gui: %d frames, median frame interval %.2f ms, work %.2f ms; during drags %zu frames, "
+              "median interval %.2f ms, work %.2f ms; %zu solver drag steps (worker thread), median %.2f ms\n",
+              frames_, Median(frame_ms_), Median(frame_work_ms_), drag_frame_ms_.size(), Median(drag_frame_ms_),
+              Median(drag_frame_work_ms_), steps.size(), Median(steps));
   std::fflush(stdout);
   quit_ = true;
 }
@@ -159,6 +168,8 @@ nlohmann::json Editor::WindowFigures() const {
           {"frame_ms_median", Median(frame_ms_)},
           {"drag_frames", drag_frame_ms_.size()},
           {"drag_frame_ms_median", Median(drag_frame_ms_)},
+          {"frame_work_ms_median", Median(frame_work_ms_)},
+          {"drag_frame_work_ms_median", Median(drag_frame_work_ms_)},
           {"solver_drag_steps", steps.size()},
           {"solver_drag_step_ms_median", Median(steps)},
           {"window", {width_, height_}},
@@ -179,6 +190,7 @@ void Editor::Frame() {
   bool active = dragging_ >= 0 || orbiting_ || panning_ || script_ || view_.is_busy || !options_.script_path.empty();
   if (active) glfwPollEvents();
   else glfwWaitEventsTimeout(0.05);
+  double work_start = glfwGetTime();
   glfwGetFramebufferSize(window_, &width_, &height_);
   vp_x_ = kLeftPanelWidth;
   vp_y_ = 0;
@@ -202,6 +214,7 @@ void Editor::Frame() {
   ImGui::NewFrame();
   HandleInput();
   if (!options_.script_path.empty()) StepScript();
+  else if (options_.exit_after_script && frames_ > 3 && !view_.is_busy) Quit();
   DrawPanels();
   DrawConstraintPanel();
   DrawStatusBar();
@@ -216,11 +229,16 @@ void Editor::Frame() {
     capture_path_.clear();
   }
   glfwSwapBuffers(window_);
+  // The work of this frame (input, panels, drawing, swap) without the idle wait for events.
+  double work_ms = (glfwGetTime() - work_start) * 1e3;
+  frame_work_ms_.push_back(work_ms);
+  if (dragging_ >= 0) drag_frame_work_ms_.push_back(work_ms);
 }
 
 void Editor::RebuildComponentMeshes() {
   if (!view_.mechanism) return;
   size_t n = view_.mechanism->components.size();
+  if (view_.design.parts.size() != n) return;
   if (view_.version == meshes_version_ && component_meshes_.size() == n) return;
   meshes_version_ = view_.version;
   component_meshes_.resize(n);
@@ -270,15 +288,19 @@ int Editor::Pick(double px, double py, Eigen::Vector3d* hit) const {
 
 bool Editor::PixelOf(int c, Eigen::Vector2d* pixel) const {
   if (c < 0 || c >= static_cast<int>(component_meshes_.size()) || component_meshes_[c].vertices.empty()) return false;
+  // Points between the centre and the rim (the centre itself is often where an axle ends flush),
+  // kept only where the part is picked in a small neighbourhood too, away from its edges.
   Eigen::Vector3d centre = view_.design.position(c);
-  std::vector<Eigen::Vector3d> candidates = {centre};
-  for (const auto& v : component_meshes_[c].vertices) candidates.push_back(centre + 0.8 * (v - centre));
-  for (const auto& p : candidates) {
+  for (const auto& v : component_meshes_[c].vertices) {
+    if ((v - centre).norm() < 1e-6) continue;
     Eigen::Vector2d px;
-    if (!camera_.Project(p, vp_w_, vp_h_, &px)) continue;
-    if (px.x() < 2 || px.x() >= vp_w_ - 2 || px.y() < 2 || px.y() >= vp_h_ - 2) continue;  // under a panel
+    if (!camera_.Project(centre + 0.6 * (v - centre), vp_w_, vp_h_, &px)) continue;
+    if (px.x() < 8 || px.x() >= vp_w_ - 8 || px.y() < 8 || px.y() >= vp_h_ - 8) continue;  // under a panel
     px += Eigen::Vector2d(vp_x_, vp_y_);
-    if (Pick(px.x(), px.y(), nullptr) == c) {
+    bool is_clear = true;
+    for (auto [dx, dy] : {std::pair{0, 0}, {-4, 0}, {4, 0}, {0, -4}, {0, 4}})
+      is_clear = is_clear && Pick(px.x() + dx, px.y() + dy, nullptr) == c;
+    if (is_clear) {
       *pixel = px;
       return true;
     }
@@ -322,6 +344,19 @@ void Editor::EndDrag() {
   dragging_ = -1;
 }
 
+void Editor::HandleShortcut(int key, int mods) {
+  bool ctrl = mods & GLFW_MOD_CONTROL, shift = mods & GLFW_MOD_SHIFT;
+  if (ctrl && key == GLFW_KEY_Z) worker_->Post({shift ? Command::Kind::kRedo : Command::Kind::kUndo});
+  if (ctrl && key == GLFW_KEY_Y) worker_->Post({Command::Kind::kRedo});
+  if (ctrl && key == GLFW_KEY_S) SaveSession(session_buf_);
+  if (ctrl && key == GLFW_KEY_Q) Quit();
+  if (!ctrl && (key == GLFW_KEY_F || key == GLFW_KEY_HOME || key == GLFW_KEY_R) && view_.shape_mesh) {
+    if (key != GLFW_KEY_F) camera_ = OrbitCamera();  // reset: the default orientation too
+    Box3 b = BoundingBox(*view_.shape_mesh);
+    camera_.Frame(b.min, b.max, double(vp_w_) / vp_h_);
+  }
+}
+
 void Editor::HandleInput() {
   ImGuiIO& io = ImGui::GetIO();
   double mx, my;
@@ -332,21 +367,9 @@ void Editor::HandleInput() {
   if (ww > 0) mx *= double(width_) / ww, my *= double(height_) / wh;
   bool ctrl = io.KeyCtrl, shift = io.KeyShift;
 
-  if (!io.WantCaptureKeyboard) {
-    if (ctrl && ImGui::IsKeyPressed(GLFW_KEY_Z)) worker_->Post({shift ? Command::Kind::kRedo : Command::Kind::kUndo});
-    if (ctrl && ImGui::IsKeyPressed(GLFW_KEY_Y)) worker_->Post({Command::Kind::kRedo});
-    if (ctrl && ImGui::IsKeyPressed(GLFW_KEY_S)) SaveSession(session_buf_);
-    if (ctrl && ImGui::IsKeyPressed(GLFW_KEY_Q)) Quit();
-    if (!ctrl && ImGui::IsKeyPressed(GLFW_KEY_F) && view_.shape_mesh) {
-      Box3 b = BoundingBox(*view_.shape_mesh);
-      camera_.Frame(b.min, b.max, double(vp_w_) / vp_h_);
-    }
-    if (!ctrl && (ImGui::IsKeyPressed(GLFW_KEY_HOME) || ImGui::IsKeyPressed(GLFW_KEY_R)) && view_.shape_mesh) {
-      camera_ = OrbitCamera();
-      Box3 b = BoundingBox(*view_.shape_mesh);
-      camera_.Frame(b.min, b.max, double(vp_w_) / vp_h_);
-    }
-  }
+  if (!io.WantCaptureKeyboard)
+    for (auto [key, mods] : key_presses_) HandleShortcut(key, mods);
+  key_presses_.clear();
 
   if (script_ || forced_hover_ >= 0) {
     hovered_ = forced_hover_;
@@ -429,7 +452,7 @@ void Editor::DrawScene() {
     gpu_ghost_.Upload(ComponentMesh(view_.mechanism->components[dragging_].kind, ghost));
     renderer_.DrawTransparent(gpu_ghost_, {0.12f, 0.35f, 0.95f, 0.45f});
   }
-  renderer_.DrawTransparent(gpu_shape_, {0.85f, 0.86f, 0.9f, 0.3f});
+  if (options_.shape_opacity > 0) renderer_.DrawTransparent(gpu_shape_, {0.85f, 0.86f, 0.9f, options_.shape_opacity});
 }
 
 void Editor::Screenshot(const std::string& path) {
@@ -452,14 +475,23 @@ void Editor::WriteProbe() {
       Eigen::Vector2d p;
       if (PixelOf(static_cast<int>(i), &p)) comps[view_.mechanism->components[i].id] = {p.x(), p.y()};
     }
-  nlohmann::json users = nlohmann::json::array();
+  nlohmann::json users = nlohmann::json::array(), positions = nlohmann::json::object();
   for (const auto& u : view_.design.user) users.push_back(view_.mechanism->components[u.component].id);
+  if (view_.mechanism)
+    for (size_t i = 0; i < view_.mechanism->components.size(); ++i) {
+      const double* x = view_.design.parts[i].x;
+      positions[view_.mechanism->components[i].id] = {x[0], x[1], x[2]};
+    }
   nlohmann::json j = {{"ready", view_.has_session && !view_.is_busy && dragging_ < 0},
                       {"frame", frames_},
                       {"version", view_.version},
                       {"hovered", hovered_ >= 0 ? nlohmann::json(view_.mechanism->components[hovered_].id) : nlohmann::json()},
                       {"dragging", dragging_ >= 0},
                       {"components", comps},
+                      {"positions", positions},
+                      {"max_hard_residual", view_.max_hard_residual},
+                      {"can_undo", view_.can_undo},
+                      {"can_redo", view_.can_redo},
                       {"user_constraints", users},
                       {"message", view_.message}};
   WriteFileAtomically(options_.probe_path, j.dump());

@@ -27,7 +27,8 @@ struct EditorOptions {
   std::string report_path;      // --report: design.json of the final state plus the window's figures
   std::string probe_path;       // --probe: where each component is on screen, for input-driven tests
   std::string artefact_dir;     // --artefacts: hover, drag and sticky screenshots of the first drag
-  bool exit_after_script = false;
+  bool exit_after_script = false;  // --exit: quit when the script is done (or once opened)
+  float shape_opacity = 0.3f;      // of the target shape drawn over the mechanism
   int width = 1280, height = 800;
 };
 
@@ -49,6 +50,7 @@ class Editor {
   bool InitWindow(std::string* error);
   void Frame();
   void HandleInput();
+  void HandleShortcut(int key, int mods);
   void DrawScene();
   void DrawPanels();
   void DrawConstraintPanel();
@@ -84,6 +86,8 @@ class Editor {
   bool drag_along_axis_ = false;
   Eigen::Vector3d drag_plane_point_, drag_plane_normal_, drag_offset_, drag_target_;
   bool orbiting_ = false, panning_ = false;
+  // Shortcut presses from GLFW's key callback: a press and release within one frame still count.
+  std::vector<std::pair<int, int>> key_presses_;
   double last_x_ = 0, last_y_ = 0;
   bool show_only_violated_ = false;
 
@@ -96,7 +100,8 @@ class Editor {
   float slab_cut_ = 0, slab_amount_ = 10;
 
   // Figures.
-  std::vector<double> frame_ms_, drag_frame_ms_;
+  std::vector<double> frame_ms_, drag_frame_ms_;            // between frame starts
+  std::vector<double> frame_work_ms_, drag_frame_work_ms_;  // producing a frame, without idle waits
   double last_frame_start_ = 0;
   int frames_ = 0;
   std::string capture_path_;  // a screenshot of this frame is saved here, then cleared

@@ -15,7 +15,7 @@ namespace {
 const char* kUsage =
     "usage: cogform-gui [--template T] [--shape MESH] [--shape-size MM] [--shape-up x|y|z] [--session FILE]\n"
     "                   [--script EDITS.json] [--screenshot OUT.png] [--report OUT.json] [--exit]\n"
-    "                   [--probe FILE] [--artefacts DIR] [--size WxH]\n"
+    "                   [--probe FILE] [--artefacts DIR] [--size WxH] [--shape-opacity 0..1]\n"
     "With no template and shape it opens DRIVETRAIN in the project's car (assets/car.obj).\n";
 
 }  // namespace
@@ -48,6 +48,14 @@ int main(int argc, char** argv) {
     else if (k == "--report") o.report_path = v;
     else if (k == "--probe") o.probe_path = v;
     else if (k == "--artefacts") o.artefact_dir = v;
+    else if (k == "--shape-opacity") {
+      char* end = nullptr;
+      o.shape_opacity = std::strtof(v.c_str(), &end);
+      if (*end || !(o.shape_opacity >= 0 && o.shape_opacity <= 1)) {
+        std::fprintf(stderr, "cogform-gui: --shape-opacity takes a number from 0 to 1, not '%s'\n", v.c_str());
+        return 2;
+      }
+    }
     else if (k == "--shape-size") {
       char* end = nullptr;
       o.session.shape.size_mm = std::strtod(v.c_str(), &end);

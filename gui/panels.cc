@@ -80,7 +80,10 @@ void Editor::DrawPanels() {
   }
 
   if (ImGui::CollapsingHeader("Shape", ImGuiTreeNodeFlags_DefaultOpen) && view_.has_session) {
+    ImGui::SliderFloat("opacity", &options_.shape_opacity, 0.f, 1.f, "%.2f");
     bool apply = false;
+    if (!ImGui::IsAnyItemActive())  // follow undo, redo and loaded sessions
+      for (int k = 0; k < 3; ++k) shape_scale_[k] = static_cast<float>(view_.shape_edit.scale[k]);
     ImGui::DragFloat3("scale x y z", shape_scale_, 0.005f, 0.1f, 10.f, "%.3f");
     apply |= ImGui::IsItemDeactivatedAfterEdit();  // re-solve on mouse-up
     const char* axes[] = {"x", "y", "z"};

@@ -99,7 +99,9 @@ void SolverWorker::Execute(const Command& c) {
     dragging_ = -1;
     {
       std::lock_guard<std::mutex> lock(mutex_);
+      // The template and its design change together: a frame never sees one without the other.
       view_.mechanism = std::make_shared<MechanismTemplate>(session_->mechanism());
+      view_.design = session_->design();
       view_.template_path = session_->mechanism().source;
       view_.shape_path = session_->shape().source;
       view_.loaded_view = view;

@@ -25,3 +25,18 @@ file(GLOB e2e_tests e2e/*_test.cc)
 cogform_test(e2e_test ${e2e_tests})
 target_compile_definitions(e2e_test PRIVATE COGFORM_CLI="$<TARGET_FILE:cogform>")
 add_dependencies(e2e_test cogform)
+
+# The editor's tests: the camera maths, and the real window under Xvfb driven by scripts and by
+# X input events. Built only with the GUI.
+if(COGFORM_HAVE_GUI)
+  add_executable(gui_test gui/camera_test.cc gui/gui_e2e_test.cc)
+  target_link_libraries(gui_test PRIVATE cogform_gui GTest::gtest_main)
+  file(MAKE_DIRECTORY ${CMAKE_BINARY_DIR}/gui_artefacts)
+  target_compile_definitions(gui_test PRIVATE
+    COGFORM_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+    COGFORM_GUI="$<TARGET_FILE:cogform-gui>"
+    COGFORM_ARTEFACTS="${CMAKE_BINARY_DIR}/gui_artefacts")
+  add_dependencies(gui_test cogform-gui)
+  # The window tests share one display server each and the two cores: run them one at a time.
+  gtest_discover_tests(gui_test DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600 RUN_SERIAL TRUE)
+endif()

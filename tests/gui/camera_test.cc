@@ -1,0 +1,63 @@
+#include "gui/camera.h"
+
+#include <gtest/gtest.h>
+
+namespace cogform::gui {
+namespace {
+
+TEST(OrbitCamera, ProjectAndRayAreInverse) {
+  OrbitCamera c;
+  c.Frame({-100, -40, 0}, {100, 40, 60}, 640.0 / 760);
+  c.Orbit(35, -12);
+  c.Pan(20, 7, 760);
+  Eigen::Vector3d p(31, -12, 17);
+  Eigen::Vector2d px;
+  ASSERT_TRUE(c.Project(p, 640, 760, &px));
+  Eigen::Vector3d o, d;
+  c.Ray(px.x(), px.y(), 640, 760, &o, &d);
+  // The ray through the projected pixel passes through the point.
+  Eigen::Vector3d w = p - o;
+  EXPECT_LT((w - w.dot(d) * d).norm(), 1e-9);
+  EXPECT_FALSE(c.Project(c.eye() - 10 * c.forward(), 640, 760, &px));  // behind the eye
+}
+
+TEST(OrbitCamera, FrameFitsTheBoxInANarrowView) {
+  OrbitCamera c;
+  Eigen::Vector3d lo(-150, -50, 0), hi(150, 50, 80);
+  c.Frame(lo, hi, 0.6);
+  for (int i = 0; i < 8; ++i) {
+    Eigen::Vector3d corner(i & 1 ? hi.x() : lo.x(), i & 2 ? hi.y() : lo.y(), i & 4 ? hi.z() : lo.z());
+    Eigen::Vector2d px;
+    ASSERT_TRUE(c.Project(corner, 600, 1000, &px));
+    EXPECT_GE(px.x(), 0);
+    EXPECT_LT(px.x(), 600);
+    EXPECT_GE(px.y(), 0);
+    EXPECT_LT(px.y(), 1000);
+  }
+}
+
+TEST(OrbitCamera, ZoomMovesTowardsTheTargetAndOrbitKeepsTheDistance) {
+  OrbitCamera c;
+  c.Frame({-10, -10, 0}, {10, 10, 10}, 1);
+  double d = c.distance();
+  c.Orbit(100, 50);
+  EXPECT_NEAR(c.distance(), d, 1e-12);
+  c.Zoom(2);
+  EXPECT_LT(c.distance(), d);
+  EXPECT_NEAR(c.up().dot(c.forward()), 0, 1e-12);
+}
+
+TEST(OrbitCamera, JsonRoundTripAndRejectsWhatIsNotACamera) {
+  OrbitCamera c;
+  c.Frame({-10, -10, 0}, {10, 10, 10}, 1);
+  c.Orbit(12, 3);
+  OrbitCamera back;
+  ASSERT_TRUE(back.FromJson(c.ToJson()));
+  EXPECT_EQ(back.ToJson(), c.ToJson());
+  EXPECT_FALSE(back.FromJson(nlohmann::json{{"target", {1, 2}}}));
+  EXPECT_FALSE(back.FromJson(nlohmann::json("camera")));
+  EXPECT_EQ(back.ToJson(), c.ToJson());  // a refused object changes nothing
+}
+
+}  // namespace
+}  // namespace cogform::gui

@@ -1,0 +1,199 @@
+// End-to-end tests of cogform-gui: the real window under Xvfb (Mesa), driven by a replayed edit
+// script and by real X input events (xdotool). Screenshots and reports stay in the artefact
+// folder for people to look at.
+#include <gtest/gtest.h>
+#include <stb_image.h>
+
+#include <Eigen/Core>
+#include <cstdlib>
+#include <set>
+#include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
+
+namespace {
+
+namespace fs = std::filesystem;
+using nlohmann::json;
+
+const std::string kGui = COGFORM_GUI;
+const std::string kXvfb = "xvfb-run -a -s \"-screen 0 1280x1024x24\" ";
+
+std::string ArtefactDir(const std::string& name) {
+  fs::path dir = fs::path(COGFORM_ARTEFACTS) / name;
+  fs::create_directories(dir);
+  return dir.string();
+}
+
+bool HaveTool(const std::string& tool) { return std::system(("command -v " + tool + " > /dev/null").c_str()) == 0; }
+
+int RunCommand(const std::string& command) {
+  int status = std::system(command.c_str());
+  return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+}
+
+json ReadJson(const std::string& path) {
+  std::ifstream in(path);
+  EXPECT_TRUE(in.good()) << path;
+  if (!in.good()) return json();
+  return json::parse(in);
+}
+
+struct Image {
+  int width = 0, height = 0;
+  std::vector<unsigned char> rgb;
+  std::array<int, 3> at(int x, int y) const {
+    size_t i = (static_cast<size_t>(y) * width + x) * 3;
+    return {rgb[i], rgb[i + 1], rgb[i + 2]};
+  }
+  // Mean colour of the 5 x 5 pixels around (x, y).
+  std::array<double, 3> mean(double cx, double cy) const {
+    std::array<double, 3> m{0, 0, 0};
+    for (int dy = -2; dy <= 2; ++dy)
+      for (int dx = -2; dx <= 2; ++dx) {
+        auto p = at(static_cast<int>(cx) + dx, static_cast<int>(cy) + dy);
+        for (int k = 0; k < 3; ++k) m[k] += p[k] / 25.0;
+      }
+    return m;
+  }
+};
+
+Image ReadPng(const std::string& path) {
+  Image img;
+  int channels = 0;
+  unsigned char* data = stbi_load(path.c_str(), &img.width, &img.height, &channels, 3);
+  EXPECT_NE(data, nullptr) << path;
+  if (data) img.rgb.assign(data, data + static_cast<size_t>(img.width) * img.height * 3), stbi_image_free(data);
+  return img;
+}
+
+// A screenshot that shows something: many distinct colours, not one flat fill.
+void ExpectNotBlank(const Image& img, const std::string& what) {
+  ASSERT_GT(img.width, 0) << what;
+  std::set<int> colours;
+  for (size_t i = 0; i + 2 < img.rgb.size(); i += 3 * 7) colours.insert(img.rgb[i] << 16 | img.rgb[i + 1] << 8 | img.rgb[i + 2]);
+  EXPECT_GT(colours.size(), 200u) << what << " looks blank";
+}
+
+const json* Component(const json& report, const std::string& id) {
+  for (const auto& c : report["components"])
+    if (c["id"] == id) return &c;
+  return nullptr;
+}
+
+class GuiTest : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    for (const char* tool : {"xvfb-run", "xdotool", "jq"})
+      ASSERT_TRUE(HaveTool(tool)) << tool << " is missing: tools/install-deps.sh --gui installs it";
+  }
+};
+
+TEST_F(GuiTest, ScriptedDragOfAWheelEndsAtTheTargetInBlueUnderTheShape) {
+  std::string dir = ArtefactDir("scripted_drag");
+  // 100 drag steps of the right rear wheel towards its wheel arch, then release.
+  const Eigen::Vector3d target(58, 37, 24.18);
+  std::string script = dir + "/drag_wheel_rr.json";
+  std::ofstream(script) << R"({"edits": [{"drag": "wheel_rr", "to": [[50, 35.5, 24.18], [58, 37, 24.18]], "steps": 100}]})";
+  std::string common = kGui + " --script " + script + " --exit --size 1280x800";
+  ASSERT_EQ(RunCommand(kXvfb + common + " --screenshot " + dir + "/final.png --report " + dir + "/report.json --artefacts " + dir +
+                " > " + dir + "/gui.log 2>&1"),
+            0)
+      << "see " << dir << "/gui.log";
+  json report = ReadJson(dir + "/report.json");
+  ASSERT_TRUE(report.is_object());
+  const json* wheel = Component(report, "wheel_rr");
+  ASSERT_NE(wheel, nullptr);
+  Eigen::Vector3d at((*wheel)["position"][0], (*wheel)["position"][1], (*wheel)["position"][2]);
+  EXPECT_LT((at - target).norm(), 0.5) << "the wheel ended at " << at.transpose();
+  EXPECT_LE(report["summary"]["max_hard_residual"].get<double>(), 1e-6);
+  EXPECT_TRUE(report["summary"]["containment_ok"].get<bool>());
+  ASSERT_EQ(report["user_constraints"].size(), 1u);
+  EXPECT_EQ(report["user_constraints"][0]["component"], "wheel_rr");
+  const json& gui = report["gui"];
+  EXPECT_GE(gui["solver_drag_steps"].get<int>(), 10);  // newest target wins: some may be skipped
+  std::printf("[ measure  ] 100-step scripted drag of DRIVETRAIN's wheel_rr under Xvfb: median frame interval %.2f ms, "
+              "frame work %.2f ms over %d drag frames; median solver drag step %.2f ms (worker thread, %d steps)\n",
+              gui["drag_frame_ms_median"].get<double>(), gui["drag_frame_work_ms_median"].get<double>(),
+              gui["drag_frames"].get<int>(), gui["solver_drag_step_ms_median"].get<double>(),
+              gui["solver_drag_steps"].get<int>());
+
+  // The final frame: the wheel is blue (sticky user constraint) and the shape is drawn over it.
+  Image final_png = ReadPng(dir + "/final.png");
+  ExpectNotBlank(final_png, "final.png");
+  ASSERT_TRUE(gui["component_pixels"].contains("wheel_rr"));
+  double px = gui["component_pixels"]["wheel_rr"][0], py = gui["component_pixels"]["wheel_rr"][1];
+  auto blue = final_png.mean(px, py);
+  EXPECT_GT(blue[2], blue[0] + 20) << "not blue at the wheel";
+  EXPECT_GT(blue[2], blue[1] + 15) << "not blue at the wheel";
+  // The same frame without the shape: the wheel's pixels change, so the shape covers it, and it
+  // stays blue, so the shape is see-through.
+  ASSERT_EQ(RunCommand(kXvfb + common + " --shape-opacity 0 --screenshot " + dir + "/final_without_shape.png > /dev/null 2>&1"), 0);
+  Image bare = ReadPng(dir + "/final_without_shape.png");
+  auto plain = bare.mean(px, py);
+  double diff = std::abs(plain[0] - blue[0]) + std::abs(plain[1] - blue[1]) + std::abs(plain[2] - blue[2]);
+  EXPECT_GT(diff, 15) << "the shape does not show over the wheel";
+  EXPECT_GT(plain[2], plain[0] + 40) << "not blue at the wheel without the shape";
+  EXPECT_GT(plain[2] - plain[0], blue[2] - blue[0]) << "the grey shape over the wheel should wash its blue out";
+
+  // The hover, drag and sticky states of the first drag are saved too.
+  Image hover = ReadPng(dir + "/hover.png"), drag = ReadPng(dir + "/drag.png"), sticky = ReadPng(dir + "/sticky.png");
+  ExpectNotBlank(hover, "hover.png");
+  ExpectNotBlank(drag, "drag.png");
+  ExpectNotBlank(sticky, "sticky.png");
+}
+
+TEST_F(GuiTest, RealMouseDragThenSaveUndoRedoAndReopenTheSession) {
+  std::string dir = ArtefactDir("xdotool_drag");
+  std::string driver = std::string(COGFORM_SOURCE_DIR) + "/tests/gui/drive_with_xdotool.sh";
+  ASSERT_EQ(RunCommand(kXvfb + "bash " + driver + " " + kGui + " " + dir + " wheel_fl > " + dir + "/driver.log 2>&1"), 0)
+      << "see " << dir << "/driver.log and gui.log";
+  json start = ReadJson(dir + "/stage_start.json"), hover = ReadJson(dir + "/stage_hover.json"),
+       dragged = ReadJson(dir + "/stage_dragged.json"), undone = ReadJson(dir + "/stage_undone.json"),
+       redone = ReadJson(dir + "/stage_redone.json");
+  EXPECT_EQ(hover["hovered"], "wheel_fl");
+  auto position = [](const json& probe) {
+    const json& p = probe["positions"]["wheel_fl"];
+    return Eigen::Vector3d(p[0], p[1], p[2]);
+  };
+  double moved = (position(dragged) - position(start)).norm();
+  EXPECT_GT(moved, 1.0) << "the mouse drag did not move the wheel";
+  EXPECT_LE(dragged["max_hard_residual"].get<double>(), 1e-6);
+  EXPECT_EQ(dragged["user_constraints"], json::array({"wheel_fl"}));
+  // Undo gives back the opening state exactly, redo the dragged one.
+  EXPECT_EQ(undone["positions"], start["positions"]);
+  EXPECT_EQ(undone["user_constraints"], json::array());
+  EXPECT_EQ(redone["positions"], dragged["positions"]);
+  EXPECT_EQ(redone["user_constraints"], json::array({"wheel_fl"}));
+  std::printf("[ measure  ] the mouse drag moved wheel_fl by %.2f mm\n", moved);
+
+  // The session saved with Ctrl+S opens to the same design, bit for bit.
+  json before = ReadJson(dir + "/report.json");
+  ASSERT_TRUE(fs::exists(dir + "/session.cogform.json"));
+  ASSERT_EQ(RunCommand(kXvfb + kGui + " --session " + dir + "/session.cogform.json --exit --report " + dir +
+                "/reopened.json --screenshot " + dir + "/reopened.png > " + dir + "/reopen.log 2>&1"),
+            0);
+  json after = ReadJson(dir + "/reopened.json");
+  EXPECT_EQ(after["components"], before["components"]);
+  EXPECT_EQ(after["user_constraints"], before["user_constraints"]);
+  EXPECT_EQ(after["fixed_parameters"], before["fixed_parameters"]);
+  EXPECT_EQ(after["gui"]["camera"], before["gui"]["camera"]);  // the view is part of the session
+}
+
+TEST_F(GuiTest, BadInputGivesAPlainMessageAndANonZeroExit) {
+  std::string dir = ArtefactDir("bad_input");
+  std::string log = dir + "/missing_shape.log";
+  EXPECT_NE(RunCommand(kXvfb + kGui + " --shape " + dir + "/nowhere.obj --exit > " + log + " 2>&1"), 0);
+  std::ifstream in(log);
+  std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  EXPECT_NE(text.find("nowhere.obj"), std::string::npos) << text;
+  std::ofstream(dir + "/bad_script.json") << R"({"edits": [{"drag": "no_such_part", "to": [0, 0, 0]}]})";
+  log = dir + "/bad_script.log";
+  EXPECT_NE(RunCommand(kXvfb + kGui + " --script " + dir + "/bad_script.json --exit > " + log + " 2>&1"), 0);
+  std::ifstream in2(log);
+  text.assign((std::istreambuf_iterator<char>(in2)), std::istreambuf_iterator<char>());
+  EXPECT_NE(text.find("no_such_part"), std::string::npos) << text;
+  EXPECT_NE(RunCommand(kGui + " --size 10x10 > /dev/null 2>&1"), 0);
+}
+
+}  // namespace
