@@ -12,7 +12,7 @@ core_packages=(
   nlohmann-json3-dev
   libgtest-dev libgmock-dev libbenchmark-dev
 )
-gui_packages=(libimgui-dev libstb-dev libglfw3-dev libgl-dev xvfb xauth xdotool mesa-utils)
+gui_packages=(libimgui-dev libstb-dev libglfw3-dev libgl-dev libgl1-mesa-dri xvfb xauth xdotool jq mesa-utils)
 
 wanted=("${core_packages[@]}")
 if [[ "${1:-}" == "--gui" ]]; then wanted+=("${gui_packages[@]}"); fi

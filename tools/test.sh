@@ -1,8 +1,10 @@
 #!/usr/bin/env bash
-# Installs what is missing, builds (Release) and runs every test with ctest.
+# Installs what is missing (with the GUI's packages and Xvfb), builds (Release) and runs every
+# test with ctest, the editor's under Xvfb among them; then proves core builds and passes its
+# tests with the GUI packages out of sight (tools/check-core-without-gui.sh).
 set -euo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)
-"$root/tools/install-deps.sh"
+"$root/tools/install-deps.sh" --gui
 "$root/tools/build.sh"
-cd "$root/build"
-ctest --output-on-failure -j"$(nproc)" --timeout 900
+(cd "$root/build" && ctest --output-on-failure -j"$(nproc)" --timeout 900)
+"$root/tools/check-core-without-gui.sh"

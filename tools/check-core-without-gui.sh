@@ -1,0 +1,21 @@
+#!/usr/bin/env bash
+# Proves that core, the CLI and their tests need no GUI package: configures a second build in
+# build-core/ with pkg-config unable to see any package (so Dear ImGui, stb and GLFW are absent
+# as on a machine without them), checks that the GUI is skipped, builds and runs the core tests.
+# A stray #include <imgui.h> in core fails here, because core's include paths never hold ImGui.
+set -euo pipefail
+root=$(cd "$(dirname "$0")/.." && pwd)
+out="$root/build-core"
+log=$(PKG_CONFIG_LIBDIR=/nonexistent PKG_CONFIG_PATH= cmake -S "$root" -B "$out" -DCMAKE_BUILD_TYPE=Release 2>&1)
+if ! grep -q "cogform-gui: not built" <<< "$log"; then
+  echo "check-core-without-gui: the GUI was configured although its packages were hidden" >&2
+  exit 1
+fi
+cmake --build "$out" -j"$(nproc)"
+if [[ -e "$out/gui/cogform-gui" ]]; then
+  echo "check-core-without-gui: cogform-gui was built" >&2
+  exit 1
+fi
+cd "$out"
+ctest --output-on-failure -j"$(nproc)" --timeout 900
+echo "check-core-without-gui: core, the CLI and their tests build and pass without any GUI package"
