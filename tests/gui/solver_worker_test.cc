@@ -1,0 +1,148 @@
+// The editor's solver worker without a window: pause and resume, newest-target-wins drags, undo
+// and redo of shape and fabrication edits, and plain errors.
+#include "gui/solver_worker.h"
+
+#include <gtest/gtest.h>
+
+namespace cogform::gui {
+namespace {
+
+std::string Source(const std::string& p) { return std::string(COGFORM_SOURCE_DIR) + "/" + p; }
+
+class SolverWorkerTest : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    Command open{Command::Kind::kOpen};
+    open.template_path = Source("templates/gear_train.json");
+    open.shape_path = Source("assets/gearbox.obj");
+    worker.Post(open);
+    worker.WaitIdle();
+    WorkerView v = worker.View();
+    ASSERT_TRUE(v.has_session) << v.message;
+    part = v.mechanism->IndexOf("axle_out");
+    start = v.design.position(part);
+  }
+  void Drag(const std::vector<Eigen::Vector3d>& targets) {
+    for (const auto& t : targets) {
+      Command c{Command::Kind::kDragTo};
+      c.component = part;
+      c.target = t;
+      worker.Post(c);
+    }
+    Command r{Command::Kind::kRelease};
+    r.component = part;
+    r.target = targets.back();
+    worker.Post(r);
+    worker.WaitIdle();
+  }
+  SolverWorker worker;
+  int part = -1;
+  Eigen::Vector3d start;
+};
+
+TEST_F(SolverWorkerTest, DragsEndAtTheLastTargetWithAValidState) {
+  std::vector<Eigen::Vector3d> path;
+  for (int i = 1; i <= 12; ++i) path.push_back(start + Eigen::Vector3d(0, 0, 0.5 * i));
+  Drag(path);
+  WorkerView v = worker.View();
+  EXPECT_LT((v.design.position(part) - path.back()).norm(), 0.05);
+  EXPECT_LE(v.max_hard_residual, 1e-6);
+  ASSERT_EQ(v.design.user.size(), 1u);
+  EXPECT_EQ(v.design.user[0].component, part);
+  EXPECT_TRUE(v.can_undo);
+  EXPECT_FALSE(v.is_busy);
+  EXPECT_LE(worker.step_milliseconds().size(), path.size());  // coalesced targets are skipped
+  EXPECT_GE(worker.step_milliseconds().size(), 1u);
+}
+
+TEST_F(SolverWorkerTest, PausedDragsPlaceWithoutSolvingAndResumeSolves) {
+  Command pause{Command::Kind::kPause};
+  pause.value = 1;
+  worker.Post(pause);
+  Eigen::Vector3d target = start + Eigen::Vector3d(0, 0, 4);
+  Drag({start + Eigen::Vector3d(0, 0, 2), target});
+  WorkerView v = worker.View();
+  EXPECT_TRUE(v.is_paused);
+  EXPECT_EQ(v.design.position(part), start);  // not solved while paused
+  ASSERT_EQ(v.design.user.size(), 1u);
+  EXPECT_EQ(v.design.user[0].target, target);
+  Command resume{Command::Kind::kPause};
+  resume.value = 0;
+  worker.Post(resume);
+  worker.WaitIdle();
+  v = worker.View();
+  EXPECT_FALSE(v.is_paused);
+  EXPECT_LT((v.design.position(part) - target).norm(), 0.5) << v.design.position(part).transpose();
+  EXPECT_LE(v.max_hard_residual, 1e-6);
+}
+
+TEST_F(SolverWorkerTest, UndoAndRedoCoverShapeAndFabricationEdits) {
+  WorkerView opened = worker.View();
+  Command shape{Command::Kind::kShapeEdit};
+  shape.shape_edit.scale = {1, 1, 1.2};
+  worker.Post(shape);
+  Command fab{Command::Kind::kFabrication};
+  fab.fabrication = opened.fabrication;
+  fab.fabrication.min_gap = opened.fabrication.min_gap + 0.2;
+  worker.Post(fab);
+  worker.WaitIdle();
+  WorkerView edited = worker.View();
+  ASSERT_FALSE(edited.message_is_error) << edited.message;
+  EXPECT_EQ(edited.shape_edit.scale.z(), 1.2);
+  EXPECT_GT(edited.shape_version, opened.shape_version);
+  EXPECT_EQ(edited.undo_label, "fabrication parameters");
+
+  worker.Post({Command::Kind::kUndo});
+  worker.Post({Command::Kind::kUndo});
+  worker.WaitIdle();
+  WorkerView undone = worker.View();
+  EXPECT_TRUE(undone.shape_edit.is_identity());
+  EXPECT_EQ(undone.fabrication.min_gap, opened.fabrication.min_gap);
+  EXPECT_NEAR(BoundingBox(*undone.shape_mesh).max.z(), BoundingBox(*opened.shape_mesh).max.z(), 1e-12);
+  for (size_t i = 0; i < opened.design.parts.size(); ++i)
+    EXPECT_EQ(undone.design.position(static_cast<int>(i)), opened.design.position(static_cast<int>(i)));
+
+  worker.Post({Command::Kind::kRedo});
+  worker.Post({Command::Kind::kRedo});
+  worker.WaitIdle();
+  WorkerView redone = worker.View();
+  EXPECT_EQ(redone.shape_edit, edited.shape_edit);
+  EXPECT_EQ(redone.fabrication.min_gap, edited.fabrication.min_gap);
+  for (size_t i = 0; i < edited.design.parts.size(); ++i)
+    EXPECT_EQ(redone.design.position(static_cast<int>(i)), edited.design.position(static_cast<int>(i)));
+  worker.Post({Command::Kind::kRedo});
+  worker.WaitIdle();
+  EXPECT_EQ(worker.View().message, "nothing to redo");
+}
+
+TEST_F(SolverWorkerTest, BadEditsSayWhatIsWrongAndChangeNothing) {
+  WorkerView before = worker.View();
+  Command fab{Command::Kind::kFabrication};
+  fab.fabrication = before.fabrication;
+  fab.fabrication.min_teeth = 1;
+  worker.Post(fab);
+  worker.WaitIdle();
+  WorkerView v = worker.View();
+  EXPECT_TRUE(v.message_is_error);
+  EXPECT_NE(v.message.find("minimum teeth"), std::string::npos) << v.message;
+  EXPECT_EQ(v.fabrication.min_teeth, before.fabrication.min_teeth);
+  Command shape{Command::Kind::kShapeEdit};
+  shape.shape_edit.slabs.push_back({2, -50, 10});
+  worker.Post(shape);
+  worker.WaitIdle();
+  v = worker.View();
+  EXPECT_TRUE(v.message_is_error);
+  EXPECT_NE(v.message.find("outside the shape"), std::string::npos) << v.message;
+  EXPECT_TRUE(v.shape_edit.is_identity());
+  Command open{Command::Kind::kOpenSession};
+  open.path = "/nonexistent/session.json";
+  worker.Post(open);
+  worker.WaitIdle();
+  v = worker.View();
+  EXPECT_TRUE(v.message_is_error);
+  EXPECT_NE(v.message.find("/nonexistent/session.json"), std::string::npos) << v.message;
+  EXPECT_TRUE(v.has_session);  // the open session is kept
+}
+
+}  // namespace
+}  // namespace cogform::gui
