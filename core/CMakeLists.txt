@@ -3,6 +3,7 @@ add_library(cogform_core STATIC
   constraints/constraint_term.cc
   constraints/expand_template.cc
   geometry/component_mesh.cc
+  geometry/containment_check.cc
   geometry/exact_shape.cc
   geometry/mesh.cc
   geometry/mesh_check.cc
@@ -12,6 +13,7 @@ add_library(cogform_core STATIC
   geometry/target_shape.cc
   io/design_json.cc
   io/component_ref.cc
+  kinematics/forward_simulation.cc
   io/design_reader.cc
   io/edit_script.cc
   io/json_util.cc
@@ -23,6 +25,7 @@ add_library(cogform_core STATIC
   model/mechanism_template.cc
   io/session_file.cc
   io/shape_edit_json.cc
+  io/simulation_json.cc
   session/edit_history.cc
   session/session.cc
   solver/mechanism_solver.cc

@@ -2,6 +2,7 @@
 
 #include <cstdio>
 #include <fstream>
+#include <optional>
 
 #include "io/design_json.h"
 #include "io/json_util.h"
@@ -53,16 +54,16 @@ std::vector<double> SolverWorker::step_milliseconds() const {
 
 void SolverWorker::Run() {
   for (;;) {
-    Command c;
+    std::optional<Command> next;
     {
       std::unique_lock<std::mutex> lock(mutex_);
       wake_.wait(lock, [&] { return stop_ || !queue_.empty(); });
       if (stop_) break;
-      c = std::move(queue_.front());
+      next = std::move(queue_.front());
       queue_.pop_front();
       running_command_ = true;
     }
-    Execute(c);
+    Execute(*next);
     {
       std::lock_guard<std::mutex> lock(mutex_);
       running_command_ = false;

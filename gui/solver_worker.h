@@ -72,6 +72,7 @@ struct Command {
     kUndo,
     kRedo,
   };
+  Command(Kind k) : kind(k) {}  // NOLINT: implicit, so Post({Command::Kind::kUndo}) reads well
   Kind kind;
   int component = -1;
   Eigen::Vector3d target = Eigen::Vector3d::Zero();

@@ -9,6 +9,8 @@
 
 #include "io/design_json.h"
 #include "io/json_util.h"
+#include "io/simulation_json.h"
+#include "kinematics/forward_simulation.h"
 #include "io/template_json.h"
 #include "session/session.h"
 
@@ -24,7 +26,9 @@ const char* kUsage =
     "                   [--offset X,Y,Z] [--design DESIGN.json] [--edits EDITS.json] [--method fast|paper]\n"
     "                   --out DIR\n"
     "  cogform profile  --template T --shape MESH [shape options] --edits EDITS.json\n"
-    "                   [--method fast|paper|both] [--json FILE]\n";
+    "                   [--method fast|paper|both] [--json FILE]\n"
+    "  cogform simulate --template T --shape MESH [shape options] [--design DESIGN.json] [--samples N]\n"
+    "                   --out DIR\n";
 
 struct Args {
   std::map<std::string, std::string> values;
@@ -162,6 +166,57 @@ int Retarget(int argc, char** argv) {
   return 0;
 }
 
+// Forward simulation of a design (the template's own state, or --design): writes
+// DIR/simulation.json and exits 3 when the motion collides or carries a part out of the shape.
+int Simulate(int argc, char** argv) {
+  Args a = ParseArgs(argc, argv, {"template", "shape", "shape-size", "shape-up", "shape-yaw", "offset", "design", "samples", "out"});
+  if (!a.error.empty()) return Fail(kBadUsage, a.error + "\n" + kUsage);
+  if (!a.values.count("out")) return Fail(kBadUsage, std::string("--out is required\n") + kUsage);
+  auto options = SessionOptionsFrom(a);
+  if (!options) return Fail(kBadUsage, options.error().message);
+  SimulationOptions sim;
+  if (a.values.count("samples")) {
+    char* end = nullptr;
+    long n = std::strtol(a.values.at("samples").c_str(), &end, 10);
+    if (*end || n < 8 || n > 100000) return Fail(kBadUsage, "--samples takes a whole number from 8 to 100000");
+    sim.samples = static_cast<int>(n);
+  }
+  std::vector<Edit> edits;
+  auto session = OpenSession(a, *options, &edits);
+  if (!session) return Fail(kBadInput, session.error().message);
+  Session& s = **session;
+  PrintWarnings(s);
+  auto result = SimulateMechanism(s.mechanism(), s.design(), &s.shape(), sim);
+  if (!result) return Fail(kBadInput, result.error().message);
+  std::error_code ec;
+  std::filesystem::create_directories(a.values.at("out"), ec);
+  if (ec) return Fail(kBadInput, a.values.at("out") + ": cannot create the folder (" + ec.message() + ")");
+  std::string path = a.values.at("out") + "/simulation.json";
+  auto written = WriteFileAtomically(path, SimulationToJson(*result).dump(1) + "\n");
+  if (!written) return Fail(kBadInput, written.error().message);
+  bool contained = true;
+  for (const auto& run : result->runs) {
+    int closed = 0;
+    for (const auto& t : run.trajectories) closed += t.is_closed;
+    std::printf("%s (%s): %zu samples, worst clearance %.3f mm between %s and %s at sample %d (d_gap %.2f mm): %s; "
+                "%d of %zu trajectories closed",
+                run.component.c_str(), run.role.c_str(), run.inputs.size(), run.worst_clearance_mm, run.worst_a.c_str(),
+                run.worst_b.c_str(), run.worst_sample, result->d_gap,
+                run.worst_clearance_mm >= result->d_gap ? "collision-free" : "COLLIDES", closed, run.trajectories.size());
+    if (run.worst_containment_sample >= 0) {
+      std::printf("; moved inside parts keep %.3f mm (worst %s at sample %d)", run.worst_containment_margin_mm,
+                  run.worst_contained.c_str(), run.worst_containment_sample);
+      contained = contained && run.worst_containment_margin_mm >= 0;
+    }
+    std::printf("\n");
+  }
+  std::printf("wrote %s\n", path.c_str());
+  if (!result->is_collision_free())
+    return Fail(kInvalidResult, "the motion brings unconnected parts closer than d_gap (see simulation.json)");
+  if (!contained) return Fail(kInvalidResult, "the motion carries a part out of the shape (see simulation.json)");
+  return 0;
+}
+
 int Profile(int argc, char** argv) {
   Args a = ParseArgs(argc, argv, {"template", "shape", "shape-size", "shape-up", "shape-yaw", "offset", "design", "edits", "method", "json"});
   if (!a.error.empty()) return Fail(kBadUsage, a.error + "\n" + kUsage);
@@ -224,5 +279,6 @@ int main(int argc, char** argv) {
   std::string command = argv[1];
   if (command == "retarget") return Retarget(argc, argv);
   if (command == "profile") return Profile(argc, argv);
+  if (command == "simulate") return Simulate(argc, argv);
   return Fail(kBadUsage, "unknown command '" + command + "'\n" + kUsage);
 }

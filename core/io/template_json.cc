@@ -214,6 +214,14 @@ Result<MechanismTemplate> ParseTemplate(const std::string& text, const std::stri
     Driver d;
     COGFORM_TRY_ASSIGN(d.component, ComponentRef(t, r, drivers[i].value("component", json()), path + ".component"));
     d.role = drivers[i].value("role", std::string("drive"));
+    if (drivers[i].contains("range_deg")) {
+      const json& range = drivers[i]["range_deg"];
+      if (!range.is_array() || range.size() != 2 || !range[0].is_number() || !range[1].is_number() ||
+          !(range[0].get<double>() < range[1].get<double>()) || range[0].get<double>() < -180 || range[1].get<double>() > 180)
+        return r.Fail(path + ".range_deg", "expected [lo, hi] in degrees with -180 <= lo < hi <= 180");
+      d.range_lo_deg = range[0].get<double>();
+      d.range_hi_deg = range[1].get<double>();
+    }
     t.drivers.push_back(d);
   }
   return t;

@@ -4,6 +4,7 @@
 
 #include <Eigen/Core>
 #include <array>
+#include <limits>
 #include <string>
 #include <vector>
 
@@ -59,6 +60,10 @@ struct Fabrication {
 struct Driver {
   int component = -1;
   std::string role;
+  // The input's sweep for forward simulation (degrees of the driver): a drive turns a whole
+  // cycle; a steer sweeps [lo, hi] and back. NaN: the role's default (steer: -25 to 25).
+  double range_lo_deg = std::numeric_limits<double>::quiet_NaN();
+  double range_hi_deg = std::numeric_limits<double>::quiet_NaN();
 };
 
 struct MechanismTemplate {

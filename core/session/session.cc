@@ -306,28 +306,7 @@ void Session::RoundTeeth() {
   Record("solve", solver_->SolveFully());
 }
 
-ContainmentCheck Session::VerifyContainment() const {
-  ContainmentCheck check;
-  const Design& d = design();
-  double need = template_->fabrication.shell_thickness + template_->fabrication.min_gap;
-  for (size_t i = 0; i < template_->components.size(); ++i) {
-    const auto& c = template_->components[i];
-    if (!c.is_inside) continue;
-    double r, h;
-    ProxyDimensions(c.kind, d.parts[i].s, &r, &h);
-    double worst = -1e300;
-    for (const auto& sc : MakeSamples(c.kind, 2 * h, r, 3)) {
-      double p[3], rho;
-      SampleWorld(c.kind, sc, d.parts[i].x, d.parts[i].d, d.parts[i].s, p, &rho);
-      worst = std::max(worst, shape_->exact->SignedDistance(Eigen::Vector3d(p[0], p[1], p[2])) + rho);
-    }
-    double margin = -worst - need;
-    check.margins.push_back({c.id, margin});
-    if (margin < check.min_margin_mm) check.min_margin_mm = margin, check.worst_component = c.id;
-  }
-  check.is_ok = check.min_margin_mm >= 0;
-  return check;
-}
+ContainmentCheck Session::VerifyContainment() const { return CheckContainment(*template_, *shape_, design()); }
 
 std::vector<std::pair<std::string, double>> Session::WheelSpeeds() const {
   std::vector<std::pair<std::string, double>> out;

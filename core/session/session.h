@@ -6,6 +6,7 @@
 #include <string>
 #include <vector>
 
+#include "geometry/containment_check.h"
 #include "geometry/target_shape.h"
 #include "io/design_reader.h"
 #include "io/edit_script.h"
@@ -20,12 +21,6 @@ struct StepRecord {
   StepReport report;
 };
 
-struct ContainmentCheck {
-  bool is_ok = true;
-  double min_margin_mm = 1e300;  // over inside components: -(max sample distance) - (d_O + d_gap)
-  std::string worst_component;
-  std::vector<std::pair<std::string, double>> margins;  // per inside component
-};
 
 struct SessionOptions {
   ShapeOptions shape;

@@ -3,6 +3,7 @@
 #include <sys/wait.h>
 
 #include <array>
+#include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -155,6 +156,52 @@ TEST_F(CliBadInput, UnknownComponentInTheEditScript) {
   CliRun r = Retarget(Source("templates/gear_train.json"), Source("assets/gearbox.obj"), "--edits " + Temp("edits.json"));
   EXPECT_EQ(r.code, 1);
   EXPECT_NE(r.output.find("edits[0].drag: the template has no component 'flywheel'"), std::string::npos) << r.output;
+}
+
+}  // namespace
+
+namespace {
+
+// Forward simulation of a retargeted design: the whole cycle of each driver, collision-free with
+// the d_gap clearance, and the periodic trajectories closed.
+TEST(CliSimulate, RetargetedCarMovesWithoutCollisions) {
+  std::string out = Temp("simulate_car");
+  CliRun r = Cli("retarget --template " + Source("templates/drivetrain.json") + " --shape " + Source("assets/car.obj") +
+                 " --edits " + Source("templates/edits/drivetrain_car.json") + " --out " + out);
+  ASSERT_EQ(r.code, 0) << r.output;
+  r = Cli("simulate --template " + Source("templates/drivetrain.json") + " --shape " + Source("assets/car.obj") +
+          " --design " + out + "/design.json --samples 180 --out " + out);
+  ASSERT_EQ(r.code, 0) << r.output;
+  std::ifstream in(out + "/simulation.json");
+  nlohmann::json sim = nlohmann::json::parse(in);
+  EXPECT_TRUE(sim["collision_free"].get<bool>());
+  EXPECT_GE(sim["worst_clearance"].get<double>(), sim["d_gap"].get<double>());
+  EXPECT_GE(sim["sample"].get<int>(), 0);
+  ASSERT_EQ(sim["runs"].size(), 2u);
+  for (const auto& run : sim["runs"]) {
+    EXPECT_EQ(run["samples"].get<int>(), 181) << run["driver"];
+    EXPECT_TRUE(run["motion_check"]["collision_free"].get<bool>()) << run["driver"];
+    if (run["role"] == "steer") {
+      EXPECT_GE(run["motion_check"]["worst_containment_margin"].get<double>(), 0);
+      EXPECT_NEAR(run["input_max_rad"].get<double>(), 25 * M_PI / 180, 1e-12);
+    }
+    for (const auto& t : run["trajectories"]) {
+      EXPECT_EQ(t["points"].size(), 181u);
+      // Steering sweeps back to the start, and the slowest wheel's rim closes its revolution.
+      bool periodic = run["role"] == "steer" || t["component"] == "wheel_rl" || t["component"] == "wheel_rr";
+      if (periodic) EXPECT_TRUE(t["closed"].get<bool>()) << run["driver"] << " " << t["component"];
+    }
+  }
+}
+
+TEST(CliSimulate, BadOptionsAreUsageErrors) {
+  CliRun r = Cli("simulate --template " + Source("templates/drivetrain.json") + " --shape " + Source("assets/car.obj") +
+                 " --samples 3 --out " + Temp("simulate_bad"));
+  EXPECT_EQ(r.code, 2) << r.output;
+  EXPECT_NE(r.output.find("--samples"), std::string::npos) << r.output;
+  r = Cli("simulate --template " + Source("templates/drivetrain.json") + " --shape " + Source("assets/car.obj"));
+  EXPECT_EQ(r.code, 2) << r.output;
+  EXPECT_NE(r.output.find("--out is required"), std::string::npos) << r.output;
 }
 
 }  // namespace

@@ -109,3 +109,20 @@ TEST(TemplateJson, ValueOutsideItsBoundsAndUnknownParameter) {
 
 }  // namespace
 }  // namespace cogform
+
+namespace cogform {
+namespace {
+
+TEST(TemplateJson, DriverRangeIsReadAndABadOneNamesItsPath) {
+  auto t = ParseTemplate(DrivetrainText(), "drivetrain.json");
+  ASSERT_TRUE(t.ok()) << t.error().message;
+  const Driver& steer = t->drivers.back();
+  EXPECT_EQ(steer.role, "steer");
+  EXPECT_EQ(steer.range_lo_deg, -25);
+  EXPECT_EQ(steer.range_hi_deg, 25);
+  std::string bad = Edit(DrivetrainText(), "\"range_deg\": [-25, 25]", "\"range_deg\": [25, -25]");
+  EXPECT_NE(ErrorOf(bad).find("drivers[1].range_deg"), std::string::npos) << ErrorOf(bad);
+}
+
+}  // namespace
+}  // namespace cogform

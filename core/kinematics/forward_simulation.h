@@ -1,0 +1,63 @@
+// Forward simulation (paper 6.3): every component's pose over each driver's input, the
+// end-effector trajectories, and a collision check of the motion that the paper leaves to future
+// work (8.4): unconnected parts must stay d_gap apart at every sample, and inside parts inside.
+//
+// This build moves gear trains (spin rates from the teeth, exact), rolling wheels (from the
+// ground speed of the driven ones) and rigid carriers turned by a steering input. Planar
+// linkages are not simulated yet: a template whose driver reaches one is refused with a message.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "geometry/target_shape.h"
+#include "model/design.h"
+#include "util/result.h"
+
+namespace cogform {
+
+struct SimulationOptions {
+  int samples = 360;  // per driver
+};
+
+struct Trajectory {
+  std::string component;
+  std::string point;                    // "rim" (a point on the rim), "contact" (on the ground)
+  std::vector<Eigen::Vector3d> points;  // one per sample, mm
+  bool is_closed = false;               // the input's end brings the point back to its start
+};
+
+struct DriverRun {
+  int driver = -1;  // index into the template's drivers
+  std::string component, role;
+  std::vector<double> inputs;           // driver angle per sample, radians
+  std::vector<double> spin_rates;       // per component: radians per driver radian (0: still)
+  std::vector<int> moved;               // components whose pose changes with the input
+  // A steering input turns its carried components rigidly about the line (pivot, pivot_axis) by
+  // the input angle.
+  Eigen::Vector3d pivot = Eigen::Vector3d::Zero(), pivot_axis = Eigen::Vector3d::UnitZ();
+  std::vector<Trajectory> trajectories;
+  // The motion check over all samples.
+  double worst_clearance_mm = 1e300;    // between unconnected parts (sample-ball distance)
+  int worst_sample = -1;
+  std::string worst_a, worst_b;
+  double worst_containment_margin_mm = 1e300;  // of the moved inside parts, Embree (like the report)
+  int worst_containment_sample = -1;
+  std::string worst_contained;
+};
+
+struct SimulationResult {
+  std::vector<DriverRun> runs;
+  double d_gap = 0;
+  double worst_clearance_mm = 1e300;
+  int worst_run = -1;
+  bool is_collision_free() const { return worst_clearance_mm >= d_gap; }
+};
+
+// The design posed at one input of a run: positions and axes moved, scalars unchanged.
+Design PoseAt(const MechanismTemplate& t, const Design& d, const DriverRun& run, double input);
+
+Result<SimulationResult> SimulateMechanism(const MechanismTemplate& t, const Design& design, const TargetShape* shape,
+                                           const SimulationOptions& options);
+
+}  // namespace cogform
