@@ -140,6 +140,14 @@ void Editor::Quit() {
   worker_->WaitIdle();
   view_ = worker_->View();
   RebuildComponentMeshes();  // the figures below describe the final state
+  // Closing the window never loses work: edits since the session opened are saved beside the
+  // session file (unattended runs write only what they were asked to).
+  if (!options_.exit_after_script && view_.can_undo) {
+    std::string path = std::string(session_buf_) + ".autosave.json";
+    SaveSession(path);
+    worker_->WaitIdle();
+    std::printf("cogform-gui: your edits are saved in %s (open it with --session)\n", path.c_str());
+  }
   if (!options_.report_path.empty()) {
     Command c{Command::Kind::kWriteReport};
     c.path = options_.report_path;

@@ -7,7 +7,7 @@
 set -euo pipefail
 gui=$1 out=$2 part=$3
 cd "$out"
-rm -f probe.json report.json final.png session.cogform.json stage_*.json
+rm -f probe.json report.json final.png session.cogform.json session.cogform.json.autosave.json stage_*.json
 "$gui" --probe probe.json --report report.json --screenshot final.png --size 1280x800 > gui.log 2>&1 &
 pid=$!
 trap 'kill $pid 2>/dev/null || true' EXIT

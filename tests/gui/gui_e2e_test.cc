@@ -167,6 +167,8 @@ TEST_F(GuiTest, RealMouseDragThenSaveUndoRedoAndReopenTheSession) {
   EXPECT_EQ(redone["user_constraints"], json::array({"wheel_fl"}));
   std::printf("[ measure  ] the mouse drag moved wheel_fl by %.2f mm\n", moved);
 
+  // Quitting after edits saved them, without being asked.
+  EXPECT_TRUE(fs::exists(dir + "/session.cogform.json.autosave.json"));
   // The session saved with Ctrl+S opens to the same design, bit for bit.
   json before = ReadJson(dir + "/report.json");
   ASSERT_TRUE(fs::exists(dir + "/session.cogform.json"));
