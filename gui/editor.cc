@@ -435,7 +435,8 @@ Eigen::Vector4f Editor::ColorOf(int i) const {
   if (view_.design.UserConstraintOf(i) >= 0) return {0.12f, 0.35f, 0.95f, 1};
   if (i == selected_) return {0.95f, 0.8f, 0.1f, 1};
   switch (view_.mechanism->components[i].kind) {
-    case ComponentKind::kSpurGear: return {0.78f, 0.62f, 0.25f, 1};
+    case ComponentKind::kSpurGear:
+    case ComponentKind::kBevelGear: return {0.78f, 0.62f, 0.25f, 1};
     case ComponentKind::kWheel: return {0.25f, 0.25f, 0.27f, 1};
     case ComponentKind::kMotor: return {0.2f, 0.6f, 0.35f, 1};
     case ComponentKind::kSteering: return {0.55f, 0.4f, 0.3f, 1};

@@ -10,6 +10,7 @@
 #include "constraints/axle_capacity.h"
 #include "constraints/collision_pair.h"
 #include "constraints/containment.h"
+#include "constraints/bevel_gear_mesh.h"
 #include "constraints/gear_mesh.h"
 #include "constraints/gear_module.h"
 #include "constraints/linear_speed.h"
@@ -84,7 +85,7 @@ Result<std::vector<std::pair<int, int>>> FindGearTrain(const MechanismTemplate& 
     queue.pop_front();
     if (axle == goal) break;
     for (const auto& c : t.connections) {
-      if (c.type != ConnectionType::kTouch || t.components[c.a].kind != K::kSpurGear) continue;
+      if (c.type != ConnectionType::kTouch || !IsGear(t.components[c.a].kind)) continue;
       for (auto [g1, g2] : {std::pair{c.a, c.b}, std::pair{c.b, c.a}}) {
         if (AxleOf(t, g1) != axle) continue;
         int next = AxleOf(t, g2);
@@ -114,7 +115,7 @@ Result<std::vector<ConstraintTerm>> ExpandHardConstraints(const MechanismTemplat
     int ci = static_cast<int>(i);
     if (c.kind == K::kGroundPlane) continue;
     for (size_t s = 0; s < KindInfo(c.kind).scalars.size(); ++s) {
-      if (c.kind == K::kSpurGear && static_cast<int>(s) == slot::kTeeth) {
+      if (IsGear(c.kind) && static_cast<int>(s) == slot::kTeeth) {
         double min_teeth = t.fabrication.min_teeth;
         out.push_back(HingeTerm(c.id + ": teeth >= " + std::to_string(static_cast<int>(min_teeth)), "scalar_at_least", mech,
                                 {ci}, [&](double sl) { return ScalarAtLeast::Create(slot::kTeeth, min_teeth, sl); }, {S(ci)},
@@ -134,7 +135,7 @@ Result<std::vector<ConstraintTerm>> ExpandHardConstraints(const MechanismTemplat
                               [&](double sl) { return ScalarWithinBounds::Create(static_cast<int>(s), b.lo, b.hi, sl); },
                               {S(ci)}, c.json_path));
     }
-    if (c.kind == K::kSpurGear)
+    if (IsGear(c.kind))
       out.push_back(Term(c.id + ": pitch radius = module * teeth / 2", "gear_module", mech, {ci},
                          GearModule::Create(), {S(ci)}, c.json_path));
   }
@@ -144,7 +145,7 @@ Result<std::vector<ConstraintTerm>> ExpandHardConstraints(const MechanismTemplat
     std::vector<int> mounted;
     for (const auto& c : t.connections)
       if (c.b == static_cast<int>(i) && (c.type == ConnectionType::kFix || c.type == ConnectionType::kSlide) &&
-          (t.components[c.a].kind == K::kSpurGear || t.components[c.a].kind == K::kWheel))
+          (IsGear(t.components[c.a].kind) || t.components[c.a].kind == K::kWheel))
         mounted.push_back(c.a);
     if (mounted.size() < 2) continue;
     int ai = static_cast<int>(i);
@@ -166,6 +167,9 @@ Result<std::vector<ConstraintTerm>> ExpandHardConstraints(const MechanismTemplat
       if (a.kind == K::kSpurGear)
         out.push_back(Term(name + ": gears mesh", "gear_mesh", mech, {c.a, c.b}, GearMesh::Create(),
                            {X(c.a), D(c.a), S(c.a), X(c.b), D(c.b), S(c.b)}, c.json_path));
+      else if (a.kind == K::kBevelGear)
+        out.push_back(Term(name + ": bevel gears mesh at a shared apex", "bevel_gear_mesh", mech, {c.a, c.b},
+                           BevelGearMesh::Create(), {X(c.a), D(c.a), S(c.a), X(c.b), D(c.b), S(c.b)}, c.json_path));
       else
         out.push_back(Term(name + ": wheel on the ground", "wheel_on_ground", mech, {c.a, c.b}, WheelOnGround::Create(),
                            {X(c.a), D(c.a), S(c.a), X(c.b), D(c.b)}, c.json_path));
@@ -181,7 +185,7 @@ Result<std::vector<ConstraintTerm>> ExpandHardConstraints(const MechanismTemplat
       out.push_back(Term(name + ": axes parallel", "parallel_axes", mech, {c.a, c.b}, ParallelAxes::Create(),
                          {D(c.a), D(c.b)}, c.json_path));
     };
-    if (a.kind == K::kSpurGear || a.kind == K::kWheel) {
+    if (IsGear(a.kind) || a.kind == K::kWheel) {
       parallel();
       // Flush with an end already places the part within the axle; a span hinge on top would
       // sit exactly at its bound.

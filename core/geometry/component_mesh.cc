@@ -72,6 +72,7 @@ Mesh ComponentMesh(ComponentKind kind, const ComponentState& state, int segments
     case ComponentKind::kGroundPlane:
       return {};
     case ComponentKind::kSpurGear:
+    case ComponentKind::kBevelGear:  // drawn as its middle section's toothed prism
       return Prism(GearProfile(s[slot::kRadius], s[slot::kModule], s[slot::kTeeth]), x, d, s[slot::kLength]);
     case ComponentKind::kSteering: {
       double w = 0.5 * s[slot::kBeamWidth];

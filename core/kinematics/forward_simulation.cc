@@ -26,7 +26,7 @@ int DrivenAxle(const MechanismTemplate& t, int motor) {
 }
 
 bool IsCoaxialMount(ComponentKind k) {
-  return k == ComponentKind::kSpurGear || k == ComponentKind::kWheel || k == ComponentKind::kAxle;
+  return IsGear(k) || k == ComponentKind::kWheel || k == ComponentKind::kAxle;
 }
 
 // Spin rates (radians per driver radian) from the driven axle: parts mounted on an axle turn with
@@ -52,7 +52,8 @@ std::vector<double> SpinRates(const MechanismTemplate& t, const Design& d, int a
       if (c.type == ConnectionType::kFix && IsCoaxialMount(ki) && IsCoaxialMount(kj) &&
           (ki == ComponentKind::kAxle || kj == ComponentKind::kAxle))
         set(j, rate[i]);
-      if (c.type == ConnectionType::kTouch && ki == ComponentKind::kSpurGear && kj == ComponentKind::kSpurGear)
+      // Spur pairs and bevel pairs (axes towards the apex) alike: the pitch points move together.
+      if (c.type == ConnectionType::kTouch && IsGear(ki) && ki == kj)
         set(j, -rate[i] * d.parts[i].s[slot::kTeeth] / d.parts[j].s[slot::kTeeth]);
     }
   }
@@ -195,12 +196,12 @@ Result<SimulationResult> SimulateMechanism(const MechanismTemplate& t, const Des
       for (size_t i = 0; i < t.components.size(); ++i) {
         if (run.spin_rates[i] == 0) continue;
         run.moved.push_back(static_cast<int>(i));
-        if (t.components[i].kind == ComponentKind::kWheel || t.components[i].kind == ComponentKind::kSpurGear)
+        if (t.components[i].kind == ComponentKind::kWheel || IsGear(t.components[i].kind))
           run.trajectories.push_back({t.components[i].id, "rim", {}, false});
       }
     }
     for (int i : run.moved)
-      if (t.components[i].kind != ComponentKind::kWheel && t.components[i].kind != ComponentKind::kSpurGear &&
+      if (t.components[i].kind != ComponentKind::kWheel && !IsGear(t.components[i].kind) &&
           t.components[i].kind != ComponentKind::kAxle && t.components[i].kind != ComponentKind::kSteering)
         return MakeError(t.source + ": driver '" + run.component + "' moves '" + t.components[i].id +
                          "', a part this build cannot simulate yet");

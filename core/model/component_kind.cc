@@ -8,6 +8,7 @@ const std::vector<ComponentKindInfo>& AllKinds() {
   static const std::vector<ComponentKindInfo> kinds = {
       {ComponentKind::kAxle, "axle", {"radius", "length"}, ProxyShape::kCylinder},
       {ComponentKind::kSpurGear, "spur_gear", {"pitch_radius", "thickness", "teeth", "module"}, ProxyShape::kCylinder},
+      {ComponentKind::kBevelGear, "bevel_gear", {"pitch_radius", "thickness", "teeth", "module"}, ProxyShape::kCylinder},
       {ComponentKind::kWheel, "wheel", {"radius", "thickness"}, ProxyShape::kCylinder},
       {ComponentKind::kMotor, "motor", {"radius", "length"}, ProxyShape::kCylinder},
       {ComponentKind::kSteering, "steering", {"length", "thickness"}, ProxyShape::kCapsule},
@@ -36,8 +37,8 @@ int ScalarSlot(ComponentKind kind, const std::string& name) {
 }
 
 bool IsReservedKindName(const std::string& name) {
-  static const char* reserved[] = {"bevel_gear", "elliptic_gear", "propeller", "driving_disk", "bar",
-                                   "pin",        "rod",           "handle",    "split_board"};
+  static const char* reserved[] = {"elliptic_gear", "propeller", "driving_disk", "bar",
+                                   "pin", "rod", "handle", "split_board"};
   return std::any_of(std::begin(reserved), std::end(reserved), [&](const char* r) { return name == r; });
 }
 

@@ -14,7 +14,10 @@ namespace cogform {
 
 constexpr int kScalarCount = 4;
 
-enum class ComponentKind { kAxle, kSpurGear, kWheel, kMotor, kSteering, kGroundPlane };
+enum class ComponentKind { kAxle, kSpurGear, kBevelGear, kWheel, kMotor, kSteering, kGroundPlane };
+
+// Spur and bevel gears share their scalars (pitch radius, thickness, teeth, module) and mount.
+inline bool IsGear(ComponentKind k) { return k == ComponentKind::kSpurGear || k == ComponentKind::kBevelGear; }
 
 // The collision and containment proxy of a kind.
 enum class ProxyShape { kCylinder, kCapsule, kHalfSpace };
@@ -50,6 +53,7 @@ template <typename T>
 void ProxyDimensions(ComponentKind kind, const T* s, T* radius, T* half_length) {
   switch (kind) {
     case ComponentKind::kSpurGear:
+    case ComponentKind::kBevelGear:  // a cylinder round the middle section's addendum circle
       *radius = s[slot::kRadius] + s[slot::kModule];  // addendum circle
       *half_length = s[slot::kLength] * 0.5;
       return;

@@ -7,7 +7,7 @@ std::string ConnectionProblem(ConnectionType type, ComponentKind a, ComponentKin
   using K = ComponentKind;
   std::string pair = std::string("a ") + ConnectionTypeName(type) + " connection between '" +
                      KindInfo(a).name + "' and '" + KindInfo(b).name + "' is not possible";
-  bool mountable = a == K::kSpurGear || a == K::kWheel;
+  bool mountable = IsGear(a) || a == K::kWheel;
   switch (type) {
     case ConnectionType::kFix:
       if (b != K::kAxle) return pair + " (FIX mounts a part on an axle: b must be the axle)";
@@ -25,9 +25,9 @@ std::string ConnectionProblem(ConnectionType type, ComponentKind a, ComponentKin
       if (b == K::kAxle && mountable && at.empty()) return "";
       return pair + " (SLIDE lets a gear or wheel slide along an axle)";
     case ConnectionType::kTouch:
-      if (a == K::kSpurGear && b == K::kSpurGear) return "";
+      if (IsGear(a) && a == b) return "";
       if (a == K::kWheel && b == K::kGroundPlane) return "";
-      return pair + " (TOUCH is gear-gear or wheel-ground_plane)";
+      return pair + " (TOUCH is spur-spur, bevel-bevel or wheel-ground_plane)";
   }
   return pair;
 }

@@ -270,7 +270,7 @@ void Session::RoundTeeth() {
   // Two passes: a gear that cannot be rounded while others are free may be once they are fixed.
   std::vector<int> gears;
   for (size_t i = 0; i < template_->components.size(); ++i)
-    if (template_->components[i].kind == ComponentKind::kSpurGear) gears.push_back(static_cast<int>(i));
+    if (IsGear(template_->components[i].kind)) gears.push_back(static_cast<int>(i));
   for (int pass = 0; pass < 2; ++pass)
   for (int g : gears) {
     if (solver_->IsFixed(g, slot::kTeeth)) continue;

@@ -59,6 +59,11 @@ TEST(ConnectionRules, PlainReasons) {
   EXPECT_NE(ConnectionProblem(ConnectionType::kFix, K::kAxle, K::kWheel, ""), "");
   EXPECT_NE(ConnectionProblem(ConnectionType::kSlide, K::kMotor, K::kAxle, ""), "");
   EXPECT_NE(ConnectionProblem(ConnectionType::kFix, K::kSteering, K::kAxle, ""), "");
+  // Bevel gears mesh with bevel gears only, and mount on axles like spur gears.
+  EXPECT_EQ(ConnectionProblem(ConnectionType::kTouch, K::kBevelGear, K::kBevelGear, ""), "");
+  EXPECT_EQ(ConnectionProblem(ConnectionType::kFix, K::kBevelGear, K::kAxle, ""), "");
+  std::string mixed = ConnectionProblem(ConnectionType::kTouch, K::kBevelGear, K::kSpurGear, "");
+  EXPECT_NE(mixed.find("'bevel_gear' and 'spur_gear' is not possible"), std::string::npos) << mixed;
 }
 
 }  // namespace
