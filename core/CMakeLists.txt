@@ -4,6 +4,7 @@ add_library(cogform_core STATIC
   constraints/expand_template.cc
   geometry/component_mesh.cc
   geometry/containment_check.cc
+  geometry/display_mesh.cc
   geometry/exact_shape.cc
   geometry/mesh.cc
   geometry/mesh_check.cc

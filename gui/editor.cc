@@ -257,7 +257,7 @@ void Editor::RebuildComponentMeshes() {
   }
   if (uploaded_shape_ != view_.shape_version && view_.shape_mesh) {
     uploaded_shape_ = view_.shape_version;
-    gpu_shape_.Upload(*view_.shape_mesh);
+    gpu_shape_.Upload(view_.display_mesh ? *view_.display_mesh : *view_.shape_mesh);
     Box3 b = BoundingBox(*view_.shape_mesh);
     double pad = 0.25 * b.size().head<2>().maxCoeff(), step = 10;
     std::vector<Eigen::Vector3f> lines;
@@ -439,6 +439,7 @@ Eigen::Vector4f Editor::ColorOf(int i) const {
     case ComponentKind::kBevelGear: return {0.78f, 0.62f, 0.25f, 1};
     case ComponentKind::kWheel: return {0.25f, 0.25f, 0.27f, 1};
     case ComponentKind::kMotor: return {0.2f, 0.6f, 0.35f, 1};
+    case ComponentKind::kPropeller: return {0.85f, 0.35f, 0.55f, 1};
     case ComponentKind::kSteering: return {0.55f, 0.4f, 0.3f, 1};
     default: return {0.62f, 0.64f, 0.68f, 1};
   }

@@ -4,6 +4,7 @@
 #include <fstream>
 #include <optional>
 
+#include "geometry/display_mesh.h"
 #include "io/design_json.h"
 #include "io/json_util.h"
 #include "io/session_file.h"
@@ -221,6 +222,9 @@ void SolverWorker::Publish(const std::string& action, const StepReport* report) 
   }
   if (published_shape_generation_ != shape_generation_) {
     v.shape_mesh = std::make_shared<Mesh>(session_->shape().mesh);
+    // About 1/160 of the shape per cell: the see-through shell looks the same at a fraction of
+    // the triangles (the software rasteriser's cost is in its vertices).
+    v.display_mesh = std::make_shared<Mesh>(ClusterVertices(session_->shape().mesh, 160));
     v.shape_version++;
     published_shape_generation_ = shape_generation_;
   }

@@ -37,7 +37,8 @@ struct WorkerView {
   std::vector<std::pair<std::string, double>> containment_margins;
   bool containment_ok = true;
   double min_margin = 0;
-  std::shared_ptr<const Mesh> shape_mesh;  // replaced when the shape changes
+  std::shared_ptr<const Mesh> shape_mesh;    // replaced when the shape changes
+  std::shared_ptr<const Mesh> display_mesh;  // a lighter copy of it for drawing
   uint64_t shape_version = 0;
   Fabrication fabrication;
   ShapeEdit shape_edit;

@@ -145,7 +145,8 @@ Result<std::vector<ConstraintTerm>> ExpandHardConstraints(const MechanismTemplat
     std::vector<int> mounted;
     for (const auto& c : t.connections)
       if (c.b == static_cast<int>(i) && (c.type == ConnectionType::kFix || c.type == ConnectionType::kSlide) &&
-          (IsGear(t.components[c.a].kind) || t.components[c.a].kind == K::kWheel))
+          (IsGear(t.components[c.a].kind) || t.components[c.a].kind == K::kWheel ||
+           t.components[c.a].kind == K::kPropeller))
         mounted.push_back(c.a);
     if (mounted.size() < 2) continue;
     int ai = static_cast<int>(i);
@@ -185,7 +186,7 @@ Result<std::vector<ConstraintTerm>> ExpandHardConstraints(const MechanismTemplat
       out.push_back(Term(name + ": axes parallel", "parallel_axes", mech, {c.a, c.b}, ParallelAxes::Create(),
                          {D(c.a), D(c.b)}, c.json_path));
     };
-    if (IsGear(a.kind) || a.kind == K::kWheel) {
+    if (IsGear(a.kind) || a.kind == K::kWheel || a.kind == K::kPropeller) {
       parallel();
       // Flush with an end already places the part within the axle; a span hinge on top would
       // sit exactly at its bound.

@@ -74,6 +74,16 @@ Mesh ComponentMesh(ComponentKind kind, const ComponentState& state, int segments
     case ComponentKind::kSpurGear:
     case ComponentKind::kBevelGear:  // drawn as its middle section's toothed prism
       return Prism(GearProfile(s[slot::kRadius], s[slot::kModule], s[slot::kTeeth]), x, d, s[slot::kLength]);
+    case ComponentKind::kPropeller: {
+      // Two blades: a star-shaped outline, wide at the tips, so the fan caps stay inside it.
+      std::vector<Eigen::Vector2d> blades;
+      for (int i = 0; i < 2 * segments; ++i) {
+        double a = M_PI * i / segments, lobe = std::pow(std::abs(std::cos(a)), 6);
+        double r = s[slot::kRadius] * (0.12 + 0.88 * lobe);
+        blades.emplace_back(r * std::cos(a), r * std::sin(a));
+      }
+      return Prism(blades, x, d, s[slot::kLength]);
+    }
     case ComponentKind::kSteering: {
       double w = 0.5 * s[slot::kBeamWidth];
       return Prism({{-w, -w}, {w, -w}, {w, w}, {-w, w}}, x, d, s[slot::kBeamLength]);

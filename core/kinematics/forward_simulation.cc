@@ -15,8 +15,10 @@ namespace {
 
 constexpr double kDefaultSteerDeg = 25;
 
-// The axle a motor turns: the one it is FIXed to.
+// The axle a driver turns: itself when it is an axle, else the axle it is FIXed to (a motor's
+// shaft; a wheel's axle when the toy is pushed).
 int DrivenAxle(const MechanismTemplate& t, int motor) {
+  if (t.components[motor].kind == ComponentKind::kAxle) return motor;
   for (const auto& c : t.connections)
     if (c.type == ConnectionType::kFix && (c.a == motor || c.b == motor)) {
       int other = c.a == motor ? c.b : c.a;
@@ -26,12 +28,13 @@ int DrivenAxle(const MechanismTemplate& t, int motor) {
 }
 
 bool IsCoaxialMount(ComponentKind k) {
-  return IsGear(k) || k == ComponentKind::kWheel || k == ComponentKind::kAxle;
+  return IsGear(k) || k == ComponentKind::kWheel || k == ComponentKind::kPropeller || k == ComponentKind::kAxle;
 }
 
-// Spin rates (radians per driver radian) from the driven axle: parts mounted on an axle turn with
-// it, meshing gears turn the other way in the ratio of their teeth, and wheels on the ground roll
-// at the ground speed of the driven ones.
+// Spin rates (radians per driver radian, about each component's own axis) from the driven axle:
+// parts mounted on an axle turn with it (the sign flips when a part's axis points the other way),
+// meshing gears turn the other way in the ratio of their teeth, and wheels on the ground roll at
+// the ground speed of the driven ones.
 std::vector<double> SpinRates(const MechanismTemplate& t, const Design& d, int axle) {
   int n = static_cast<int>(t.components.size());
   std::vector<double> rate(n, 0);
@@ -49,12 +52,16 @@ std::vector<double> SpinRates(const MechanismTemplate& t, const Design& d, int a
       if (c.a != i && c.b != i) continue;
       int j = c.a == i ? c.b : c.a;
       ComponentKind ki = t.components[i].kind, kj = t.components[j].kind;
+      double same_way = d.axis(i).dot(d.axis(j)) < 0 ? -1 : 1;
       if (c.type == ConnectionType::kFix && IsCoaxialMount(ki) && IsCoaxialMount(kj) &&
           (ki == ComponentKind::kAxle || kj == ComponentKind::kAxle))
-        set(j, rate[i]);
-      // Spur pairs and bevel pairs (axes towards the apex) alike: the pitch points move together.
-      if (c.type == ConnectionType::kTouch && IsGear(ki) && ki == kj)
-        set(j, -rate[i] * d.parts[i].s[slot::kTeeth] / d.parts[j].s[slot::kTeeth]);
+        set(j, same_way * rate[i]);
+      double ratio = d.parts[i].s[slot::kTeeth] / d.parts[j].s[slot::kTeeth];
+      // External spur mesh: the other way about a common axis direction. Bevel pair with both
+      // axes towards the apex: the pitch points move together, which gives the same rule.
+      if (c.type == ConnectionType::kTouch && ki == ComponentKind::kSpurGear && kj == ki)
+        set(j, -same_way * rate[i] * ratio);
+      if (c.type == ConnectionType::kTouch && ki == ComponentKind::kBevelGear && kj == ki) set(j, -rate[i] * ratio);
     }
   }
   // Ground speed of the driven wheels (mm per driver radian), then the wheels that roll with it.
@@ -198,10 +205,13 @@ Result<SimulationResult> SimulateMechanism(const MechanismTemplate& t, const Des
         run.moved.push_back(static_cast<int>(i));
         if (t.components[i].kind == ComponentKind::kWheel || IsGear(t.components[i].kind))
           run.trajectories.push_back({t.components[i].id, "rim", {}, false});
+        if (t.components[i].kind == ComponentKind::kPropeller)
+          run.trajectories.push_back({t.components[i].id, "tip", {}, false});
       }
     }
     for (int i : run.moved)
       if (t.components[i].kind != ComponentKind::kWheel && !IsGear(t.components[i].kind) &&
+          t.components[i].kind != ComponentKind::kPropeller &&
           t.components[i].kind != ComponentKind::kAxle && t.components[i].kind != ComponentKind::kSteering)
         return MakeError(t.source + ": driver '" + run.component + "' moves '" + t.components[i].id +
                          "', a part this build cannot simulate yet");

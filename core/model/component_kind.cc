@@ -10,6 +10,7 @@ const std::vector<ComponentKindInfo>& AllKinds() {
       {ComponentKind::kSpurGear, "spur_gear", {"pitch_radius", "thickness", "teeth", "module"}, ProxyShape::kCylinder},
       {ComponentKind::kBevelGear, "bevel_gear", {"pitch_radius", "thickness", "teeth", "module"}, ProxyShape::kCylinder},
       {ComponentKind::kWheel, "wheel", {"radius", "thickness"}, ProxyShape::kCylinder},
+      {ComponentKind::kPropeller, "propeller", {"radius", "thickness"}, ProxyShape::kCylinder},
       {ComponentKind::kMotor, "motor", {"radius", "length"}, ProxyShape::kCylinder},
       {ComponentKind::kSteering, "steering", {"length", "thickness"}, ProxyShape::kCapsule},
       {ComponentKind::kGroundPlane, "ground_plane", {}, ProxyShape::kHalfSpace},
@@ -37,7 +38,7 @@ int ScalarSlot(ComponentKind kind, const std::string& name) {
 }
 
 bool IsReservedKindName(const std::string& name) {
-  static const char* reserved[] = {"elliptic_gear", "propeller", "driving_disk", "bar",
+  static const char* reserved[] = {"elliptic_gear", "driving_disk", "bar",
                                    "pin", "rod", "handle", "split_board"};
   return std::any_of(std::begin(reserved), std::end(reserved), [&](const char* r) { return name == r; });
 }

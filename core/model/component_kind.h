@@ -14,7 +14,7 @@ namespace cogform {
 
 constexpr int kScalarCount = 4;
 
-enum class ComponentKind { kAxle, kSpurGear, kBevelGear, kWheel, kMotor, kSteering, kGroundPlane };
+enum class ComponentKind { kAxle, kSpurGear, kBevelGear, kWheel, kPropeller, kMotor, kSteering, kGroundPlane };
 
 // Spur and bevel gears share their scalars (pitch radius, thickness, teeth, module) and mount.
 inline bool IsGear(ComponentKind k) { return k == ComponentKind::kSpurGear || k == ComponentKind::kBevelGear; }
@@ -39,8 +39,8 @@ int ScalarSlot(ComponentKind kind, const std::string& name);
 
 // Scalar slots by meaning, shared by the constraint functors.
 namespace slot {
-constexpr int kRadius = 0;      // axle, wheel, motor radius; gear pitch radius (mm)
-constexpr int kLength = 1;      // axle and motor length, gear and wheel thickness (mm)
+constexpr int kRadius = 0;      // axle, wheel, motor radius, propeller tip radius; gear pitch radius (mm)
+constexpr int kLength = 1;      // axle and motor length, gear, wheel and propeller thickness (mm)
 constexpr int kTeeth = 2;       // gear teeth (continuous while solving)
 constexpr int kModule = 3;      // gear module (mm per tooth)
 constexpr int kBeamLength = 0;  // steering beam length (mm)

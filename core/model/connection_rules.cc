@@ -7,7 +7,7 @@ std::string ConnectionProblem(ConnectionType type, ComponentKind a, ComponentKin
   using K = ComponentKind;
   std::string pair = std::string("a ") + ConnectionTypeName(type) + " connection between '" +
                      KindInfo(a).name + "' and '" + KindInfo(b).name + "' is not possible";
-  bool mountable = IsGear(a) || a == K::kWheel;
+  bool mountable = IsGear(a) || a == K::kWheel || a == K::kPropeller;
   switch (type) {
     case ConnectionType::kFix:
       if (b != K::kAxle) return pair + " (FIX mounts a part on an axle: b must be the axle)";

@@ -205,3 +205,41 @@ TEST(CliSimulate, BadOptionsAreUsageErrors) {
 }
 
 }  // namespace
+
+namespace {
+
+// ROTORS end to end: retargeted into the sports car with the wheels dragged to the arches, then
+// pushed through a wheel revolution: collision-free, both propellers back where they started.
+TEST(CliRotors, RetargetsIntoTheSportsCarAndTurnsThePropellers) {
+  std::string mesh = COGFORM_SHARED_MESHES "/car_sports.obj";
+  if (!std::filesystem::exists(mesh)) GTEST_SKIP() << "shared meshes are not here";
+  std::string out = Temp("rotors_car_sports");
+  std::string shape = " --shape " + mesh + " --shape-size 200 --shape-up y";
+  CliRun r = Cli("retarget --template " + Source("templates/rotors.json") + shape + " --edits " +
+                 Source("templates/edits/rotors_car_sports.json") + " --out " + out);
+  ASSERT_EQ(r.code, 0) << r.output;
+  EXPECT_NE(r.output.find("26 components"), std::string::npos) << r.output;
+  nlohmann::json d = ReadDesign(out);
+  EXPECT_LE(d["summary"]["max_hard_residual"].get<double>(), 1e-6);
+  EXPECT_TRUE(d["summary"]["containment_ok"].get<bool>());
+  EXPECT_EQ(d["summary"]["counts"]["containment_components"].get<int>(), 15);
+  EXPECT_GE(d["summary"]["drag_steps"]["count"].get<int>(), 10);
+  for (const auto& c : d["components"])
+    if (c["id"] == "wheel_rr") EXPECT_NEAR(c["position"][0].get<double>(), 64, 3);
+
+  r = Cli("simulate --template " + Source("templates/rotors.json") + shape + " --design " + out + "/design.json --out " + out);
+  ASSERT_EQ(r.code, 0) << r.output;
+  std::ifstream in(out + "/simulation.json");
+  nlohmann::json sim = nlohmann::json::parse(in);
+  EXPECT_TRUE(sim["collision_free"].get<bool>());
+  EXPECT_GE(sim["worst_clearance"].get<double>(), sim["d_gap"].get<double>());
+  int tips = 0;
+  for (const auto& t : sim["runs"][0]["trajectories"])
+    if (t["point"] == "tip") {
+      ++tips;
+      EXPECT_TRUE(t["closed"].get<bool>()) << t["component"];
+    }
+  EXPECT_EQ(tips, 2);
+}
+
+}  // namespace

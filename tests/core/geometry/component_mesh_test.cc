@@ -41,6 +41,17 @@ TEST(ComponentMesh, GearHasItsTeethBetweenRootAndTipCircles) {
   EXPECT_EQ(m.vertices.size(), 2u * (20 * 4 + 1));
 }
 
+TEST(ComponentMesh, PropellerIsTwoBladesWithinItsRadius) {
+  Mesh m = ComponentMesh(ComponentKind::kPropeller, State({0, 0, 50}, {0, 0, 1}, {17, 3, 0, 0}));
+  EXPECT_TRUE(CheckMesh(m).is_closed());
+  EXPECT_GT(SignedVolume(m), 0);
+  double rmax = 0;
+  for (const auto& v : m.vertices) rmax = std::max(rmax, v.head<2>().norm());
+  EXPECT_NEAR(rmax, 17, 1e-9);
+  // Much less than the disc it sweeps: blades, not a disc.
+  EXPECT_LT(SignedVolume(m), 0.5 * M_PI * 17 * 17 * 3);
+}
+
 TEST(ComponentMesh, RayHitsTheNearFaceAndMissesBeside) {
   Mesh m = ComponentMesh(ComponentKind::kSteering, State({0, 0, 0}, {1, 0, 0}, {20, 4, 0, 0}));
   double t = 0;

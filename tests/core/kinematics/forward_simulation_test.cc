@@ -130,3 +130,30 @@ TEST_F(DrivetrainSimulation, InputsThatCannotBeSimulatedAreRefusedInPlainWords) 
 
 }  // namespace
 }  // namespace cogform
+
+namespace cogform {
+namespace {
+
+TEST(RotorsSimulation, PushingTurnsThePropellersTwicePerWheelTurnInOppositeDirections) {
+  auto t = LoadTemplate(std::string(COGFORM_SOURCE_DIR) + "/templates/rotors.json");
+  ASSERT_TRUE(t.ok()) << t.error().message;
+  auto r = SimulateMechanism(*t, Design::FromTemplate(*t), nullptr, {});
+  ASSERT_TRUE(r.ok()) << r.error().message;
+  const DriverRun& push = r->runs.front();
+  EXPECT_EQ(push.role, "push");
+  auto rate = [&](const char* id) { return push.spin_rates[t->IndexOf(id)]; };
+  // 20:10, then 10:10 three times (one through the idler), then 12:12 bevels.
+  EXPECT_DOUBLE_EQ(rate("gear_1a"), -2);
+  EXPECT_DOUBLE_EQ(rate("gear_cross"), 2);
+  // bevel_left's axis points the other way along the cross shaft.
+  EXPECT_DOUBLE_EQ(rate("bevel_left"), -2);
+  EXPECT_DOUBLE_EQ(rate("bevel_right"), 2);
+  EXPECT_DOUBLE_EQ(rate("propeller_left"), -2);
+  EXPECT_DOUBLE_EQ(rate("propeller_right"), 2);
+  for (const auto& traj : push.trajectories)
+    if (traj.point == "tip") EXPECT_TRUE(traj.is_closed) << traj.component;
+  EXPECT_TRUE(r->is_collision_free()) << r->worst_clearance_mm;
+}
+
+}  // namespace
+}  // namespace cogform
