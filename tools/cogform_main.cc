@@ -203,6 +203,10 @@ int Simulate(int argc, char** argv) {
                 run.component.c_str(), run.role.c_str(), run.inputs.size(), run.worst_clearance_mm, run.worst_a.c_str(),
                 run.worst_b.c_str(), run.worst_sample, result->d_gap,
                 run.worst_clearance_mm >= result->d_gap ? "collision-free" : "COLLIDES", closed, run.trajectories.size());
+    for (const auto& e : run.lockups) std::printf("; LOCK-UP at sample %d: %s", e.sample, e.what.c_str());
+    if (!run.branch_changes.empty())
+      std::printf("; %zu branch changes (first at sample %d: %s)", run.branch_changes.size(), run.branch_changes[0].sample,
+                  run.branch_changes[0].what.c_str());
     if (run.worst_containment_sample >= 0) {
       std::printf("; moved inside parts keep %.3f mm (worst %s at sample %d)", run.worst_containment_margin_mm,
                   run.worst_contained.c_str(), run.worst_containment_sample);
@@ -211,6 +215,7 @@ int Simulate(int argc, char** argv) {
     std::printf("\n");
   }
   std::printf("wrote %s\n", path.c_str());
+  if (result->has_lockup()) return Fail(kInvalidResult, "the mechanism locks up during its cycle (see simulation.json)");
   if (!result->is_collision_free())
     return Fail(kInvalidResult, "the motion brings unconnected parts closer than d_gap (see simulation.json)");
   if (!contained) return Fail(kInvalidResult, "the motion carries a part out of the shape (see simulation.json)");

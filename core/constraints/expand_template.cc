@@ -10,7 +10,9 @@
 #include "constraints/axle_capacity.h"
 #include "constraints/collision_pair.h"
 #include "constraints/containment.h"
+#include "constraints/bar_on_pin.h"
 #include "constraints/bevel_gear_mesh.h"
+#include "constraints/crank_pin.h"
 #include "constraints/gear_mesh.h"
 #include "constraints/gear_module.h"
 #include "constraints/linear_speed.h"
@@ -120,6 +122,8 @@ Result<std::vector<ConstraintTerm>> ExpandHardConstraints(const MechanismTemplat
         out.push_back(HingeTerm(c.id + ": teeth >= " + std::to_string(static_cast<int>(min_teeth)), "scalar_at_least", mech,
                                 {ci}, [&](double sl) { return ScalarAtLeast::Create(slot::kTeeth, min_teeth, sl); }, {S(ci)},
                                 c.json_path));
+      } else if (c.kind == K::kDrivingDisk && static_cast<int>(s) == slot::kPhase) {
+        continue;  // an angle: any value
       } else {
         out.push_back(HingeTerm(c.id + ": " + KindInfo(c.kind).scalars[s] + " > 0", "scalar_at_least", mech, {ci},
                                 [&](double sl) { return ScalarAtLeast::Create(static_cast<int>(s), eps, sl); }, {S(ci)},
@@ -146,7 +150,7 @@ Result<std::vector<ConstraintTerm>> ExpandHardConstraints(const MechanismTemplat
     for (const auto& c : t.connections)
       if (c.b == static_cast<int>(i) && (c.type == ConnectionType::kFix || c.type == ConnectionType::kSlide) &&
           (IsGear(t.components[c.a].kind) || t.components[c.a].kind == K::kWheel ||
-           t.components[c.a].kind == K::kPropeller))
+           t.components[c.a].kind == K::kPropeller || t.components[c.a].kind == K::kDrivingDisk))
         mounted.push_back(c.a);
     if (mounted.size() < 2) continue;
     int ai = static_cast<int>(i);
@@ -176,6 +180,18 @@ Result<std::vector<ConstraintTerm>> ExpandHardConstraints(const MechanismTemplat
                            {X(c.a), D(c.a), S(c.a), X(c.b), D(c.b)}, c.json_path));
       continue;
     }
+    if (a.kind == K::kPin && b.kind == K::kDrivingDisk) {
+      out.push_back(Term(name + ": on the crank", "crank_pin", mech, {c.b, c.a}, CrankPin::Create(),
+                         {X(c.b), D(c.b), S(c.b), X(c.a), D(c.a)}, c.json_path));
+      continue;
+    }
+    if (a.kind == K::kBar && b.kind == K::kPin) {
+      double end = c.at == "end+" ? 1 : -1;
+      out.push_back(HingeTerm(name + ": " + c.at + " on the pin", "bar_on_pin", mech, {c.b, c.a},
+                              [&](double sl) { return BarOnPin::Create(end, sl); },
+                              {X(c.b), D(c.b), S(c.b), X(c.a), D(c.a), S(c.a)}, c.json_path));
+      continue;
+    }
     // FIX and SLIDE: b is the axle.
     auto on_axis = [&](double k, int length_slot, double margin, const std::string& what) {
       out.push_back(HingeTerm(name + ": " + what, "point_on_axis", mech, {c.b, c.a},
@@ -186,7 +202,7 @@ Result<std::vector<ConstraintTerm>> ExpandHardConstraints(const MechanismTemplat
       out.push_back(Term(name + ": axes parallel", "parallel_axes", mech, {c.a, c.b}, ParallelAxes::Create(),
                          {D(c.a), D(c.b)}, c.json_path));
     };
-    if (IsGear(a.kind) || a.kind == K::kWheel || a.kind == K::kPropeller) {
+    if (IsGear(a.kind) || a.kind == K::kWheel || a.kind == K::kPropeller || a.kind == K::kDrivingDisk) {
       parallel();
       // Flush with an end already places the part within the axle; a span hinge on top would
       // sit exactly at its bound.

@@ -84,7 +84,8 @@ Mesh ComponentMesh(ComponentKind kind, const ComponentState& state, int segments
       }
       return Prism(blades, x, d, s[slot::kLength]);
     }
-    case ComponentKind::kSteering: {
+    case ComponentKind::kSteering:
+    case ComponentKind::kBar: {
       double w = 0.5 * s[slot::kBeamWidth];
       return Prism({{-w, -w}, {w, -w}, {w, w}, {-w, w}}, x, d, s[slot::kBeamLength]);
     }

@@ -6,6 +6,11 @@ using nlohmann::json;
 
 json SimulationToJson(const SimulationResult& result) {
   json runs = json::array();
+  auto events = [](const std::vector<DriverRun::Event>& list) {
+    json out = json::array();
+    for (const auto& e : list) out.push_back({{"sample", e.sample}, {"what", e.what}});
+    return out;
+  };
   for (const auto& run : result.runs) {
     json trajectories = json::array();
     for (const auto& t : run.trajectories) {
@@ -28,7 +33,8 @@ json SimulationToJson(const SimulationResult& result) {
                     {"input_from_rad", run.inputs.front()},
                     {"input_max_rad", *std::max_element(run.inputs.begin(), run.inputs.end())},
                     {"input_min_rad", *std::min_element(run.inputs.begin(), run.inputs.end())},
-                    {"lockups", json::array()},
+                    {"lockups", events(run.lockups)},
+                    {"branch_changes", events(run.branch_changes)},
                     {"motion_check", check},
                     {"trajectories", trajectories}});
   }

@@ -5,9 +5,15 @@
 #include <cmath>
 #include <queue>
 
+#include <ceres/ceres.h>
+
+#include "constraints/bar_on_pin.h"
 #include "constraints/collision_pair.h"
+#include "constraints/crank_pin.h"
+#include "constraints/proximal_anchor.h"
 #include "constraints/expand_template.h"
 #include "geometry/containment_check.h"
+#include "solver/unit_axis_manifold.h"
 #include "util/vec3.h"
 
 namespace cogform {
@@ -28,8 +34,147 @@ int DrivenAxle(const MechanismTemplate& t, int motor) {
 }
 
 bool IsCoaxialMount(ComponentKind k) {
-  return IsGear(k) || k == ComponentKind::kWheel || k == ComponentKind::kPropeller || k == ComponentKind::kAxle;
+  return IsGear(k) || k == ComponentKind::kWheel || k == ComponentKind::kPropeller || k == ComponentKind::kAxle ||
+         k == ComponentKind::kDrivingDisk;
 }
+
+// Loop closure of the planar linkages a run drives. Crank pins follow their disks' phase; bars
+// and the pins that join two bars are unknowns, solved at each sample from the previous pose
+// (a weak pull towards it removes the motions the joints do not see, like sliding along a pin).
+// A pin that only one bar hangs on is a pivot fixed in the frame.
+class LinkageClosure {
+ public:
+  LinkageClosure(const MechanismTemplate& t, const Design& d, const std::vector<double>& rates)
+      : state_(d), problem_(ProblemOptions()) {
+    int n = static_cast<int>(t.components.size());
+    std::vector<int> bars_on(n, 0);
+    for (const auto& c : t.connections)
+      if (c.type == ConnectionType::kFix && t.components[c.a].kind == ComponentKind::kBar) bars_on[c.b]++;
+    for (const auto& c : t.connections) {
+      if (c.type != ConnectionType::kFix) continue;
+      if (t.components[c.a].kind == ComponentKind::kPin && t.components[c.b].kind == ComponentKind::kDrivingDisk &&
+          rates[c.b] != 0)
+        cranks_.push_back({c.a, c.b, d.parts[c.b].s[slot::kPhase], rates[c.b]});
+    }
+    std::vector<char> moving(n, 0);
+    for (const auto& k : cranks_) moving[k.pin] = 1;
+    // Bars reachable from a crank pin through joints; pins joining two bars move with them.
+    for (bool grew = true; grew;) {
+      grew = false;
+      for (const auto& c : t.connections) {
+        if (c.type != ConnectionType::kFix || t.components[c.a].kind != ComponentKind::kBar) continue;
+        bool pin_moves = moving[c.b] || (bars_on[c.b] >= 2 && moving[c.a]);
+        if (pin_moves && !moving[c.b]) moving[c.b] = 1, grew = true;
+        if (moving[c.b] && !moving[c.a]) moving[c.a] = 1, grew = true;
+      }
+    }
+    for (int i = 0; i < n; ++i)
+      if (moving[i]) parts_.push_back(i);
+    for (const auto& c : t.connections)
+      if (c.type == ConnectionType::kFix && t.components[c.a].kind == ComponentKind::kBar && moving[c.a])
+        joints_.push_back({c.a, c.b, c.at == "end+" ? 1.0 : -1.0, t.components[c.a].id + " " + c.at + " on " + t.components[c.b].id});
+    anchor_ = state_;
+    for (const auto& j : joints_) {
+      ComponentState &p = state_.parts[j.pin], &b = state_.parts[j.bar];
+      costs_.emplace_back(BarOnPin::Create(j.end, 0));
+      problem_.AddResidualBlock(costs_.back().get(), nullptr, {p.x, p.d, p.s, b.x, b.d, b.s});
+    }
+    manifold_.reset(UnitAxisPlus::Create());
+    for (int i : parts_) {
+      ComponentState& s = state_.parts[i];
+      bool is_bar = t.components[i].kind == ComponentKind::kBar;
+      bool is_crank = std::any_of(cranks_.begin(), cranks_.end(), [&](const Crank& k) { return k.pin == i; });
+      if (is_crank || !problem_.HasParameterBlock(s.x)) continue;
+      anchors_.emplace_back(new ProximalAnchor<3>(anchor_.parts[i].x, 1e-3));
+      problem_.AddResidualBlock(anchors_.back().get(), nullptr, s.x);
+      if (is_bar) {
+        anchors_.emplace_back(new ProximalAnchor<3>(anchor_.parts[i].d, 1e-3));
+        problem_.AddResidualBlock(anchors_.back().get(), nullptr, s.d);
+        problem_.SetManifold(s.d, manifold_.get());
+      }
+    }
+    // Everything else in these terms holds still: frame pins, the pins' axes, every size.
+    for (int i = 0; i < n; ++i) {
+      ComponentState& s = state_.parts[i];
+      if (!problem_.HasParameterBlock(s.x)) continue;
+      bool variable = moving[i] && std::none_of(cranks_.begin(), cranks_.end(), [&](const Crank& k) { return k.pin == i; });
+      if (!variable) problem_.SetParameterBlockConstant(s.x);
+      if (!variable || t.components[i].kind != ComponentKind::kBar) problem_.SetParameterBlockConstant(s.d);
+      problem_.SetParameterBlockConstant(s.s);
+    }
+  }
+  bool empty() const { return cranks_.empty(); }
+  const std::vector<int>& parts() const { return parts_; }
+
+  // Poses the linkage at the input; returns the joints that would not close ("" when all did).
+  std::string Solve(double input) {
+    for (const auto& k : cranks_) {
+      ComponentState s = state_.parts[k.disk];
+      s.s[slot::kPhase] = k.phase0 + k.rate * input;
+      double r[5];
+      // Where CrankPin is zero: the pin at the crank radius, at the phase.
+      double zero[3] = {0, 0, 0};
+      const double* blocks[5] = {s.x, s.d, s.s, zero, state_.parts[k.pin].d};
+      CrankPin f;
+      f(blocks[0], blocks[1], blocks[2], blocks[3], blocks[4], r);
+      for (int a = 0; a < 3; ++a) state_.parts[k.pin].x[a] = -r[a];
+    }
+    anchor_.parts = state_.parts;
+    ceres::Solver::Options o;
+    o.linear_solver_type = ceres::DENSE_QR;
+    o.max_num_iterations = 100;
+    o.function_tolerance = 1e-14;
+    o.gradient_tolerance = 1e-14;
+    o.parameter_tolerance = 1e-14;
+    Design before = state_;
+    ceres::Solver::Summary summary;
+    ceres::Solve(o, &problem_, &summary);
+    // Again from where it landed: the pull towards the last pose then costs nothing, so the
+    // joints close to the solver's precision instead of to weight^2 times the step.
+    anchor_.parts = state_.parts;
+    ceres::Solve(o, &problem_, &summary);
+    std::string open;
+    bool finite = true;
+    for (int i : parts_)
+      for (int k = 0; k < 3; ++k) finite = finite && std::isfinite(state_.parts[i].x[k]) && std::isfinite(state_.parts[i].d[k]);
+    for (const auto& j : joints_) {
+      const ComponentState &p = state_.parts[j.pin], &b = state_.parts[j.bar];
+      double r[4];
+      BarOnPin{j.end, 0}(p.x, p.d, p.s, b.x, b.d, b.s, r);
+      double worst = 0;
+      for (double v : r) worst = std::max(worst, std::abs(v));
+      if (!finite || worst > 1e-6) open += (open.empty() ? "" : "; ") + j.name;
+    }
+    // A pose that does not close is never kept: the linkage stays at the last one that did.
+    if (!open.empty()) state_.parts = before.parts;
+    return open;
+  }
+  const ComponentState& state(int i) const { return state_.parts[i]; }
+
+ private:
+  struct Crank {
+    int pin, disk;
+    double phase0, rate;
+  };
+  struct Joint {
+    int bar, pin;
+    double end;
+    std::string name;
+  };
+  static ceres::Problem::Options ProblemOptions() {
+    ceres::Problem::Options o;
+    o.cost_function_ownership = ceres::DO_NOT_TAKE_OWNERSHIP;
+    o.manifold_ownership = ceres::DO_NOT_TAKE_OWNERSHIP;
+    return o;
+  }
+  Design state_, anchor_;
+  std::vector<Crank> cranks_;
+  std::vector<Joint> joints_;
+  std::vector<int> parts_;
+  ceres::Problem problem_;
+  std::vector<std::unique_ptr<ceres::CostFunction>> costs_, anchors_;
+  std::unique_ptr<ceres::Manifold> manifold_;
+};
 
 // Spin rates (radians per driver radian, about each component's own axis) from the driven axle:
 // parts mounted on an axle turn with it (the sign flips when a part's axis points the other way),
@@ -136,8 +281,10 @@ double Clearance(const PairCheck& p, const Design& d) {
 
 }  // namespace
 
-Design PoseAt(const MechanismTemplate& t, const Design& d, const DriverRun& run, double input) {
+Design PoseAt(const MechanismTemplate& t, const Design& d, const DriverRun& run, double input, int sample) {
   Design posed = d;
+  if (sample >= 0 && sample < static_cast<int>(run.linkage_states.size()))
+    for (size_t k = 0; k < run.linkage_parts.size(); ++k) posed.parts[run.linkage_parts[k]] = run.linkage_states[sample][k];
   if (run.role != "steer") return posed;
   Eigen::Matrix3d R = Eigen::AngleAxisd(input, run.pivot_axis).toRotationMatrix();
   for (int i : run.moved) {
@@ -173,6 +320,7 @@ Result<SimulationResult> SimulateMechanism(const MechanismTemplate& t, const Des
     int axle = DrivenAxle(t, driver.component);
     if (axle < 0) return MakeError(t.source + ": driver '" + run.component + "' is not FIXed to an axle it could turn");
     int n = options.samples;
+    std::unique_ptr<LinkageClosure> linkage;
     if (driver.role == "steer") {
       double hi = std::isnan(driver.range_hi_deg) ? kDefaultSteerDeg : driver.range_hi_deg;
       double lo = std::isnan(driver.range_lo_deg) ? -kDefaultSteerDeg : driver.range_lo_deg;
@@ -200,7 +348,14 @@ Result<SimulationResult> SimulateMechanism(const MechanismTemplate& t, const Des
           slowest = std::min(slowest, std::abs(run.spin_rates[i]));
       double end = 2 * M_PI / slowest;
       for (int s = 0; s <= n; ++s) run.inputs.push_back(end * s / n);
+      linkage = std::make_unique<LinkageClosure>(t, design, run.spin_rates);
       for (size_t i = 0; i < t.components.size(); ++i) {
+        bool in_linkage = std::count(linkage->parts().begin(), linkage->parts().end(), static_cast<int>(i)) > 0;
+        if (in_linkage) {
+          run.moved.push_back(static_cast<int>(i));
+          if (t.components[i].kind == ComponentKind::kBar) run.trajectories.push_back({t.components[i].id, "end+", {}, false});
+          continue;
+        }
         if (run.spin_rates[i] == 0) continue;
         run.moved.push_back(static_cast<int>(i));
         if (t.components[i].kind == ComponentKind::kWheel || IsGear(t.components[i].kind))
@@ -211,7 +366,8 @@ Result<SimulationResult> SimulateMechanism(const MechanismTemplate& t, const Des
     }
     for (int i : run.moved)
       if (t.components[i].kind != ComponentKind::kWheel && !IsGear(t.components[i].kind) &&
-          t.components[i].kind != ComponentKind::kPropeller &&
+          t.components[i].kind != ComponentKind::kPropeller && t.components[i].kind != ComponentKind::kDrivingDisk &&
+          t.components[i].kind != ComponentKind::kBar && t.components[i].kind != ComponentKind::kPin &&
           t.components[i].kind != ComponentKind::kAxle && t.components[i].kind != ComponentKind::kSteering)
         return MakeError(t.source + ": driver '" + run.component + "' moves '" + t.components[i].id +
                          "', a part this build cannot simulate yet");
@@ -219,15 +375,44 @@ Result<SimulationResult> SimulateMechanism(const MechanismTemplate& t, const Des
     std::vector<int> moved_inside;
     for (int i : run.moved)
       if (t.components[i].is_inside) moved_inside.push_back(i);
-    bool poses_change = driver.role == "steer";
+    bool has_linkage = linkage && !linkage->empty();
+    bool poses_change = driver.role == "steer" || has_linkage;
+    if (has_linkage) run.linkage_parts = linkage->parts();
+    bool locked = false;
     for (size_t s = 0; s < run.inputs.size(); ++s) {
       double input = run.inputs[s];
-      Design posed = PoseAt(t, design, run, input);
+      if (has_linkage) {
+        // After a lock-up the linkage stays where it jammed.
+        if (!locked) {
+          std::string open = linkage->Solve(input);
+          if (!open.empty()) {
+            locked = true;
+            run.lockups.push_back({static_cast<int>(s), "the linkage cannot follow the crank here: " + open});
+          }
+        }
+        std::vector<ComponentState> states;
+        for (int i : run.linkage_parts) states.push_back(linkage->state(i));
+        if (!run.linkage_states.empty() && !locked)
+          for (size_t k = 0; k < states.size(); ++k) {
+            int i = run.linkage_parts[k];
+            if (t.components[i].kind != ComponentKind::kBar) continue;
+            Eigen::Vector3d a(states[k].d[0], states[k].d[1], states[k].d[2]);
+            const double* p = run.linkage_states.back()[k].d;
+            if (a.dot(Eigen::Vector3d(p[0], p[1], p[2])) < std::cos(M_PI / 4))
+              run.branch_changes.push_back({static_cast<int>(s), t.components[i].id + " turned more than 45 degrees in one step"});
+          }
+        run.linkage_states.push_back(std::move(states));
+      }
+      Design posed = PoseAt(t, design, run, input, has_linkage ? static_cast<int>(s) : -1);
       for (auto& traj : run.trajectories) {
         int i = t.IndexOf(traj.component);
         const ComponentState& st = posed.parts[i];
-        traj.points.push_back(traj.point == "contact" ? ContactPoint(st)
-                                                      : RimPoint(st, st.s[slot::kRadius], run.spin_rates[i] * input));
+        if (traj.point == "end+")
+          traj.points.push_back(Eigen::Vector3d(st.x[0], st.x[1], st.x[2]) +
+                                0.5 * st.s[slot::kBarLength] * Eigen::Vector3d(st.d[0], st.d[1], st.d[2]));
+        else
+          traj.points.push_back(traj.point == "contact" ? ContactPoint(st)
+                                                        : RimPoint(st, st.s[slot::kRadius], run.spin_rates[i] * input));
       }
       // Spinning parts are round, so their clearances only change when something is carried.
       if (!poses_change && s > 0) continue;
@@ -245,7 +430,8 @@ Result<SimulationResult> SimulateMechanism(const MechanismTemplate& t, const Des
       }
     }
     for (auto& traj : run.trajectories)
-      traj.is_closed = traj.points.size() > 2 && (traj.points.back() - traj.points.front()).norm() < 1e-6;
+      // Closed within 0.1 micrometre: linkage poses are solved to about 1e-6 mm.
+      traj.is_closed = traj.points.size() > 2 && (traj.points.back() - traj.points.front()).norm() < 1e-4;
     if (run.worst_clearance_mm < result.worst_clearance_mm)
       result.worst_clearance_mm = run.worst_clearance_mm, result.worst_run = static_cast<int>(k);
     result.runs.push_back(std::move(run));

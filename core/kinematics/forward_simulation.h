@@ -3,8 +3,9 @@
 // work (8.4): unconnected parts must stay d_gap apart at every sample, and inside parts inside.
 //
 // This build moves gear trains (spin rates from the teeth, exact), rolling wheels (from the
-// ground speed of the driven ones) and rigid carriers turned by a steering input. Planar
-// linkages are not simulated yet: a template whose driver reaches one is refused with a message.
+// ground speed of the driven ones), rigid carriers turned by a steering input, and planar
+// linkages: crank pins on driving disks, bars on pin joints, solved for loop closure at each
+// sample from the previous one, with lock-ups and branch changes reported.
 #pragma once
 
 #include <string>
@@ -36,6 +37,14 @@ struct DriverRun {
   // A steering input turns its carried components rigidly about the line (pivot, pivot_axis) by
   // the input angle.
   Eigen::Vector3d pivot = Eigen::Vector3d::Zero(), pivot_axis = Eigen::Vector3d::UnitZ();
+  // Linkage parts (crank pins, bars, joint pins) and their states at each sample.
+  std::vector<int> linkage_parts;
+  std::vector<std::vector<ComponentState>> linkage_states;
+  struct Event {
+    int sample;
+    std::string what;  // plain words: which constraints would not close, which bar flipped
+  };
+  std::vector<Event> lockups, branch_changes;
   std::vector<Trajectory> trajectories;
   // The motion check over all samples.
   double worst_clearance_mm = 1e300;    // between unconnected parts (sample-ball distance)
@@ -52,10 +61,16 @@ struct SimulationResult {
   double worst_clearance_mm = 1e300;
   int worst_run = -1;
   bool is_collision_free() const { return worst_clearance_mm >= d_gap; }
+  bool has_lockup() const {
+    for (const auto& r : runs)
+      if (!r.lockups.empty()) return true;
+    return false;
+  }
 };
 
-// The design posed at one input of a run: positions and axes moved, scalars unchanged.
-Design PoseAt(const MechanismTemplate& t, const Design& d, const DriverRun& run, double input);
+// The design posed at one input of a run: positions and axes moved, scalars unchanged. For a
+// run with a linkage, sample is the index of the input (the linkage's states are per sample).
+Design PoseAt(const MechanismTemplate& t, const Design& d, const DriverRun& run, double input, int sample = -1);
 
 Result<SimulationResult> SimulateMechanism(const MechanismTemplate& t, const Design& design, const TargetShape* shape,
                                            const SimulationOptions& options);

@@ -13,6 +13,9 @@ const std::vector<ComponentKindInfo>& AllKinds() {
       {ComponentKind::kPropeller, "propeller", {"radius", "thickness"}, ProxyShape::kCylinder},
       {ComponentKind::kMotor, "motor", {"radius", "length"}, ProxyShape::kCylinder},
       {ComponentKind::kSteering, "steering", {"length", "thickness"}, ProxyShape::kCapsule},
+      {ComponentKind::kDrivingDisk, "driving_disk", {"radius", "thickness", "crank_radius", "phase"}, ProxyShape::kCylinder},
+      {ComponentKind::kBar, "bar", {"length", "width"}, ProxyShape::kCapsule},
+      {ComponentKind::kPin, "pin", {"radius", "length"}, ProxyShape::kCylinder},
       {ComponentKind::kGroundPlane, "ground_plane", {}, ProxyShape::kHalfSpace},
   };
   return kinds;
@@ -38,8 +41,7 @@ int ScalarSlot(ComponentKind kind, const std::string& name) {
 }
 
 bool IsReservedKindName(const std::string& name) {
-  static const char* reserved[] = {"elliptic_gear", "driving_disk", "bar",
-                                   "pin", "rod", "handle", "split_board"};
+  static const char* reserved[] = {"elliptic_gear", "rod", "handle", "split_board"};
   return std::any_of(std::begin(reserved), std::end(reserved), [&](const char* r) { return name == r; });
 }
 

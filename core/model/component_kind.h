@@ -14,7 +14,9 @@ namespace cogform {
 
 constexpr int kScalarCount = 4;
 
-enum class ComponentKind { kAxle, kSpurGear, kBevelGear, kWheel, kPropeller, kMotor, kSteering, kGroundPlane };
+enum class ComponentKind {
+  kAxle, kSpurGear, kBevelGear, kWheel, kPropeller, kMotor, kSteering, kDrivingDisk, kBar, kPin, kGroundPlane
+};
 
 // Spur and bevel gears share their scalars (pitch radius, thickness, teeth, module) and mount.
 inline bool IsGear(ComponentKind k) { return k == ComponentKind::kSpurGear || k == ComponentKind::kBevelGear; }
@@ -45,6 +47,10 @@ constexpr int kTeeth = 2;       // gear teeth (continuous while solving)
 constexpr int kModule = 3;      // gear module (mm per tooth)
 constexpr int kBeamLength = 0;  // steering beam length (mm)
 constexpr int kBeamWidth = 1;   // steering beam thickness (mm)
+constexpr int kBarLength = 0;   // bar length, pin joint to pin joint (mm)
+constexpr int kBarWidth = 1;    // bar thickness (mm)
+constexpr int kCrankRadius = 2; // driving disk: where its crank pin sits (mm)
+constexpr int kPhase = 3;       // driving disk: the angle of its crank pin (rad)
 }  // namespace slot
 
 // Proxy dimensions: the radius and the half length along the axis (mm). For a capsule the half
@@ -58,6 +64,7 @@ void ProxyDimensions(ComponentKind kind, const T* s, T* radius, T* half_length) 
       *half_length = s[slot::kLength] * 0.5;
       return;
     case ComponentKind::kSteering:
+    case ComponentKind::kBar:
       *radius = s[slot::kBeamWidth] * 0.5;
       *half_length = s[slot::kBeamLength] * 0.5;
       return;

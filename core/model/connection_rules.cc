@@ -7,9 +7,14 @@ std::string ConnectionProblem(ConnectionType type, ComponentKind a, ComponentKin
   using K = ComponentKind;
   std::string pair = std::string("a ") + ConnectionTypeName(type) + " connection between '" +
                      KindInfo(a).name + "' and '" + KindInfo(b).name + "' is not possible";
-  bool mountable = IsGear(a) || a == K::kWheel || a == K::kPropeller;
+  bool mountable = IsGear(a) || a == K::kWheel || a == K::kPropeller || a == K::kDrivingDisk;
   switch (type) {
     case ConnectionType::kFix:
+      // Planar linkages: a pin on a driving disk's crank, a bar's end on a pin.
+      if (a == K::kPin && b == K::kDrivingDisk)
+        return at == "crank" ? "" : "FIX of a pin to a driving disk takes at = \"crank\"";
+      if (a == K::kBar && b == K::kPin)
+        return at == "end+" || at == "end-" ? "" : "FIX of a bar to a pin takes at = \"end+\" or \"end-\" (which end is on the pin)";
       if (b != K::kAxle) return pair + " (FIX mounts a part on an axle: b must be the axle)";
       if (mountable) {
         if (!at.empty() && at != "end+" && at != "end-") return "FIX of a " + std::string(KindInfo(a).name) + " takes at = \"end+\" or \"end-\"";
