@@ -436,7 +436,8 @@ Eigen::Vector4f Editor::ColorOf(int i) const {
   if (i == selected_) return {0.95f, 0.8f, 0.1f, 1};
   switch (view_.mechanism->components[i].kind) {
     case ComponentKind::kSpurGear:
-    case ComponentKind::kBevelGear: return {0.78f, 0.62f, 0.25f, 1};
+    case ComponentKind::kBevelGear:
+    case ComponentKind::kEllipticGear: return {0.78f, 0.62f, 0.25f, 1};
     case ComponentKind::kWheel: return {0.25f, 0.25f, 0.27f, 1};
     case ComponentKind::kMotor: return {0.2f, 0.6f, 0.35f, 1};
     case ComponentKind::kPropeller: return {0.85f, 0.35f, 0.55f, 1};

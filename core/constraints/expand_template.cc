@@ -13,6 +13,7 @@
 #include "constraints/bar_on_pin.h"
 #include "constraints/bevel_gear_mesh.h"
 #include "constraints/crank_pin.h"
+#include "constraints/elliptic_gear_mesh.h"
 #include "constraints/gear_mesh.h"
 #include "constraints/gear_module.h"
 #include "constraints/linear_speed.h"
@@ -122,7 +123,7 @@ Result<std::vector<ConstraintTerm>> ExpandHardConstraints(const MechanismTemplat
         out.push_back(HingeTerm(c.id + ": teeth >= " + std::to_string(static_cast<int>(min_teeth)), "scalar_at_least", mech,
                                 {ci}, [&](double sl) { return ScalarAtLeast::Create(slot::kTeeth, min_teeth, sl); }, {S(ci)},
                                 c.json_path));
-      } else if (c.kind == K::kDrivingDisk && static_cast<int>(s) == slot::kPhase) {
+      } else if ((c.kind == K::kDrivingDisk || c.kind == K::kEllipticGear) && static_cast<int>(s) == slot::kPhase) {
         continue;  // an angle: any value
       } else {
         out.push_back(HingeTerm(c.id + ": " + KindInfo(c.kind).scalars[s] + " > 0", "scalar_at_least", mech, {ci},
@@ -150,7 +151,8 @@ Result<std::vector<ConstraintTerm>> ExpandHardConstraints(const MechanismTemplat
     for (const auto& c : t.connections)
       if (c.b == static_cast<int>(i) && (c.type == ConnectionType::kFix || c.type == ConnectionType::kSlide) &&
           (IsGear(t.components[c.a].kind) || t.components[c.a].kind == K::kWheel ||
-           t.components[c.a].kind == K::kPropeller || t.components[c.a].kind == K::kDrivingDisk))
+           t.components[c.a].kind == K::kPropeller || t.components[c.a].kind == K::kDrivingDisk ||
+           t.components[c.a].kind == K::kEllipticGear))
         mounted.push_back(c.a);
     if (mounted.size() < 2) continue;
     int ai = static_cast<int>(i);
@@ -172,6 +174,9 @@ Result<std::vector<ConstraintTerm>> ExpandHardConstraints(const MechanismTemplat
       if (a.kind == K::kSpurGear)
         out.push_back(Term(name + ": gears mesh", "gear_mesh", mech, {c.a, c.b}, GearMesh::Create(),
                            {X(c.a), D(c.a), S(c.a), X(c.b), D(c.b), S(c.b)}, c.json_path));
+      else if (a.kind == K::kEllipticGear)
+        out.push_back(Term(name + ": elliptic gears roll about their foci", "elliptic_gear_mesh", mech, {c.a, c.b},
+                           EllipticGearMesh::Create(), {X(c.a), D(c.a), S(c.a), X(c.b), D(c.b), S(c.b)}, c.json_path));
       else if (a.kind == K::kBevelGear)
         out.push_back(Term(name + ": bevel gears mesh at a shared apex", "bevel_gear_mesh", mech, {c.a, c.b},
                            BevelGearMesh::Create(), {X(c.a), D(c.a), S(c.a), X(c.b), D(c.b), S(c.b)}, c.json_path));
@@ -202,7 +207,8 @@ Result<std::vector<ConstraintTerm>> ExpandHardConstraints(const MechanismTemplat
       out.push_back(Term(name + ": axes parallel", "parallel_axes", mech, {c.a, c.b}, ParallelAxes::Create(),
                          {D(c.a), D(c.b)}, c.json_path));
     };
-    if (IsGear(a.kind) || a.kind == K::kWheel || a.kind == K::kPropeller || a.kind == K::kDrivingDisk) {
+    if (IsGear(a.kind) || a.kind == K::kEllipticGear || a.kind == K::kWheel || a.kind == K::kPropeller ||
+        a.kind == K::kDrivingDisk) {
       parallel();
       // Flush with an end already places the part within the axle; a span hinge on top would
       // sit exactly at its bound.

@@ -74,6 +74,16 @@ Mesh ComponentMesh(ComponentKind kind, const ComponentState& state, int segments
     case ComponentKind::kSpurGear:
     case ComponentKind::kBevelGear:  // drawn as its middle section's toothed prism
       return Prism(GearProfile(s[slot::kRadius], s[slot::kModule], s[slot::kTeeth]), x, d, s[slot::kLength]);
+    case ComponentKind::kEllipticGear: {
+      // The pitch ellipse about its focus (the centre of rotation), periapsis at the phase.
+      double a = s[slot::kSemiMajor], e = s[slot::kEccentricity], phase = s[slot::kPhase];
+      std::vector<Eigen::Vector2d> outline;
+      for (int i = 0; i < 2 * segments; ++i) {
+        double q = M_PI * i / segments, r = a * (1 - e * e) / (1 + e * std::cos(q - phase));
+        outline.emplace_back(r * std::cos(q), r * std::sin(q));
+      }
+      return Prism(outline, x, d, s[slot::kLength]);
+    }
     case ComponentKind::kPropeller: {
       // Two blades: a star-shaped outline, wide at the tips, so the fan caps stay inside it.
       std::vector<Eigen::Vector2d> blades;

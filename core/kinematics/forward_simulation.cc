@@ -10,6 +10,7 @@
 #include "constraints/bar_on_pin.h"
 #include "constraints/collision_pair.h"
 #include "constraints/crank_pin.h"
+#include "constraints/elliptic_gear_mesh.h"
 #include "constraints/proximal_anchor.h"
 #include "constraints/expand_template.h"
 #include "geometry/containment_check.h"
@@ -34,8 +35,8 @@ int DrivenAxle(const MechanismTemplate& t, int motor) {
 }
 
 bool IsCoaxialMount(ComponentKind k) {
-  return IsGear(k) || k == ComponentKind::kWheel || k == ComponentKind::kPropeller || k == ComponentKind::kAxle ||
-         k == ComponentKind::kDrivingDisk;
+  return IsGear(k) || k == ComponentKind::kEllipticGear || k == ComponentKind::kWheel || k == ComponentKind::kPropeller ||
+         k == ComponentKind::kAxle || k == ComponentKind::kDrivingDisk;
 }
 
 // Loop closure of the planar linkages a run drives. Crank pins follow their disks' phase; bars
@@ -54,7 +55,7 @@ class LinkageClosure {
       if (c.type != ConnectionType::kFix) continue;
       if (t.components[c.a].kind == ComponentKind::kPin && t.components[c.b].kind == ComponentKind::kDrivingDisk &&
           rates[c.b] != 0)
-        cranks_.push_back({c.a, c.b, d.parts[c.b].s[slot::kPhase], rates[c.b]});
+        cranks_.push_back({c.a, c.b, d.parts[c.b].s[slot::kPhase]});
     }
     std::vector<char> moving(n, 0);
     for (const auto& k : cranks_) moving[k.pin] = 1;
@@ -106,11 +107,12 @@ class LinkageClosure {
   bool empty() const { return cranks_.empty(); }
   const std::vector<int>& parts() const { return parts_; }
 
-  // Poses the linkage at the input; returns the joints that would not close ("" when all did).
-  std::string Solve(double input) {
+  // Poses the linkage at the disks' angles; returns the joints that would not close ("" when
+  // all did).
+  std::string Solve(const std::vector<double>& angles) {
     for (const auto& k : cranks_) {
       ComponentState s = state_.parts[k.disk];
-      s.s[slot::kPhase] = k.phase0 + k.rate * input;
+      s.s[slot::kPhase] = k.phase0 + angles[k.disk];
       double r[5];
       // Where CrankPin is zero: the pin at the crank radius, at the phase.
       double zero[3] = {0, 0, 0};
@@ -154,7 +156,7 @@ class LinkageClosure {
  private:
   struct Crank {
     int pin, disk;
-    double phase0, rate;
+    double phase0;
   };
   struct Joint {
     int bar, pin;
@@ -207,6 +209,8 @@ std::vector<double> SpinRates(const MechanismTemplate& t, const Design& d, int a
       if (c.type == ConnectionType::kTouch && ki == ComponentKind::kSpurGear && kj == ki)
         set(j, -same_way * rate[i] * ratio);
       if (c.type == ConnectionType::kTouch && ki == ComponentKind::kBevelGear && kj == ki) set(j, -rate[i] * ratio);
+      // Identical elliptic gears: one turn for one turn on average; GearAngles has the exact law.
+      if (c.type == ConnectionType::kTouch && ki == ComponentKind::kEllipticGear && kj == ki) set(j, -same_way * rate[i]);
     }
   }
   // Ground speed of the driven wheels (mm per driver radian), then the wheels that roll with it.
@@ -226,6 +230,59 @@ std::vector<double> SpinRates(const MechanismTemplate& t, const Design& d, int a
       set(w, sign * speed / d.parts[w].s[slot::kRadius]);
     }
   return rate;
+}
+
+// 2 atan(k tan(x / 2)), continued across x = pi (2n + 1) so that it grows with x.
+double HalfAngleMap(double x, double k) {
+  return 2 * std::atan(k * std::tan(0.5 * x)) + 2 * M_PI * std::round(x / (2 * M_PI));
+}
+
+// Each component's rotation about its own axis at a driver input (radians), exactly: mounts and
+// spur and bevel pairs in their constant ratios, elliptic pairs by their rolling law
+// (EllipticGearMesh): gear b's contact angle beta follows a's alpha = alpha0 - angle_a by
+// tan(beta / 2) = -s k tan(alpha / 2), and b turns by beta(alpha0) - beta(alpha).
+std::vector<double> GearAngles(const MechanismTemplate& t, const Design& d, int axle, double input,
+                               const std::vector<double>& rates) {
+  int n = static_cast<int>(t.components.size());
+  std::vector<double> angle(n, 0);
+  std::vector<char> known(n, 0);
+  std::queue<int> open;
+  auto set = [&](int i, double a) {
+    if (known[i]) return;
+    known[i] = 1, angle[i] = a, open.push(i);
+  };
+  set(axle, input);
+  while (!open.empty()) {
+    int i = open.front();
+    open.pop();
+    for (const auto& c : t.connections) {
+      if (c.a != i && c.b != i) continue;
+      int j = c.a == i ? c.b : c.a;
+      ComponentKind ki = t.components[i].kind, kj = t.components[j].kind;
+      double same_way = d.axis(i).dot(d.axis(j)) < 0 ? -1 : 1;
+      if (c.type == ConnectionType::kFix && IsCoaxialMount(ki) && IsCoaxialMount(kj) &&
+          (ki == ComponentKind::kAxle || kj == ComponentKind::kAxle))
+        set(j, same_way * angle[i]);
+      if (c.type != ConnectionType::kTouch || ki != kj) continue;
+      if (ki == ComponentKind::kSpurGear || ki == ComponentKind::kBevelGear) {
+        double ratio = d.parts[i].s[slot::kTeeth] / d.parts[j].s[slot::kTeeth];
+        set(j, (ki == ComponentKind::kSpurGear ? -same_way : -1) * angle[i] * ratio);
+      }
+      if (ki == ComponentKind::kEllipticGear) {
+        const ComponentState &A = d.parts[i], &B = d.parts[j];
+        double alpha0, beta0;
+        EllipticContactAngles(A.x, A.d, A.s, B.x, B.d, B.s, &alpha0, &beta0);
+        double e = A.s[slot::kEccentricity], k = (1 - e) / (1 + e);
+        auto beta = [&](double alpha) { return -same_way * HalfAngleMap(alpha, k); };
+        (void)beta0;  // equal to beta(alpha0) in a valid design (EllipticGearMesh r[6])
+        set(j, beta(alpha0) - beta(alpha0 - angle[i]));
+      }
+    }
+  }
+  // Rolling wheels and everything else the constant rates describe.
+  for (int i = 0; i < n; ++i)
+    if (!known[i]) angle[i] = rates[i] * input;
+  return angle;
 }
 
 // The components a steering input carries: everything FIXed, directly or through others, to the
@@ -358,7 +415,8 @@ Result<SimulationResult> SimulateMechanism(const MechanismTemplate& t, const Des
         }
         if (run.spin_rates[i] == 0) continue;
         run.moved.push_back(static_cast<int>(i));
-        if (t.components[i].kind == ComponentKind::kWheel || IsGear(t.components[i].kind))
+        if (t.components[i].kind == ComponentKind::kWheel || IsGear(t.components[i].kind) ||
+            t.components[i].kind == ComponentKind::kEllipticGear)
           run.trajectories.push_back({t.components[i].id, "rim", {}, false});
         if (t.components[i].kind == ComponentKind::kPropeller)
           run.trajectories.push_back({t.components[i].id, "tip", {}, false});
@@ -366,6 +424,7 @@ Result<SimulationResult> SimulateMechanism(const MechanismTemplate& t, const Des
     }
     for (int i : run.moved)
       if (t.components[i].kind != ComponentKind::kWheel && !IsGear(t.components[i].kind) &&
+          t.components[i].kind != ComponentKind::kEllipticGear &&
           t.components[i].kind != ComponentKind::kPropeller && t.components[i].kind != ComponentKind::kDrivingDisk &&
           t.components[i].kind != ComponentKind::kBar && t.components[i].kind != ComponentKind::kPin &&
           t.components[i].kind != ComponentKind::kAxle && t.components[i].kind != ComponentKind::kSteering)
@@ -381,10 +440,12 @@ Result<SimulationResult> SimulateMechanism(const MechanismTemplate& t, const Des
     bool locked = false;
     for (size_t s = 0; s < run.inputs.size(); ++s) {
       double input = run.inputs[s];
+      std::vector<double> angles =
+          driver.role == "steer" ? std::vector<double>(t.components.size(), 0) : GearAngles(t, design, axle, input, run.spin_rates);
       if (has_linkage) {
         // After a lock-up the linkage stays where it jammed.
         if (!locked) {
-          std::string open = linkage->Solve(input);
+          std::string open = linkage->Solve(angles);
           if (!open.empty()) {
             locked = true;
             run.lockups.push_back({static_cast<int>(s), "the linkage cannot follow the crank here: " + open});
@@ -412,7 +473,7 @@ Result<SimulationResult> SimulateMechanism(const MechanismTemplate& t, const Des
                                 0.5 * st.s[slot::kBarLength] * Eigen::Vector3d(st.d[0], st.d[1], st.d[2]));
         else
           traj.points.push_back(traj.point == "contact" ? ContactPoint(st)
-                                                        : RimPoint(st, st.s[slot::kRadius], run.spin_rates[i] * input));
+                                                        : RimPoint(st, st.s[slot::kRadius], angles[i]));
       }
       // Spinning parts are round, so their clearances only change when something is carried.
       if (!poses_change && s > 0) continue;

@@ -9,6 +9,8 @@ const std::vector<ComponentKindInfo>& AllKinds() {
       {ComponentKind::kAxle, "axle", {"radius", "length"}, ProxyShape::kCylinder},
       {ComponentKind::kSpurGear, "spur_gear", {"pitch_radius", "thickness", "teeth", "module"}, ProxyShape::kCylinder},
       {ComponentKind::kBevelGear, "bevel_gear", {"pitch_radius", "thickness", "teeth", "module"}, ProxyShape::kCylinder},
+      {ComponentKind::kEllipticGear, "elliptic_gear", {"semi_major", "thickness", "eccentricity", "phase"},
+       ProxyShape::kCylinder},
       {ComponentKind::kWheel, "wheel", {"radius", "thickness"}, ProxyShape::kCylinder},
       {ComponentKind::kPropeller, "propeller", {"radius", "thickness"}, ProxyShape::kCylinder},
       {ComponentKind::kMotor, "motor", {"radius", "length"}, ProxyShape::kCylinder},
@@ -41,7 +43,7 @@ int ScalarSlot(ComponentKind kind, const std::string& name) {
 }
 
 bool IsReservedKindName(const std::string& name) {
-  static const char* reserved[] = {"elliptic_gear", "rod", "handle", "split_board"};
+  static const char* reserved[] = {"rod", "handle", "split_board"};
   return std::any_of(std::begin(reserved), std::end(reserved), [&](const char* r) { return name == r; });
 }
 

@@ -15,7 +15,8 @@ namespace cogform {
 constexpr int kScalarCount = 4;
 
 enum class ComponentKind {
-  kAxle, kSpurGear, kBevelGear, kWheel, kPropeller, kMotor, kSteering, kDrivingDisk, kBar, kPin, kGroundPlane
+  kAxle, kSpurGear, kBevelGear, kEllipticGear, kWheel, kPropeller, kMotor, kSteering, kDrivingDisk, kBar, kPin,
+  kGroundPlane
 };
 
 // Spur and bevel gears share their scalars (pitch radius, thickness, teeth, module) and mount.
@@ -50,7 +51,9 @@ constexpr int kBeamWidth = 1;   // steering beam thickness (mm)
 constexpr int kBarLength = 0;   // bar length, pin joint to pin joint (mm)
 constexpr int kBarWidth = 1;    // bar thickness (mm)
 constexpr int kCrankRadius = 2; // driving disk: where its crank pin sits (mm)
-constexpr int kPhase = 3;       // driving disk: the angle of its crank pin (rad)
+constexpr int kPhase = 3;       // driving disk: the angle of its crank pin; elliptic gear: of its periapsis (rad)
+constexpr int kSemiMajor = 0;   // elliptic gear: semi-major axis a (mm); it turns about a focus
+constexpr int kEccentricity = 2;  // elliptic gear: e in [0, 1)
 }  // namespace slot
 
 // Proxy dimensions: the radius and the half length along the axis (mm). For a capsule the half
@@ -61,6 +64,10 @@ void ProxyDimensions(ComponentKind kind, const T* s, T* radius, T* half_length) 
     case ComponentKind::kSpurGear:
     case ComponentKind::kBevelGear:  // a cylinder round the middle section's addendum circle
       *radius = s[slot::kRadius] + s[slot::kModule];  // addendum circle
+      *half_length = s[slot::kLength] * 0.5;
+      return;
+    case ComponentKind::kEllipticGear:  // about its focus the far vertex is a (1 + e) away
+      *radius = s[slot::kSemiMajor] * (1.0 + s[slot::kEccentricity]);
       *half_length = s[slot::kLength] * 0.5;
       return;
     case ComponentKind::kSteering:

@@ -7,7 +7,7 @@ std::string ConnectionProblem(ConnectionType type, ComponentKind a, ComponentKin
   using K = ComponentKind;
   std::string pair = std::string("a ") + ConnectionTypeName(type) + " connection between '" +
                      KindInfo(a).name + "' and '" + KindInfo(b).name + "' is not possible";
-  bool mountable = IsGear(a) || a == K::kWheel || a == K::kPropeller || a == K::kDrivingDisk;
+  bool mountable = IsGear(a) || a == K::kEllipticGear || a == K::kWheel || a == K::kPropeller || a == K::kDrivingDisk;
   switch (type) {
     case ConnectionType::kFix:
       // Planar linkages: a pin on a driving disk's crank, a bar's end on a pin.
@@ -30,9 +30,9 @@ std::string ConnectionProblem(ConnectionType type, ComponentKind a, ComponentKin
       if (b == K::kAxle && mountable && at.empty()) return "";
       return pair + " (SLIDE lets a gear or wheel slide along an axle)";
     case ConnectionType::kTouch:
-      if (IsGear(a) && a == b) return "";
+      if ((IsGear(a) || a == K::kEllipticGear) && a == b) return "";
       if (a == K::kWheel && b == K::kGroundPlane) return "";
-      return pair + " (TOUCH is spur-spur, bevel-bevel or wheel-ground_plane)";
+      return pair + " (TOUCH is spur-spur, bevel-bevel, elliptic-elliptic or wheel-ground_plane)";
   }
   return pair;
 }
