@@ -14,6 +14,7 @@
 #include "geometry/component_mesh.h"
 #include "gui/script_player.h"
 #include "io/json_util.h"
+#include "io/simulation_json.h"
 
 namespace cogform::gui {
 namespace {
@@ -138,6 +139,19 @@ int Editor::Run() {
 void Editor::Quit() {
   if (quit_) return;
   worker_->WaitIdle();
+  if (options_.simulate_at_end && !simulate_posted_) {
+    simulate_posted_ = true;
+    worker_->Post({Command::Kind::kSimulate});
+    worker_->WaitIdle();
+    view_ = worker_->View();
+    // Show the motion where it is tightest, so the final screenshot is the sample that matters.
+    if (view_.simulation && view_.simulation->worst_run >= 0) {
+      show_motion_ = true;
+      motion_seen_ = view_.simulation_version;
+      motion_run_ = view_.simulation->worst_run;
+      motion_sample_ = std::max(0, view_.simulation->runs[motion_run_].worst_sample);
+    }
+  }
   view_ = worker_->View();
   RebuildComponentMeshes();  // the figures below describe the final state
   // Closing the window never loses work: edits since the session opened are saved beside the
@@ -184,6 +198,7 @@ nlohmann::json Editor::WindowFigures() const {
           {"component_pixels", pixels},
           {"camera", camera_.ToJson()},
           {"paused", view_.is_paused},
+          {"simulation", view_.simulation ? SimulationToJson(*view_.simulation) : nlohmann::json()},
           {"message", view_.message}};
 }
 
@@ -223,8 +238,10 @@ void Editor::Frame() {
   HandleInput();
   if (!options_.script_path.empty()) StepScript();
   else if (options_.exit_after_script && frames_ > 3 && !view_.is_busy) Quit();
+  if (play_motion_ && ShownRun()) motion_sample_ = (motion_sample_ + 1) % static_cast<int>(ShownRun()->inputs.size());
   DrawPanels();
   DrawConstraintPanel();
+  DrawMotionPanel();
   DrawStatusBar();
   ImGui::Render();
 
@@ -247,14 +264,27 @@ void Editor::RebuildComponentMeshes() {
   if (!view_.mechanism) return;
   size_t n = view_.mechanism->components.size();
   if (view_.design.parts.size() != n) return;
-  if (view_.version == meshes_version_ && component_meshes_.size() == n) return;
+  // During playback the parts are drawn where the simulation puts them at the chosen sample.
+  const DriverRun* run = ShownRun();
+  uint64_t key = run ? (static_cast<uint64_t>(motion_run_) << 32) + motion_sample_ + 1 : 0;
+  if (view_.version == meshes_version_ && component_meshes_.size() == n && key == shown_key_) return;
   meshes_version_ = view_.version;
+  shown_key_ = key;
+  Design shown = run ? PoseAt(*view_.mechanism, *view_.simulated_design, *run, run->inputs[motion_sample_], motion_sample_)
+                     : view_.design;
   component_meshes_.resize(n);
   while (gpu_components_.size() < n) gpu_components_.push_back(std::make_unique<GpuMesh>());
   for (size_t i = 0; i < n; ++i) {
-    component_meshes_[i] = ComponentMesh(view_.mechanism->components[i].kind, view_.design.parts[i]);
+    double spin = run && !run->spin_angles.empty() ? run->spin_angles[motion_sample_][i] : 0;
+    component_meshes_[i] = ComponentMesh(view_.mechanism->components[i].kind, shown.parts[i], 32, spin);
     gpu_components_[i]->Upload(component_meshes_[i]);
   }
+  std::vector<Eigen::Vector3f> paths;
+  if (run)
+    for (const auto& traj : run->trajectories)
+      for (size_t k = 1; k < traj.points.size(); ++k)
+        paths.push_back(traj.points[k - 1].cast<float>()), paths.push_back(traj.points[k].cast<float>());
+  gpu_paths_.UploadLines(paths);
   if (uploaded_shape_ != view_.shape_version && view_.shape_mesh) {
     uploaded_shape_ = view_.shape_version;
     gpu_shape_.Upload(view_.display_mesh ? *view_.display_mesh : *view_.shape_mesh);
@@ -456,6 +486,7 @@ void Editor::DrawScene() {
     renderer_.DrawOpaque(*gpu_components_[i], ColorOf(static_cast<int>(i)));
   }
   renderer_.DrawLines(gpu_markers_, {0.1f, 0.3f, 1.0f, 1});
+  renderer_.DrawLines(gpu_paths_, {0.8f, 0.1f, 0.6f, 1});
   // While paused the dragged part shows where it was placed, as a ghost.
   if (view_.is_paused && dragging_ >= 0) {
     ComponentState ghost = view_.design.parts[dragging_];

@@ -28,6 +28,7 @@ struct EditorOptions {
   std::string probe_path;       // --probe: where each component is on screen, for input-driven tests
   std::string artefact_dir;     // --artefacts: hover, drag and sticky screenshots of the first drag
   bool exit_after_script = false;  // --exit: quit when the script is done (or once opened)
+  bool simulate_at_end = false;    // --simulate: run the forward simulation before quitting
   float shape_opacity = 0.3f;      // of the target shape drawn over the mechanism
   int width = 1280, height = 800;
 };
@@ -55,6 +56,9 @@ class Editor {
   void DrawPanels();
   void DrawConstraintPanel();
   void DrawStatusBar();
+  void DrawMotionPanel();
+  // The simulation being shown, when it still belongs to the design on screen (else null).
+  const DriverRun* ShownRun() const;
   void StepScript();
   void WriteProbe();
   void Screenshot(const std::string& path);
@@ -90,6 +94,12 @@ class Editor {
   std::vector<std::pair<int, int>> key_presses_;
   double last_x_ = 0, last_y_ = 0;
   bool show_only_violated_ = false;
+  // Motion playback of the last forward simulation.
+  bool show_motion_ = false, play_motion_ = false;
+  int motion_run_ = 0, motion_sample_ = 0;
+  uint64_t motion_seen_ = 0, shown_key_ = ~uint64_t(0);
+  GpuMesh gpu_paths_;
+  bool simulate_posted_ = false;
 
   // Panel fields.
   char template_buf_[512] = {}, shape_buf_[512] = {}, session_buf_[512] = {};

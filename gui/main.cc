@@ -15,7 +15,7 @@ namespace {
 const char* kUsage =
     "usage: cogform-gui [--template T] [--shape MESH] [--shape-size MM] [--shape-up x|y|z] [--session FILE]\n"
     "                   [--script EDITS.json] [--screenshot OUT.png] [--report OUT.json] [--exit]\n"
-    "                   [--probe FILE] [--artefacts DIR] [--size WxH] [--shape-opacity 0..1]\n"
+    "                   [--probe FILE] [--artefacts DIR] [--size WxH] [--shape-opacity 0..1] [--simulate]\n"
     "With no template and shape it opens DRIVETRAIN in the project's car (assets/car.obj).\n";
 
 }  // namespace
@@ -29,6 +29,10 @@ int main(int argc, char** argv) {
     std::string k = argv[i];
     if (k == "--exit") {
       o.exit_after_script = true;
+      continue;
+    }
+    if (k == "--simulate") {
+      o.simulate_at_end = true;
       continue;
     }
     if (k == "--help" || k == "-h") {

@@ -195,6 +195,61 @@ void Editor::DrawConstraintPanel() {
   ImGui::End();
 }
 
+const DriverRun* Editor::ShownRun() const {
+  if (!show_motion_ || !view_.simulation || !view_.simulated_design || !view_.mechanism) return nullptr;
+  if (motion_run_ < 0 || motion_run_ >= static_cast<int>(view_.simulation->runs.size())) return nullptr;
+  // A simulation of another design (an edit came since) is not shown as if it were this one's.
+  const Design& a = *view_.simulated_design;
+  if (a.parts.size() != view_.design.parts.size()) return nullptr;
+  for (size_t i = 0; i < a.parts.size(); ++i)
+    for (int k = 0; k < 3; ++k)
+      if (a.parts[i].x[k] != view_.design.parts[i].x[k]) return nullptr;
+  const DriverRun& run = view_.simulation->runs[motion_run_];
+  if (motion_sample_ < 0 || motion_sample_ >= static_cast<int>(run.inputs.size())) return nullptr;
+  return &run;
+}
+
+// Forward simulation (paper 6.3) from the editor: run it, then scrub or play the motion with the
+// trajectories drawn, and see the worst clearance and any lock-up.
+void Editor::DrawMotionPanel() {
+  if (!view_.has_session) return;
+  ImGui::SetNextWindowPos(ImVec2(kLeftWidth + 10, 10), ImGuiCond_Once);
+  ImGui::SetNextWindowSize(ImVec2(300, 0), ImGuiCond_Always);
+  ImGui::Begin("Motion", nullptr, ImGuiWindowFlags_NoCollapse | ImGuiWindowFlags_AlwaysAutoResize);
+  if (ImGui::Button("Simulate")) worker_->Post({Command::Kind::kSimulate});
+  if (view_.simulation_version != motion_seen_) {
+    motion_seen_ = view_.simulation_version;
+    show_motion_ = true;
+    motion_run_ = 0;
+    motion_sample_ = 0;
+  }
+  const DriverRun* run = ShownRun();
+  if (view_.simulation && !run && show_motion_) ImGui::TextDisabled("the design changed since: simulate again");
+  if (run) {
+    ImGui::SameLine();
+    ImGui::Checkbox("show", &show_motion_);
+    ImGui::SameLine();
+    ImGui::Checkbox("play", &play_motion_);
+    std::vector<const char*> names;
+    for (const auto& r : view_.simulation->runs) names.push_back(r.component.c_str());
+    ImGui::Combo("driver", &motion_run_, names.data(), static_cast<int>(names.size()));
+    int last = static_cast<int>(run->inputs.size()) - 1;
+    ImGui::SliderInt("sample", &motion_sample_, 0, last);
+    ImGui::Text("input %.1f deg", run->inputs[motion_sample_] * 180 / M_PI);
+    bool clear = run->worst_clearance_mm >= view_.simulation->d_gap;
+    ImGui::TextColored(clear ? kGreen : kRed, "worst clearance %.3f mm at sample %d\n(%s / %s; d_gap %.2f)",
+                       run->worst_clearance_mm, run->worst_sample, run->worst_a.c_str(), run->worst_b.c_str(),
+                       view_.simulation->d_gap);
+    if (ImGui::SmallButton("go to worst")) motion_sample_ = std::max(0, run->worst_sample);
+    for (const auto& e : run->lockups) ImGui::TextColored(kRed, "lock-up at sample %d: %s", e.sample, e.what.c_str());
+    if (!run->branch_changes.empty()) ImGui::TextColored(kRed, "%zu branch changes", run->branch_changes.size());
+  } else if (!show_motion_ && view_.simulation) {
+    ImGui::SameLine();
+    ImGui::Checkbox("show", &show_motion_);
+  }
+  ImGui::End();
+}
+
 void Editor::DrawStatusBar() {
   ImGui::SetNextWindowPos(ImVec2(0, height_ - kStatusHeight));
   ImGui::SetNextWindowSize(ImVec2(width_, kStatusHeight));

@@ -188,6 +188,29 @@ void SolverWorker::Execute(const Command& c) {
       if (!restored) return Fail(restored.error().message);
       return Publish((c.kind == K::kUndo ? "undo " : "redo ") + label, nullptr);
     }
+    case K::kSimulate: {
+      SimulationOptions o;
+      if (c.value > 0) o.samples = static_cast<int>(c.value);
+      Design moved = session_->design();
+      auto result = SimulateMechanism(session_->mechanism(), moved, &session_->shape(), o);
+      if (!result) return Fail(result.error().message);
+      std::string summary = "simulated: worst clearance " + std::to_string(result->worst_clearance_mm).substr(0, 6) +
+                            " mm (d_gap " + std::to_string(result->d_gap).substr(0, 4) + ")";
+      bool bad = !result->is_collision_free() || result->has_lockup();
+      for (const auto& run : result->runs)
+        for (const auto& e : run.lockups) summary += "; " + run.component + " locks up at sample " + std::to_string(e.sample);
+      if (!result->is_collision_free()) summary += "; parts collide during the motion";
+      {
+        std::lock_guard<std::mutex> lock(mutex_);
+        view_.simulation = std::make_shared<SimulationResult>(std::move(*result));
+        view_.simulated_design = std::make_shared<Design>(moved);
+        view_.simulation_version++;
+        view_.message = summary;
+        view_.message_is_error = bad;
+        view_.version++;
+      }
+      return;
+    }
     default:
       return;
   }

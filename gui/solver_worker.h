@@ -13,6 +13,7 @@
 #include <vector>
 
 #include "io/edit_script.h"
+#include "kinematics/forward_simulation.h"
 #include "session/edit_history.h"
 #include "session/session.h"
 
@@ -56,6 +57,10 @@ struct WorkerView {
   std::string template_path, shape_path;
   nlohmann::json loaded_view;  // the "view" of a session just loaded (camera)
   uint64_t loaded_view_version = 0;
+  // The last forward simulation and the design it moved (stale once the design changes).
+  std::shared_ptr<const SimulationResult> simulation;
+  std::shared_ptr<const Design> simulated_design;
+  uint64_t simulation_version = 0;
 };
 
 struct Command {
@@ -72,6 +77,7 @@ struct Command {
     kPause,         // value != 0 pauses the optimisation; resuming solves with what was placed
     kUndo,
     kRedo,
+    kSimulate,      // forward simulation of the current design (value: samples per driver)
   };
   Command(Kind k) : kind(k) {}  // NOLINT: implicit, so Post({Command::Kind::kUndo}) reads well
   Kind kind;

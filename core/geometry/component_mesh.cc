@@ -12,10 +12,11 @@ namespace {
 // clockwise seen from +d; caps are fans around the centre, which suits the star-shaped profiles
 // used here.
 Mesh Prism(const std::vector<Eigen::Vector2d>& profile, const Eigen::Vector3d& centre, const Eigen::Vector3d& d,
-           double length) {
+           double length, double spin = 0) {
   double u[3], v[3], dd[3] = {d.x(), d.y(), d.z()};
   PerpendicularFrame(dd, u, v);
-  Eigen::Vector3d U(u[0], u[1], u[2]), V(v[0], v[1], v[2]);
+  Eigen::Vector3d U0(u[0], u[1], u[2]), V0(v[0], v[1], v[2]);
+  Eigen::Vector3d U = std::cos(spin) * U0 + std::sin(spin) * V0, V = -std::sin(spin) * U0 + std::cos(spin) * V0;
   Mesh m;
   int n = static_cast<int>(profile.size());
   for (int side = 0; side < 2; ++side) {
@@ -63,7 +64,7 @@ std::vector<Eigen::Vector2d> GearProfile(double pitch, double module, double tee
 
 }  // namespace
 
-Mesh ComponentMesh(ComponentKind kind, const ComponentState& state, int segments) {
+Mesh ComponentMesh(ComponentKind kind, const ComponentState& state, int segments, double spin) {
   Eigen::Vector3d x(state.x[0], state.x[1], state.x[2]), d(state.d[0], state.d[1], state.d[2]);
   if (d.norm() < 1e-12) d = Eigen::Vector3d::UnitZ();
   d.normalize();
@@ -73,7 +74,7 @@ Mesh ComponentMesh(ComponentKind kind, const ComponentState& state, int segments
       return {};
     case ComponentKind::kSpurGear:
     case ComponentKind::kBevelGear:  // drawn as its middle section's toothed prism
-      return Prism(GearProfile(s[slot::kRadius], s[slot::kModule], s[slot::kTeeth]), x, d, s[slot::kLength]);
+      return Prism(GearProfile(s[slot::kRadius], s[slot::kModule], s[slot::kTeeth]), x, d, s[slot::kLength], spin);
     case ComponentKind::kEllipticGear: {
       // The pitch ellipse about its focus (the centre of rotation), periapsis at the phase.
       double a = s[slot::kSemiMajor], e = s[slot::kEccentricity], phase = s[slot::kPhase];
@@ -82,7 +83,7 @@ Mesh ComponentMesh(ComponentKind kind, const ComponentState& state, int segments
         double q = M_PI * i / segments, r = a * (1 - e * e) / (1 + e * std::cos(q - phase));
         outline.emplace_back(r * std::cos(q), r * std::sin(q));
       }
-      return Prism(outline, x, d, s[slot::kLength]);
+      return Prism(outline, x, d, s[slot::kLength], spin);
     }
     case ComponentKind::kPropeller: {
       // Two blades: a star-shaped outline, wide at the tips, so the fan caps stay inside it.
@@ -92,7 +93,7 @@ Mesh ComponentMesh(ComponentKind kind, const ComponentState& state, int segments
         double r = s[slot::kRadius] * (0.12 + 0.88 * lobe);
         blades.emplace_back(r * std::cos(a), r * std::sin(a));
       }
-      return Prism(blades, x, d, s[slot::kLength]);
+      return Prism(blades, x, d, s[slot::kLength], spin);
     }
     case ComponentKind::kSteering:
     case ComponentKind::kBar: {
@@ -100,7 +101,7 @@ Mesh ComponentMesh(ComponentKind kind, const ComponentState& state, int segments
       return Prism({{-w, -w}, {w, -w}, {w, w}, {-w, w}}, x, d, s[slot::kBeamLength]);
     }
     default:
-      return Prism(Circle(s[slot::kRadius], segments), x, d, s[slot::kLength]);
+      return Prism(Circle(s[slot::kRadius], segments), x, d, s[slot::kLength], spin);
   }
 }
 

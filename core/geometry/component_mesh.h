@@ -9,8 +9,9 @@
 
 namespace cogform {
 
-// segments: facets around a cylinder.
-Mesh ComponentMesh(ComponentKind kind, const ComponentState& state, int segments = 32);
+// segments: facets around a cylinder; spin turns the part about its axis (rad), which shows on
+// toothed, elliptic and bladed parts.
+Mesh ComponentMesh(ComponentKind kind, const ComponentState& state, int segments = 32, double spin = 0);
 
 // The closest hit of a ray with a mesh (Moller-Trumbore); false when it misses. t is the ray
 // parameter (origin + t * direction), direction need not be unit.

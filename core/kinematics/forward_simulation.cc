@@ -442,6 +442,7 @@ Result<SimulationResult> SimulateMechanism(const MechanismTemplate& t, const Des
       double input = run.inputs[s];
       std::vector<double> angles =
           driver.role == "steer" ? std::vector<double>(t.components.size(), 0) : GearAngles(t, design, axle, input, run.spin_rates);
+      run.spin_angles.push_back(angles);
       if (has_linkage) {
         // After a lock-up the linkage stays where it jammed.
         if (!locked) {

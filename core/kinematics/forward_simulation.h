@@ -33,6 +33,7 @@ struct DriverRun {
   std::string component, role;
   std::vector<double> inputs;           // driver angle per sample, radians
   std::vector<double> spin_rates;       // per component: radians per driver radian (0: still)
+  std::vector<std::vector<double>> spin_angles;  // per sample, per component: turned about its axis (rad)
   std::vector<int> moved;               // components whose pose changes with the input
   // A steering input turns its carried components rigidly about the line (pivot, pivot_axis) by
   // the input angle.

@@ -182,6 +182,24 @@ TEST_F(GuiTest, RealMouseDragThenSaveUndoRedoAndReopenTheSession) {
   EXPECT_EQ(after["gui"]["camera"], before["gui"]["camera"]);  // the view is part of the session
 }
 
+TEST_F(GuiTest, TheEditorSimulatesTheRetargetedCarAndShowsItsTightestSample) {
+  std::string dir = ArtefactDir("motion");
+  ASSERT_EQ(RunCommand(kXvfb + kGui + " --script " + std::string(COGFORM_SOURCE_DIR) +
+                       "/templates/edits/drivetrain_car.json --simulate --exit --size 1280x800 --screenshot " + dir +
+                       "/worst_sample.png --report " + dir + "/report.json > " + dir + "/gui.log 2>&1"),
+            0)
+      << "see " << dir << "/gui.log";
+  json report = ReadJson(dir + "/report.json");
+  const json& sim = report["gui"]["simulation"];
+  ASSERT_TRUE(sim.is_object()) << report["gui"].dump();
+  EXPECT_TRUE(sim["collision_free"].get<bool>());
+  EXPECT_GE(sim["worst_clearance"].get<double>(), sim["d_gap"].get<double>());
+  ASSERT_EQ(sim["runs"].size(), 2u);
+  for (const auto& run : sim["runs"]) EXPECT_TRUE(run["lockups"].empty()) << run["driver"];
+  EXPECT_LE(report["summary"]["max_hard_residual"].get<double>(), 1e-6);
+  ExpectNotBlank(ReadPng(dir + "/worst_sample.png"), "worst_sample.png");
+}
+
 TEST_F(GuiTest, BadInputGivesAPlainMessageAndANonZeroExit) {
   std::string dir = ArtefactDir("bad_input");
   std::string log = dir + "/missing_shape.log";
