@@ -178,20 +178,30 @@ class LinkageClosure {
   std::unique_ptr<ceres::Manifold> manifold_;
 };
 
-// Spin rates (radians per driver radian, about each component's own axis) from the driven axle:
-// parts mounted on an axle turn with it (the sign flips when a part's axis points the other way),
-// meshing gears turn the other way in the ratio of their teeth, and wheels on the ground roll at
-// the ground speed of the driven ones.
-std::vector<double> SpinRates(const MechanismTemplate& t, const Design& d, int axle) {
+// 2 atan(k tan(x / 2)), continued across x = pi (2n + 1) so that it grows with x.
+double HalfAngleMap(double x, double k) {
+  return 2 * std::atan(k * std::tan(0.5 * x)) + 2 * M_PI * std::round(x / (2 * M_PI));
+}
+
+// How far each part turns about its own axis when the driven axle turns by start (radians), and
+// which parts the gear train reaches (known). Mounts turn with their axle (the sign flips when a
+// part's axis points the other way); an external spur mesh turns the other way in the ratio of
+// the teeth, and so does a bevel pair with both axes towards the apex (their pitch points move
+// together). Identical elliptic gears follow their rolling law (EllipticGearMesh): b's contact
+// angle beta follows a's alpha = alpha0 - turn_a by tan(beta / 2) = -s k tan(alpha / 2), and b
+// turns by beta(alpha0) - beta(alpha); with exact_elliptic false they count one turn for one
+// turn, their mean ratio.
+std::vector<double> PropagateTurns(const MechanismTemplate& t, const Design& d, int axle, double start,
+                                   bool exact_elliptic, std::vector<char>* known_out) {
   int n = static_cast<int>(t.components.size());
-  std::vector<double> rate(n, 0);
+  std::vector<double> turn(n, 0);
   std::vector<char> known(n, 0);
   std::queue<int> open;
-  auto set = [&](int i, double w) {
+  auto set = [&](int i, double a) {
     if (known[i]) return;
-    known[i] = 1, rate[i] = w, open.push(i);
+    known[i] = 1, turn[i] = a, open.push(i);
   };
-  set(axle, 1);
+  set(axle, start);
   while (!open.empty()) {
     int i = open.front();
     open.pop();
@@ -202,17 +212,39 @@ std::vector<double> SpinRates(const MechanismTemplate& t, const Design& d, int a
       double same_way = d.axis(i).dot(d.axis(j)) < 0 ? -1 : 1;
       if (c.type == ConnectionType::kFix && IsCoaxialMount(ki) && IsCoaxialMount(kj) &&
           (ki == ComponentKind::kAxle || kj == ComponentKind::kAxle))
-        set(j, same_way * rate[i]);
-      double ratio = d.parts[i].s[slot::kTeeth] / d.parts[j].s[slot::kTeeth];
-      // External spur mesh: the other way about a common axis direction. Bevel pair with both
-      // axes towards the apex: the pitch points move together, which gives the same rule.
-      if (c.type == ConnectionType::kTouch && ki == ComponentKind::kSpurGear && kj == ki)
-        set(j, -same_way * rate[i] * ratio);
-      if (c.type == ConnectionType::kTouch && ki == ComponentKind::kBevelGear && kj == ki) set(j, -rate[i] * ratio);
-      // Identical elliptic gears: one turn for one turn on average; GearAngles has the exact law.
-      if (c.type == ConnectionType::kTouch && ki == ComponentKind::kEllipticGear && kj == ki) set(j, -same_way * rate[i]);
+        set(j, same_way * turn[i]);
+      if (c.type != ConnectionType::kTouch || ki != kj) continue;
+      if (ki == ComponentKind::kSpurGear || ki == ComponentKind::kBevelGear) {
+        double ratio = d.parts[i].s[slot::kTeeth] / d.parts[j].s[slot::kTeeth];
+        set(j, (ki == ComponentKind::kSpurGear ? -same_way : -1) * turn[i] * ratio);
+      }
+      if (ki == ComponentKind::kEllipticGear && !exact_elliptic) set(j, -same_way * turn[i]);
+      if (ki == ComponentKind::kEllipticGear && exact_elliptic) {
+        const ComponentState &A = d.parts[i], &B = d.parts[j];
+        double alpha0, beta0;
+        EllipticContactAngles(A.x, A.d, A.s, B.x, B.d, B.s, &alpha0, &beta0);
+        (void)beta0;  // equal to beta(alpha0) in a valid design (EllipticGearMesh r[6])
+        double e = A.s[slot::kEccentricity], k = (1 - e) / (1 + e);
+        auto beta = [&](double alpha) { return -same_way * HalfAngleMap(alpha, k); };
+        set(j, beta(alpha0) - beta(alpha0 - turn[i]));
+      }
     }
   }
+  if (known_out) *known_out = known;
+  return turn;
+}
+
+// Spin rates (radians per driver radian, about each component's own axis): the gear train's
+// (elliptic pairs at their mean ratio), and wheels on the ground rolling at the ground speed of
+// the driven ones.
+std::vector<double> SpinRates(const MechanismTemplate& t, const Design& d, int axle) {
+  int n = static_cast<int>(t.components.size());
+  std::vector<char> known;
+  std::vector<double> rate = PropagateTurns(t, d, axle, 1, false, &known);
+  auto set = [&](int i, double w) {
+    if (known[i]) return;
+    known[i] = 1, rate[i] = w;
+  };
   // Ground speed of the driven wheels (mm per driver radian), then the wheels that roll with it.
   int ground = t.ground();
   double speed = 0;
@@ -232,55 +264,12 @@ std::vector<double> SpinRates(const MechanismTemplate& t, const Design& d, int a
   return rate;
 }
 
-// 2 atan(k tan(x / 2)), continued across x = pi (2n + 1) so that it grows with x.
-double HalfAngleMap(double x, double k) {
-  return 2 * std::atan(k * std::tan(0.5 * x)) + 2 * M_PI * std::round(x / (2 * M_PI));
-}
-
-// Each component's rotation about its own axis at a driver input (radians), exactly: mounts and
-// spur and bevel pairs in their constant ratios, elliptic pairs by their rolling law
-// (EllipticGearMesh): gear b's contact angle beta follows a's alpha = alpha0 - angle_a by
-// tan(beta / 2) = -s k tan(alpha / 2), and b turns by beta(alpha0) - beta(alpha).
+// Each component's turn at a driver input, exactly; rolling wheels at their constant rates.
 std::vector<double> GearAngles(const MechanismTemplate& t, const Design& d, int axle, double input,
                                const std::vector<double>& rates) {
-  int n = static_cast<int>(t.components.size());
-  std::vector<double> angle(n, 0);
-  std::vector<char> known(n, 0);
-  std::queue<int> open;
-  auto set = [&](int i, double a) {
-    if (known[i]) return;
-    known[i] = 1, angle[i] = a, open.push(i);
-  };
-  set(axle, input);
-  while (!open.empty()) {
-    int i = open.front();
-    open.pop();
-    for (const auto& c : t.connections) {
-      if (c.a != i && c.b != i) continue;
-      int j = c.a == i ? c.b : c.a;
-      ComponentKind ki = t.components[i].kind, kj = t.components[j].kind;
-      double same_way = d.axis(i).dot(d.axis(j)) < 0 ? -1 : 1;
-      if (c.type == ConnectionType::kFix && IsCoaxialMount(ki) && IsCoaxialMount(kj) &&
-          (ki == ComponentKind::kAxle || kj == ComponentKind::kAxle))
-        set(j, same_way * angle[i]);
-      if (c.type != ConnectionType::kTouch || ki != kj) continue;
-      if (ki == ComponentKind::kSpurGear || ki == ComponentKind::kBevelGear) {
-        double ratio = d.parts[i].s[slot::kTeeth] / d.parts[j].s[slot::kTeeth];
-        set(j, (ki == ComponentKind::kSpurGear ? -same_way : -1) * angle[i] * ratio);
-      }
-      if (ki == ComponentKind::kEllipticGear) {
-        const ComponentState &A = d.parts[i], &B = d.parts[j];
-        double alpha0, beta0;
-        EllipticContactAngles(A.x, A.d, A.s, B.x, B.d, B.s, &alpha0, &beta0);
-        double e = A.s[slot::kEccentricity], k = (1 - e) / (1 + e);
-        auto beta = [&](double alpha) { return -same_way * HalfAngleMap(alpha, k); };
-        (void)beta0;  // equal to beta(alpha0) in a valid design (EllipticGearMesh r[6])
-        set(j, beta(alpha0) - beta(alpha0 - angle[i]));
-      }
-    }
-  }
-  // Rolling wheels and everything else the constant rates describe.
-  for (int i = 0; i < n; ++i)
+  std::vector<char> known;
+  std::vector<double> angle = PropagateTurns(t, d, axle, input, true, &known);
+  for (size_t i = 0; i < angle.size(); ++i)
     if (!known[i]) angle[i] = rates[i] * input;
   return angle;
 }
