@@ -15,6 +15,8 @@
 #include "constraints/crank_pin.h"
 #include "constraints/elliptic_gear_mesh.h"
 #include "constraints/gear_mesh.h"
+#include "constraints/handle_at_end.h"
+#include "constraints/rod_through_board.h"
 #include "constraints/gear_module.h"
 #include "constraints/linear_speed.h"
 #include "constraints/midplane_symmetry.h"
@@ -190,7 +192,19 @@ Result<std::vector<ConstraintTerm>> ExpandHardConstraints(const MechanismTemplat
                          {X(c.b), D(c.b), S(c.b), X(c.a), D(c.a)}, c.json_path));
       continue;
     }
-    if (a.kind == K::kBar && b.kind == K::kPin) {
+    if (a.kind == K::kHandle && IsLink(b.kind)) {
+      double end = c.at == "end+" ? 1 : -1;
+      out.push_back(Term(name + ": at the " + c.at, "handle_at_end", mech, {c.b, c.a}, HandleAtEnd::Create(end),
+                         {X(c.b), D(c.b), S(c.b), X(c.a)}, c.json_path));
+      continue;
+    }
+    if (c.type == ConnectionType::kSlide && a.kind == K::kRod && b.kind == K::kSplitBoard) {
+      out.push_back(HingeTerm(name + ": slides through the board", "rod_through_board", mech, {c.b, c.a},
+                              [&](double sl) { return RodThroughBoard::Create(sl); },
+                              {X(c.b), D(c.b), S(c.b), X(c.a), D(c.a), S(c.a)}, c.json_path));
+      continue;
+    }
+    if (IsLink(a.kind) && b.kind == K::kPin) {
       double end = c.at == "end+" ? 1 : -1;
       out.push_back(HingeTerm(name + ": " + c.at + " on the pin", "bar_on_pin", mech, {c.b, c.a},
                               [&](double sl) { return BarOnPin::Create(end, sl); },

@@ -95,6 +95,8 @@ Mesh ComponentMesh(ComponentKind kind, const ComponentState& state, int segments
       }
       return Prism(blades, x, d, s[slot::kLength], spin);
     }
+    case ComponentKind::kRod:
+      return Prism(Circle(0.5 * s[slot::kBarWidth], segments), x, d, s[slot::kBarLength], spin);
     case ComponentKind::kSteering:
     case ComponentKind::kBar: {
       double w = 0.5 * s[slot::kBeamWidth];

@@ -10,8 +10,7 @@ std::vector<SampleCoefficients> MakeSamples(ComponentKind kind, double initial_l
   std::vector<SampleCoefficients> out;
   const double pi = 3.14159265358979323846;
   if (KindInfo(kind).proxy == ProxyShape::kHalfSpace) return out;
-  if (kind == ComponentKind::kAxle || kind == ComponentKind::kSteering || kind == ComponentKind::kBar ||
-      kind == ComponentKind::kPin) {
+  if (kind == ComponentKind::kAxle || kind == ComponentKind::kSteering || IsLink(kind) || kind == ComponentKind::kPin) {
     // A chain of balls along the axis, spaced by at most 1.5 ball radii (and 3 mm), with room to
     // grow: the length may double while solving.
     double spacing = std::min(3.0, 1.5 * std::max(initial_radius_mm, 0.5));

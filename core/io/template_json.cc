@@ -37,8 +37,6 @@ Result<ComponentSpec> ParseComponent(const JsonReader& r, const json& j, const s
   COGFORM_TRY_ASSIGN(type, r.String(j.value("type", json()), path + ".type"));
   auto kind = KindFromName(type);
   if (!kind) {
-    if (IsReservedKindName(type))
-      return r.Fail(path + ".type", "component type '" + type + "' is part of the format but not implemented in this build yet");
     std::string known;
     for (const auto& k : AllKinds()) known += std::string(known.empty() ? "" : ", ") + k.name;
     return r.Fail(path + ".type", "unknown component type '" + type + "' (known: " + known + ")");

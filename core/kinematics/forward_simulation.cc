@@ -11,7 +11,10 @@
 #include "constraints/collision_pair.h"
 #include "constraints/crank_pin.h"
 #include "constraints/elliptic_gear_mesh.h"
+#include "constraints/parallel_axes.h"
+#include "constraints/point_on_line.h"
 #include "constraints/proximal_anchor.h"
+#include "constraints/rod_through_board.h"
 #include "constraints/expand_template.h"
 #include "geometry/containment_check.h"
 #include "solver/unit_axis_manifold.h"
@@ -50,7 +53,7 @@ class LinkageClosure {
     int n = static_cast<int>(t.components.size());
     std::vector<int> bars_on(n, 0);
     for (const auto& c : t.connections)
-      if (c.type == ConnectionType::kFix && t.components[c.a].kind == ComponentKind::kBar) bars_on[c.b]++;
+      if (c.type == ConnectionType::kFix && IsLink(t.components[c.a].kind)) bars_on[c.b]++;
     for (const auto& c : t.connections) {
       if (c.type != ConnectionType::kFix) continue;
       if (t.components[c.a].kind == ComponentKind::kPin && t.components[c.b].kind == ComponentKind::kDrivingDisk &&
@@ -63,27 +66,51 @@ class LinkageClosure {
     for (bool grew = true; grew;) {
       grew = false;
       for (const auto& c : t.connections) {
-        if (c.type != ConnectionType::kFix || t.components[c.a].kind != ComponentKind::kBar) continue;
+        if (c.type != ConnectionType::kFix || !IsLink(t.components[c.a].kind)) continue;
         bool pin_moves = moving[c.b] || (bars_on[c.b] >= 2 && moving[c.a]);
         if (pin_moves && !moving[c.b]) moving[c.b] = 1, grew = true;
         if (moving[c.b] && !moving[c.a]) moving[c.a] = 1, grew = true;
       }
     }
+    // Handles ride on the ends of moving links.
+    for (const auto& c : t.connections)
+      if (c.type == ConnectionType::kFix && t.components[c.a].kind == ComponentKind::kHandle && moving[c.b])
+        moving[c.a] = 1, handles_.push_back({c.a, c.b, c.at == "end+" ? 1.0 : -1.0});
     for (int i = 0; i < n; ++i)
       if (moving[i]) parts_.push_back(i);
-    for (const auto& c : t.connections)
-      if (c.type == ConnectionType::kFix && t.components[c.a].kind == ComponentKind::kBar && moving[c.a])
-        joints_.push_back({c.a, c.b, c.at == "end+" ? 1.0 : -1.0, t.components[c.a].id + " " + c.at + " on " + t.components[c.b].id});
+    for (const auto& c : t.connections) {
+      std::string name = t.components[c.a].id + " " + c.at + " on " + t.components[c.b].id;
+      if (c.type == ConnectionType::kFix && IsLink(t.components[c.a].kind) && moving[c.a])
+        joints_.push_back({c.a, c.b, c.at == "end+" ? 1.0 : -1.0, name});
+      if (c.type == ConnectionType::kSlide && t.components[c.a].kind == ComponentKind::kRod && moving[c.a])
+        sliders_.push_back({c.a, c.b, t.components[c.a].id + " through " + t.components[c.b].id, nullptr});
+    }
     anchor_ = state_;
     for (const auto& j : joints_) {
       ComponentState &p = state_.parts[j.pin], &b = state_.parts[j.bar];
       costs_.emplace_back(BarOnPin::Create(j.end, 0));
       problem_.AddResidualBlock(costs_.back().get(), nullptr, {p.x, p.d, p.s, b.x, b.d, b.s});
     }
+    // A slider's hole is where the rod crosses the board in the design: while moving, the rod
+    // keeps passing through that point along the board's normal (the design's hinge lets it sit
+    // anywhere inside the rim; the cut hole does not).
+    for (auto& sl : sliders_) {
+      ComponentState &board = state_.parts[sl.board], &rod = state_.parts[sl.rod];
+      Eigen::Vector3d xr(rod.x[0], rod.x[1], rod.x[2]), dr(rod.d[0], rod.d[1], rod.d[2]);
+      Eigen::Vector3d xb(board.x[0], board.x[1], board.x[2]), db(board.d[0], board.d[1], board.d[2]);
+      Eigen::Vector3d hole = xr + ((xb - xr).dot(db) / dr.dot(db)) * dr;
+      sl.hole = std::make_unique<ComponentState>(board);
+      for (int k = 0; k < 3; ++k) sl.hole->x[k] = hole[k];
+      costs_.emplace_back(PointOnLine::Create(0, slot::kLength));
+      problem_.AddResidualBlock(costs_.back().get(), nullptr, {rod.x, rod.d, sl.hole->x, sl.hole->d, sl.hole->s});
+      costs_.emplace_back(ParallelAxes::Create());
+      problem_.AddResidualBlock(costs_.back().get(), nullptr, {rod.d, board.d});
+      for (double* block : {sl.hole->x, sl.hole->d, sl.hole->s}) problem_.SetParameterBlockConstant(block);
+    }
     manifold_.reset(UnitAxisPlus::Create());
     for (int i : parts_) {
       ComponentState& s = state_.parts[i];
-      bool is_bar = t.components[i].kind == ComponentKind::kBar;
+      bool is_bar = IsLink(t.components[i].kind);
       bool is_crank = std::any_of(cranks_.begin(), cranks_.end(), [&](const Crank& k) { return k.pin == i; });
       if (is_crank || !problem_.HasParameterBlock(s.x)) continue;
       anchors_.emplace_back(new ProximalAnchor<3>(anchor_.parts[i].x, 1e-3));
@@ -97,11 +124,13 @@ class LinkageClosure {
     // Everything else in these terms holds still: frame pins, the pins' axes, every size.
     for (int i = 0; i < n; ++i) {
       ComponentState& s = state_.parts[i];
-      if (!problem_.HasParameterBlock(s.x)) continue;
       bool variable = moving[i] && std::none_of(cranks_.begin(), cranks_.end(), [&](const Crank& k) { return k.pin == i; });
-      if (!variable) problem_.SetParameterBlockConstant(s.x);
-      if (!variable || t.components[i].kind != ComponentKind::kBar) problem_.SetParameterBlockConstant(s.d);
-      problem_.SetParameterBlockConstant(s.s);
+      auto hold = [&](double* block, bool keep) {
+        if (keep && problem_.HasParameterBlock(block)) problem_.SetParameterBlockConstant(block);
+      };
+      hold(s.x, !variable);
+      hold(s.d, !variable || !IsLink(t.components[i].kind));
+      hold(s.s, true);
     }
   }
   bool empty() const { return cranks_.empty(); }
@@ -147,8 +176,23 @@ class LinkageClosure {
       for (double v : r) worst = std::max(worst, std::abs(v));
       if (!finite || worst > 1e-6) open += (open.empty() ? "" : "; ") + j.name;
     }
+    for (const auto& sl : sliders_) {
+      const ComponentState &board = state_.parts[sl.board], &rod = state_.parts[sl.rod];
+      double r[4], line[2];
+      RodThroughBoard{0}(board.x, board.d, board.s, rod.x, rod.d, rod.s, r);
+      PointOnLine{0, slot::kLength}(rod.x, rod.d, sl.hole->x, sl.hole->d, sl.hole->s, line);
+      double worst = std::max({std::abs(r[0]), std::abs(r[1]), std::abs(r[3]), std::abs(line[0]), std::abs(line[1])});
+      if (!finite || worst > 1e-6) open += (open.empty() ? "" : "; ") + sl.name;
+    }
     // A pose that does not close is never kept: the linkage stays at the last one that did.
-    if (!open.empty()) state_.parts = before.parts;
+    if (!open.empty()) {
+      state_.parts = before.parts;
+      return open;
+    }
+    for (const auto& h : handles_) {
+      const ComponentState& link = state_.parts[h.link];
+      for (int k = 0; k < 3; ++k) state_.parts[h.handle].x[k] = link.x[k] + link.d[k] * (h.end * link.s[slot::kBarLength] * 0.5);
+    }
     return open;
   }
   const ComponentState& state(int i) const { return state_.parts[i]; }
@@ -163,6 +207,15 @@ class LinkageClosure {
     double end;
     std::string name;
   };
+  struct Slider {
+    int rod, board;
+    std::string name;
+    std::unique_ptr<ComponentState> hole;  // fixed in the frame; its blocks stay put
+  };
+  struct Handle {
+    int handle, link;
+    double end;
+  };
   static ceres::Problem::Options ProblemOptions() {
     ceres::Problem::Options o;
     o.cost_function_ownership = ceres::DO_NOT_TAKE_OWNERSHIP;
@@ -172,6 +225,8 @@ class LinkageClosure {
   Design state_, anchor_;
   std::vector<Crank> cranks_;
   std::vector<Joint> joints_;
+  std::vector<Slider> sliders_;
+  std::vector<Handle> handles_;
   std::vector<int> parts_;
   ceres::Problem problem_;
   std::vector<std::unique_ptr<ceres::CostFunction>> costs_, anchors_;
@@ -399,7 +454,9 @@ Result<SimulationResult> SimulateMechanism(const MechanismTemplate& t, const Des
         bool in_linkage = std::count(linkage->parts().begin(), linkage->parts().end(), static_cast<int>(i)) > 0;
         if (in_linkage) {
           run.moved.push_back(static_cast<int>(i));
-          if (t.components[i].kind == ComponentKind::kBar) run.trajectories.push_back({t.components[i].id, "end+", {}, false});
+          if (IsLink(t.components[i].kind)) run.trajectories.push_back({t.components[i].id, "end+", {}, false});
+          if (t.components[i].kind == ComponentKind::kHandle)
+            run.trajectories.push_back({t.components[i].id, "centre", {}, false});
           continue;
         }
         if (run.spin_rates[i] == 0) continue;
@@ -415,7 +472,8 @@ Result<SimulationResult> SimulateMechanism(const MechanismTemplate& t, const Des
       if (t.components[i].kind != ComponentKind::kWheel && !IsGear(t.components[i].kind) &&
           t.components[i].kind != ComponentKind::kEllipticGear &&
           t.components[i].kind != ComponentKind::kPropeller && t.components[i].kind != ComponentKind::kDrivingDisk &&
-          t.components[i].kind != ComponentKind::kBar && t.components[i].kind != ComponentKind::kPin &&
+          !IsLink(t.components[i].kind) && t.components[i].kind != ComponentKind::kPin &&
+          t.components[i].kind != ComponentKind::kHandle &&
           t.components[i].kind != ComponentKind::kAxle && t.components[i].kind != ComponentKind::kSteering)
         return MakeError(t.source + ": driver '" + run.component + "' moves '" + t.components[i].id +
                          "', a part this build cannot simulate yet");
@@ -446,7 +504,7 @@ Result<SimulationResult> SimulateMechanism(const MechanismTemplate& t, const Des
         if (!run.linkage_states.empty() && !locked)
           for (size_t k = 0; k < states.size(); ++k) {
             int i = run.linkage_parts[k];
-            if (t.components[i].kind != ComponentKind::kBar) continue;
+            if (!IsLink(t.components[i].kind)) continue;
             Eigen::Vector3d a(states[k].d[0], states[k].d[1], states[k].d[2]);
             const double* p = run.linkage_states.back()[k].d;
             if (a.dot(Eigen::Vector3d(p[0], p[1], p[2])) < std::cos(M_PI / 4))
@@ -458,7 +516,9 @@ Result<SimulationResult> SimulateMechanism(const MechanismTemplate& t, const Des
       for (auto& traj : run.trajectories) {
         int i = t.IndexOf(traj.component);
         const ComponentState& st = posed.parts[i];
-        if (traj.point == "end+")
+        if (traj.point == "centre")
+          traj.points.push_back(Eigen::Vector3d(st.x[0], st.x[1], st.x[2]));
+        else if (traj.point == "end+")
           traj.points.push_back(Eigen::Vector3d(st.x[0], st.x[1], st.x[2]) +
                                 0.5 * st.s[slot::kBarLength] * Eigen::Vector3d(st.d[0], st.d[1], st.d[2]));
         else

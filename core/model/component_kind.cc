@@ -18,6 +18,9 @@ const std::vector<ComponentKindInfo>& AllKinds() {
       {ComponentKind::kDrivingDisk, "driving_disk", {"radius", "thickness", "crank_radius", "phase"}, ProxyShape::kCylinder},
       {ComponentKind::kBar, "bar", {"length", "width"}, ProxyShape::kCapsule},
       {ComponentKind::kPin, "pin", {"radius", "length"}, ProxyShape::kCylinder},
+      {ComponentKind::kRod, "rod", {"length", "width"}, ProxyShape::kCapsule},
+      {ComponentKind::kHandle, "handle", {"radius", "length"}, ProxyShape::kCylinder},
+      {ComponentKind::kSplitBoard, "split_board", {"radius", "thickness"}, ProxyShape::kCylinder},
       {ComponentKind::kGroundPlane, "ground_plane", {}, ProxyShape::kHalfSpace},
   };
   return kinds;
@@ -42,9 +45,5 @@ int ScalarSlot(ComponentKind kind, const std::string& name) {
   return -1;
 }
 
-bool IsReservedKindName(const std::string& name) {
-  static const char* reserved[] = {"rod", "handle", "split_board"};
-  return std::any_of(std::begin(reserved), std::end(reserved), [&](const char* r) { return name == r; });
-}
 
 }  // namespace cogform

@@ -16,11 +16,14 @@ constexpr int kScalarCount = 4;
 
 enum class ComponentKind {
   kAxle, kSpurGear, kBevelGear, kEllipticGear, kWheel, kPropeller, kMotor, kSteering, kDrivingDisk, kBar, kPin,
-  kGroundPlane
+  kRod, kHandle, kSplitBoard, kGroundPlane
 };
 
 // Spur and bevel gears share their scalars (pitch radius, thickness, teeth, module) and mount.
 inline bool IsGear(ComponentKind k) { return k == ComponentKind::kSpurGear || k == ComponentKind::kBevelGear; }
+// Bars and rods are the links of planar linkages: scalars length and width, ends on pins; a rod
+// may also slide through a split board.
+inline bool IsLink(ComponentKind k) { return k == ComponentKind::kBar || k == ComponentKind::kRod; }
 
 // The collision and containment proxy of a kind.
 enum class ProxyShape { kCylinder, kCapsule, kHalfSpace };
@@ -34,8 +37,6 @@ struct ComponentKindInfo {
 
 const ComponentKindInfo& KindInfo(ComponentKind kind);
 std::optional<ComponentKind> KindFromName(const std::string& name);
-// Types of the format (templates/FORMAT.md) that this build does not implement yet.
-bool IsReservedKindName(const std::string& name);
 const std::vector<ComponentKindInfo>& AllKinds();
 // The slot of a kind's scalar by name ("teeth" -> 2 for a spur gear), -1 when it has none.
 int ScalarSlot(ComponentKind kind, const std::string& name);
@@ -72,6 +73,7 @@ void ProxyDimensions(ComponentKind kind, const T* s, T* radius, T* half_length) 
       return;
     case ComponentKind::kSteering:
     case ComponentKind::kBar:
+    case ComponentKind::kRod:
       *radius = s[slot::kBeamWidth] * 0.5;
       *half_length = s[slot::kBeamLength] * 0.5;
       return;

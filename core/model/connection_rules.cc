@@ -13,7 +13,9 @@ std::string ConnectionProblem(ConnectionType type, ComponentKind a, ComponentKin
       // Planar linkages: a pin on a driving disk's crank, a bar's end on a pin.
       if (a == K::kPin && b == K::kDrivingDisk)
         return at == "crank" ? "" : "FIX of a pin to a driving disk takes at = \"crank\"";
-      if (a == K::kBar && b == K::kPin)
+      if (a == K::kHandle && IsLink(b))
+        return at == "end+" || at == "end-" ? "" : "FIX of a handle takes at = \"end+\" or \"end-\" (the end of the bar or rod that holds it)";
+      if (IsLink(a) && b == K::kPin)
         return at == "end+" || at == "end-" ? "" : "FIX of a bar to a pin takes at = \"end+\" or \"end-\" (which end is on the pin)";
       if (b != K::kAxle) return pair + " (FIX mounts a part on an axle: b must be the axle)";
       if (mountable) {
@@ -28,7 +30,8 @@ std::string ConnectionProblem(ConnectionType type, ComponentKind a, ComponentKin
       return pair;
     case ConnectionType::kSlide:
       if (b == K::kAxle && mountable && at.empty()) return "";
-      return pair + " (SLIDE lets a gear or wheel slide along an axle)";
+      if (a == K::kRod && b == K::kSplitBoard && at.empty()) return "";
+      return pair + " (SLIDE lets a gear or wheel slide along an axle, or a rod through a split board)";
     case ConnectionType::kTouch:
       if ((IsGear(a) || a == K::kEllipticGear) && a == b) return "";
       if (a == K::kWheel && b == K::kGroundPlane) return "";

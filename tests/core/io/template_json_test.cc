@@ -70,8 +70,6 @@ TEST(TemplateJson, UnknownTypeListsTheKnownOnes) {
   std::string e = ErrorOf(Edit(DrivetrainText(), "\"type\": \"wheel\"", "\"type\": \"wheeel\""));
   EXPECT_NE(e.find("components[2].type: unknown component type 'wheeel'"), std::string::npos) << e;
   EXPECT_NE(e.find("spur_gear"), std::string::npos);
-  std::string r = ErrorOf(Edit(DrivetrainText(), "\"type\": \"wheel\"", "\"type\": \"split_board\""));
-  EXPECT_NE(r.find("not implemented in this build yet"), std::string::npos) << r;
 }
 
 TEST(TemplateJson, DanglingIdInAConnection) {

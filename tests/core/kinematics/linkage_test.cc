@@ -113,3 +113,63 @@ TEST_F(FourBar, ACrankTooLongForItsFrameLocksUpAndSaysWhere) {
 
 }  // namespace
 }  // namespace cogform
+
+namespace cogform {
+namespace {
+
+// A slider-crank: the rod slides through the split board and its handle follows the classic
+// law x = r cos(theta) + sqrt(L^2 - (r sin(theta))^2) + 40.
+TEST(SliderCrank, TheHandleFollowsTheSliderCrankLawThroughTheGuide) {
+  auto t = LoadTemplate(std::string(COGFORM_SOURCE_DIR) + "/tests/data/slider_crank.json");
+  ASSERT_TRUE(t.ok()) << t.error().message;
+  Design design = Design::FromTemplate(*t);
+  auto solver = MechanismSolver::Create(*t, design, nullptr, SolverOptions{});
+  ASSERT_TRUE(solver.ok()) << solver.error().message;
+  for (const auto& v : (*solver)->Evaluate())
+    if (v.term->is_hard) EXPECT_LE(v.max_abs_residual, 1e-9) << v.term->name;
+  auto r = SimulateMechanism(*t, design, nullptr, {});
+  ASSERT_TRUE(r.ok()) << r.error().message;
+  const DriverRun& run = r->runs.front();
+  EXPECT_TRUE(run.lockups.empty()) << (run.lockups.empty() ? "" : run.lockups.front().what);
+  const Trajectory* hand = nullptr;
+  for (const auto& traj : run.trajectories)
+    if (traj.component == "hand") hand = &traj;
+  ASSERT_NE(hand, nullptr);
+  EXPECT_EQ(hand->point, "centre");
+  EXPECT_TRUE(hand->is_closed);
+  double worst = 0, lo = 1e9, hi = -1e9;
+  for (size_t s = 0; s < run.inputs.size(); ++s) {
+    double th = run.inputs[s], expected = 10 * std::cos(th) + std::sqrt(1600 - std::pow(10 * std::sin(th), 2)) + 40;
+    worst = std::max(worst, std::abs(hand->points[s].x() - expected));
+    worst = std::max(worst, std::abs(hand->points[s].z() - 30));  // the guide keeps it on its line
+    lo = std::min(lo, hand->points[s].x()), hi = std::max(hi, hand->points[s].x());
+  }
+  EXPECT_LT(worst, 1e-5);
+  EXPECT_NEAR(hi - lo, 20, 1e-5);  // the stroke is twice the crank
+}
+
+}  // namespace
+}  // namespace cogform
+
+namespace cogform {
+namespace {
+
+TEST(SliderCrank, ARodTooShortForItsStrokeLeavesTheGuideAndIsReported) {
+  auto t = LoadTemplate(std::string(COGFORM_SOURCE_DIR) + "/tests/data/slider_crank.json");
+  ASSERT_TRUE(t.ok()) << t.error().message;
+  Design design = Design::FromTemplate(*t);
+  // The guide at x = 72: the rod (centre 70, half length 20) would have to reach x = 50 - 20.
+  design.SetPosition(t->IndexOf("guide"), Eigen::Vector3d(72, 8, 30));
+  auto r = SimulateMechanism(*t, design, nullptr, {});
+  ASSERT_TRUE(r.ok()) << r.error().message;
+  const DriverRun& run = r->runs.front();
+  ASSERT_FALSE(run.lockups.empty());
+  EXPECT_NE(run.lockups.front().what.find("slider through guide"), std::string::npos) << run.lockups.front().what;
+  // It jams where the rod's end reaches the guide: the rod's centre 20 mm short of x = 72.
+  double th = run.inputs[run.lockups.front().sample];
+  double centre = 10 * std::cos(th) + std::sqrt(1600 - std::pow(10 * std::sin(th), 2)) + 20;
+  EXPECT_NEAR(centre, 52, 0.2);
+}
+
+}  // namespace
+}  // namespace cogform
