@@ -248,9 +248,7 @@ int Profile(int argc, char** argv) {
     if (!applied) return Fail(kBadInput, applied.error().message);
     nlohmann::json drag = StepStatistics(s.log(), "drag");
     nlohmann::json rel = StepStatistics(s.log(), "release");
-    double max_hard = 0;
-    for (const auto& v : s.solver().Evaluate())
-      if (v.term->is_hard) max_hard = std::max(max_hard, v.max_abs_residual);
+    double max_hard = s.solver().MaxHardResidual();
     ContainmentCheck check = s.VerifyContainment();
     std::printf("%-5s drag step: min %.2f  median %.2f  max %.2f ms over %d steps; %d iterations, %d halvings, %d rejected; "
                 "release median %.2f ms; final max hard residual %.3g mm, containment %s (margin %.3f mm)\n",

@@ -6,6 +6,7 @@
 #include "io/design_json.h"
 #include "io/design_reader.h"
 #include "io/shape_edit_json.h"
+#include "io/template_json.h"
 
 namespace cogform {
 
@@ -30,21 +31,6 @@ std::string Resolve(const std::string& reference, const std::string& session_pat
   return (fs::path(session_path).parent_path() / p).lexically_normal().string();
 }
 
-Result<Fabrication> ParseFabrication(const JsonReader& r, const json& j, Fabrication f) {
-  if (!j.is_object()) return r.Fail("design.fabrication", "expected an object");
-  struct Field {
-    const char* name;
-    double* value;
-  } fields[] = {{"shell_thickness", &f.shell_thickness}, {"min_gap", &f.min_gap}, {"min_teeth", &f.min_teeth},
-                {"gear_module", &f.gear_module}};
-  for (auto& field : fields) {
-    if (!j.contains(field.name)) continue;
-    auto v = r.Number(j[field.name], std::string("design.fabrication.") + field.name);
-    if (!v) return v.error();
-    *field.value = *v;
-  }
-  return f;
-}
 
 }  // namespace
 
@@ -126,7 +112,7 @@ Result<std::unique_ptr<Session>> OpenSessionFile(const std::string& path, json* 
   if (!loaded) return loaded.error();
   auto placed = CheckShapePlacement(path, *loaded, (*session)->shape());
   if (!placed) return placed.error();
-  auto fabrication = ParseFabrication(r, root["design"].value("fabrication", json::object()), t.fabrication);
+  auto fabrication = ParseFabrication(r, root["design"].value("fabrication", json::object()), "design.fabrication", t.fabrication);
   if (!fabrication) return fabrication.error();
 
   SessionState state{loaded->design, loaded->fixed, *fabrication, edit};
@@ -134,9 +120,7 @@ Result<std::unique_ptr<Session>> OpenSessionFile(const std::string& path, json* 
   if (!restored) return MakeError(path + ": " + restored.error().message);
   // A hand-edited file may hold a state that breaks the mechanism: repair it or refuse it, never
   // show it as solved.
-  double worst = 0;
-  for (const auto& v : (*session)->solver().Evaluate())
-    if (v.term->is_hard) worst = std::max(worst, v.max_abs_residual);
+  double worst = (*session)->solver().MaxHardResidual();
   if (worst > (*session)->solver().options().hard_tolerance_mm) {
     StepReport repaired = (*session)->solver().Project();
     if (!repaired.is_accepted)

@@ -83,6 +83,19 @@ Result<ComponentSpec> ParseComponent(const JsonReader& r, const json& j, const s
 
 }  // namespace
 
+Result<Fabrication> ParseFabrication(const JsonReader& r, const json& f, const std::string& path, Fabrication out) {
+  if (!f.is_object()) return r.Fail(path, "expected an object");
+  for (auto [key, value] : {std::pair{"shell_thickness", &out.shell_thickness}, std::pair{"min_gap", &out.min_gap},
+                            std::pair{"min_teeth", &out.min_teeth}, std::pair{"gear_module", &out.gear_module}}) {
+    if (!f.contains(key)) continue;
+    auto v = r.Number(f[key], path + "." + key);
+    if (!v) return v.error();
+    if (*v < 0) return r.Fail(path + "." + key, "must not be negative");
+    *value = *v;
+  }
+  return out;
+}
+
 Result<MechanismTemplate> ParseTemplate(const std::string& text, const std::string& source) {
   auto parsed = ParseJsonText(text, source);
   if (!parsed) return parsed.error();
@@ -94,22 +107,9 @@ Result<MechanismTemplate> ParseTemplate(const std::string& text, const std::stri
   t.name = root.value("name", std::string("unnamed"));
 
   if (root.contains("fabrication")) {
-    const json& f = root["fabrication"];
-    auto read = [&](const char* key, double* out) -> Status {
-      if (!f.contains(key)) return Ok{};
-      auto v = r.Number(f[key], std::string("fabrication.") + key);
-      if (!v) return v.error();
-      if (*v < 0) return r.Fail(std::string("fabrication.") + key, "must not be negative");
-      *out = *v;
-      return Ok{};
-    };
-    for (auto [key, out] : {std::pair{"shell_thickness", &t.fabrication.shell_thickness},
-                            std::pair{"min_gap", &t.fabrication.min_gap},
-                            std::pair{"min_teeth", &t.fabrication.min_teeth},
-                            std::pair{"gear_module", &t.fabrication.gear_module}}) {
-      auto s = read(key, out);
-      if (!s) return s.error();
-    }
+    auto f = ParseFabrication(r, root["fabrication"], "fabrication", t.fabrication);
+    if (!f) return f.error();
+    t.fabrication = *f;
   }
 
   const json& comps = root.value("components", json());

@@ -108,9 +108,7 @@ Result<std::unique_ptr<Session>> Session::Open(MechanismTemplate t, const std::s
                        "' cannot be held: " + r.message);
   }
   // The template's own state must satisfy the hard constraints; repair it by projection if not.
-  double before = 0;
-  for (const auto& v : s->solver_->Evaluate())
-    if (v.term->is_hard) before = std::max(before, v.max_abs_residual);
+  double before = s->solver_->MaxHardResidual();
   if (before > options.solver.hard_tolerance_mm) {
     StepReport r = s->solver_->Project();
     s->Record("repair initial state", r);

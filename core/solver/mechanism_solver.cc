@@ -837,6 +837,13 @@ void MechanismSolver::SetUserTarget(int component, const Eigen::Vector3d& target
   RebuildSoftTerms();
 }
 
+double MechanismSolver::MaxHardResidual() const {
+  double worst = 0;
+  for (const auto& v : Evaluate())
+    if (v.term->is_hard) worst = std::max(worst, v.max_abs_residual);
+  return worst;
+}
+
 std::vector<TermValue> MechanismSolver::Evaluate() const {
   std::vector<TermValue> out;
   for (auto* terms : {&hard_, &collisions_, &containment_, &user_terms_})

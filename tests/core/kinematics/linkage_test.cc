@@ -84,7 +84,7 @@ TEST_F(FourBar, ACrankTooLongForItsFrameLocksUpAndSaysWhere) {
   int disk = t.IndexOf("disk"), coupler = t.IndexOf("coupler"), rocker = t.IndexOf("rocker");
   d.parts[disk].s[slot::kCrankRadius] = 35;
   d.parts[disk].s[slot::kPhase] = M_PI;  // the crank points up (+z) and turns towards +x
-  Eigen::Vector2d o(0, 30), a(0, 65), p(40, 30);
+  Eigen::Vector2d a(0, 65), p(40, 30);
   Eigen::Vector2d b = CirclesMeet(a, 45, p, 30);
   auto at = [](const Eigen::Vector2d& v, double y) { return Eigen::Vector3d(v.x(), y, v.y()); };
   auto place_bar = [&](int bar, const Eigen::Vector2d& from, const Eigen::Vector2d& to, double y) {
@@ -96,7 +96,6 @@ TEST_F(FourBar, ACrankTooLongForItsFrameLocksUpAndSaysWhere) {
   place_bar(coupler, a, b, 4);
   d.SetPosition(t.IndexOf("joint_pin"), at(b, 6));
   place_bar(rocker, p, b, 8);
-  (void)o;
   auto r = SimulateMechanism(t, d, nullptr, {});
   ASSERT_TRUE(r.ok()) << r.error().message;
   EXPECT_TRUE(r->has_lockup());

@@ -22,12 +22,7 @@ std::unique_ptr<Session> OpenGearbox() {
   return s.ok() ? std::move(*s) : nullptr;
 }
 
-double MaxHard(const Session& s) {
-  double worst = 0;
-  for (const auto& v : s.solver().Evaluate())
-    if (v.term->is_hard) worst = std::max(worst, v.max_abs_residual);
-  return worst;
-}
+double MaxHard(const Session& s) { return s.solver().MaxHardResidual(); }
 
 void ExpectSameDesign(const Design& a, const Design& b) {
   ASSERT_EQ(a.parts.size(), b.parts.size());

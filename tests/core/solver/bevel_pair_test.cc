@@ -17,12 +17,7 @@ class BevelPair : public ::testing::Test {
     ASSERT_TRUE(loaded.ok()) << loaded.error().message;
     t = *loaded;
   }
-  static double MaxHard(const MechanismSolver& s) {
-    double worst = 0;
-    for (const auto& v : s.Evaluate())
-      if (v.term->is_hard) worst = std::max(worst, v.max_abs_residual);
-    return worst;
-  }
+  static double MaxHard(const MechanismSolver& s) { return s.MaxHardResidual(); }
   MechanismTemplate t;
 };
 
