@@ -219,16 +219,25 @@ void SolverWorker::Execute(const Command& c) {
 void SolverWorker::Publish(const std::string& action, const StepReport* report) {
   const MechanismSolver& solver = session_->solver();
   double tol = solver.options().hard_tolerance_mm;
-  std::vector<TermRow> rows;
-  double worst = 0;
-  for (const auto& v : solver.Evaluate()) {
-    TermRow row{v.term->name, v.term->components, v.term->is_hard, false, v.max_abs_residual};
-    row.is_violated = v.term->is_hard ? v.max_abs_residual > tol : v.max_abs_residual > 1e-9;
-    if (v.term->is_hard) worst = std::max(worst, v.max_abs_residual);
-    rows.push_back(std::move(row));
-  }
   // Containment by Embree's exact distance after whole edits; drag steps keep the last figures.
   bool is_drag_step = action.rfind("drag ", 0) == 0 && dragging_ >= 0;
+  // Every term's residual costs about 1 ms on DRIVETRAIN, 40 % of a drag step: while newer
+  // commands wait, a drag step publishes its own max hard residual and keeps the last list.
+  bool more_waiting;
+  {
+    std::lock_guard<std::mutex> lock(mutex_);
+    more_waiting = !queue_.empty();
+  }
+  bool list_terms = !(is_drag_step && more_waiting && report);
+  std::vector<TermRow> rows;
+  double worst = list_terms ? 0 : report->max_hard_residual;
+  if (list_terms)
+    for (const auto& v : solver.Evaluate()) {
+      TermRow row{v.term->name, v.term->components, v.term->is_hard, false, v.max_abs_residual};
+      row.is_violated = v.term->is_hard ? v.max_abs_residual > tol : v.max_abs_residual > 1e-9;
+      if (v.term->is_hard) worst = std::max(worst, v.max_abs_residual);
+      rows.push_back(std::move(row));
+    }
   ContainmentCheck check;
   if (!is_drag_step) check = session_->VerifyContainment();
 
@@ -236,7 +245,7 @@ void SolverWorker::Publish(const std::string& action, const StepReport* report) 
   WorkerView& v = view_;
   v.has_session = true;
   v.design = solver.design();
-  v.terms = std::move(rows);
+  if (list_terms) v.terms = std::move(rows);
   v.max_hard_residual = worst;
   if (!is_drag_step) {
     v.containment_margins = check.margins;
