@@ -188,8 +188,9 @@ Result<std::vector<ConstraintTerm>> ExpandHardConstraints(const MechanismTemplat
       continue;
     }
     if (a.kind == K::kPin && b.kind == K::kDrivingDisk) {
-      out.push_back(Term(name + ": on the crank", "crank_pin", mech, {c.b, c.a}, CrankPin::Create(),
-                         {X(c.b), D(c.b), S(c.b), X(c.a), D(c.a)}, c.json_path));
+      out.push_back(HingeTerm(name + ": on the crank", "crank_pin", mech, {c.b, c.a},
+                              [&](double sl) { return CrankPin::Create(sl); },
+                              {X(c.b), D(c.b), S(c.b), X(c.a), D(c.a), S(c.a)}, c.json_path));
       continue;
     }
     if (a.kind == K::kHandle && IsLink(b.kind)) {
@@ -323,6 +324,13 @@ Result<std::vector<ConstraintTerm>> ExpandHardConstraints(const MechanismTemplat
 std::vector<std::pair<int, int>> UnconnectedPairs(const MechanismTemplate& t) {
   std::set<std::pair<int, int>> connected;
   for (const auto& c : t.connections) connected.insert({std::min(c.a, c.b), std::max(c.a, c.b)});
+  // A handle is part of the link end it sits on, so the pin through that end holds it too.
+  for (const auto& h : t.connections) {
+    if (h.type != ConnectionType::kFix || t.components[h.a].kind != ComponentKind::kHandle) continue;
+    for (const auto& c : t.connections)
+      if (c.type == ConnectionType::kFix && c.a == h.b && c.at == h.at && t.components[c.b].kind == ComponentKind::kPin)
+        connected.insert({std::min(h.a, c.b), std::max(h.a, c.b)});
+  }
   std::vector<std::pair<int, int>> pairs;
   int n = static_cast<int>(t.components.size());
   for (int a = 0; a < n; ++a)

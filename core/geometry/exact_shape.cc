@@ -107,13 +107,14 @@ Eigen::Vector3d ExactShape::ClosestPoint(const Eigen::Vector3d& p, double* dista
   return q.best;
 }
 
-bool ExactShape::Raycast(const Eigen::Vector3d& origin, const Eigen::Vector3d& direction, double* t) const {
+bool ExactShape::Raycast(const Eigen::Vector3d& origin, const Eigen::Vector3d& direction, double* t,
+                         double t_near) const {
   RTCIntersectContext context;
   rtcInitIntersectContext(&context);
   RTCRayHit rh;
   rh.ray.org_x = float(origin.x()); rh.ray.org_y = float(origin.y()); rh.ray.org_z = float(origin.z());
   rh.ray.dir_x = float(direction.x()); rh.ray.dir_y = float(direction.y()); rh.ray.dir_z = float(direction.z());
-  rh.ray.tnear = 0;
+  rh.ray.tnear = static_cast<float>(t_near);
   rh.ray.tfar = std::numeric_limits<float>::infinity();
   rh.ray.mask = 0xFFFFFFFF;
   rh.ray.flags = 0;
@@ -126,19 +127,20 @@ bool ExactShape::Raycast(const Eigen::Vector3d& origin, const Eigen::Vector3d& d
 }
 
 bool ExactShape::IsInside(const Eigen::Vector3d& p) const {
+  // Past a hit by a micrometre: above float resolution within a metre of the origin.
+  constexpr double kRayStepMm = 1e-3;
   static const Eigen::Vector3d kDirections[5] = {
       Eigen::Vector3d(0.5773, 0.5774, 0.5775).normalized(), Eigen::Vector3d(-0.3141, 0.8660, -0.3889).normalized(),
       Eigen::Vector3d(0.7071, -0.6124, 0.3536).normalized(), Eigen::Vector3d(-0.2673, -0.5345, -0.8018).normalized(),
       Eigen::Vector3d(0.9129, 0.1826, -0.3651).normalized()};
   int inside_votes = 0;
   for (const auto& dir : kDirections) {
+    // The ray keeps its origin and looks on past each hit. Moving the origin to just past the
+    // hit does not work in Embree's single precision: 1e-5 mm is below a float's resolution at
+    // 150 mm, so the ray found the same triangle again and the parity flipped.
     int crossings = 0;
-    Eigen::Vector3d origin = p;
-    double t;
-    for (int guard = 0; guard < 10000 && Raycast(origin, dir, &t); ++guard) {
-      ++crossings;
-      origin += dir * (t + 1e-5);
-    }
+    double t = 0;
+    for (int guard = 0; guard < 10000 && Raycast(p, dir, &t, t + kRayStepMm); ++guard) ++crossings;
     if (crossings % 2 == 1) ++inside_votes;
   }
   return inside_votes >= 3;

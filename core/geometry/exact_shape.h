@@ -24,8 +24,8 @@ class ExactShape {
   bool IsInside(const Eigen::Vector3d& p) const;
   // Negative inside, mm.
   double SignedDistance(const Eigen::Vector3d& p) const;
-  // First hit along a ray; returns false when nothing is hit.
-  bool Raycast(const Eigen::Vector3d& origin, const Eigen::Vector3d& direction, double* t) const;
+  // First hit along a ray beyond t_near (mm); returns false when nothing is hit.
+  bool Raycast(const Eigen::Vector3d& origin, const Eigen::Vector3d& direction, double* t, double t_near = 0) const;
 
  private:
   ExactShape() = default;

@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <cmath>
 #include <queue>
+#include <set>
 
 #include <ceres/ceres.h>
 
@@ -24,6 +25,10 @@ namespace cogform {
 namespace {
 
 constexpr double kDefaultSteerDeg = 25;
+// A joint closes within 0.1 micrometre. The design holds its pin axes parallel only to the
+// solver's hard tolerance (1e-6), so links doubled in layers 30 mm apart along a pin disagree by
+// a few 1e-6 mm; a real lock-up leaves joints open by millimetres.
+constexpr double kClosureToleranceMm = 1e-4;
 
 // The axle a driver turns: itself when it is an axle, else the axle it is FIXed to (a motor's
 // shaft; a wheel's axle when the toy is pushed).
@@ -45,20 +50,30 @@ bool IsCoaxialMount(ComponentKind k) {
 // Loop closure of the planar linkages a run drives. Crank pins follow their disks' phase; bars
 // and the pins that join two bars are unknowns, solved at each sample from the previous pose
 // (a weak pull towards it removes the motions the joints do not see, like sliding along a pin).
-// A pin that only one bar hangs on is a pivot fixed in the frame.
+// A pin whose links all lead to one other place is a pivot fixed in the frame.
 class LinkageClosure {
  public:
   LinkageClosure(const MechanismTemplate& t, const Design& d, const std::vector<double>& rates)
       : state_(d), problem_(ProblemOptions()) {
     int n = static_cast<int>(t.components.size());
-    std::vector<int> bars_on(n, 0);
-    for (const auto& c : t.connections)
-      if (c.type == ConnectionType::kFix && IsLink(t.components[c.a].kind)) bars_on[c.b]++;
+    // A pin joins the linkage when its links lead to two or more different places (other pins,
+    // or a guide a rod slides through); a pin whose links all lead to one place is a pivot fixed
+    // in the frame (the plates of a doubled rocker all lead to its other pin).
+    std::vector<std::set<int>> leads_to(n);
+    for (const auto& c : t.connections) {
+      if (c.type != ConnectionType::kFix || !IsLink(t.components[c.a].kind) || t.components[c.b].kind != ComponentKind::kPin)
+        continue;
+      for (const auto& o : t.connections) {
+        if (o.a != c.a || &o == &c) continue;
+        if (o.type == ConnectionType::kFix && t.components[o.b].kind == ComponentKind::kPin) leads_to[c.b].insert(o.b);
+        if (o.type == ConnectionType::kSlide) leads_to[c.b].insert(o.b);
+      }
+    }
     for (const auto& c : t.connections) {
       if (c.type != ConnectionType::kFix) continue;
       if (t.components[c.a].kind == ComponentKind::kPin && t.components[c.b].kind == ComponentKind::kDrivingDisk &&
           rates[c.b] != 0)
-        cranks_.push_back({c.a, c.b, d.parts[c.b].s[slot::kPhase]});
+        cranks_.push_back({c.a, c.b, d.parts[c.b].s[slot::kPhase], (d.position(c.a) - d.position(c.b)).dot(d.axis(c.b))});
     }
     std::vector<char> moving(n, 0);
     for (const auto& k : cranks_) moving[k.pin] = 1;
@@ -67,7 +82,7 @@ class LinkageClosure {
       grew = false;
       for (const auto& c : t.connections) {
         if (c.type != ConnectionType::kFix || !IsLink(t.components[c.a].kind)) continue;
-        bool pin_moves = moving[c.b] || (bars_on[c.b] >= 2 && moving[c.a]);
+        bool pin_moves = moving[c.b] || (leads_to[c.b].size() >= 2 && moving[c.a]);
         if (pin_moves && !moving[c.b]) moving[c.b] = 1, grew = true;
         if (moving[c.b] && !moving[c.a]) moving[c.a] = 1, grew = true;
       }
@@ -142,13 +157,10 @@ class LinkageClosure {
     for (const auto& k : cranks_) {
       ComponentState s = state_.parts[k.disk];
       s.s[slot::kPhase] = k.phase0 + angles[k.disk];
-      double r[5];
-      // Where CrankPin is zero: the pin at the crank radius, at the phase.
-      double zero[3] = {0, 0, 0};
-      const double* blocks[5] = {s.x, s.d, s.s, zero, state_.parts[k.pin].d};
-      CrankPin f;
-      f(blocks[0], blocks[1], blocks[2], blocks[3], blocks[4], r);
-      for (int a = 0; a < 3; ++a) state_.parts[k.pin].x[a] = -r[a];
+      // The pin keeps its offset along the disk's axis.
+      double c[3];
+      CrankPoint(s.x, s.d, s.s, c);
+      for (int a = 0; a < 3; ++a) state_.parts[k.pin].x[a] = c[a] + k.offset * s.d[a];
     }
     anchor_.parts = state_.parts;
     ceres::Solver::Options o;
@@ -174,7 +186,7 @@ class LinkageClosure {
       BarOnPin{j.end, 0}(p.x, p.d, p.s, b.x, b.d, b.s, r);
       double worst = 0;
       for (double v : r) worst = std::max(worst, std::abs(v));
-      if (!finite || worst > 1e-6) open += (open.empty() ? "" : "; ") + j.name;
+      if (!finite || worst > kClosureToleranceMm) open += (open.empty() ? "" : "; ") + j.name;
     }
     for (const auto& sl : sliders_) {
       const ComponentState &board = state_.parts[sl.board], &rod = state_.parts[sl.rod];
@@ -182,7 +194,7 @@ class LinkageClosure {
       RodThroughBoard{0}(board.x, board.d, board.s, rod.x, rod.d, rod.s, r);
       PointOnLine{0, slot::kLength}(rod.x, rod.d, sl.hole->x, sl.hole->d, sl.hole->s, line);
       double worst = std::max({std::abs(r[0]), std::abs(r[1]), std::abs(r[3]), std::abs(line[0]), std::abs(line[1])});
-      if (!finite || worst > 1e-6) open += (open.empty() ? "" : "; ") + sl.name;
+      if (!finite || worst > kClosureToleranceMm) open += (open.empty() ? "" : "; ") + sl.name;
     }
     // A pose that does not close is never kept: the linkage stays at the last one that did.
     if (!open.empty()) {
@@ -200,7 +212,7 @@ class LinkageClosure {
  private:
   struct Crank {
     int pin, disk;
-    double phase0;
+    double phase0, offset;  // offset: of the pin's centre along the disk's axis (mm)
   };
   struct Joint {
     int bar, pin;
