@@ -8,8 +8,10 @@ add_library(cogform_core STATIC
   geometry/exact_shape.cc
   geometry/mesh.cc
   geometry/mesh_check.cc
+  geometry/part_containment.cc
   geometry/sdf_grid.cc
   geometry/shape_edit.cc
+  geometry/shape_segmentation.cc
   geometry/surface_samples.cc
   geometry/target_shape.cc
   io/design_json.cc
@@ -26,6 +28,7 @@ add_library(cogform_core STATIC
   model/mechanism_template.cc
   io/session_file.cc
   io/shape_edit_json.cc
+  io/segmentation_json.cc
   io/simulation_json.cc
   session/edit_history.cc
   session/session.cc

@@ -4,11 +4,14 @@
 #include <cstring>
 #include <filesystem>
 #include <map>
+#include <optional>
 #include <string>
 #include <vector>
 
+#include "geometry/part_containment.h"
 #include "io/design_json.h"
 #include "io/json_util.h"
+#include "io/segmentation_json.h"
 #include "io/simulation_json.h"
 #include "kinematics/forward_simulation.h"
 #include "io/template_json.h"
@@ -24,11 +27,11 @@ const char* kUsage =
     "usage:\n"
     "  cogform retarget --template T --shape MESH [--shape-size MM] [--shape-up x|y|z] [--shape-yaw DEG]\n"
     "                   [--offset X,Y,Z] [--design DESIGN.json] [--edits EDITS.json] [--method fast|paper]\n"
-    "                   --out DIR\n"
+    "                   [--segmentation SEG.json] --out DIR\n"
     "  cogform profile  --template T --shape MESH [shape options] --edits EDITS.json\n"
     "                   [--method fast|paper|both] [--json FILE]\n"
     "  cogform simulate --template T --shape MESH [shape options] [--design DESIGN.json] [--samples N]\n"
-    "                   --out DIR\n";
+    "                   [--segmentation SEG.json] --out DIR\n";
 
 struct Args {
   std::map<std::string, std::string> values;
@@ -117,7 +120,7 @@ void PrintWarnings(const Session& s) {
 }
 
 int Retarget(int argc, char** argv) {
-  Args a = ParseArgs(argc, argv, {"template", "shape", "shape-size", "shape-up", "shape-yaw", "offset", "design", "edits", "out", "method"});
+  Args a = ParseArgs(argc, argv, {"template", "shape", "shape-size", "shape-up", "shape-yaw", "offset", "design", "edits", "out", "method", "segmentation"});
   if (!a.error.empty()) return Fail(kBadUsage, a.error + "\n" + kUsage);
   if (!a.values.count("out")) return Fail(kBadUsage, std::string("--out is required\n") + kUsage);
   auto options = SessionOptionsFrom(a);
@@ -137,6 +140,19 @@ int Retarget(int argc, char** argv) {
   std::filesystem::create_directories(a.values.at("out"), ec);
   if (ec) return Fail(kBadInput, a.values.at("out") + ": cannot create the folder (" + ec.message() + ")");
   nlohmann::json j = DesignToJson(s);
+  std::optional<PartContainmentCheck> parts;
+  if (a.values.count("segmentation")) {
+    auto seg = LoadSegmentation(a.values.at("segmentation"), s.mechanism(), s.shape());
+    if (!seg) return Fail(kBadInput, seg.error().message);
+    parts = CheckPartContainment(s.mechanism(), s.shape(), *seg, s.design());
+    nlohmann::json list = nlohmann::json::array();
+    for (const auto& c : parts->components)
+      list.push_back({{"component", c.component}, {"part", c.part}, {"samples", c.samples}, {"outside_shape", c.outside_shape},
+                      {"in_other_part", c.in_other_part}, {"other_part", c.other_part}});
+    j["summary"]["part_containment"] = {{"ok", parts->is_ok}, {"message", parts->message}, {"components", list}};
+    for (const auto& p : seg->parts)
+      std::printf("part %s: %d faces, held by %zu handles\n", p.name.c_str(), p.faces, p.handles.size());
+  }
   std::string path = a.values.at("out") + "/design.json";
   auto written = WriteFileAtomically(path, j.dump(2) + "\n");
   if (!written) return Fail(kBadInput, written.error().message);
@@ -163,13 +179,15 @@ int Retarget(int argc, char** argv) {
   if (!sum["containment_ok"].get<bool>())
     return Fail(kInvalidResult, "the mechanism does not fit inside the shape: " +
                                     sum["worst_contained_component"].get<std::string>() + " is short of clearance");
+  if (parts && !parts->is_ok) return Fail(kInvalidResult, "a part is not inside its part of the shape: " + parts->message);
+  if (parts) std::printf("every component lies inside its part of the shape\n");
   return 0;
 }
 
 // Forward simulation of a design (the template's own state, or --design): writes
 // DIR/simulation.json and exits 3 when the motion collides or carries a part out of the shape.
 int Simulate(int argc, char** argv) {
-  Args a = ParseArgs(argc, argv, {"template", "shape", "shape-size", "shape-up", "shape-yaw", "offset", "design", "samples", "out"});
+  Args a = ParseArgs(argc, argv, {"template", "shape", "shape-size", "shape-up", "shape-yaw", "offset", "design", "samples", "out", "segmentation"});
   if (!a.error.empty()) return Fail(kBadUsage, a.error + "\n" + kUsage);
   if (!a.values.count("out")) return Fail(kBadUsage, std::string("--out is required\n") + kUsage);
   auto options = SessionOptionsFrom(a);
@@ -186,6 +204,13 @@ int Simulate(int argc, char** argv) {
   if (!session) return Fail(kBadInput, session.error().message);
   Session& s = **session;
   PrintWarnings(s);
+  std::optional<ShapeSegmentation> seg;
+  if (a.values.count("segmentation")) {
+    auto loaded = LoadSegmentation(a.values.at("segmentation"), s.mechanism(), s.shape());
+    if (!loaded) return Fail(kBadInput, loaded.error().message);
+    seg = std::move(*loaded);
+    sim.segmentation = &*seg;
+  }
   auto result = SimulateMechanism(s.mechanism(), s.design(), &s.shape(), sim);
   if (!result) return Fail(kBadInput, result.error().message);
   std::error_code ec;
@@ -195,6 +220,9 @@ int Simulate(int argc, char** argv) {
   auto written = WriteFileAtomically(path, SimulationToJson(*result).dump(1) + "\n");
   if (!written) return Fail(kBadInput, written.error().message);
   bool contained = true;
+  std::string torn;
+  // A rigid part's handles agree to a micrometre (the linkage closes to 1e-4 mm).
+  constexpr double kPartSpreadMm = 1e-3;
   for (const auto& run : result->runs) {
     int closed = 0;
     for (const auto& t : run.trajectories) closed += t.is_closed;
@@ -213,8 +241,20 @@ int Simulate(int argc, char** argv) {
       contained = contained && run.worst_containment_margin_mm >= 0;
     }
     std::printf("\n");
+    for (const auto& m : run.parts) {
+      double turn = 0, travel = 0;
+      for (size_t i = 0; i < m.rotation.size(); ++i) {
+        turn = std::max(turn, Eigen::AngleAxisd(m.rotation[i]).angle() * 180 / M_PI);
+        travel = std::max(travel, (m.handle[i] - m.handle_at_design).norm());
+      }
+      std::printf("  part %s (carried by %s): turns up to %.1f degrees, moves up to %.2f mm; its handles stay within %.2g mm\n",
+                  m.part.c_str(), m.carried_by.c_str(), turn, travel, m.handle_spread_mm);
+      if (m.handle_spread_mm > kPartSpreadMm) torn = m.part + "'s handles move apart by " + std::to_string(m.handle_spread_mm) +
+                                                     " mm (" + m.spread_handle + ", sample " + std::to_string(m.spread_sample) + ")";
+    }
   }
   std::printf("wrote %s\n", path.c_str());
+  if (!torn.empty()) return Fail(kInvalidResult, "a part of the shape would tear: " + torn);
   if (result->has_lockup()) return Fail(kInvalidResult, "the mechanism locks up during its cycle (see simulation.json)");
   if (!result->is_collision_free())
     return Fail(kInvalidResult, "the motion brings unconnected parts closer than d_gap (see simulation.json)");

@@ -12,9 +12,9 @@ CRANK_Z = 114.0      # crank axle height (mm): the penguin's belly
 CRANK_R = 6.0        # crank radius
 THIGH = 30.0         # crank pin to knee
 SHIN = 62.0          # knee down through the hip board to the foot
-ARM_COUPLER = 31.0   # crank pin to elbow
+ARM_COUPLER = 28.0   # crank pin to elbow
 ROCKER = 14.0        # elbow to shoulder
-SHOULDER = (0.0, 34.0)  # shoulder pivot relative to the crank axle (x, z)
+SHOULDER = (-16.0, 29.0)  # shoulder pivot relative to the crank axle (x, z)
 DISK_Y = 6.0         # disks' centres at y = +-DISK_Y
 PLATE = 2.5          # link width
 LAYER = 3.2          # spacing of the link layers along y

@@ -19,6 +19,7 @@ struct ClosestQuery {
   Eigen::Vector3d point;
   Eigen::Vector3d best;
   double best_sq = std::numeric_limits<double>::infinity();
+  int best_face = -1;
 };
 
 bool ClosestPointCallback(RTCPointQueryFunctionArguments* args) {
@@ -30,6 +31,7 @@ bool ClosestPointCallback(RTCPointQueryFunctionArguments* args) {
   if (sq < q->best_sq) {
     q->best_sq = sq;
     q->best = c;
+    q->best_face = static_cast<int>(args->primID);
     args->query->radius = static_cast<float>(std::sqrt(sq)) * 1.0001f + 1e-6f;
     return true;  // the query radius shrank
   }
@@ -92,7 +94,7 @@ ExactShape::~ExactShape() {
   }
 }
 
-Eigen::Vector3d ExactShape::ClosestPoint(const Eigen::Vector3d& p, double* distance) const {
+Eigen::Vector3d ExactShape::ClosestPoint(const Eigen::Vector3d& p, double* distance, int* face) const {
   ClosestQuery q{&impl_->mesh, p, p};
   RTCPointQuery query;
   query.x = static_cast<float>(p.x());
@@ -104,6 +106,7 @@ Eigen::Vector3d ExactShape::ClosestPoint(const Eigen::Vector3d& p, double* dista
   rtcInitPointQueryContext(&context);
   rtcPointQuery(impl_->scene, &query, &context, nullptr, &q);
   if (distance) *distance = std::sqrt(q.best_sq);
+  if (face) *face = q.best_face;
   return q.best;
 }
 

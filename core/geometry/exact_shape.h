@@ -17,8 +17,8 @@ class ExactShape {
   ExactShape(const ExactShape&) = delete;
   ExactShape& operator=(const ExactShape&) = delete;
 
-  // Closest point on the surface and its unsigned distance (mm).
-  Eigen::Vector3d ClosestPoint(const Eigen::Vector3d& p, double* distance = nullptr) const;
+  // Closest point on the surface, its unsigned distance (mm) and the index of its triangle.
+  Eigen::Vector3d ClosestPoint(const Eigen::Vector3d& p, double* distance = nullptr, int* face = nullptr) const;
   // Parity of ray crossings, voted over five directions: a single ray through a vertex or an
   // edge counts every triangle there, so one vote alone is unreliable.
   bool IsInside(const Eigen::Vector3d& p) const;

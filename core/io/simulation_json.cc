@@ -27,7 +27,25 @@ json SimulationToJson(const SimulationResult& result) {
     if (run.worst_containment_sample >= 0)
       check["worst_containment_margin"] = run.worst_containment_margin_mm, check["containment_sample"] = run.worst_containment_sample,
       check["worst_contained_component"] = run.worst_contained;
+    json parts = json::array();
+    for (const auto& m : run.parts) {
+      json poses = json::array();
+      for (size_t i = 0; i < m.rotation.size(); ++i) {
+        const auto& q = m.rotation[i];
+        const auto& h = m.handle[i];
+        poses.push_back({q.w(), q.x(), q.y(), q.z(), h.x(), h.y(), h.z()});
+      }
+      parts.push_back({{"part", m.part},
+                       {"carried_by", m.carried_by},
+                       {"handle_at_design", {m.handle_at_design.x(), m.handle_at_design.y(), m.handle_at_design.z()}},
+                       {"pose_format", "[qw, qx, qy, qz, hx, hy, hz]: x -> q (x - handle_at_design) + h"},
+                       {"poses", poses},
+                       {"handle_spread_mm", m.handle_spread_mm},
+                       {"spread_sample", m.spread_sample},
+                       {"spread_handle", m.spread_handle}});
+    }
     runs.push_back({{"driver", run.component},
+                    {"parts", parts},
                     {"role", run.role},
                     {"samples", run.inputs.size()},
                     {"input_from_rad", run.inputs.front()},

@@ -47,6 +47,18 @@ bool IsCoaxialMount(ComponentKind k) {
          k == ComponentKind::kAxle || k == ComponentKind::kDrivingDisk;
 }
 
+// Holds a point's coordinate along a fixed direction at its design value. Links and joint pins
+// may slide along the (parallel) pins without any joint noticing; the weak pull towards the last
+// pose leaves that slide to wander by micrometres per turn, so periodic motions would not close.
+struct AlongAxisAnchor {
+  Eigen::Vector3d x0, axis;
+  template <typename T>
+  bool operator()(const T* x, T* r) const {
+    r[0] = (x[0] - x0.x()) * axis.x() + (x[1] - x0.y()) * axis.y() + (x[2] - x0.z()) * axis.z();
+    return true;
+  }
+};
+
 // Loop closure of the planar linkages a run drives. Crank pins follow their disks' phase; bars
 // and the pins that join two bars are unknowns, solved at each sample from the previous pose
 // (a weak pull towards it removes the motions the joints do not see, like sliding along a pin).
@@ -129,6 +141,9 @@ class LinkageClosure {
       bool is_crank = std::any_of(cranks_.begin(), cranks_.end(), [&](const Crank& k) { return k.pin == i; });
       if (is_crank || !problem_.HasParameterBlock(s.x)) continue;
       anchors_.emplace_back(new ProximalAnchor<3>(anchor_.parts[i].x, 1e-3));
+      problem_.AddResidualBlock(anchors_.back().get(), nullptr, s.x);
+      anchors_.emplace_back(new ceres::AutoDiffCostFunction<AlongAxisAnchor, 1, 3>(
+          new AlongAxisAnchor{d.position(i), d.axis(cranks_.front().pin)}));
       problem_.AddResidualBlock(anchors_.back().get(), nullptr, s.x);
       if (is_bar) {
         anchors_.emplace_back(new ProximalAnchor<3>(anchor_.parts[i].d, 1e-3));
@@ -392,6 +407,33 @@ double Clearance(const PairCheck& p, const Design& d) {
   return worst;
 }
 
+// The link a handle is FIXed to (-1: none).
+int LinkOfHandle(const MechanismTemplate& t, int handle) {
+  for (const auto& c : t.connections)
+    if (c.type == ConnectionType::kFix && c.a == handle && IsLink(t.components[c.b].kind)) return c.b;
+  return -1;
+}
+
+// Where a segmented part is at one pose: its carrying link's turn, and its handle's position.
+void RecordPartPoses(const MechanismTemplate& t, const Design& design, const Design& posed, int sample,
+                     const ShapeSegmentation& seg, std::vector<PartMotion>* motions) {
+  for (size_t k = 0; k < seg.parts.size(); ++k) {
+    const ShapePart& part = seg.parts[k];
+    PartMotion& m = (*motions)[k];
+    int h = part.handles[0], link = LinkOfHandle(t, h);
+    Eigen::Quaterniond R = Eigen::Quaterniond::Identity();
+    if (link >= 0) R = Eigen::Quaterniond::FromTwoVectors(design.axis(link), posed.axis(link));
+    Eigen::Vector3d at = posed.position(h);
+    m.rotation.push_back(R);
+    m.handle.push_back(at);
+    for (size_t j = 1; j < part.handles.size(); ++j) {
+      int g = part.handles[j];
+      double off = (R * (design.position(g) - m.handle_at_design) + at - posed.position(g)).norm();
+      if (off > m.handle_spread_mm) m.handle_spread_mm = off, m.spread_sample = sample, m.spread_handle = t.components[g].id;
+    }
+  }
+}
+
 }  // namespace
 
 Design PoseAt(const MechanismTemplate& t, const Design& d, const DriverRun& run, double input, int sample) {
@@ -496,6 +538,14 @@ Result<SimulationResult> SimulateMechanism(const MechanismTemplate& t, const Des
     bool has_linkage = linkage && !linkage->empty();
     bool poses_change = driver.role == "steer" || has_linkage;
     if (has_linkage) run.linkage_parts = linkage->parts();
+    if (options.segmentation)
+      for (const ShapePart& part : options.segmentation->parts) {
+        PartMotion m;
+        m.part = part.name;
+        m.carried_by = t.components[part.handles[0]].id;
+        m.handle_at_design = design.position(part.handles[0]);
+        run.parts.push_back(std::move(m));
+      }
     bool locked = false;
     for (size_t s = 0; s < run.inputs.size(); ++s) {
       double input = run.inputs[s];
@@ -525,6 +575,7 @@ Result<SimulationResult> SimulateMechanism(const MechanismTemplate& t, const Des
         run.linkage_states.push_back(std::move(states));
       }
       Design posed = PoseAt(t, design, run, input, has_linkage ? static_cast<int>(s) : -1);
+      if (options.segmentation) RecordPartPoses(t, design, posed, static_cast<int>(s), *options.segmentation, &run.parts);
       for (auto& traj : run.trajectories) {
         int i = t.IndexOf(traj.component);
         const ComponentState& st = posed.parts[i];

@@ -11,6 +11,9 @@
 #include <string>
 #include <vector>
 
+#include <Eigen/Geometry>
+
+#include "geometry/shape_segmentation.h"
 #include "geometry/target_shape.h"
 #include "model/design.h"
 #include "util/result.h"
@@ -19,6 +22,21 @@ namespace cogform {
 
 struct SimulationOptions {
   int samples = 360;  // per driver
+  const ShapeSegmentation* segmentation = nullptr;  // moving parts of the shape, carried by handles
+};
+
+// A moving part of the shape over a run: at each sample it is turned by rotation about the design
+// position of its carrying handle, then put where that handle is: x -> R (x - h0) + h.
+struct PartMotion {
+  std::string part, carried_by;  // the part's name; its first handle
+  Eigen::Vector3d handle_at_design = Eigen::Vector3d::Zero();
+  std::vector<Eigen::Quaterniond> rotation;
+  std::vector<Eigen::Vector3d> handle;
+  // How far the part's other handles end up from where the rigid part puts them (mm, worst over
+  // the run): a part held by handles that move apart would tear.
+  double handle_spread_mm = 0;
+  int spread_sample = -1;
+  std::string spread_handle;
 };
 
 struct Trajectory {
@@ -47,6 +65,7 @@ struct DriverRun {
   };
   std::vector<Event> lockups, branch_changes;
   std::vector<Trajectory> trajectories;
+  std::vector<PartMotion> parts;  // with a segmentation: every moving part of the shape
   // The motion check over all samples.
   double worst_clearance_mm = 1e300;    // between unconnected parts (sample-ball distance)
   int worst_sample = -1;

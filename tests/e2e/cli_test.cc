@@ -242,14 +242,17 @@ TEST(CliRotors, RetargetsIntoTheSportsCarAndTurnsThePropellers) {
   EXPECT_EQ(tips, 2);
 }
 
-// WIND-UP in the penguin: both feet pulled down into the feet, then one crank turn. Each side's
-// slider-crank stamps its foot by twice the crank radius and its four-bar swings the arm; no
-// joint opens, nothing collides, every link end comes back to where it started.
+// WIND-UP in the penguin, placed 20 mm forward over its feet: the four feet pulled down into the
+// feet, which are segmented off as the legs; then one crank turn. Each side's slider-crank
+// stamps its leg by twice the crank radius and its four-bar swings the arm; no joint opens,
+// nothing collides, every link end comes back to where it started, and each leg rides rigidly on
+// its two foot handles.
 TEST(CliWindup, RetargetsIntoThePenguinAndWalksAFullCrankTurn) {
   std::string mesh = COGFORM_SHARED_MESHES "/penguin.obj";
   if (!std::filesystem::exists(mesh)) GTEST_SKIP() << "shared meshes are not here";
   std::string out = Temp("windup_penguin");
-  std::string shape = " --shape " + mesh + " --shape-size 250 --shape-up y";
+  std::string shape = " --shape " + mesh + " --shape-size 250 --shape-up y --offset 20,0,0 --segmentation " +
+                      Source("templates/segmentations/windup_penguin.json");
   CliRun r = Cli("retarget --template " + Source("templates/windup.json") + shape + " --edits " +
                  Source("templates/edits/windup_penguin.json") + " --out " + out);
   ASSERT_EQ(r.code, 0) << r.output;
@@ -257,9 +260,10 @@ TEST(CliWindup, RetargetsIntoThePenguinAndWalksAFullCrankTurn) {
   nlohmann::json d = ReadDesign(out);
   EXPECT_LE(d["summary"]["max_hard_residual"].get<double>(), 1e-6);
   EXPECT_TRUE(d["summary"]["containment_ok"].get<bool>());
+  EXPECT_TRUE(d["summary"]["part_containment"]["ok"].get<bool>()) << d["summary"]["part_containment"]["message"];
   EXPECT_GE(d["summary"]["drag_steps"]["count"].get<int>(), 10);
   for (const auto& c : d["components"])
-    if (c["id"] == "foot_front_l") EXPECT_NEAR(c["position"][2].get<double>(), 16.3, 1.0);
+    if (c["id"] == "foot_front_r") EXPECT_NEAR(c["position"][2].get<double>(), 15, 1.0);
 
   r = Cli("simulate --template " + Source("templates/windup.json") + shape + " --design " + out + "/design.json --out " + out);
   ASSERT_EQ(r.code, 0) << r.output;
@@ -269,16 +273,18 @@ TEST(CliWindup, RetargetsIntoThePenguinAndWalksAFullCrankTurn) {
   EXPECT_GE(sim["worst_clearance"].get<double>(), sim["d_gap"].get<double>());
   const auto& run = sim["runs"][0];
   EXPECT_TRUE(run["lockups"].empty());
-  int feet = 0;
-  for (const auto& t : run["trajectories"]) {
-    EXPECT_TRUE(t["closed"].get<bool>()) << t["component"];
-    if (t["component"] != "foot_front_l") continue;
-    ++feet;
+  for (const auto& t : run["trajectories"]) EXPECT_TRUE(t["closed"].get<bool>()) << t["component"];
+  ASSERT_EQ(run["parts"].size(), 2u);
+  for (const auto& part : run["parts"]) {
+    EXPECT_LT(part["handle_spread_mm"].get<double>(), 1e-3) << part["part"];
+    ASSERT_EQ(part["poses"].size(), run["samples"].get<size_t>());
     double lo = 1e9, hi = -1e9;
-    for (const auto& p : t["points"]) lo = std::min(lo, p[2].get<double>()), hi = std::max(hi, p[2].get<double>());
-    EXPECT_NEAR(hi - lo, 12, 0.1);  // the stroke: twice the 6 mm crank
+    for (const auto& p : part["poses"]) {
+      EXPECT_NEAR(p[0].get<double>(), 1, 1e-9);  // a leg slides: no turn
+      lo = std::min(lo, p[6].get<double>()), hi = std::max(hi, p[6].get<double>());
+    }
+    EXPECT_NEAR(hi - lo, 12, 0.1) << part["part"];  // the stroke: twice the 6 mm crank
   }
-  EXPECT_EQ(feet, 1);
 }
 
 }  // namespace

@@ -1,0 +1,45 @@
+// Rigid sub-parts of the target shape (paper 3.2): the user splits the shape into labelled
+// parts that move with the template's handles (a WIND-UP's arms and legs); the rest is the body.
+// A part is given by cutting planes (the faces whose centres lie on the inner side of all of
+// its planes) or by a label per face. Every point of the solid belongs to the part of its
+// nearest surface face.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include <Eigen/Core>
+
+#include "geometry/exact_shape.h"
+#include "geometry/mesh.h"
+
+namespace cogform {
+
+struct CutPlane {
+  Eigen::Vector3d point = Eigen::Vector3d::Zero();
+  Eigen::Vector3d normal = Eigen::Vector3d::UnitZ();  // unit, pointing into the part
+};
+
+struct ShapePart {
+  std::string name;
+  std::vector<int> handles;     // template components the part is held by; the first carries it
+  std::vector<int> components;  // other template components that belong inside this part
+  std::vector<CutPlane> planes; // empty when the part comes from face labels
+  int faces = 0;                // how many faces of the shape it has
+};
+
+struct ShapeSegmentation {
+  std::string source;
+  std::vector<ShapePart> parts;  // the moving parts; the body is everything else
+  std::vector<int> face_part;    // per triangle of the placed mesh: index into parts, -1: body
+  // The part a component belongs to (-1: the body).
+  int PartOfComponent(int component) const;
+  // The part of a point of the solid: that of its nearest face.
+  int PartAt(const ExactShape& shape, const Eigen::Vector3d& p) const;
+  std::string PartName(int part) const { return part < 0 ? "body" : parts[part].name; }
+};
+
+// Labels each face by the first part whose planes all have the face's centre on their inner side.
+std::vector<int> LabelFacesByPlanes(const Mesh& mesh, const std::vector<ShapePart>& parts);
+
+}  // namespace cogform
