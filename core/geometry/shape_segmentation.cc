@@ -14,9 +14,19 @@ int ShapeSegmentation::PartOfComponent(int component) const {
 }
 
 int ShapeSegmentation::PartAt(const ExactShape& shape, const Eigen::Vector3d& p) const {
+  bool labelled = false;
+  for (size_t k = 0; k < parts.size(); ++k) {
+    const auto& planes = parts[k].planes;
+    labelled = labelled || planes.empty();
+    if (!planes.empty() && std::all_of(planes.begin(), planes.end(),
+                                       [&](const CutPlane& c) { return (p - c.point).dot(c.normal) >= 0; }))
+      return static_cast<int>(k);
+  }
+  if (!labelled) return -1;
   int face = -1;
   shape.ClosestPoint(p, nullptr, &face);
-  return face >= 0 && face < static_cast<int>(face_part.size()) ? face_part[face] : -1;
+  int part = face >= 0 && face < static_cast<int>(face_part.size()) ? face_part[face] : -1;
+  return part >= 0 && parts[part].planes.empty() ? part : -1;
 }
 
 std::vector<int> LabelFacesByPlanes(const Mesh& mesh, const std::vector<ShapePart>& parts) {

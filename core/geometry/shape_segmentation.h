@@ -1,8 +1,8 @@
 // Rigid sub-parts of the target shape (paper 3.2): the user splits the shape into labelled
 // parts that move with the template's handles (a WIND-UP's arms and legs); the rest is the body.
-// A part is given by cutting planes (the faces whose centres lie on the inner side of all of
-// its planes) or by a label per face. Every point of the solid belongs to the part of its
-// nearest surface face.
+// A part is given by cutting planes (the solid on the inner side of all of its planes; the first
+// such part wins) or by a label per face (a point of the solid belongs to the part of its nearest
+// face: right near the surface, a guess deep inside, so cut limbs with planes where you can).
 #pragma once
 
 #include <string>
@@ -34,7 +34,7 @@ struct ShapeSegmentation {
   std::vector<int> face_part;    // per triangle of the placed mesh: index into parts, -1: body
   // The part a component belongs to (-1: the body).
   int PartOfComponent(int component) const;
-  // The part of a point of the solid: that of its nearest face.
+  // The part of a point of the solid (see above).
   int PartAt(const ExactShape& shape, const Eigen::Vector3d& p) const;
   std::string PartName(int part) const { return part < 0 ? "body" : parts[part].name; }
 };
