@@ -1,0 +1,163 @@
+#!/usr/bin/env python3
+"""Writes templates/tapping.json: the TAPPING mechanism of the paper's Fig. 11 (our layout).
+
+An input shaft from the wrist turns, through a bevel pair, the first of five elliptic gears in a
+chain across the palm; each later elliptic axle carries a driving disk whose crank works one
+finger's crank-rocker four-bar, so the fingers tap one after another, each with the quick,
+uneven stroke of its elliptic stage. Generated because every initial pose must close exactly.
+Usage: tools/make_tapping_template.py > templates/tapping.json
+"""
+import json
+import math
+
+Z = 36.0              # height of the shafts (mm)
+SEMI_MAJOR = 6.0      # elliptic gears: a; foci 2a apart
+ECC = 0.4
+X_ELLIPSE = -22.0     # plane of the elliptic chain (the thumb side of the palm)
+Y_FIRST = -50.0       # the first elliptic axle; the chain runs towards the fingers
+BEVEL_R = 6.0         # 12 teeth, module 1: a 1:1 right-angle drive
+X_APEX = -8.0
+FINGERS_X = [21.0, 8.0, -5.0, -16.0]  # driven by elliptic axles 2..5 (the back one drives the far finger)
+Y_KNUCKLE = 8.0       # the fingers' frame pivots
+CRANK_R = 4.0
+ROCKER = 10.0
+PLATE = 2.5
+PIN_R = 1.2
+
+
+def r9(v):
+    return [round(float(c), 9) for c in v]
+
+
+def fixed(**kw):
+    return {k: [v, v] for k, v in kw.items()}
+
+
+components, connections = [], []
+
+
+def add(c):
+    components.append(c)
+    return c
+
+
+def fix(a, b, at=None):
+    c = {"type": "FIX", "a": a, "b": b}
+    if at:
+        c["at"] = at
+    connections.append(c)
+
+
+def axle(cid, x_lo, x_hi, y, z, axis=(1, 0, 0), inside=True):
+    length = round(x_hi - x_lo, 6)
+    centre = [(x_lo + x_hi) / 2, y, z] if axis[0] else [x_lo, (y[0] + y[1]) / 2, z]
+    add({"id": cid, "type": "axle", "position": r9(centre), "axis": list(axis), "radius": 1.5, "length": length,
+         "inside": inside, "bounds": fixed(radius=1.5, length=length)})
+
+
+def circle_intersection(p, rp, q, rq, upper):
+    dy, dz = q[0] - p[0], q[1] - p[1]
+    d = math.hypot(dy, dz)
+    a = (rp * rp - rq * rq + d * d) / (2 * d)
+    h = math.sqrt(rp * rp - a * a)
+    my, mz = p[0] + a * dy / d, p[1] + a * dz / d
+    c1 = (my + h * dz / d, mz - h * dy / d)
+    c2 = (my - h * dz / d, mz + h * dy / d)
+    return max(c1, c2, key=lambda c: c[1]) if upper else min(c1, c2, key=lambda c: c[1])
+
+
+# Input: a shaft from the wrist along +y, its bevel gear meeting the first elliptic axle's at the apex.
+apex = (X_APEX, Y_FIRST, Z)
+add({"id": "input_shaft", "type": "axle", "position": r9([X_APEX, Y_FIRST - BEVEL_R - 19, Z]), "axis": [0, 1, 0],
+     "radius": 1.5, "length": 42, "inside": True, "bounds": fixed(radius=1.5, length=42)})
+add({"id": "bevel_in", "type": "bevel_gear", "position": r9([X_APEX, Y_FIRST - BEVEL_R, Z]), "axis": [0, 1, 0],
+     "pitch_radius": BEVEL_R, "thickness": 3, "teeth": 12, "module": 1, "inside": True,
+     "bounds": fixed(pitch_radius=BEVEL_R, teeth=12, module=1)})
+fix("bevel_in", "input_shaft")
+add({"id": "bevel_out", "type": "bevel_gear", "position": r9([X_APEX - BEVEL_R, Y_FIRST, Z]), "axis": [1, 0, 0],
+     "pitch_radius": BEVEL_R, "thickness": 3, "teeth": 12, "module": 1, "inside": True,
+     "bounds": fixed(pitch_radius=BEVEL_R, teeth=12, module=1)})
+connections.append({"type": "TOUCH", "a": "bevel_in", "b": "bevel_out"})
+
+# The elliptic chain: identical gears, all periapses towards +y (towards the next), so each
+# pair starts with a's periapsis facing b's apoapsis.
+for k in range(5):
+    y = Y_FIRST + 2 * SEMI_MAJOR * k
+    # Shaft 1 runs on past its bevel gear; the others end flush with their finger's disk.
+    x_hi = X_APEX - BEVEL_R + 3.5 if k == 0 else FINGERS_X[k - 1] + 1.5
+    axle("shaft_%d" % (k + 1), X_ELLIPSE - 3, x_hi, y, Z)
+    # For an axis along +x the frame is u = (0, 0, 1), v = (0, -1, 0): phase -pi/2 points along +y.
+    add({"id": "ellipse_%d" % (k + 1), "type": "elliptic_gear", "position": [X_ELLIPSE, y, Z], "axis": [1, 0, 0],
+         "semi_major": SEMI_MAJOR, "thickness": 3, "eccentricity": ECC, "phase": round(-math.pi / 2, 9), "inside": True,
+         "bounds": {"semi_major": [SEMI_MAJOR, SEMI_MAJOR], "thickness": [3, 3], "eccentricity": [ECC, ECC],
+                    "phase": [round(-math.pi / 2, 9)] * 2}})
+    fix("ellipse_%d" % (k + 1), "shaft_%d" % (k + 1))
+    if k == 0:
+        fix("bevel_out", "shaft_1")
+    else:
+        connections.append({"type": "TOUCH", "a": "ellipse_%d" % k, "b": "ellipse_%d" % (k + 1)})
+
+# The fingers: a crank on each later elliptic shaft's end, a coupler up to the joint pin, a rocker
+# rod from the joint to the knuckle pin (fixed in the frame), and a handle on the rocker's joint end.
+names = ["little", "ring", "middle", "index"]
+for k, x in enumerate(FINGERS_X):
+    shaft, y0 = "shaft_%d" % (k + 2), Y_FIRST + 2 * SEMI_MAJOR * (k + 1)
+    f = names[k]
+    theta = -0.6  # the crank's side-view angle (from +y towards +z) at rest
+    # Frame: axis +x -> u = (0, 0, 1), v = (0, -1, 0); pin at r (cos(phi) u + sin(phi) v).
+    phi = theta - math.pi / 2
+    crank = (y0 + CRANK_R * math.cos(theta), Z + CRANK_R * math.sin(theta))
+    knuckle = (Y_KNUCKLE, Z + 4.0)
+    ground = math.hypot(knuckle[0] - y0, knuckle[1] - Z)
+    coupler = ground - 1.0
+    joint = circle_intersection(crank, coupler, knuckle, ROCKER, upper=False)
+    lx = {"disk": x, "coupler": x + 5.0, "rocker": x + 8.5}
+    add({"id": "disk_" + f, "type": "driving_disk", "position": [x, y0, Z], "axis": [1, 0, 0], "radius": 6,
+         "thickness": 3, "crank_radius": CRANK_R, "phase": round(phi, 9), "inside": True,
+         "bounds": {"radius": [6, 6], "thickness": [3, 3], "crank_radius": [CRANK_R, CRANK_R], "phase": [round(phi, 9)] * 2}})
+    fix("disk_" + f, shaft, "end+")
+
+    def pin(cid, p, x_lo, x_hi):
+        length = round(x_hi - x_lo + PLATE + 1.0, 6)
+        add({"id": cid, "type": "pin", "position": r9([(x_lo + x_hi) / 2, p[0], p[1]]), "axis": [1, 0, 0],
+             "radius": PIN_R, "length": length, "inside": True,
+             "bounds": {"radius": [PIN_R, PIN_R], "length": [length, length]}})
+
+    pin("crank_pin_" + f, crank, x - 1.0, lx["coupler"])
+    fix("crank_pin_" + f, "disk_" + f, "crank")
+    pin("joint_" + f, joint, lx["coupler"], lx["rocker"])
+    pin("knuckle_" + f, knuckle, lx["rocker"], lx["rocker"])
+
+    def link(cid, kind, a, b, xl):
+        d = (b[0] - a[0], b[1] - a[1])
+        n = math.hypot(*d)
+        length = round(n, 9)
+        add({"id": cid, "type": kind, "position": r9([xl, (a[0] + b[0]) / 2, (a[1] + b[1]) / 2]),
+             "axis": r9([0, d[0] / n, d[1] / n]), "length": length, "width": PLATE, "inside": True,
+             "bounds": {"length": [length, length], "width": [PLATE, PLATE]}})
+
+    link("coupler_" + f, "bar", crank, joint, lx["coupler"])
+    fix("coupler_" + f, "crank_pin_" + f, "end-")
+    fix("coupler_" + f, "joint_" + f, "end+")
+    link("finger_" + f, "rod", joint, knuckle, lx["rocker"])
+    fix("finger_" + f, "joint_" + f, "end-")
+    fix("finger_" + f, "knuckle_" + f, "end+")
+    add({"id": "tip_" + f, "type": "handle", "position": r9([lx["rocker"], joint[0], joint[1]]), "axis": [1, 0, 0],
+         "radius": 2, "length": PLATE, "bounds": fixed(radius=2, length=PLATE)})
+    fix("tip_" + f, "finger_" + f, "end-")
+
+template = {
+    "name": "TAPPING",
+    "note": ("TAPPING of the paper's Fig. 11, our layout: the input shaft from the wrist turns, through a 1:1 bevel "
+             "pair, the first of five identical elliptic gears in a chain across the palm; the four later elliptic "
+             "shafts each end in a driving disk whose crank works a finger's crank-rocker four-bar (coupler bar, "
+             "finger rod pivoted at its knuckle pin). Each elliptic stage turns one turn per input turn, unevenly, "
+             "so the fingers tap one after another with a quick stroke. Generated by tools/make_tapping_template.py."),
+    "fabrication": {"shell_thickness": 1.2, "min_gap": 0.4, "min_teeth": 10, "gear_module": 1.0},
+    "components": components,
+    "connections": connections,
+    "functional": [{"type": "parallel", "a": p + "_" + f, "b": "crank_pin_" + f}
+                   for f in names for p in ("joint", "knuckle")],
+    "drivers": [{"component": "input_shaft", "role": "drive"}],
+}
+print(json.dumps(template, indent=1))
