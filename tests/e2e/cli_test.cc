@@ -287,4 +287,48 @@ TEST(CliWindup, RetargetsIntoThePenguinAndWalksAFullCrankTurn) {
   }
 }
 
+// TAPPING in the hand, lying palm down: the elliptic chain and the little finger nudged inside
+// the palm, then one input turn. Four fingers tap; the elliptic stages make the strokes uneven,
+// so at least one finger's tap takes under a tenth of the cycle.
+TEST(CliTapping, RetargetsIntoTheHandAndTapsUnevenly) {
+  std::string mesh = COGFORM_SHARED_MESHES "/hand.obj";
+  if (!std::filesystem::exists(mesh)) GTEST_SKIP() << "shared meshes are not here";
+  std::string out = Temp("tapping_hand");
+  std::string shape = " --shape " + mesh + " --shape-size 220 --shape-up z --shape-yaw 0 --offset 9.044,-40.838,0";
+  CliRun r = Cli("retarget --template " + Source("templates/tapping.json") + shape + " --edits " +
+                 Source("templates/edits/tapping_hand.json") + " --out " + out);
+  ASSERT_EQ(r.code, 0) << r.output;
+  EXPECT_NE(r.output.find("41 components"), std::string::npos) << r.output;
+  nlohmann::json d = ReadDesign(out);
+  EXPECT_LE(d["summary"]["max_hard_residual"].get<double>(), 1e-6);
+  EXPECT_TRUE(d["summary"]["containment_ok"].get<bool>());
+  EXPECT_GE(d["summary"]["drag_steps"]["count"].get<int>(), 10);
+
+  r = Cli("simulate --template " + Source("templates/tapping.json") + shape + " --design " + out + "/design.json --out " + out);
+  ASSERT_EQ(r.code, 0) << r.output;
+  std::ifstream in(out + "/simulation.json");
+  nlohmann::json sim = nlohmann::json::parse(in);
+  EXPECT_TRUE(sim["collision_free"].get<bool>());
+  EXPECT_GE(sim["worst_clearance"].get<double>(), sim["d_gap"].get<double>());
+  const auto& run = sim["runs"][0];
+  EXPECT_TRUE(run["lockups"].empty());
+  int tips = 0;
+  double quickest = 1;
+  for (const auto& t : run["trajectories"]) {
+    EXPECT_TRUE(t["closed"].get<bool>()) << t["component"];
+    if (t["component"].get<std::string>().rfind("tip_", 0) != 0) continue;
+    ++tips;
+    std::vector<double> z;
+    for (const auto& p : t["points"]) z.push_back(p[2].get<double>());
+    int n = static_cast<int>(z.size()) - 1;
+    int hi = static_cast<int>(std::max_element(z.begin(), z.end()) - z.begin());
+    int lo = static_cast<int>(std::min_element(z.begin(), z.end()) - z.begin());
+    EXPECT_GT(z[hi] - z[lo], 1.0) << t["component"];  // the finger swings
+    int down = ((lo - hi) % n + n) % n;
+    quickest = std::min(quickest, std::min(down, n - down) / static_cast<double>(n));
+  }
+  EXPECT_EQ(tips, 4);
+  EXPECT_LT(quickest, 0.1);
+}
+
 }  // namespace
