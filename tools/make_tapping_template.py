@@ -10,6 +10,8 @@ Usage: tools/make_tapping_template.py > templates/tapping.json
 import json
 import math
 
+from template_geometry import circle_intersections, fixed, rounded
+
 Z = 36.0              # height of the shafts (mm)
 SEMI_MAJOR = 6.0      # elliptic gears: a; foci 2a apart
 ECC = 0.4
@@ -25,12 +27,6 @@ PLATE = 2.5
 PIN_R = 1.2
 
 
-def r9(v):
-    return [round(float(c), 9) for c in v]
-
-
-def fixed(**kw):
-    return {k: [v, v] for k, v in kw.items()}
 
 
 components, connections = [], []
@@ -51,30 +47,19 @@ def fix(a, b, at=None):
 def axle(cid, x_lo, x_hi, y, z, axis=(1, 0, 0), inside=True):
     length = round(x_hi - x_lo, 6)
     centre = [(x_lo + x_hi) / 2, y, z] if axis[0] else [x_lo, (y[0] + y[1]) / 2, z]
-    add({"id": cid, "type": "axle", "position": r9(centre), "axis": list(axis), "radius": 1.5, "length": length,
+    add({"id": cid, "type": "axle", "position": rounded(centre), "axis": list(axis), "radius": 1.5, "length": length,
          "inside": inside, "bounds": fixed(radius=1.5, length=length)})
-
-
-def circle_intersection(p, rp, q, rq, upper):
-    dy, dz = q[0] - p[0], q[1] - p[1]
-    d = math.hypot(dy, dz)
-    a = (rp * rp - rq * rq + d * d) / (2 * d)
-    h = math.sqrt(rp * rp - a * a)
-    my, mz = p[0] + a * dy / d, p[1] + a * dz / d
-    c1 = (my + h * dz / d, mz - h * dy / d)
-    c2 = (my - h * dz / d, mz + h * dy / d)
-    return max(c1, c2, key=lambda c: c[1]) if upper else min(c1, c2, key=lambda c: c[1])
 
 
 # Input: a shaft from the wrist along +y, its bevel gear meeting the first elliptic axle's at the apex.
 apex = (X_APEX, Y_FIRST, Z)
-add({"id": "input_shaft", "type": "axle", "position": r9([X_APEX, Y_FIRST - BEVEL_R - 19, Z]), "axis": [0, 1, 0],
+add({"id": "input_shaft", "type": "axle", "position": rounded([X_APEX, Y_FIRST - BEVEL_R - 19, Z]), "axis": [0, 1, 0],
      "radius": 1.5, "length": 42, "inside": True, "bounds": fixed(radius=1.5, length=42)})
-add({"id": "bevel_in", "type": "bevel_gear", "position": r9([X_APEX, Y_FIRST - BEVEL_R, Z]), "axis": [0, 1, 0],
+add({"id": "bevel_in", "type": "bevel_gear", "position": rounded([X_APEX, Y_FIRST - BEVEL_R, Z]), "axis": [0, 1, 0],
      "pitch_radius": BEVEL_R, "thickness": 3, "teeth": 12, "module": 1, "inside": True,
      "bounds": fixed(pitch_radius=BEVEL_R, teeth=12, module=1)})
 fix("bevel_in", "input_shaft")
-add({"id": "bevel_out", "type": "bevel_gear", "position": r9([X_APEX - BEVEL_R, Y_FIRST, Z]), "axis": [1, 0, 0],
+add({"id": "bevel_out", "type": "bevel_gear", "position": rounded([X_APEX - BEVEL_R, Y_FIRST, Z]), "axis": [1, 0, 0],
      "pitch_radius": BEVEL_R, "thickness": 3, "teeth": 12, "module": 1, "inside": True,
      "bounds": fixed(pitch_radius=BEVEL_R, teeth=12, module=1)})
 connections.append({"type": "TOUCH", "a": "bevel_in", "b": "bevel_out"})
@@ -110,7 +95,7 @@ for k, x in enumerate(FINGERS_X):
     knuckle = (Y_KNUCKLE, Z + 4.0)
     ground = math.hypot(knuckle[0] - y0, knuckle[1] - Z)
     coupler = ground - 1.0
-    joint = circle_intersection(crank, coupler, knuckle, ROCKER, upper=False)
+    joint = min(circle_intersections(crank, coupler, knuckle, ROCKER), key=lambda c: c[1])
     lx = {"disk": x, "coupler": x + 5.0, "rocker": x + 8.5}
     add({"id": "disk_" + f, "type": "driving_disk", "position": [x, y0, Z], "axis": [1, 0, 0], "radius": 6,
          "thickness": 3, "crank_radius": CRANK_R, "phase": round(phi, 9), "inside": True,
@@ -119,7 +104,7 @@ for k, x in enumerate(FINGERS_X):
 
     def pin(cid, p, x_lo, x_hi):
         length = round(x_hi - x_lo + PLATE + 1.0, 6)
-        add({"id": cid, "type": "pin", "position": r9([(x_lo + x_hi) / 2, p[0], p[1]]), "axis": [1, 0, 0],
+        add({"id": cid, "type": "pin", "position": rounded([(x_lo + x_hi) / 2, p[0], p[1]]), "axis": [1, 0, 0],
              "radius": PIN_R, "length": length, "inside": True,
              "bounds": {"radius": [PIN_R, PIN_R], "length": [length, length]}})
 
@@ -132,8 +117,8 @@ for k, x in enumerate(FINGERS_X):
         d = (b[0] - a[0], b[1] - a[1])
         n = math.hypot(*d)
         length = round(n, 9)
-        add({"id": cid, "type": kind, "position": r9([xl, (a[0] + b[0]) / 2, (a[1] + b[1]) / 2]),
-             "axis": r9([0, d[0] / n, d[1] / n]), "length": length, "width": PLATE, "inside": True,
+        add({"id": cid, "type": kind, "position": rounded([xl, (a[0] + b[0]) / 2, (a[1] + b[1]) / 2]),
+             "axis": rounded([0, d[0] / n, d[1] / n]), "length": length, "width": PLATE, "inside": True,
              "bounds": {"length": [length, length], "width": [PLATE, PLATE]}})
 
     link("coupler_" + f, "bar", crank, joint, lx["coupler"])
@@ -142,7 +127,7 @@ for k, x in enumerate(FINGERS_X):
     link("finger_" + f, "rod", joint, knuckle, lx["rocker"])
     fix("finger_" + f, "joint_" + f, "end-")
     fix("finger_" + f, "knuckle_" + f, "end+")
-    add({"id": "tip_" + f, "type": "handle", "position": r9([lx["rocker"], joint[0], joint[1]]), "axis": [1, 0, 0],
+    add({"id": "tip_" + f, "type": "handle", "position": rounded([lx["rocker"], joint[0], joint[1]]), "axis": [1, 0, 0],
          "radius": 2, "length": PLATE, "bounds": fixed(radius=2, length=PLATE)})
     fix("tip_" + f, "finger_" + f, "end-")
 

@@ -8,6 +8,8 @@ numbers here and re-running keeps the JSON consistent. Usage: tools/make_windup_
 import json
 import math
 
+from template_geometry import circle_intersections, fixed, rounded
+
 CRANK_Z = 114.0      # crank axle height (mm): the penguin's belly
 CRANK_R = 6.0        # crank radius
 THIGH = 30.0         # crank pin to knee
@@ -22,12 +24,6 @@ PIN_R = 1.5
 PHASE_LEFT = 0.3     # the left crank's side-view angle (rad); the right one is half a turn on
 
 
-def r3(v):
-    return [round(float(c), 9) for c in v]
-
-
-def fixed(**kw):
-    return {k: [v, v] for k, v in kw.items()}
 
 
 def layer(k, sign):
@@ -36,18 +32,6 @@ def layer(k, sign):
     # Past the disk and the axle end (its end ball reaches 1.5 mm beyond it), with 2 mm to spare
     # for the links sliding along their pins as they move.
     return sign * (DISK_Y + 1.5 + 5.5 + (k - 1) * LAYER)
-
-
-def circle_intersection(p, rp, q, rq, front):
-    """The point at distance rp from p and rq from q with the larger (front) or smaller x."""
-    dx, dz = q[0] - p[0], q[1] - p[1]
-    d = math.hypot(dx, dz)
-    a = (rp * rp - rq * rq + d * d) / (2 * d)
-    h = math.sqrt(rp * rp - a * a)
-    mx, mz = p[0] + a * dx / d, p[1] + a * dz / d
-    c1 = (mx + h * dz / d, mz - h * dx / d)
-    c2 = (mx - h * dz / d, mz + h * dx / d)
-    return max(c1, c2) if front else min(c1, c2)
 
 
 components = [
@@ -62,8 +46,8 @@ def link(cid, kind, a, b, width=PLATE, length_range=None, inside=True):
     d = [b[i] - a[i] for i in range(3)]
     n = math.sqrt(sum(c * c for c in d))
     length = round(n, 6)
-    c = {"id": cid, "type": kind, "position": r3([(a[i] + b[i]) / 2 for i in range(3)]),
-         "axis": r3([x / n for x in d]), "length": length, "width": width, "inside": inside,
+    c = {"id": cid, "type": kind, "position": rounded([(a[i] + b[i]) / 2 for i in range(3)]),
+         "axis": rounded([x / n for x in d]), "length": length, "width": width, "inside": inside,
          "bounds": {"length": length_range or [length, length], "width": [width, width]}}
     components.append(c)
     return c
@@ -74,13 +58,13 @@ def pin(cid, x, z, y_lo, y_hi, from_disk=False):
     if from_disk:
         y_lo = math.copysign(DISK_Y, y_hi) - math.copysign(0.5 * PLATE + 0.5, y_hi)
     length = round(abs(y_hi - y_lo) + PLATE + 1.0, 6)
-    components.append({"id": cid, "type": "pin", "position": r3([x, (y_lo + y_hi) / 2, z]), "axis": [0, 1, 0],
+    components.append({"id": cid, "type": "pin", "position": rounded([x, (y_lo + y_hi) / 2, z]), "axis": [0, 1, 0],
                        "radius": PIN_R, "length": round(length, 6), "inside": True,
                        "bounds": {"radius": [PIN_R, PIN_R], "length": [length, length + 4]}})
 
 
 def handle(cid, link_id, end, where):
-    components.append({"id": cid, "type": "handle", "position": r3(where), "axis": [0, 1, 0],
+    components.append({"id": cid, "type": "handle", "position": rounded(where), "axis": [0, 1, 0],
                        "radius": 2.5, "length": PLATE, "bounds": fixed(radius=2.5, length=PLATE)})
     connections.append({"type": "FIX", "a": cid, "b": link_id, "at": end})
 
@@ -104,7 +88,7 @@ for side, sign, theta in (("l", 1, PHASE_LEFT), ("r", -1, PHASE_LEFT + math.pi))
     # The knee slides on the vertical line under the axle (x = 0).
     knee_z = crank[1] - math.sqrt(THIGH ** 2 - crank[0] ** 2)
     lowest_knee = min(lowest_knee, -CRANK_R - THIGH)
-    elbow = circle_intersection(crank, ARM_COUPLER, SHOULDER, ROCKER, front=True)
+    elbow = max(circle_intersections(crank, ARM_COUPLER, SHOULDER, ROCKER))
 
     def at(p, y):
         return (p[0], y, CRANK_Z + p[1])

@@ -208,31 +208,42 @@ TEST(CliSimulate, BadOptionsAreUsageErrors) {
 
 namespace {
 
+// One template end to end: retarget into a shape with an edit script (at least 10 drag steps,
+// every hard constraint met, containment ok by Embree, the component count printed), then one
+// cycle of forward simulation without a lock-up or a collision. Fills design and sim.
+void RetargetAndSimulate(const std::string& name, const std::string& shape, const std::string& edits, int components,
+                         nlohmann::json* design, nlohmann::json* sim) {
+  std::string out = Temp(name);
+  CliRun r = Cli("retarget --template " + Source("templates/" + name + ".json") + shape + " --edits " +
+                 Source("templates/edits/" + edits) + " --out " + out);
+  ASSERT_EQ(r.code, 0) << r.output;
+  EXPECT_NE(r.output.find(std::to_string(components) + " components"), std::string::npos) << r.output;
+  *design = ReadDesign(out);
+  EXPECT_LE((*design)["summary"]["max_hard_residual"].get<double>(), 1e-6);
+  EXPECT_TRUE((*design)["summary"]["containment_ok"].get<bool>());
+  EXPECT_GE((*design)["summary"]["drag_steps"]["count"].get<int>(), 10);
+
+  r = Cli("simulate --template " + Source("templates/" + name + ".json") + shape + " --design " + out +
+          "/design.json --out " + out);
+  ASSERT_EQ(r.code, 0) << r.output;
+  std::ifstream in(out + "/simulation.json");
+  *sim = nlohmann::json::parse(in);
+  EXPECT_TRUE((*sim)["collision_free"].get<bool>());
+  EXPECT_GE((*sim)["worst_clearance"].get<double>(), (*sim)["d_gap"].get<double>());
+  for (const auto& run : (*sim)["runs"]) EXPECT_TRUE(run["lockups"].empty()) << run["driver"];
+}
+
 // ROTORS end to end: retargeted into the sports car with the wheels dragged to the arches, then
 // pushed through a wheel revolution: collision-free, both propellers back where they started.
 TEST(CliRotors, RetargetsIntoTheSportsCarAndTurnsThePropellers) {
   std::string mesh = COGFORM_SHARED_MESHES "/car_sports.obj";
   if (!std::filesystem::exists(mesh)) GTEST_SKIP() << "shared meshes are not here";
-  std::string out = Temp("rotors_car_sports");
-  std::string shape = " --shape " + mesh + " --shape-size 200 --shape-up y";
-  CliRun r = Cli("retarget --template " + Source("templates/rotors.json") + shape + " --edits " +
-                 Source("templates/edits/rotors_car_sports.json") + " --out " + out);
-  ASSERT_EQ(r.code, 0) << r.output;
-  EXPECT_NE(r.output.find("26 components"), std::string::npos) << r.output;
-  nlohmann::json d = ReadDesign(out);
-  EXPECT_LE(d["summary"]["max_hard_residual"].get<double>(), 1e-6);
-  EXPECT_TRUE(d["summary"]["containment_ok"].get<bool>());
+  nlohmann::json d, sim;
+  RetargetAndSimulate("rotors", " --shape " + mesh + " --shape-size 200 --shape-up y", "rotors_car_sports.json", 26, &d, &sim);
+  if (HasFatalFailure()) return;
   EXPECT_EQ(d["summary"]["counts"]["containment_components"].get<int>(), 15);
-  EXPECT_GE(d["summary"]["drag_steps"]["count"].get<int>(), 10);
   for (const auto& c : d["components"])
     if (c["id"] == "wheel_rr") EXPECT_NEAR(c["position"][0].get<double>(), 64, 3);
-
-  r = Cli("simulate --template " + Source("templates/rotors.json") + shape + " --design " + out + "/design.json --out " + out);
-  ASSERT_EQ(r.code, 0) << r.output;
-  std::ifstream in(out + "/simulation.json");
-  nlohmann::json sim = nlohmann::json::parse(in);
-  EXPECT_TRUE(sim["collision_free"].get<bool>());
-  EXPECT_GE(sim["worst_clearance"].get<double>(), sim["d_gap"].get<double>());
   int tips = 0;
   for (const auto& t : sim["runs"][0]["trajectories"])
     if (t["point"] == "tip") {
@@ -244,35 +255,21 @@ TEST(CliRotors, RetargetsIntoTheSportsCarAndTurnsThePropellers) {
 
 // WIND-UP in the penguin, placed 20 mm forward over its feet: the four feet pulled down into the
 // feet, which are segmented off as the legs; then one crank turn. Each side's slider-crank
-// stamps its leg by twice the crank radius and its four-bar swings the arm; no joint opens,
-// nothing collides, every link end comes back to where it started, and each leg rides rigidly on
-// its two foot handles.
+// stamps its leg by twice the crank radius and its four-bar swings the arm; every link end comes
+// back to where it started, and each leg rides rigidly on its two foot handles.
 TEST(CliWindup, RetargetsIntoThePenguinAndWalksAFullCrankTurn) {
   std::string mesh = COGFORM_SHARED_MESHES "/penguin.obj";
   if (!std::filesystem::exists(mesh)) GTEST_SKIP() << "shared meshes are not here";
-  std::string out = Temp("windup_penguin");
-  std::string shape = " --shape " + mesh + " --shape-size 250 --shape-up y --offset 20,0,0 --segmentation " +
-                      Source("templates/segmentations/windup_penguin.json");
-  CliRun r = Cli("retarget --template " + Source("templates/windup.json") + shape + " --edits " +
-                 Source("templates/edits/windup_penguin.json") + " --out " + out);
-  ASSERT_EQ(r.code, 0) << r.output;
-  EXPECT_NE(r.output.find("44 components"), std::string::npos) << r.output;
-  nlohmann::json d = ReadDesign(out);
-  EXPECT_LE(d["summary"]["max_hard_residual"].get<double>(), 1e-6);
-  EXPECT_TRUE(d["summary"]["containment_ok"].get<bool>());
+  nlohmann::json d, sim;
+  RetargetAndSimulate("windup",
+                      " --shape " + mesh + " --shape-size 250 --shape-up y --offset 20,0,0 --segmentation " +
+                          Source("templates/segmentations/windup_penguin.json"),
+                      "windup_penguin.json", 44, &d, &sim);
+  if (HasFatalFailure()) return;
   EXPECT_TRUE(d["summary"]["part_containment"]["ok"].get<bool>()) << d["summary"]["part_containment"]["message"];
-  EXPECT_GE(d["summary"]["drag_steps"]["count"].get<int>(), 10);
   for (const auto& c : d["components"])
     if (c["id"] == "foot_front_r") EXPECT_NEAR(c["position"][2].get<double>(), 15, 1.0);
-
-  r = Cli("simulate --template " + Source("templates/windup.json") + shape + " --design " + out + "/design.json --out " + out);
-  ASSERT_EQ(r.code, 0) << r.output;
-  std::ifstream in(out + "/simulation.json");
-  nlohmann::json sim = nlohmann::json::parse(in);
-  EXPECT_TRUE(sim["collision_free"].get<bool>());
-  EXPECT_GE(sim["worst_clearance"].get<double>(), sim["d_gap"].get<double>());
   const auto& run = sim["runs"][0];
-  EXPECT_TRUE(run["lockups"].empty());
   for (const auto& t : run["trajectories"]) EXPECT_TRUE(t["closed"].get<bool>()) << t["component"];
   ASSERT_EQ(run["parts"].size(), 2u);
   for (const auto& part : run["parts"]) {
@@ -293,28 +290,13 @@ TEST(CliWindup, RetargetsIntoThePenguinAndWalksAFullCrankTurn) {
 TEST(CliTapping, RetargetsIntoTheHandAndTapsUnevenly) {
   std::string mesh = COGFORM_SHARED_MESHES "/hand.obj";
   if (!std::filesystem::exists(mesh)) GTEST_SKIP() << "shared meshes are not here";
-  std::string out = Temp("tapping_hand");
-  std::string shape = " --shape " + mesh + " --shape-size 220 --shape-up z --shape-yaw 0 --offset 9.044,-40.838,0";
-  CliRun r = Cli("retarget --template " + Source("templates/tapping.json") + shape + " --edits " +
-                 Source("templates/edits/tapping_hand.json") + " --out " + out);
-  ASSERT_EQ(r.code, 0) << r.output;
-  EXPECT_NE(r.output.find("41 components"), std::string::npos) << r.output;
-  nlohmann::json d = ReadDesign(out);
-  EXPECT_LE(d["summary"]["max_hard_residual"].get<double>(), 1e-6);
-  EXPECT_TRUE(d["summary"]["containment_ok"].get<bool>());
-  EXPECT_GE(d["summary"]["drag_steps"]["count"].get<int>(), 10);
-
-  r = Cli("simulate --template " + Source("templates/tapping.json") + shape + " --design " + out + "/design.json --out " + out);
-  ASSERT_EQ(r.code, 0) << r.output;
-  std::ifstream in(out + "/simulation.json");
-  nlohmann::json sim = nlohmann::json::parse(in);
-  EXPECT_TRUE(sim["collision_free"].get<bool>());
-  EXPECT_GE(sim["worst_clearance"].get<double>(), sim["d_gap"].get<double>());
-  const auto& run = sim["runs"][0];
-  EXPECT_TRUE(run["lockups"].empty());
+  nlohmann::json d, sim;
+  RetargetAndSimulate("tapping", " --shape " + mesh + " --shape-size 220 --shape-up z --shape-yaw 0 --offset 9.044,-40.838,0",
+                      "tapping_hand.json", 41, &d, &sim);
+  if (HasFatalFailure()) return;
   int tips = 0;
   double quickest = 1;
-  for (const auto& t : run["trajectories"]) {
+  for (const auto& t : sim["runs"][0]["trajectories"]) {
     EXPECT_TRUE(t["closed"].get<bool>()) << t["component"];
     if (t["component"].get<std::string>().rfind("tip_", 0) != 0) continue;
     ++tips;
