@@ -13,14 +13,16 @@ int ShapeSegmentation::PartOfComponent(int component) const {
   return -1;
 }
 
+bool ShapePart::Contains(const Eigen::Vector3d& p) const {
+  return !planes.empty() &&
+         std::all_of(planes.begin(), planes.end(), [&](const CutPlane& c) { return (p - c.point).dot(c.normal) >= 0; });
+}
+
 int ShapeSegmentation::PartAt(const ExactShape& shape, const Eigen::Vector3d& p) const {
   bool labelled = false;
   for (size_t k = 0; k < parts.size(); ++k) {
-    const auto& planes = parts[k].planes;
-    labelled = labelled || planes.empty();
-    if (!planes.empty() && std::all_of(planes.begin(), planes.end(),
-                                       [&](const CutPlane& c) { return (p - c.point).dot(c.normal) >= 0; }))
-      return static_cast<int>(k);
+    labelled = labelled || parts[k].planes.empty();
+    if (parts[k].Contains(p)) return static_cast<int>(k);
   }
   if (!labelled) return -1;
   int face = -1;
@@ -34,13 +36,8 @@ std::vector<int> LabelFacesByPlanes(const Mesh& mesh, const std::vector<ShapePar
   for (size_t f = 0; f < mesh.triangles.size(); ++f) {
     const auto& t = mesh.triangles[f];
     Eigen::Vector3d centre = (mesh.vertices[t[0]] + mesh.vertices[t[1]] + mesh.vertices[t[2]]) / 3;
-    for (size_t k = 0; k < parts.size() && label[f] < 0; ++k) {
-      const auto& planes = parts[k].planes;
-      if (planes.empty()) continue;
-      bool in = std::all_of(planes.begin(), planes.end(),
-                            [&](const CutPlane& c) { return (centre - c.point).dot(c.normal) >= 0; });
-      if (in) label[f] = static_cast<int>(k);
-    }
+    for (size_t k = 0; k < parts.size() && label[f] < 0; ++k)
+      if (parts[k].Contains(centre)) label[f] = static_cast<int>(k);
   }
   return label;
 }

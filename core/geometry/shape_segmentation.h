@@ -26,6 +26,8 @@ struct ShapePart {
   std::vector<int> components;  // other template components that belong inside this part
   std::vector<CutPlane> planes; // empty when the part comes from face labels
   int faces = 0;                // how many faces of the shape it has
+  // On the inner side of all of its planes (false for a part given by face labels).
+  bool Contains(const Eigen::Vector3d& p) const;
 };
 
 struct ShapeSegmentation {

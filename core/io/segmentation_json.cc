@@ -63,7 +63,8 @@ Result<ShapeSegmentation> LoadSegmentation(const std::string& path, const Mechan
     if (name->empty() || *name == "body") return r.Fail(at + ".name", "a moving part needs a name other than \"body\" (the rest of the shape)");
     if (!names.insert(*name).second) return r.Fail(at + ".name", "'" + *name + "' names two parts");
     part.name = *name;
-    for (const char* field : {"handles", "components"}) {
+    for (const std::string field : {"handles", "components"}) {
+      bool handles = field == "handles";
       const json& list = p.value(field, json::array());
       std::string lat = at + "." + field;
       if (!list.is_array()) return r.Fail(lat, "expected an array of component ids");
@@ -73,9 +74,9 @@ Result<ShapeSegmentation> LoadSegmentation(const std::string& path, const Mechan
         int c = t.IndexOf(*id);
         if (c < 0) return r.Fail(lat + "[" + std::to_string(i) + "]", "no component '" + *id + "' in " + t.source);
         bool handle = t.components[c].kind == ComponentKind::kHandle;
-        if (std::string(field) == "handles" && !handle) return r.Fail(lat + "[" + std::to_string(i) + "]", "'" + *id + "' is not a handle");
+        if (handles && !handle) return r.Fail(lat + "[" + std::to_string(i) + "]", "'" + *id + "' is not a handle");
         if (!taken.insert(c).second) return r.Fail(lat + "[" + std::to_string(i) + "]", "'" + *id + "' already belongs to another part");
-        (std::string(field) == "handles" ? part.handles : part.components).push_back(c);
+        (handles ? part.handles : part.components).push_back(c);
       }
     }
     if (part.handles.empty()) return r.Fail(at + ".handles", "a moving part must be held by at least one handle");

@@ -415,12 +415,13 @@ int LinkOfHandle(const MechanismTemplate& t, int handle) {
 }
 
 // Where a segmented part is at one pose: its carrying link's turn, and its handle's position.
+// carriers: per part, the link its first handle sits on (-1: none).
 void RecordPartPoses(const MechanismTemplate& t, const Design& design, const Design& posed, int sample,
-                     const ShapeSegmentation& seg, std::vector<PartMotion>* motions) {
+                     const ShapeSegmentation& seg, const std::vector<int>& carriers, std::vector<PartMotion>* motions) {
   for (size_t k = 0; k < seg.parts.size(); ++k) {
     const ShapePart& part = seg.parts[k];
     PartMotion& m = (*motions)[k];
-    int h = part.handles[0], link = LinkOfHandle(t, h);
+    int h = part.handles[0], link = carriers[k];
     Eigen::Quaterniond R = Eigen::Quaterniond::Identity();
     if (link >= 0) R = Eigen::Quaterniond::FromTwoVectors(design.axis(link), posed.axis(link));
     Eigen::Vector3d at = posed.position(h);
@@ -538,8 +539,10 @@ Result<SimulationResult> SimulateMechanism(const MechanismTemplate& t, const Des
     bool has_linkage = linkage && !linkage->empty();
     bool poses_change = driver.role == "steer" || has_linkage;
     if (has_linkage) run.linkage_parts = linkage->parts();
+    std::vector<int> carriers;
     if (options.segmentation)
       for (const ShapePart& part : options.segmentation->parts) {
+        carriers.push_back(LinkOfHandle(t, part.handles[0]));
         PartMotion m;
         m.part = part.name;
         m.carried_by = t.components[part.handles[0]].id;
@@ -575,7 +578,7 @@ Result<SimulationResult> SimulateMechanism(const MechanismTemplate& t, const Des
         run.linkage_states.push_back(std::move(states));
       }
       Design posed = PoseAt(t, design, run, input, has_linkage ? static_cast<int>(s) : -1);
-      if (options.segmentation) RecordPartPoses(t, design, posed, static_cast<int>(s), *options.segmentation, &run.parts);
+      if (options.segmentation) RecordPartPoses(t, design, posed, static_cast<int>(s), *options.segmentation, carriers, &run.parts);
       for (auto& traj : run.trajectories) {
         int i = t.IndexOf(traj.component);
         const ComponentState& st = posed.parts[i];

@@ -1,7 +1,5 @@
 #include "session/session.h"
 
-#include <algorithm>
-
 #include <cstdio>
 
 #include "constraints/expand_template.h"
@@ -110,22 +108,16 @@ Result<std::unique_ptr<Session>> Session::Open(MechanismTemplate t, const std::s
                        "' cannot be held: " + r.message);
   }
   // The template's own state must satisfy the hard constraints; repair it by projection if not.
-  double before = s->solver_->MaxHardResidual();
+  // Named before the projection: what the template itself gets wrong (after a failed
+  // projection everything is off).
+  std::vector<std::string> wrong;
+  double before = s->solver_->MaxHardResidual(&wrong);
   if (before > options.solver.hard_tolerance_mm) {
-    // Name what the template itself gets wrong: after a failed projection everything is off.
-    std::vector<TermValue> wrong;
-    for (const TermValue& v : s->solver_->Evaluate())
-      if (v.term->is_hard && v.max_abs_residual > options.solver.hard_tolerance_mm) wrong.push_back(v);
-    std::sort(wrong.begin(), wrong.end(), [](const TermValue& a, const TermValue& b) { return a.max_abs_residual > b.max_abs_residual; });
     StepReport r = s->solver_->Project();
     s->Record("repair initial state", r);
     if (!r.is_accepted) {
       std::string names;
-      for (size_t i = 0; i < wrong.size() && i < 5; ++i) {
-        char by[32];
-        std::snprintf(by, sizeof by, " (off by %.3g)", wrong[i].max_abs_residual);
-        names += (i ? "; " : "") + wrong[i].term->name + by;
-      }
+      for (size_t i = 0; i < wrong.size() && i < 5; ++i) names += (i ? "; " : "") + wrong[i];
       return MakeError(mech.source + ": the template's initial state violates hard constraints that a projection "
                        "cannot repair: " + names);
     }

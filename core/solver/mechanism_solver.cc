@@ -81,6 +81,17 @@ class StopWhenFeasible : public ceres::IterationCallback {
   std::function<bool()> is_valid_;
 };
 
+// "name (off by v)", worst first: how a report names the hard constraints a state breaks.
+void NameViolations(std::vector<std::pair<double, std::string>> bad, std::vector<std::string>* out) {
+  std::sort(bad.rbegin(), bad.rend());
+  out->clear();
+  for (auto& b : bad) {
+    char buf[64];
+    std::snprintf(buf, sizeof buf, " (off by %.3g)", b.first);
+    out->push_back(b.second + buf);
+  }
+}
+
 }  // namespace
 
 struct MechanismSolver::Problems {
@@ -497,15 +508,7 @@ double MechanismSolver::MaxHardResidual(const Design& d, std::vector<std::string
     worst = std::max(worst, off);
     if (off > options_.hard_tolerance_mm) bad.push_back({off, template_->components[f.component].id + ": fixed parameter"});
   }
-  if (violated) {
-    std::sort(bad.rbegin(), bad.rend());
-    violated->clear();
-    for (auto& b : bad) {
-      char buf[64];
-      std::snprintf(buf, sizeof buf, " (off by %.3g)", b.first);
-      violated->push_back(b.second + buf);
-    }
-  }
+  if (violated) NameViolations(std::move(bad), violated);
   return worst;
 }
 
@@ -837,10 +840,15 @@ void MechanismSolver::SetUserTarget(int component, const Eigen::Vector3d& target
   RebuildSoftTerms();
 }
 
-double MechanismSolver::MaxHardResidual() const {
+double MechanismSolver::MaxHardResidual(std::vector<std::string>* violated) const {
   double worst = 0;
-  for (const auto& v : Evaluate())
-    if (v.term->is_hard) worst = std::max(worst, v.max_abs_residual);
+  std::vector<std::pair<double, std::string>> bad;
+  for (const auto& v : Evaluate()) {
+    if (!v.term->is_hard) continue;
+    worst = std::max(worst, v.max_abs_residual);
+    if (v.max_abs_residual > options_.hard_tolerance_mm) bad.push_back({v.max_abs_residual, v.term->name});
+  }
+  if (violated) NameViolations(std::move(bad), violated);
   return worst;
 }
 

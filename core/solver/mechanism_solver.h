@@ -77,8 +77,9 @@ class MechanismSolver {
 
   // Every term with its current residual, including all collision pairs (not only near ones).
   std::vector<TermValue> Evaluate() const;
-  // The largest residual of a hard term at the valid state (what "solved" is judged by), mm.
-  double MaxHardResidual() const;
+  // The largest residual of a hard term at the valid state (what "solved" is judged by), mm;
+  // violated, when given, gets the terms beyond the tolerance as "name (off by v)", worst first.
+  double MaxHardResidual(std::vector<std::string>* violated = nullptr) const;
   const std::vector<ConstraintTerm>& hard_terms() const { return hard_; }
   int active_collision_pairs() const;  // in samples with residuals
   // E of Eq. 6 at the current valid state, and its containment part without lambda.
