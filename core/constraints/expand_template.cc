@@ -19,6 +19,7 @@
 #include "constraints/rod_through_board.h"
 #include "constraints/gear_module.h"
 #include "constraints/linear_speed.h"
+#include "constraints/equal_scalar.h"
 #include "constraints/midplane_symmetry.h"
 #include "constraints/parallel_axes.h"
 #include "constraints/perpendicular_axes.h"
@@ -276,6 +277,12 @@ Result<std::vector<ConstraintTerm>> ExpandHardConstraints(const MechanismTemplat
                            f.parts, MidplaneSymmetry::Create(), {X(f.parts[0]), X(f.parts[1]), X(f.parts[2])},
                            f.json_path));
         break;
+      case FunctionalType::kEqualScalar: {
+        std::string scalar = KindInfo(t.components[f.parts[0]].kind).scalars[f.slot];
+        out.push_back(Term(ids[0] + " " + scalar + " equal to " + ids[1] + "'s", "equal_scalar", func, f.parts,
+                           EqualScalar::Create(f.slot), {S(f.parts[0]), S(f.parts[1])}, f.json_path));
+        break;
+      }
       case FunctionalType::kEqualLinearSpeed: {
         std::vector<std::vector<std::pair<int, int>>> trains;
         for (int w : f.parts) {

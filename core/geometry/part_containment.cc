@@ -11,7 +11,9 @@ PartContainmentCheck CheckPartContainment(const MechanismTemplate& t, const Targ
     const auto& c = t.components[i];
     int part = seg.PartOfComponent(static_cast<int>(i));
     if (part < 0 && !c.is_inside) continue;
-    PartContainment pc{c.id, seg.PartName(part)};
+    PartContainment pc;
+    pc.component = c.id;
+    pc.part = seg.PartName(part);
     double r, h;
     ProxyDimensions(c.kind, d.parts[i].s, &r, &h);
     for (const auto& sc : MakeSamples(c.kind, 2 * h, r, 3)) {

@@ -180,6 +180,20 @@ Result<MechanismTemplate> ParseTemplate(const std::string& text, const std::stri
     } else if (type == "midplane") {
       f.type = FunctionalType::kMidplane;
       s = refs({"part", "a", "b"});
+    } else if (type == "equal") {
+      f.type = FunctionalType::kEqualScalar;
+      s = refs({"a", "b"});
+      if (!s) return s.error();
+      std::string scalar;
+      COGFORM_TRY_ASSIGN(scalar, r.String(fj.value("scalar", json()), path + ".scalar"));
+      for (int k = 0; k < 2; ++k) {
+        const ComponentSpec& c = t.components[f.parts[k]];
+        int slot = ScalarSlot(c.kind, scalar);
+        if (slot < 0) return r.Fail(path + ".scalar", "'" + c.id + "' (" + KindInfo(c.kind).name + ") has no scalar '" + scalar + "'");
+        if (k == 1 && slot != f.slot)
+          return r.Fail(path + ".scalar", "'" + scalar + "' means different things for '" + t.components[f.parts[0]].id + "' and '" + c.id + "'");
+        f.slot = slot;
+      }
     } else if (type == "equal_linear_speed") {
       f.type = FunctionalType::kEqualLinearSpeed;
       const json& wheels = fj.value("wheels", json());
@@ -199,7 +213,7 @@ Result<MechanismTemplate> ParseTemplate(const std::string& text, const std::stri
         return r.Fail(path, "one wheel needs a target 'speed' (mm per motor radian)");
     } else {
       return r.Fail(path + ".type", "unknown functional constraint '" + type +
-                                        "' (parallel, perpendicular, coaxial, midplane, equal_linear_speed)");
+                                        "' (parallel, perpendicular, coaxial, midplane, equal, equal_linear_speed)");
     }
     if (!s) return s.error();
     t.functionals.push_back(f);

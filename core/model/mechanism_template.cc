@@ -18,6 +18,7 @@ const char* FunctionalTypeName(FunctionalType type) {
     case FunctionalType::kCoaxial: return "coaxial";
     case FunctionalType::kEqualLinearSpeed: return "equal_linear_speed";
     case FunctionalType::kMidplane: return "midplane";
+    case FunctionalType::kEqualScalar: return "equal";
   }
   return "?";
 }

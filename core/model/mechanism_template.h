@@ -38,13 +38,14 @@ struct Connection {
   std::string json_path;
 };
 
-enum class FunctionalType { kParallel, kPerpendicular, kCoaxial, kEqualLinearSpeed, kMidplane };
+enum class FunctionalType { kParallel, kPerpendicular, kCoaxial, kEqualLinearSpeed, kMidplane, kEqualScalar };
 const char* FunctionalTypeName(FunctionalType type);
 
 struct FunctionalSpec {
   FunctionalType type;
   std::vector<int> parts;  // parallel/perpendicular/coaxial: 2; midplane: part, a, b;
-                           // equal_linear_speed: the wheels
+                           // equal_linear_speed: the wheels; equal: a, b
+  int slot = -1;           // equal: the scalar slot both parts share
   int driver = -1;         // equal_linear_speed: the motor the trains start from
   double speed = 0;        // equal_linear_speed: target mm per motor radian, 0 = only equal
   std::string json_path;

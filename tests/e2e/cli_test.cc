@@ -234,7 +234,8 @@ void RetargetAndSimulate(const std::string& name, const std::string& shape, cons
 }
 
 // ROTORS end to end: retargeted into the sports car with the wheels dragged to the arches, then
-// pushed through a wheel revolution: collision-free, both propellers back where they started.
+// pushed through a wheel revolution: collision-free, both propellers back where they started, and
+// every rim too (the free front wheels are kept as large as the driven rear ones).
 TEST(CliRotors, RetargetsIntoTheSportsCarAndTurnsThePropellers) {
   std::string mesh = COGFORM_SHARED_MESHES "/car_sports.obj";
   if (!std::filesystem::exists(mesh)) GTEST_SKIP() << "shared meshes are not here";
@@ -244,13 +245,15 @@ TEST(CliRotors, RetargetsIntoTheSportsCarAndTurnsThePropellers) {
   EXPECT_EQ(d["summary"]["counts"]["containment_components"].get<int>(), 15);
   for (const auto& c : d["components"])
     if (c["id"] == "wheel_rr") EXPECT_NEAR(c["position"][0].get<double>(), 64, 3);
-  int tips = 0;
-  for (const auto& t : sim["runs"][0]["trajectories"])
-    if (t["point"] == "tip") {
-      ++tips;
-      EXPECT_TRUE(t["closed"].get<bool>()) << t["component"];
-    }
+  EXPECT_EQ(d["summary"]["counts"]["functional_specs"].get<int>(), 7);
+  int tips = 0, rims = 0;
+  for (const auto& t : sim["runs"][0]["trajectories"]) {
+    tips += t["point"] == "tip";
+    rims += t["point"] == "rim";
+    EXPECT_TRUE(t["closed"].get<bool>()) << t["component"] << " " << t["point"];
+  }
   EXPECT_EQ(tips, 2);
+  EXPECT_EQ(rims, 15);  // 4 wheels, 11 gears
 }
 
 // WIND-UP in the penguin, placed 20 mm forward over its feet: the four feet pulled down into the

@@ -124,3 +124,27 @@ TEST(TemplateJson, DriverRangeIsReadAndABadOneNamesItsPath) {
 
 }  // namespace
 }  // namespace cogform
+
+namespace cogform {
+namespace {
+
+TEST(TemplateJson, EqualScalarSpecIsReadAndABadScalarNamesItsPath) {
+  std::string spec = "{\"type\": \"parallel\", \"a\": \"axle_rear\", \"b\": \"axle_fl\"},";
+  auto t = ParseTemplate(
+      Edit(DrivetrainText(), spec, spec + " {\"type\": \"equal\", \"a\": \"wheel_fl\", \"b\": \"wheel_rl\", \"scalar\": \"radius\"},"),
+      "t.json");
+  ASSERT_TRUE(t.ok()) << t.error().message;
+  const FunctionalSpec& f = t->functionals[1];
+  EXPECT_EQ(f.type, FunctionalType::kEqualScalar);
+  EXPECT_EQ(f.slot, slot::kRadius);
+  EXPECT_EQ(t->components[f.parts[0]].id, "wheel_fl");
+  std::string e = ErrorOf(
+      Edit(DrivetrainText(), spec, spec + " {\"type\": \"equal\", \"a\": \"wheel_fl\", \"b\": \"wheel_rl\", \"scalar\": \"teeth\"},"));
+  EXPECT_NE(e.find("functional[1].scalar: 'wheel_fl' (wheel) has no scalar 'teeth'"), std::string::npos) << e;
+  std::string m = ErrorOf(
+      Edit(DrivetrainText(), spec, spec + " {\"type\": \"equal\", \"a\": \"wheel_fl\", \"b\": \"axle_rear\", \"scalar\": \"thickness\"},"));
+  EXPECT_NE(m.find("functional[1].scalar: 'axle_rear' (axle) has no scalar 'thickness'"), std::string::npos) << m;
+}
+
+}  // namespace
+}  // namespace cogform
