@@ -355,7 +355,7 @@ ConstraintTerm MakeCollisionTerm(const MechanismTemplate& t, const Design& desig
     ProxyDimensions(t.components[i].kind, s, &r, &h);
     return MakeSamples(t.components[i].kind, 2 * h, r);
   };
-  CollisionPair pair{t.components[a].kind, t.components[b].kind, samples(a), samples(b), t.fabrication.min_gap};
+  CollisionPair pair{t.components[a].kind, t.components[b].kind, samples(a), samples(b), t.fabrication.min_gap, {}};
   return HingeTerm("COLLISION " + t.components[a].id + " / " + t.components[b].id, "collision_pair",
                    ConstraintCategory::kCollision, {a, b},
                    [&](double sl) {

@@ -464,7 +464,7 @@ Result<SimulationResult> SimulateMechanism(const MechanismTemplate& t, const Des
     pairs.push_back({a, b,
                      CollisionPair{t.components[a].kind, t.components[b].kind,
                                    MakeSamples(t.components[a].kind, 2 * ha, ra, 2),
-                                   MakeSamples(t.components[b].kind, 2 * hb, rb, 2), 0.0}});
+                                   MakeSamples(t.components[b].kind, 2 * hb, rb, 2), 0.0, {}}});
   }
 
   for (size_t k = 0; k < t.drivers.size(); ++k) {

@@ -7,6 +7,7 @@
 #include <algorithm>
 #include <cstdio>
 #include <cstdlib>
+#include <cstring>
 #include <chrono>
 #include <limits>
 #include <functional>
@@ -56,6 +57,16 @@ double TermSquaredNorm(const ConstraintTerm& t, const Design& d) {
   double s = 0;
   for (double v : r) s += v * v;
   return s;
+}
+
+bool SameStates(const std::vector<ComponentState>& a, const std::vector<ComponentState>& b) {
+  return a.size() == b.size() && std::memcmp(a.data(), b.data(), a.size() * sizeof(ComponentState)) == 0;
+}
+
+bool SameFixed(const std::vector<FixedScalar>& a, const std::vector<FixedScalar>& b) {
+  return a.size() == b.size() && std::equal(a.begin(), a.end(), b.begin(), [](const FixedScalar& x, const FixedScalar& y) {
+           return x.component == y.component && x.slot == y.slot && x.value == y.value;
+         });
 }
 
 bool IsScalarFree(const ComponentSpec& c, int k) {
@@ -141,6 +152,7 @@ Result<std::unique_ptr<MechanismSolver>> MechanismSolver::Create(const Mechanism
     s->pair_index_[a * n + b] = s->pair_index_[b * n + a] = static_cast<int>(k);
   }
   s->collision_samples_.assign(s->collisions_.size(), {});
+  s->collision_held_.assign(s->collisions_.size(), {});
   double clearance = t.fabrication.shell_thickness + t.fabrication.min_gap + options.containment_safety_mm;
   if (grid)
     for (size_t i = 0; i < t.components.size(); ++i)
@@ -223,6 +235,8 @@ void MechanismSolver::RebuildSoftTerms() {
 // every row costs in the normal equations); the check always uses all samples, so a sample left
 // out that comes into contact makes the check fail and the next round takes it in.
 void MechanismSolver::UpdateCollisionSet() {
+  if (SameStates(near_set_parts_, work_.parts)) return;  // the set depends on the state alone
+  near_set_parts_ = work_.parts;
   Problems& P = *problems_;
   const auto& comps = template_->components;
   const double margin = options_.broad_phase_margin_mm;
@@ -264,17 +278,25 @@ void MechanismSolver::UpdateCollisionSet() {
     }
   }
   std::vector<int> wanted;
+  std::vector<char> held;
   for (size_t k = 0; k < collisions_.size(); ++k) {
     ConstraintTerm& term = collisions_[k];
     wanted.clear();
+    held.clear();
     if (collision_near_[k]) {
+      const bool is_dragged_pair = pinned_ >= 0 && (term.components[0] == pinned_ || term.components[1] == pinned_);
       const auto& check = static_cast<const SampleHingeCost<CollisionPair>&>(*term.check).functor();
       const double* blocks[6];
       for (int i = 0; i < 6; ++i) blocks[i] = BlockPointer(work_, term.blocks[i]);
-      for (int i = 0; i < check.num_residuals(); ++i)
-        if (check.Slack(i, blocks) < margin) wanted.push_back(i);
+      for (int i = 0; i < check.num_residuals(); ++i) {
+        double slack = check.Slack(i, blocks);
+        if (slack >= margin) continue;
+        wanted.push_back(i);
+        // The dragged part pushed into it: held for this projection (CollisionPair::holds).
+        held.push_back(slack < 0 && is_dragged_pair);
+      }
     }
-    if (wanted == collision_samples_[k]) continue;
+    if (wanted == collision_samples_[k] && held == collision_held_[k]) continue;
     auto it = P.collision_ids.find(&term);
     if (it != P.collision_ids.end()) {
       P.hard.RemoveResidualBlock(it->second.first);
@@ -282,9 +304,10 @@ void MechanismSolver::UpdateCollisionSet() {
       P.collision_ids.erase(it);
     }
     collision_samples_[k] = wanted;
+    collision_held_[k] = held;
     if (wanted.empty()) continue;
     const auto& check = static_cast<const SampleHingeCost<CollisionPair>&>(*term.check).functor();
-    CollisionPair subset = check.Subset(wanted);
+    CollisionPair subset = check.Subset(wanted, held);
     subset.gap += kSolverSlack;
     term.cost.reset(CollisionPair::Create(std::move(subset)));
     std::vector<double*> blocks;
@@ -454,14 +477,17 @@ int MechanismSolver::ProjectWithBfgs() {
 
 int MechanismSolver::ProjectWork() {
   int iterations = 0;
-  // Near pairs may change as parts move: re-solve while the broad phase finds new ones.
+  // Near pairs may change as parts move: re-solve while the state breaks a hard term, with the
+  // pairs the broad phase finds near it. The check covers every sample of every near pair, so a
+  // pair that came near without colliding needs no further round.
   for (int round = 0; round < 3; ++round) {
     UpdateCollisionSet();
-    int before = active_collision_pairs();
     iterations += options_.method == ProjectionMethod::kFast ? ProjectWithCeres() : ProjectWithBfgs();
     UpdateCollisionSet();
     last_projection_worst_ = MaxHardResidual(work_, nullptr);
-    if (active_collision_pairs() <= before && last_projection_worst_ <= options_.hard_tolerance_mm) break;
+    last_projection_parts_ = work_.parts;
+    last_projection_fixed_ = problems_->fixed;
+    if (last_projection_worst_ <= options_.hard_tolerance_mm) break;
   }
   return iterations;
 }
@@ -579,7 +605,8 @@ StepReport MechanismSolver::Finish(StepReport r, double start) {
   work_.user = valid_.user;
   work_.parts = valid_.parts;
   UpdateCollisionSet();
-  r.max_hard_residual = MaxHardResidual(work_, nullptr);
+  bool is_last_projected = SameStates(last_projection_parts_, work_.parts) && SameFixed(last_projection_fixed_, problems_->fixed);
+  r.max_hard_residual = is_last_projected ? last_projection_worst_ : MaxHardResidual(work_, nullptr);
   r.containment_energy = ContainmentEnergy(valid_);
   r.energy = UserEnergy(valid_, -1) + options_.containment_weight * r.containment_energy;
   r.milliseconds = (NowSeconds() - start) * 1e3;

@@ -119,7 +119,13 @@ class MechanismSolver {
   std::vector<int> pair_index_;                    // a * n + b -> collision term, -1 if connected
   std::vector<char> collision_near_;               // bounding spheres within reach
   std::vector<std::vector<int>> collision_samples_;  // samples with residuals, per pair
+  std::vector<std::vector<char>> collision_held_;    // which of them are held at contact
   int pinned_ = -1;
+  // The states the near set and the worst residual were last found for: both depend on the state
+  // alone (and on the fixed scalars), so a step that ends where its last projection did reuses them.
+  std::vector<ComponentState> near_set_parts_;
+  std::vector<ComponentState> last_projection_parts_;
+  std::vector<FixedScalar> last_projection_fixed_;
   double last_projection_worst_ = 0;  // max hard residual at work_ after the last ProjectWork
   std::unique_ptr<Problems> problems_;
 };

@@ -22,7 +22,11 @@ struct SolverOptions {
   double min_step_mm = 0.125;          // halving stops below this
   int max_iterations = 200;            // per Ceres solve
   double broad_phase_margin_mm = 3;    // pairs closer than this (bounding spheres) get residuals
-  double proximal_weight = 1e-3;             // pull towards the projection's start (0: none)
+  // Pull towards the projection's start (0: none). It only has to pin the directions no hard term
+  // sees, and its bias on the hard residuals grows with its square: at 1e-3 it left about 2e-5 mm,
+  // above the tolerance, so every projection took a second solve. 3e-5 was faster still on
+  // TAPPING but led the WIND-UP and bevel-pair scripts to other, worse, designs.
+  double proximal_weight = 1e-4;
   double hard_weight = 1e3;            // weight of hard terms in the full (release) solve
   int max_full_iterations = 60;        // of the penalty solve on release
   int max_descent_steps = 40;          // projected gradient steps on release

@@ -13,7 +13,7 @@ using testing::Residuals;
 // Two 4 mm thick gears (addendum radius 11) on parallel axes along Y.
 CollisionPair Gears(double gap) {
   auto samples = MakeSamples(ComponentKind::kSpurGear, 4, 11);
-  return CollisionPair{ComponentKind::kSpurGear, ComponentKind::kSpurGear, samples, samples, gap};
+  return CollisionPair{ComponentKind::kSpurGear, ComponentKind::kSpurGear, samples, samples, gap, {}};
 }
 
 TEST(CollisionPair, ZeroWhenApartByMoreThanTheGap) {
@@ -43,12 +43,66 @@ TEST(CollisionPair, GradientMatchesFiniteDifferencesWhileOverlapping) {
 
 TEST(CollisionPair, AxleBallChainAgainstTheGround) {
   auto chain = MakeSamples(ComponentKind::kAxle, 80, 1.5);
-  CollisionPair pair{ComponentKind::kAxle, ComponentKind::kGroundPlane, chain, {}, 0.4};
+  CollisionPair pair{ComponentKind::kAxle, ComponentKind::kGroundPlane, chain, {}, 0.4, {}};
   std::unique_ptr<ceres::CostFunction> f(CollisionPair::Create(pair));
   double xa[3] = {0, 0, 1.0}, da[3] = {0, 1, 0}, sa[4] = {1.5, 80, 0, 0};
   double xg[3] = {0, 0, 0}, dg[3] = {0, 0, 1}, sg[4] = {0, 0, 0, 0};
   // Every ball of radius 1.5 at height 1 dips 0.5 mm below the ground, plus the gap.
   EXPECT_NEAR(MaxAbs(Residuals(f.get(), {xa, da, sa, xg, dg, sg})), 0.9, 1e-12);
+}
+
+}  // namespace
+}  // namespace cogform
+
+namespace cogform {
+namespace {
+using testing::GradientsAgree;
+using testing::Residuals;
+
+// The axle ball chain above the ground, every sample held: its slack is the height of the balls'
+// bottoms over the ground minus the gap, so each case sets the slack exactly.
+struct HeldChain {
+  CollisionPair pair;
+  HeldChain() : pair{ComponentKind::kAxle, ComponentKind::kGroundPlane, MakeSamples(ComponentKind::kAxle, 80, 1.5), {}, 0.4, {}} {
+    std::vector<int> all;
+    for (int i = 0; i < pair.num_residuals(); ++i) all.push_back(i);
+    pair = pair.Subset(all, std::vector<char>(all.size(), 1));
+  }
+  double Residual(double slack) {
+    std::unique_ptr<ceres::CostFunction> f(CollisionPair::Create(pair));
+    double xa[3] = {0, 0, 1.5 + 0.4 + slack}, da[3] = {0, 1, 0}, sa[4] = {1.5, 80, 0, 0};
+    double xg[3] = {0, 0, 0}, dg[3] = {0, 0, 1}, sg[4] = {0, 0, 0, 0};
+    return Residuals(f.get(), {xa, da, sa, xg, dg, sg})[0];
+  }
+};
+
+TEST(CollisionPairHold, FollowsTheHingeInsideAndKeepsAGradientJustClear) {
+  HeldChain chain;
+  const double w = CollisionPair::kHoldWidth;
+  EXPECT_NEAR(chain.Residual(-0.3), -0.3, 1e-12);               // deep: the plain hinge
+  EXPECT_NEAR(chain.Residual(0), -w / 4, 1e-12);                // at contact: -(w)^2 / 4w
+  EXPECT_NEAR(chain.Residual(0.5 * w), -w / 16, 1e-12);         // clear, inside the width
+  EXPECT_EQ(chain.Residual(w + 1e-3), 0);                        // clear by more than the width
+  CollisionPair plain = chain.pair;
+  plain.holds.clear();
+  std::unique_ptr<ceres::CostFunction> f(CollisionPair::Create(plain));
+  double xa[3] = {0, 0, 1.9 + 0.5 * w}, da[3] = {0, 1, 0}, sa[4] = {1.5, 80, 0, 0};
+  double xg[3] = {0, 0, 0}, dg[3] = {0, 0, 1}, sg[4] = {0, 0, 0, 0};
+  EXPECT_EQ(Residuals(f.get(), {xa, da, sa, xg, dg, sg})[0], 0);  // unheld: nothing there
+}
+
+TEST(CollisionPairHold, SubsetHoldsOnlyTheFlaggedSamplesAndTheGradientAgrees) {
+  CollisionPair pair{ComponentKind::kAxle, ComponentKind::kGroundPlane, MakeSamples(ComponentKind::kAxle, 80, 1.5), {}, 0.4, {}};
+  CollisionPair sub = pair.Subset({0, 1}, {1, 0});
+  ASSERT_EQ(sub.num_residuals(), 2);
+  std::unique_ptr<ceres::CostFunction> f(CollisionPair::Create(sub));
+  double xa[3] = {0.2, 0.1, 1.9 + 0.02}, da[3] = {0.02, 0.9998, 0}, sa[4] = {1.5, 80, 0, 0};  // level: both 0.02 clear
+  double xg[3] = {0, 0, 0}, dg[3] = {0, 0, 1}, sg[4] = {0, 0, 0, 0};
+  auto r = Residuals(f.get(), {xa, da, sa, xg, dg, sg});
+  EXPECT_LT(r[0], 0);   // held, clear by less than the width
+  EXPECT_EQ(r[1], 0);   // the same clearance, not held
+  EXPECT_TRUE(GradientsAgree(f.get(), {xa, da, sa, xg, dg, sg}, 1e-5));
+  EXPECT_TRUE(pair.Subset({0, 1}, {0, 0}).holds.empty());  // nothing held: the plain pair
 }
 
 }  // namespace
