@@ -127,8 +127,9 @@ for k, x in enumerate(FINGERS_X):
     link("finger_" + f, "rod", joint, knuckle, lx["rocker"])
     fix("finger_" + f, "joint_" + f, "end-")
     fix("finger_" + f, "knuckle_" + f, "end+")
+    # The tips sit in the finger roots of the hand, which is not segmented: they must stay inside it.
     add({"id": "tip_" + f, "type": "handle", "position": rounded([lx["rocker"], joint[0], joint[1]]), "axis": [1, 0, 0],
-         "radius": 2, "length": PLATE, "bounds": fixed(radius=2, length=PLATE)})
+         "radius": 2, "length": PLATE, "inside": True, "bounds": fixed(radius=2, length=PLATE)})
     fix("tip_" + f, "finger_" + f, "end-")
 
 template = {

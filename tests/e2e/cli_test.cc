@@ -297,6 +297,7 @@ TEST(CliTapping, RetargetsIntoTheHandAndTapsUnevenly) {
   RetargetAndSimulate("tapping", " --shape " + mesh + " --shape-size 220 --shape-up z --shape-yaw 0 --offset 9.044,-40.838,0",
                       "tapping_hand.json", 41, &d, &sim);
   if (HasFatalFailure()) return;
+  EXPECT_EQ(d["summary"]["counts"]["containment_components"].get<int>(), 41);  // the tips too
   int tips = 0;
   double quickest = 1;
   for (const auto& t : sim["runs"][0]["trajectories"]) {
