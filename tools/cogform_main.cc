@@ -130,6 +130,16 @@ int Retarget(int argc, char** argv) {
   if (!session) return Fail(kBadInput, session.error().message);
   Session& s = **session;
   PrintWarnings(s);
+  // The segmentation is known before the edits, so that the solver keeps each part's components
+  // inside it while they move.
+  std::optional<ShapeSegmentation> seg;
+  if (a.values.count("segmentation")) {
+    auto loaded = LoadSegmentation(a.values.at("segmentation"), s.mechanism(), s.shape());
+    if (!loaded) return Fail(kBadInput, loaded.error().message);
+    seg = std::move(*loaded);
+    auto set = s.SetSegmentation(*seg);
+    if (!set) return Fail(kBadInput, set.error().message);
+  }
   if (a.values.count("edits")) {
     auto applied = s.ApplyAll(edits);
     if (!applied) return Fail(kBadInput, applied.error().message);
@@ -141,9 +151,7 @@ int Retarget(int argc, char** argv) {
   if (ec) return Fail(kBadInput, a.values.at("out") + ": cannot create the folder (" + ec.message() + ")");
   nlohmann::json j = DesignToJson(s);
   std::optional<PartContainmentCheck> parts;
-  if (a.values.count("segmentation")) {
-    auto seg = LoadSegmentation(a.values.at("segmentation"), s.mechanism(), s.shape());
-    if (!seg) return Fail(kBadInput, seg.error().message);
+  if (seg) {
     parts = CheckPartContainment(s.mechanism(), s.shape(), *seg, s.design());
     nlohmann::json list = nlohmann::json::array();
     for (const auto& c : parts->components)

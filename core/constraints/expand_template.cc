@@ -21,6 +21,7 @@
 #include "constraints/linear_speed.h"
 #include "constraints/equal_scalar.h"
 #include "constraints/midplane_symmetry.h"
+#include "constraints/part_side.h"
 #include "constraints/parallel_axes.h"
 #include "constraints/perpendicular_axes.h"
 #include "constraints/point_on_axis.h"
@@ -364,6 +365,44 @@ ConstraintTerm MakeCollisionTerm(const MechanismTemplate& t, const Design& desig
                      return CollisionPair::Create(std::move(p));
                    },
                    {X(a), D(a), S(a), X(b), D(b), S(b)});
+}
+
+std::vector<ConstraintTerm> MakePartSideTerms(const MechanismTemplate& t, const Design& design,
+                                              const ShapeSegmentation& segmentation, double margin, double weight) {
+  std::vector<ConstraintTerm> out;
+  auto term = [&](int i, const CutPlane& plane, double sign, std::string name) {
+    double r, h;
+    ProxyDimensions(t.components[i].kind, design.parts[i].s, &r, &h);
+    PartSide side{t.components[i].kind, MakeSamples(t.components[i].kind, 2 * h, r), {}, {}, margin, std::sqrt(weight)};
+    for (int k = 0; k < 3; ++k) side.point[k] = plane.point[k], side.normal[k] = sign * plane.normal[k];
+    ConstraintTerm ct = Term(std::move(name), "part_side", ConstraintCategory::kContainment, {i},
+                             PartSide::Create(std::move(side)), {X(i), D(i), S(i)}, t.components[i].json_path);
+    ct.is_hard = false;
+    out.push_back(std::move(ct));
+  };
+  for (size_t c = 0; c < t.components.size(); ++c) {
+    int i = static_cast<int>(c);
+    if (t.components[i].kind == ComponentKind::kGroundPlane) continue;
+    int own = segmentation.PartOfComponent(i);
+    if (own >= 0) {
+      const ShapePart& part = segmentation.parts[own];
+      for (size_t k = 0; k < part.planes.size(); ++k)
+        term(i, part.planes[k], 1, t.components[i].id + " inside part " + part.name + " (cut " + std::to_string(k + 1) + ")");
+      continue;
+    }
+    if (!t.components[i].is_inside) continue;
+    for (const ShapePart& part : segmentation.parts) {
+      if (part.planes.empty()) continue;
+      const CutPlane* farthest = nullptr;
+      double out_by = -1e300;
+      for (const CutPlane& plane : part.planes) {
+        double d = -plane.normal.dot(design.position(i) - plane.point);
+        if (d > out_by) out_by = d, farthest = &plane;
+      }
+      term(i, *farthest, -1, t.components[i].id + " out of part " + part.name);
+    }
+  }
+  return out;
 }
 
 ConstraintTerm MakeContainmentTerm(const MechanismTemplate& t, const Design& design, int i,

@@ -130,10 +130,18 @@ Result<std::unique_ptr<Session>> Session::Open(MechanismTemplate t, const std::s
 }
 
 Status Session::Reset(const Design& design) {
-  auto solver = MechanismSolver::Create(*template_, design, shape_->grid.get(), solver_->options());
+  auto solver = MechanismSolver::Create(*template_, design, shape_->grid.get(), solver_->options(), segmentation());
   if (!solver) return solver.error();
   solver_ = std::move(*solver);
   log_.clear();
+  return Ok{};
+}
+
+Status Session::SetSegmentation(ShapeSegmentation segmentation) {
+  segmentation_ = std::move(segmentation);
+  auto solver = MakeSolver(*shape_, solver_->design(), solver_->fixed_scalars());
+  if (!solver) return solver.error();
+  solver_ = std::move(*solver);
   return Ok{};
 }
 
@@ -141,7 +149,7 @@ Result<std::unique_ptr<MechanismSolver>> Session::MakeSolver(const TargetShape& 
                                                             const std::vector<FixedScalar>& fixed) const {
   Design held = design;
   for (const auto& f : fixed) held.parts[f.component].s[f.slot] = f.value;
-  auto solver = MechanismSolver::Create(*template_, held, shape.grid.get(), solver_->options());
+  auto solver = MechanismSolver::Create(*template_, held, shape.grid.get(), solver_->options(), segmentation());
   if (!solver) return solver.error();
   for (const auto& f : fixed) (*solver)->HoldScalar(f.component, f.slot);
   return solver;

@@ -3,10 +3,12 @@
 #pragma once
 
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
 #include "geometry/containment_check.h"
+#include "geometry/shape_segmentation.h"
 #include "geometry/target_shape.h"
 #include "io/design_reader.h"
 #include "io/edit_script.h"
@@ -50,6 +52,10 @@ class Session {
   Status ApplyAll(const std::vector<Edit>& edits);
   // A fresh solver on the same template and shape, started from design (for replays).
   Status Reset(const Design& design);
+  // The moving parts of the shape: from here on the solver keeps every component inside its part
+  // (for parts cut by planes). The current design and fixed parameters are kept.
+  Status SetSegmentation(ShapeSegmentation segmentation);
+  const ShapeSegmentation* segmentation() const { return segmentation_ ? &*segmentation_ : nullptr; }
 
   // Shape editing (paper 6.2): edit is relative to the shape as loaded. The edited shape gets a
   // new distance grid and exact queries, and the mechanism is re-solved inside it. An edit that
@@ -83,6 +89,7 @@ class Session {
   Mesh loaded_mesh_;       // the placed shape before any shape edit
   ShapeEdit shape_edit_;
   std::unique_ptr<MechanismSolver> solver_;
+  std::optional<ShapeSegmentation> segmentation_;
   SessionOptions options_;
   Design initial_;
   std::vector<StepRecord> log_;

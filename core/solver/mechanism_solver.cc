@@ -128,7 +128,8 @@ struct MechanismSolver::Problems {
 MechanismSolver::~MechanismSolver() = default;
 
 Result<std::unique_ptr<MechanismSolver>> MechanismSolver::Create(const MechanismTemplate& t, const Design& initial,
-                                                                 const SdfGrid* grid, const SolverOptions& options) {
+                                                                 const SdfGrid* grid, const SolverOptions& options,
+                                                                 const ShapeSegmentation* segmentation) {
   auto valid = options.Validate();
   if (!valid) return valid.error();
   if (initial.parts.size() != t.components.size())
@@ -159,6 +160,9 @@ Result<std::unique_ptr<MechanismSolver>> MechanismSolver::Create(const Mechanism
       if (t.components[i].is_inside)
         s->containment_.push_back(MakeContainmentTerm(t, initial, static_cast<int>(i), grid, clearance,
                                                       options.containment_weight));
+  if (segmentation)
+    for (auto& term : MakePartSideTerms(t, initial, *segmentation, options.containment_safety_mm, options.containment_weight))
+      s->containment_.push_back(std::move(term));
 
   s->problems_ = std::make_unique<Problems>();
   Problems& P = *s->problems_;

@@ -10,6 +10,7 @@
 
 #include "constraints/constraint_term.h"
 #include "geometry/sdf_grid.h"
+#include "geometry/shape_segmentation.h"
 #include "model/design.h"
 #include "solver/solver_options.h"
 #include "util/result.h"
@@ -41,8 +42,11 @@ struct TermValue {
 class MechanismSolver {
  public:
   // grid may be null (no containment). The template must outlive the solver.
+  // With a segmentation, its plane-cut parts add containment per part (MakePartSideTerms); it
+  // is read during the call only.
   static Result<std::unique_ptr<MechanismSolver>> Create(const MechanismTemplate& t, const Design& initial,
-                                                          const SdfGrid* grid, const SolverOptions& options);
+                                                          const SdfGrid* grid, const SolverOptions& options,
+                                                          const ShapeSegmentation* segmentation = nullptr);
   ~MechanismSolver();
 
   const Design& design() const { return valid_; }

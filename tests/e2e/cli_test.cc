@@ -270,6 +270,15 @@ TEST(CliWindup, RetargetsIntoThePenguinAndWalksAFullCrankTurn) {
                       "windup_penguin.json", 44, &d, &sim);
   if (HasFatalFailure()) return;
   EXPECT_TRUE(d["summary"]["part_containment"]["ok"].get<bool>()) << d["summary"]["part_containment"]["message"];
+  // The solver kept containment per part: each foot handle inside its leg (2 cuts each), each of
+  // the 26 inside components out of both legs; all met.
+  int part_terms = 0;
+  for (const auto& c : d["constraints"])
+    if (c["functor"] == "part_side") {
+      ++part_terms;
+      EXPECT_EQ(c["residual"].get<double>(), 0) << c["name"];
+    }
+  EXPECT_EQ(part_terms, 4 * 2 + 26 * 2);
   for (const auto& c : d["components"])
     if (c["id"] == "foot_front_r") EXPECT_NEAR(c["position"][2].get<double>(), 15, 1.0);
   const auto& run = sim["runs"][0];
