@@ -1,9 +1,9 @@
 #pragma once
 #include <vector>
 
+#include "constraints/component_samples.h"
 #include "constraints/sample_hinge_cost.h"
 #include "geometry/sdf_grid.h"
-#include "geometry/surface_samples.h"
 
 namespace cogform {
 
@@ -14,25 +14,16 @@ namespace cogform {
 // the energy is zero exactly when the max term is, and every offending sample gets a gradient.
 // margin: a small safety so that the exact (Embree) check passes where the grid says 0.
 // blocks: x (3), d (3), s (4)
-struct Containment {
-  static constexpr int kNumBlocks = 3;
-  static constexpr int kBlockSizes[kNumBlocks] = {3, 3, 4};
-  static constexpr int kParameters = 10;
-
+struct Containment : ComponentSamples {
   const SdfGrid* grid;
-  ComponentKind kind;
-  std::vector<SampleCoefficients> samples;
   double clearance;  // d_O + d_gap + margin, mm
   double sqrt_weight;
-
-  int num_residuals() const { return static_cast<int>(samples.size()); }
 
   template <typename T>
   T Residual(int i, T const* const* b) const {
     T p[3], rho;
-    SampleWorld(kind, samples[i], b[0], b[1], b[2], p, &rho);
-    T excess = grid->Distance(p) + rho + clearance;
-    return ScalarOf(excess) > 0 ? excess * sqrt_weight : T(0) * excess;
+    World(i, b, p, &rho);
+    return WeightedExcess(grid->Distance(p) + rho + clearance, sqrt_weight);
   }
 
   static ceres::CostFunction* Create(Containment term) {

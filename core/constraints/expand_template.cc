@@ -373,7 +373,7 @@ std::vector<ConstraintTerm> MakePartSideTerms(const MechanismTemplate& t, const 
   auto term = [&](int i, const CutPlane& plane, double sign, std::string name) {
     double r, h;
     ProxyDimensions(t.components[i].kind, design.parts[i].s, &r, &h);
-    PartSide side{t.components[i].kind, MakeSamples(t.components[i].kind, 2 * h, r), {}, {}, margin, std::sqrt(weight)};
+    PartSide side{{t.components[i].kind, MakeSamples(t.components[i].kind, 2 * h, r)}, {}, {}, margin, std::sqrt(weight)};
     for (int k = 0; k < 3; ++k) side.point[k] = plane.point[k], side.normal[k] = sign * plane.normal[k];
     ConstraintTerm ct = Term(std::move(name), "part_side", ConstraintCategory::kContainment, {i},
                              PartSide::Create(std::move(side)), {X(i), D(i), S(i)}, t.components[i].json_path);
@@ -409,7 +409,7 @@ ConstraintTerm MakeContainmentTerm(const MechanismTemplate& t, const Design& des
                                    const SdfGrid* grid, double clearance, double weight) {
   double r, h;
   ProxyDimensions(t.components[i].kind, design.parts[i].s, &r, &h);
-  Containment term{grid, t.components[i].kind, MakeSamples(t.components[i].kind, 2 * h, r), clearance,
+  Containment term{{t.components[i].kind, MakeSamples(t.components[i].kind, 2 * h, r)}, grid, clearance,
                    std::sqrt(weight)};
   ConstraintTerm ct = Term(t.components[i].id + " inside the shape", "containment", ConstraintCategory::kContainment,
                            {i}, Containment::Create(std::move(term)), {X(i), D(i), S(i)}, t.components[i].json_path);

@@ -1,9 +1,8 @@
 #pragma once
 #include <vector>
 
+#include "constraints/component_samples.h"
 #include "constraints/sample_hinge_cost.h"
-#include "geometry/surface_samples.h"
-#include "util/vec3.h"
 
 namespace cogform {
 
@@ -13,26 +12,17 @@ namespace cogform {
 //   r_i = sqrt(lambda) * max(rho_i + margin - n . (l_i - q), 0)     (mm)
 // q, n: a point of the plane and its unit normal, pointing to the side the component keeps to.
 // blocks: x (3), d (3), s (4)
-struct PartSide {
-  static constexpr int kNumBlocks = 3;
-  static constexpr int kBlockSizes[kNumBlocks] = {3, 3, 4};
-  static constexpr int kParameters = 10;
-
-  ComponentKind kind;
-  std::vector<SampleCoefficients> samples;
+struct PartSide : ComponentSamples {
   double point[3], normal[3];
   double margin;
   double sqrt_weight;
 
-  int num_residuals() const { return static_cast<int>(samples.size()); }
-
   template <typename T>
   T Residual(int i, T const* const* b) const {
     T p[3], rho;
-    SampleWorld(kind, samples[i], b[0], b[1], b[2], p, &rho);
+    World(i, b, p, &rho);
     T side = (p[0] - point[0]) * normal[0] + (p[1] - point[1]) * normal[1] + (p[2] - point[2]) * normal[2];
-    T excess = rho + margin - side;
-    return ScalarOf(excess) > 0 ? excess * sqrt_weight : T(0) * excess;
+    return WeightedExcess(rho + margin - side, sqrt_weight);
   }
 
   static ceres::CostFunction* Create(PartSide term) {

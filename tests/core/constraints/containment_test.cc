@@ -19,7 +19,7 @@ class ContainmentTest : public ::testing::Test {
     grid_ = std::make_unique<SdfGrid>(std::move(*grid));
   }
   Containment Term(double clearance) {
-    return Containment{grid_.get(), ComponentKind::kSpurGear, MakeSamples(ComponentKind::kSpurGear, 4, 11), clearance, 1.0};
+    return Containment{{ComponentKind::kSpurGear, MakeSamples(ComponentKind::kSpurGear, 4, 11)}, grid_.get(), clearance, 1.0};
   }
   std::unique_ptr<SdfGrid> grid_;
 };

@@ -12,7 +12,7 @@ using testing::Residuals;
 
 // A 2.5 mm handle (radius 2.5) that must keep to x >= 85 + margin.
 PartSide Handle(double margin) {
-  PartSide side{ComponentKind::kHandle, MakeSamples(ComponentKind::kHandle, 2.5, 2.5), {85, 0, 0}, {1, 0, 0}, margin, 1.0};
+  PartSide side{{ComponentKind::kHandle, MakeSamples(ComponentKind::kHandle, 2.5, 2.5)}, {85, 0, 0}, {1, 0, 0}, margin, 1.0};
   return side;
 }
 
