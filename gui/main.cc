@@ -1,4 +1,5 @@
 // cogform-gui: the interactive editor. Thin: parse arguments, run the editor.
+#include <cmath>
 #include <cstdio>
 #include <cstring>
 #include <string>
@@ -13,7 +14,8 @@
 namespace {
 
 const char* kUsage =
-    "usage: cogform-gui [--template T] [--shape MESH] [--shape-size MM] [--shape-up x|y|z] [--session FILE]\n"
+    "usage: cogform-gui [--template T] [--shape MESH] [--shape-size MM] [--shape-up x|y|z] [--shape-yaw DEG]\n"
+    "                   [--offset X,Y,Z] [--segmentation SEG.json] [--session FILE]\n"
     "                   [--script EDITS.json] [--screenshot OUT.png] [--report OUT.json] [--exit]\n"
     "                   [--probe FILE] [--artefacts DIR] [--size WxH] [--shape-opacity 0..1] [--simulate]\n"
     "With no template and shape it opens DRIVETRAIN in the project's car (assets/car.obj).\n";
@@ -59,6 +61,24 @@ int main(int argc, char** argv) {
         std::fprintf(stderr, "cogform-gui: --shape-opacity takes a number from 0 to 1, not '%s'\n", v.c_str());
         return 2;
       }
+    }
+    else if (k == "--segmentation") o.session.segmentation_path = v;
+    else if (k == "--shape-yaw") {
+      char* end = nullptr;
+      o.session.shape.yaw_deg = std::strtod(v.c_str(), &end);
+      if (end == v.c_str() || *end || !std::isfinite(o.session.shape.yaw_deg)) {
+        std::fprintf(stderr, "cogform-gui: --shape-yaw takes a number of degrees, not '%s'\n", v.c_str());
+        return 2;
+      }
+    } else if (k == "--offset") {
+      double x, y, z;
+      char rest;
+      if (std::sscanf(v.c_str(), "%lf,%lf,%lf%c", &x, &y, &z, &rest) != 3) {
+        std::fprintf(stderr, "cogform-gui: --offset takes X,Y,Z in mm, not '%s'\n", v.c_str());
+        return 2;
+      }
+      o.session.has_offset = true;
+      o.session.offset = Eigen::Vector3d(x, y, z);
     }
     else if (k == "--shape-size") {
       char* end = nullptr;

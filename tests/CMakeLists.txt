@@ -36,6 +36,7 @@ if(COGFORM_HAVE_GUI)
   file(MAKE_DIRECTORY ${CMAKE_BINARY_DIR}/gui_artefacts)
   target_compile_definitions(gui_test PRIVATE
     COGFORM_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+    COGFORM_SHARED_MESHES="${PROJECT_SOURCE_DIR}/../shared/meshes"
     COGFORM_GUI="$<TARGET_FILE:cogform-gui>"
     COGFORM_ARTEFACTS="${CMAKE_BINARY_DIR}/gui_artefacts")
   add_dependencies(gui_test cogform-gui)

@@ -4,14 +4,11 @@
 #include <cstring>
 #include <filesystem>
 #include <map>
-#include <optional>
 #include <string>
 #include <vector>
 
-#include "geometry/part_containment.h"
 #include "io/design_json.h"
 #include "io/json_util.h"
-#include "io/segmentation_json.h"
 #include "io/simulation_json.h"
 #include "kinematics/forward_simulation.h"
 #include "io/template_json.h"
@@ -91,6 +88,7 @@ Result<SessionOptions> SessionOptionsFrom(const Args& a) {
     o.offset = Eigen::Vector3d(v[0], v[1], v[2]);
   }
   if (a.values.count("design")) o.design_path = a.values.at("design");
+  if (a.values.count("segmentation")) o.segmentation_path = a.values.at("segmentation");
   if (a.values.count("method")) {
     const std::string& m = a.values.at("method");
     if (m == "fast") o.solver.method = ProjectionMethod::kFast;
@@ -130,16 +128,6 @@ int Retarget(int argc, char** argv) {
   if (!session) return Fail(kBadInput, session.error().message);
   Session& s = **session;
   PrintWarnings(s);
-  // The segmentation is known before the edits, so that the solver keeps each part's components
-  // inside it while they move.
-  std::optional<ShapeSegmentation> seg;
-  if (a.values.count("segmentation")) {
-    auto loaded = LoadSegmentation(a.values.at("segmentation"), s.mechanism(), s.shape());
-    if (!loaded) return Fail(kBadInput, loaded.error().message);
-    seg = std::move(*loaded);
-    auto set = s.SetSegmentation(*seg);
-    if (!set) return Fail(kBadInput, set.error().message);
-  }
   if (a.values.count("edits")) {
     auto applied = s.ApplyAll(edits);
     if (!applied) return Fail(kBadInput, applied.error().message);
@@ -150,17 +138,9 @@ int Retarget(int argc, char** argv) {
   std::filesystem::create_directories(a.values.at("out"), ec);
   if (ec) return Fail(kBadInput, a.values.at("out") + ": cannot create the folder (" + ec.message() + ")");
   nlohmann::json j = DesignToJson(s);
-  std::optional<PartContainmentCheck> parts;
-  if (seg) {
-    parts = CheckPartContainment(s.mechanism(), s.shape(), *seg, s.design());
-    nlohmann::json list = nlohmann::json::array();
-    for (const auto& c : parts->components)
-      list.push_back({{"component", c.component}, {"part", c.part}, {"samples", c.samples}, {"outside_shape", c.outside_shape},
-                      {"in_other_part", c.in_other_part}, {"other_part", c.other_part}});
-    j["summary"]["part_containment"] = {{"ok", parts->is_ok}, {"message", parts->message}, {"components", list}};
+  if (const ShapeSegmentation* seg = s.segmentation())
     for (const auto& p : seg->parts)
       std::printf("part %s: %d faces, held by %zu handles\n", p.name.c_str(), p.faces, p.handles.size());
-  }
   std::string path = a.values.at("out") + "/design.json";
   auto written = WriteFileAtomically(path, j.dump(2) + "\n");
   if (!written) return Fail(kBadInput, written.error().message);
@@ -187,8 +167,12 @@ int Retarget(int argc, char** argv) {
   if (!sum["containment_ok"].get<bool>())
     return Fail(kInvalidResult, "the mechanism does not fit inside the shape: " +
                                     sum["worst_contained_component"].get<std::string>() + " is short of clearance");
-  if (parts && !parts->is_ok) return Fail(kInvalidResult, "a part is not inside its part of the shape: " + parts->message);
-  if (parts) std::printf("every component lies inside its part of the shape\n");
+  if (sum.contains("part_containment")) {
+    if (!sum["part_containment"]["ok"].get<bool>())
+      return Fail(kInvalidResult, "a part is not inside its part of the shape: " +
+                                      sum["part_containment"]["message"].get<std::string>());
+    std::printf("every component lies inside its part of the shape\n");
+  }
   return 0;
 }
 
@@ -212,13 +196,7 @@ int Simulate(int argc, char** argv) {
   if (!session) return Fail(kBadInput, session.error().message);
   Session& s = **session;
   PrintWarnings(s);
-  std::optional<ShapeSegmentation> seg;
-  if (a.values.count("segmentation")) {
-    auto loaded = LoadSegmentation(a.values.at("segmentation"), s.mechanism(), s.shape());
-    if (!loaded) return Fail(kBadInput, loaded.error().message);
-    seg = std::move(*loaded);
-    sim.segmentation = &*seg;
-  }
+  sim.segmentation = s.segmentation();
   auto result = SimulateMechanism(s.mechanism(), s.design(), &s.shape(), sim);
   if (!result) return Fail(kBadInput, result.error().message);
   std::error_code ec;

@@ -1,5 +1,6 @@
 #include "io/design_json.h"
 
+#include "geometry/part_containment.h"
 #include "io/shape_edit_json.h"
 
 #include <algorithm>
@@ -133,6 +134,16 @@ json DesignToJson(Session& session) {
       {"drag_steps", StepStatistics(session.log(), "drag")},
       {"releases", StepStatistics(session.log(), "release")},
       {"steps", steps}};
+  if (const ShapeSegmentation* seg = session.segmentation()) {
+    PartContainmentCheck parts = CheckPartContainment(t, session.shape(), *seg, session.design());
+    json list = json::array();
+    for (const auto& c : parts.components)
+      list.push_back({{"component", c.component}, {"part", c.part}, {"samples", c.samples}, {"outside_shape", c.outside_shape},
+                      {"in_other_part", c.in_other_part}, {"other_part", c.other_part}});
+    json names = json::array();
+    for (const auto& p : seg->parts) names.push_back({{"name", p.name}, {"faces", p.faces}, {"handles", p.handles.size()}});
+    root["summary"]["part_containment"] = {{"ok", parts.is_ok}, {"message", parts.message}, {"parts", names}, {"components", list}};
+  }
   return root;
 }
 

@@ -46,6 +46,7 @@ json SessionToJson(const Session& session, const json& view) {
                {"shape_options", shape_options},
                {"shape_edit", ShapeEditToJson(session.shape_edit())},
                {"design", DesignStateToJson(session)}};
+  root["segmentation"] = o.segmentation_path.empty() ? json() : json(Absolute(o.segmentation_path));
   root["view"] = view;
   return root;
 }
@@ -96,6 +97,11 @@ Result<std::unique_ptr<Session>> OpenSessionFile(const std::string& path, json* 
     if (!offset) return offset.error();
     options.has_offset = true;
     options.offset = *offset;
+  }
+  if (root.contains("segmentation") && !root["segmentation"].is_null()) {
+    auto seg = r.String(root["segmentation"], "segmentation");
+    if (!seg) return seg.error();
+    options.segmentation_path = Resolve(*seg, path);
   }
   ShapeEdit edit;
   if (root.contains("shape_edit")) {

@@ -4,6 +4,7 @@
 
 #include "constraints/expand_template.h"
 #include "geometry/surface_samples.h"
+#include "io/segmentation_json.h"
 #include "io/template_json.h"
 
 namespace cogform {
@@ -124,6 +125,12 @@ Result<std::unique_ptr<Session>> Session::Open(MechanismTemplate t, const std::s
     char buf[160];
     std::snprintf(buf, sizeof buf, "the template's initial state violated hard constraints by up to %.3g; repaired by projection", before);
     s->warnings_.push_back(mech.source + ": " + buf);
+  }
+  if (!options.segmentation_path.empty()) {
+    auto seg = LoadSegmentation(options.segmentation_path, mech, *s->shape_);
+    if (!seg) return seg.error();
+    auto set = s->SetSegmentation(std::move(*seg));
+    if (!set) return set.error();
   }
   s->initial_ = s->solver_->design();
   return s;

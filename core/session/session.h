@@ -30,6 +30,9 @@ struct SessionOptions {
   bool has_offset = false;
   Eigen::Vector3d offset = Eigen::Vector3d::Zero();  // moves the placed mechanism (mm)
   std::string design_path;  // continue from a design.json written before (same shape options)
+  // The shape's moving parts (FORMAT.md, "Segmentations"), read once the shape is placed; the
+  // solver then keeps containment per part.
+  std::string segmentation_path;
 };
 
 class Session {

@@ -280,7 +280,10 @@ TEST(CliWindup, RetargetsIntoThePenguinAndWalksAFullCrankTurn) {
     }
   EXPECT_EQ(part_terms, 4 * 2 + 26 * 2);
   for (const auto& c : d["components"])
-    if (c["id"] == "foot_front_r") EXPECT_NEAR(c["position"][2].get<double>(), 15, 1.0);
+    if (c["id"] == "foot_front_r") {  // pulled down to z = 15, then lifted about 2 mm with the crank
+      EXPECT_GT(c["position"][2].get<double>(), 14);
+      EXPECT_LT(c["position"][2].get<double>(), 19);
+    }
   const auto& run = sim["runs"][0];
   for (const auto& t : run["trajectories"]) EXPECT_TRUE(t["closed"].get<bool>()) << t["component"];
   ASSERT_EQ(run["parts"].size(), 2u);

@@ -200,6 +200,50 @@ TEST_F(GuiTest, TheEditorSimulatesTheRetargetedCarAndShowsItsTightestSample) {
   ExpectNotBlank(ReadPng(dir + "/worst_sample.png"), "worst_sample.png");
 }
 
+// The editor places a shape as the CLI does (--offset) and takes its segmentation: WIND-UP in the
+// penguin with its two legs cut off, after the CLI's edit script every component inside its part.
+TEST_F(GuiTest, OpensTheWindupInThePenguinWithItsLegsSegmented) {
+  std::string mesh = COGFORM_SHARED_MESHES "/penguin.obj";
+  if (!fs::exists(mesh)) GTEST_SKIP() << "shared meshes are not here";
+  std::string dir = ArtefactDir("segmented");
+  std::string src = COGFORM_SOURCE_DIR;
+  ASSERT_EQ(RunCommand(kXvfb + kGui + " --template " + src + "/templates/windup.json --shape " + mesh +
+                       " --shape-size 250 --shape-up y --offset 20,0,0 --segmentation " + src +
+                       "/templates/segmentations/windup_penguin.json --script " + src +
+                       "/templates/edits/windup_penguin.json --exit --screenshot " + dir +
+                       "/penguin.png --report " + dir + "/report.json > " + dir + "/gui.log 2>&1"),
+            0)
+      << "see " << dir << "/gui.log";
+  json report = ReadJson(dir + "/report.json");
+  const json& parts = report["summary"]["part_containment"];
+  ASSERT_TRUE(parts.is_object()) << report["summary"].dump();
+  EXPECT_TRUE(parts["ok"].get<bool>()) << parts["message"];
+  ASSERT_EQ(parts["parts"].size(), 2u);
+  EXPECT_EQ(parts["parts"][0]["name"], "leg_left");
+  int part_terms = 0;
+  for (const auto& c : report["constraints"]) part_terms += c["functor"] == "part_side";
+  EXPECT_GT(part_terms, 0);
+  ExpectNotBlank(ReadPng(dir + "/penguin.png"), "penguin.png");
+  // The offset places the mechanism: opened without the script, the hip board sits 20 mm forward
+  // of where it sits with no offset. A yaw that is not a number is refused.
+  auto open_at = [&](const std::string& name, const std::string& options) {
+    EXPECT_EQ(RunCommand(kXvfb + kGui + " --template " + src + "/templates/windup.json --shape " + mesh +
+                         " --shape-size 250 --shape-up y " + options + " --exit --report " + dir + "/" + name +
+                         ".json > " + dir + "/" + name + ".log 2>&1"),
+              0) << "see " << dir << "/" << name << ".log";
+    json r = ReadJson(dir + "/" + name + ".json");
+    const json* board = Component(r, "hip_board");
+    return board ? Eigen::Vector3d((*board)["position"][0].get<double>(), (*board)["position"][1].get<double>(),
+                                   (*board)["position"][2].get<double>())
+                 : Eigen::Vector3d::Constant(NAN);
+  };
+  Eigen::Vector3d centred = open_at("centred", ""), offset = open_at("offset", "--offset 20,0,0");
+  EXPECT_NEAR((offset - centred).x(), 20, 1e-9);
+  EXPECT_NEAR((offset - centred).y(), 0, 1e-9);
+  EXPECT_NE(RunCommand(kGui + " --offset 1,2 > /dev/null 2>&1"), 0);
+  EXPECT_NE(RunCommand(kGui + " --shape-yaw quarter > /dev/null 2>&1"), 0);
+}
+
 TEST_F(GuiTest, BadInputGivesAPlainMessageAndANonZeroExit) {
   std::string dir = ArtefactDir("bad_input");
   std::string log = dir + "/missing_shape.log";

@@ -1,0 +1,73 @@
+// A session opened with a segmentation: the solver gets containment per part, design.json reports
+// it, a saved session reopens with it, and a missing file is an error that names it.
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+
+#include "io/design_json.h"
+#include "io/mesh_io.h"
+#include "io/session_file.h"
+#include "session/session.h"
+#include "support/shapes.h"
+
+namespace cogform {
+namespace {
+
+namespace fs = std::filesystem;
+
+struct SessionWithSegmentation : public ::testing::Test {
+  void SetUp() override {
+    dir = fs::temp_directory_path() / "cogform_session_seg";
+    fs::create_directories(dir);
+    ASSERT_TRUE(WriteObj(testing::MakeSphere(100, 3), (dir / "ball.obj").string()).ok());
+    // Where the slider-crank's hand is placed in the ball: the arm is cut off 5 mm before it.
+    auto plain = Open();
+    ASSERT_TRUE(plain.ok()) << plain.error().message;
+    const auto& s = **plain;
+    hand_x = s.design().position(s.mechanism().IndexOf("hand")).x();
+    std::ofstream(dir / "seg.json") << R"({"parts": [{"name": "arm", "handles": ["hand"],
+      "planes": [{"point": [)" << hand_x - 5 << R"(, 0, 0], "normal": [1, 0, 0]}]}]})";
+  }
+  Result<std::unique_ptr<Session>> Open(const std::string& segmentation = "") {
+    SessionOptions o;
+    o.segmentation_path = segmentation;
+    return Session::Open(std::string(COGFORM_SOURCE_DIR) + "/tests/data/slider_crank.json", (dir / "ball.obj").string(), o);
+  }
+  static int PartTerms(const Session& s) {
+    int n = 0;
+    for (const auto& v : s.solver().Evaluate()) n += v.term->functor == "part_side";
+    return n;
+  }
+  fs::path dir;
+  double hand_x = 0;
+};
+
+TEST_F(SessionWithSegmentation, TheSolverKeepsThePartAndDesignJsonReportsIt) {
+  auto opened = Open((dir / "seg.json").string());
+  ASSERT_TRUE(opened.ok()) << opened.error().message;
+  Session& s = **opened;
+  ASSERT_NE(s.segmentation(), nullptr);
+  EXPECT_EQ(s.segmentation()->parts.at(0).name, "arm");
+  EXPECT_EQ(PartTerms(s), 1);  // the hand inside the arm; no component of the slider-crank is inside the body
+  nlohmann::json j = DesignToJson(s);
+  const auto& parts = j["summary"]["part_containment"];
+  EXPECT_TRUE(parts["ok"].get<bool>()) << parts["message"];
+  EXPECT_EQ(parts["parts"][0]["name"], "arm");
+
+  std::string path = (dir / "s.cogform.json").string();
+  ASSERT_TRUE(SaveSessionFile(path, s, nlohmann::json()).ok());
+  auto back = OpenSessionFile(path, nullptr);
+  ASSERT_TRUE(back.ok()) << back.error().message;
+  ASSERT_NE((*back)->segmentation(), nullptr);
+  EXPECT_EQ(PartTerms(**back), 1);
+}
+
+TEST_F(SessionWithSegmentation, AMissingSegmentationFileIsAnErrorThatNamesIt) {
+  auto opened = Open((dir / "nowhere.json").string());
+  ASSERT_FALSE(opened.ok());
+  EXPECT_NE(opened.error().message.find("nowhere.json"), std::string::npos) << opened.error().message;
+}
+
+}  // namespace
+}  // namespace cogform
