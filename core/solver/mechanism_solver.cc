@@ -247,8 +247,10 @@ void MechanismSolver::RebuildSoftTerms() {
 // every row costs in the normal equations); the check always uses all samples, so a sample left
 // out that comes into contact makes the check fail and the next round takes it in.
 void MechanismSolver::UpdateCollisionSet() {
-  if (SameStates(near_set_parts_, work_.parts)) return;  // the set depends on the state alone
+  // The set depends on the state and on which part is dragged (it holds that part's contacts).
+  if (near_set_pinned_ == pinned_ && SameStates(near_set_parts_, work_.parts)) return;
   near_set_parts_ = work_.parts;
+  near_set_pinned_ = pinned_;
   Problems& P = *problems_;
   const auto& comps = template_->components;
   const double margin = options_.broad_phase_margin_mm;

@@ -126,8 +126,10 @@ class MechanismSolver {
   std::vector<std::vector<char>> collision_held_;    // which of them are held at contact
   int pinned_ = -1;
   // The states the near set and the worst residual were last found for: both depend on the state
-  // alone (and on the fixed scalars), so a step that ends where its last projection did reuses them.
+  // alone (the near set also on the dragged part, the residual on the fixed scalars), so a step
+  // that ends where its last projection did reuses them.
   std::vector<ComponentState> near_set_parts_;
+  int near_set_pinned_ = -2;
   std::vector<ComponentState> last_projection_parts_;
   std::vector<FixedScalar> last_projection_fixed_;
   double last_projection_worst_ = 0;  // max hard residual at work_ after the last ProjectWork
