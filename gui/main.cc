@@ -71,14 +71,13 @@ int main(int argc, char** argv) {
         return 2;
       }
     } else if (k == "--offset") {
-      double x, y, z;
-      char rest;
-      if (std::sscanf(v.c_str(), "%lf,%lf,%lf%c", &x, &y, &z, &rest) != 3) {
-        std::fprintf(stderr, "cogform-gui: --offset takes X,Y,Z in mm, not '%s'\n", v.c_str());
+      auto offset = ParseOffset(v);
+      if (!offset) {
+        std::fprintf(stderr, "cogform-gui: %s\n", offset.error().message.c_str());
         return 2;
       }
       o.session.has_offset = true;
-      o.session.offset = Eigen::Vector3d(x, y, z);
+      o.session.offset = *offset;
     }
     else if (k == "--shape-size") {
       char* end = nullptr;

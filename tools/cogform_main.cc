@@ -81,11 +81,10 @@ Result<SessionOptions> SessionOptionsFrom(const Args& a) {
     o.shape.up = *up;
   }
   if (a.values.count("offset")) {
-    double v[3];
-    if (std::sscanf(a.values.at("offset").c_str(), "%lf,%lf,%lf", &v[0], &v[1], &v[2]) != 3)
-      return MakeError("--offset takes X,Y,Z in mm");
+    auto offset = ParseOffset(a.values.at("offset"));
+    if (!offset) return offset.error();
     o.has_offset = true;
-    o.offset = Eigen::Vector3d(v[0], v[1], v[2]);
+    o.offset = *offset;
   }
   if (a.values.count("design")) o.design_path = a.values.at("design");
   if (a.values.count("segmentation")) o.segmentation_path = a.values.at("segmentation");

@@ -367,9 +367,10 @@ ConstraintTerm MakeCollisionTerm(const MechanismTemplate& t, const Design& desig
                    {X(a), D(a), S(a), X(b), D(b), S(b)});
 }
 
-std::vector<ConstraintTerm> MakePartSideTerms(const MechanismTemplate& t, const Design& design,
-                                              const ShapeSegmentation& segmentation, double margin, double weight) {
-  std::vector<ConstraintTerm> out;
+std::vector<ConstraintTerm> MakePartContainmentTerms(const MechanismTemplate& t, const Design& design,
+                                                     const ShapeSegmentation& segmentation, const SdfGrid* grid,
+                                                     double margin, double weight) {
+  std::vector<ConstraintTerm> out, in_solid;
   auto term = [&](int i, const CutPlane& plane, double sign, std::string name) {
     double r, h;
     ProxyDimensions(t.components[i].kind, design.parts[i].s, &r, &h);
@@ -388,6 +389,7 @@ std::vector<ConstraintTerm> MakePartSideTerms(const MechanismTemplate& t, const 
       const ShapePart& part = segmentation.parts[own];
       for (size_t k = 0; k < part.planes.size(); ++k)
         term(i, part.planes[k], 1, t.components[i].id + " inside part " + part.name + " (cut " + std::to_string(k + 1) + ")");
+      if (grid && !t.components[i].is_inside) in_solid.push_back(MakeContainmentTerm(t, design, i, grid, margin, weight));
       continue;
     }
     if (!t.components[i].is_inside) continue;
@@ -402,6 +404,7 @@ std::vector<ConstraintTerm> MakePartSideTerms(const MechanismTemplate& t, const 
       term(i, *farthest, -1, t.components[i].id + " out of part " + part.name);
     }
   }
+  for (auto& term : in_solid) out.push_back(std::move(term));
   return out;
 }
 

@@ -24,12 +24,16 @@ ConstraintTerm MakeCollisionTerm(const MechanismTemplate& t, const Design& desig
 ConstraintTerm MakeContainmentTerm(const MechanismTemplate& t, const Design& design, int i,
                                    const SdfGrid* grid, double clearance, double weight);
 ConstraintTerm MakeUserTerm(const MechanismTemplate& t, const UserConstraint& u);
-// Containment per part for the parts cut by planes (soft, like containment): a component of a
-// part stays on the inner side of each of its planes; an inside component of the body stays out
-// of each part, on the outer side of the part's plane it is farthest out of in design. Parts given
-// by face labels have no planes and get no terms (they are checked, not solved for).
-std::vector<ConstraintTerm> MakePartSideTerms(const MechanismTemplate& t, const Design& design,
-                                              const ShapeSegmentation& segmentation, double margin, double weight);
+// Containment per part (soft, like containment), margin mm clear:
+// - for the parts cut by planes, a component of a part stays on the inner side of each of its
+//   planes, and an inside component of the body stays out of each part, on the outer side of the
+//   part's plane it is farthest out of in design (terms "part_side"); parts given by face labels
+//   have no planes and get none (they are checked, not solved for);
+// - with a grid, a part's components that are not inside parts (its handles: no shell clearance,
+//   they hold the part) lie in the shape's solid by the margin.
+std::vector<ConstraintTerm> MakePartContainmentTerms(const MechanismTemplate& t, const Design& design,
+                                                     const ShapeSegmentation& segmentation, const SdfGrid* grid,
+                                                     double margin, double weight);
 
 // The gear train from a driver motor to a wheel: meshing pairs (driver gear, driven gear).
 Result<std::vector<std::pair<int, int>>> FindGearTrain(const MechanismTemplate& t, int motor, int wheel);

@@ -1,5 +1,6 @@
 #include "session/session.h"
 
+#include <cmath>
 #include <cstdio>
 
 #include "constraints/expand_template.h"
@@ -30,6 +31,14 @@ std::string Mm(double v) {
 }
 
 }  // namespace
+
+Result<Eigen::Vector3d> ParseOffset(const std::string& text) {
+  double x, y, z;
+  char rest;
+  if (std::sscanf(text.c_str(), "%lf,%lf,%lf%c", &x, &y, &z, &rest) != 3 || !std::isfinite(x + y + z))
+    return MakeError("--offset takes X,Y,Z in mm, not '" + text + "'");
+  return Eigen::Vector3d(x, y, z);
+}
 
 // A design's coordinates are in the frame of the shape as it was placed: refuse to continue it
 // in a shape placed differently (another --shape-size, --shape-up or mesh).
@@ -99,7 +108,12 @@ Result<std::unique_ptr<Session>> Session::Open(MechanismTemplate t, const std::s
     design = loaded->design;
     fixed = loaded->fixed;
   }
-  auto solver = MechanismSolver::Create(mech, design, s->shape_->grid.get(), options.solver);
+  if (!options.segmentation_path.empty()) {
+    auto seg = LoadSegmentation(options.segmentation_path, mech, *s->shape_);
+    if (!seg) return seg.error();
+    s->segmentation_ = std::move(*seg);
+  }
+  auto solver = MechanismSolver::Create(mech, design, s->shape_->grid.get(), options.solver, s->segmentation());
   if (!solver) return solver.error();
   s->solver_ = std::move(*solver);
   for (const auto& f : fixed) {
@@ -126,12 +140,6 @@ Result<std::unique_ptr<Session>> Session::Open(MechanismTemplate t, const std::s
     std::snprintf(buf, sizeof buf, "the template's initial state violated hard constraints by up to %.3g; repaired by projection", before);
     s->warnings_.push_back(mech.source + ": " + buf);
   }
-  if (!options.segmentation_path.empty()) {
-    auto seg = LoadSegmentation(options.segmentation_path, mech, *s->shape_);
-    if (!seg) return seg.error();
-    auto set = s->SetSegmentation(std::move(*seg));
-    if (!set) return set.error();
-  }
   s->initial_ = s->solver_->design();
   return s;
 }
@@ -144,13 +152,6 @@ Status Session::Reset(const Design& design) {
   return Ok{};
 }
 
-Status Session::SetSegmentation(ShapeSegmentation segmentation) {
-  segmentation_ = std::move(segmentation);
-  auto solver = MakeSolver(*shape_, solver_->design(), solver_->fixed_scalars());
-  if (!solver) return solver.error();
-  solver_ = std::move(*solver);
-  return Ok{};
-}
 
 Result<std::unique_ptr<MechanismSolver>> Session::MakeSolver(const TargetShape& shape, const Design& design,
                                                             const std::vector<FixedScalar>& fixed) const {

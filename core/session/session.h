@@ -35,6 +35,9 @@ struct SessionOptions {
   std::string segmentation_path;
 };
 
+// "X,Y,Z" in mm, the --offset of the CLI and the editor.
+Result<Eigen::Vector3d> ParseOffset(const std::string& text);
+
 class Session {
  public:
   static Result<std::unique_ptr<Session>> Open(const std::string& template_path, const std::string& shape_path,
@@ -55,9 +58,7 @@ class Session {
   Status ApplyAll(const std::vector<Edit>& edits);
   // A fresh solver on the same template and shape, started from design (for replays).
   Status Reset(const Design& design);
-  // The moving parts of the shape: from here on the solver keeps every component inside its part
-  // (for parts cut by planes). The current design and fixed parameters are kept.
-  Status SetSegmentation(ShapeSegmentation segmentation);
+  // The moving parts of the shape (SessionOptions::segmentation_path), null without one.
   const ShapeSegmentation* segmentation() const { return segmentation_ ? &*segmentation_ : nullptr; }
 
   // Shape editing (paper 6.2): edit is relative to the shape as loaded. The edited shape gets a

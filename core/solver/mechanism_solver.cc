@@ -160,17 +160,10 @@ Result<std::unique_ptr<MechanismSolver>> MechanismSolver::Create(const Mechanism
       if (t.components[i].is_inside)
         s->containment_.push_back(MakeContainmentTerm(t, initial, static_cast<int>(i), grid, clearance,
                                                       options.containment_weight));
-  if (segmentation) {
-    for (auto& term : MakePartSideTerms(t, initial, *segmentation, options.containment_safety_mm, options.containment_weight))
+  if (segmentation)
+    for (auto& term : MakePartContainmentTerms(t, initial, *segmentation, grid, options.containment_safety_mm,
+                                               options.containment_weight))
       s->containment_.push_back(std::move(term));
-    // A part's handles are not inside parts (no shell clearance: they hold the part), but they
-    // must lie in its solid: inside the shape by the safety margin.
-    if (grid)
-      for (size_t i = 0; i < t.components.size(); ++i)
-        if (!t.components[i].is_inside && segmentation->PartOfComponent(static_cast<int>(i)) >= 0)
-          s->containment_.push_back(MakeContainmentTerm(t, initial, static_cast<int>(i), grid,
-                                                        options.containment_safety_mm, options.containment_weight));
-  }
 
   s->problems_ = std::make_unique<Problems>();
   Problems& P = *s->problems_;

@@ -42,7 +42,7 @@ struct TermValue {
 class MechanismSolver {
  public:
   // grid may be null (no containment). The template must outlive the solver.
-  // With a segmentation, its plane-cut parts add containment per part (MakePartSideTerms); it
+  // With a segmentation, its plane-cut parts add containment per part (MakePartContainmentTerms); it
   // is read during the call only.
   static Result<std::unique_ptr<MechanismSolver>> Create(const MechanismTemplate& t, const Design& initial,
                                                           const SdfGrid* grid, const SolverOptions& options,

@@ -27,7 +27,7 @@ struct SliderCrankWithArm : public ::testing::Test {
 };
 
 TEST_F(SliderCrankWithArm, TermsNameThePartAndTheSideEachComponentKeepsTo) {
-  auto terms = MakePartSideTerms(t, Design::FromTemplate(t), seg, 0.15, 100);
+  auto terms = MakePartContainmentTerms(t, Design::FromTemplate(t), seg, nullptr, 0.15, 100);
   ASSERT_EQ(terms.size(), 2u);  // the hand inside the arm, the guide out of it; the rest is not inside
   EXPECT_EQ(terms[0].name, "guide out of part arm");
   EXPECT_EQ(terms[1].name, "hand inside part arm (cut 1)");
