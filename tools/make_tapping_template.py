@@ -3,8 +3,8 @@
 
 An input shaft from the wrist turns, through a bevel pair, the first of five elliptic gears in a
 chain across the palm; each later elliptic axle carries a driving disk whose crank works one
-finger's crank-rocker four-bar, so the fingers tap one after another, each with the quick,
-uneven stroke of its elliptic stage. Generated because every initial pose must close exactly.
+finger's crank-rocker four-bar, and the second axle also the thumb's at its other end, so the
+five fingers tap one after another, each with the quick, uneven stroke of its elliptic stage. Generated because every initial pose must close exactly.
 Usage: tools/make_tapping_template.py > templates/tapping.json
 """
 import json
@@ -19,12 +19,15 @@ X_ELLIPSE = -22.0     # plane of the elliptic chain (the thumb side of the palm)
 Y_FIRST = -50.0       # the first elliptic axle; the chain runs towards the fingers
 BEVEL_R = 6.0         # 12 teeth, module 1: a 1:1 right-angle drive
 X_APEX = -8.0
-FINGERS_X = [21.0, 8.0, -5.0, -16.0]  # driven by elliptic axles 2..5 (the back one drives the far finger)
+FINGERS_X = [20.0, 8.0, -5.0, -16.0]  # driven by elliptic axles 2..5 (the back one drives the far finger)
 Y_KNUCKLE = 8.0       # the fingers' frame pivots
 CRANK_R = 4.0
 ROCKER = 10.0
 PLATE = 2.5
 PIN_R = 1.2
+THUMB_SHAFT = 2       # the thumb's crank sits on this elliptic axle's other end
+X_THUMB = -29.0       # its disk's plane; its layers go towards -x, into the thenar
+THUMB_KNUCKLE = (-33.0, Z + 10.0)
 
 
 
@@ -51,6 +54,23 @@ def axle(cid, x_lo, x_hi, y, z, axis=(1, 0, 0), inside=True):
          "inside": inside, "bounds": fixed(radius=1.5, length=length)})
 
 
+# Each finger: (name, elliptic shaft, disk plane x, side the linkage layers go (+1: +x), knuckle
+# (y, z), the crank's side-view angle at rest from +y towards +z). The four fingers sit on the
+# +x ends of shafts 2..5; the thumb on the -x end of shaft 2, under the thenar, its crank half a
+# turn from the little finger's on the same shaft so the two tap at opposite ends of the cycle.
+FINGERS = [(name, k + 2, x, +1, (Y_KNUCKLE, Z + 4.0), -0.6)
+           for k, (name, x) in enumerate(zip(["little", "ring", "middle", "index"], FINGERS_X))]
+FINGERS.append(("thumb", THUMB_SHAFT, X_THUMB, -1, THUMB_KNUCKLE, -0.6 + math.pi))
+
+
+def shaft_span(k):
+    """x range of elliptic shaft k (1..5): from the chain's plane (or the thumb's disk) to its finger's disk."""
+    x_lo = X_ELLIPSE - 3 if k != THUMB_SHAFT else X_THUMB - 1.5
+    # Shaft 1 runs on past its bevel gear; the others end flush with their finger's disk.
+    x_hi = X_APEX - BEVEL_R + 3.5 if k == 1 else FINGERS_X[k - 2] + 1.5
+    return x_lo, x_hi
+
+
 # Input: a shaft from the wrist along +y, its bevel gear meeting the first elliptic axle's at the apex.
 apex = (X_APEX, Y_FIRST, Z)
 add({"id": "input_shaft", "type": "axle", "position": rounded([X_APEX, Y_FIRST - BEVEL_R - 19, Z]), "axis": [0, 1, 0],
@@ -68,9 +88,7 @@ connections.append({"type": "TOUCH", "a": "bevel_in", "b": "bevel_out"})
 # pair starts with a's periapsis facing b's apoapsis.
 for k in range(5):
     y = Y_FIRST + 2 * SEMI_MAJOR * k
-    # Shaft 1 runs on past its bevel gear; the others end flush with their finger's disk.
-    x_hi = X_APEX - BEVEL_R + 3.5 if k == 0 else FINGERS_X[k - 1] + 1.5
-    axle("shaft_%d" % (k + 1), X_ELLIPSE - 3, x_hi, y, Z)
+    axle("shaft_%d" % (k + 1), *shaft_span(k + 1), y, Z)
     # For an axis along +x the frame is u = (0, 0, 1), v = (0, -1, 0): phase -pi/2 points along +y.
     add({"id": "ellipse_%d" % (k + 1), "type": "elliptic_gear", "position": [X_ELLIPSE, y, Z], "axis": [1, 0, 0],
          "semi_major": SEMI_MAJOR, "thickness": 3, "eccentricity": ECC, "phase": round(-math.pi / 2, 9), "inside": True,
@@ -82,33 +100,30 @@ for k in range(5):
     else:
         connections.append({"type": "TOUCH", "a": "ellipse_%d" % k, "b": "ellipse_%d" % (k + 1)})
 
-# The fingers: a crank on each later elliptic shaft's end, a coupler up to the joint pin, a rocker
-# rod from the joint to the knuckle pin (fixed in the frame), and a handle on the rocker's joint end.
-names = ["little", "ring", "middle", "index"]
-for k, x in enumerate(FINGERS_X):
-    shaft, y0 = "shaft_%d" % (k + 2), Y_FIRST + 2 * SEMI_MAJOR * (k + 1)
-    f = names[k]
-    theta = -0.6  # the crank's side-view angle (from +y towards +z) at rest
+# The fingers: a crank on an elliptic shaft's end, a coupler up to the joint pin, a rocker rod
+# from the joint to the knuckle pin (fixed in the frame), and a handle on the rocker's joint end.
+for f, k, x, side, knuckle, theta in FINGERS:
+    shaft, y0 = "shaft_%d" % k, Y_FIRST + 2 * SEMI_MAJOR * (k - 1)
     # Frame: axis +x -> u = (0, 0, 1), v = (0, -1, 0); pin at r (cos(phi) u + sin(phi) v).
     phi = theta - math.pi / 2
     crank = (y0 + CRANK_R * math.cos(theta), Z + CRANK_R * math.sin(theta))
-    knuckle = (Y_KNUCKLE, Z + 4.0)
     ground = math.hypot(knuckle[0] - y0, knuckle[1] - Z)
     coupler = ground - 1.0
     joint = min(circle_intersections(crank, coupler, knuckle, ROCKER), key=lambda c: c[1])
-    lx = {"disk": x, "coupler": x + 5.0, "rocker": x + 8.5}
+    lx = {"disk": x, "coupler": x + side * 5.5, "rocker": x + side * 9.5}
     add({"id": "disk_" + f, "type": "driving_disk", "position": [x, y0, Z], "axis": [1, 0, 0], "radius": 6,
          "thickness": 3, "crank_radius": CRANK_R, "phase": round(phi, 9), "inside": True,
          "bounds": {"radius": [6, 6], "thickness": [3, 3], "crank_radius": [CRANK_R, CRANK_R], "phase": [round(phi, 9)] * 2}})
-    fix("disk_" + f, shaft, "end+")
+    fix("disk_" + f, shaft, "end+" if side > 0 else "end-")
 
-    def pin(cid, p, x_lo, x_hi):
+    def pin(cid, p, x_a, x_b):
+        x_lo, x_hi = min(x_a, x_b), max(x_a, x_b)
         length = round(x_hi - x_lo + PLATE + 1.0, 6)
         add({"id": cid, "type": "pin", "position": rounded([(x_lo + x_hi) / 2, p[0], p[1]]), "axis": [1, 0, 0],
              "radius": PIN_R, "length": length, "inside": True,
              "bounds": {"radius": [PIN_R, PIN_R], "length": [length, length]}})
 
-    pin("crank_pin_" + f, crank, x - 1.0, lx["coupler"])
+    pin("crank_pin_" + f, crank, x - side * 1.0, lx["coupler"])
     fix("crank_pin_" + f, "disk_" + f, "crank")
     pin("joint_" + f, joint, lx["coupler"], lx["rocker"])
     pin("knuckle_" + f, knuckle, lx["rocker"], lx["rocker"])
@@ -137,13 +152,13 @@ template = {
     "note": ("TAPPING of the paper's Fig. 11, our layout: the input shaft from the wrist turns, through a 1:1 bevel "
              "pair, the first of five identical elliptic gears in a chain across the palm; the four later elliptic "
              "shafts each end in a driving disk whose crank works a finger's crank-rocker four-bar (coupler bar, "
-             "finger rod pivoted at its knuckle pin). Each elliptic stage turns one turn per input turn, unevenly, "
+             "finger rod pivoted at its knuckle pin), and the second also drives the thumb's from its other end. Each elliptic stage turns one turn per input turn, unevenly, "
              "so the fingers tap one after another with a quick stroke. Generated by tools/make_tapping_template.py."),
     "fabrication": {"shell_thickness": 1.2, "min_gap": 0.4, "min_teeth": 10, "gear_module": 1.0},
     "components": components,
     "connections": connections,
     "functional": [{"type": "parallel", "a": p + "_" + f, "b": "crank_pin_" + f}
-                   for f in names for p in ("joint", "knuckle")],
+                   for f, *_ in FINGERS for p in ("joint", "knuckle")],
     "drivers": [{"component": "input_shaft", "role": "drive"}],
 }
 print(json.dumps(template, indent=1))

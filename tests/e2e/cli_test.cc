@@ -300,16 +300,16 @@ TEST(CliWindup, RetargetsIntoThePenguinAndWalksAFullCrankTurn) {
 }
 
 // TAPPING in the hand, lying palm down: the elliptic chain and the little finger nudged inside
-// the palm, then one input turn. Four fingers tap; the elliptic stages make the strokes uneven,
-// so at least one finger's tap takes under a tenth of the cycle.
+// the palm, then one input turn. Five fingers tap (the thumb in the thenar); the elliptic stages
+// make the strokes uneven, so at least one finger's tap takes under a tenth of the cycle.
 TEST(CliTapping, RetargetsIntoTheHandAndTapsUnevenly) {
   std::string mesh = COGFORM_SHARED_MESHES "/hand.obj";
   if (!std::filesystem::exists(mesh)) GTEST_SKIP() << "shared meshes are not here";
   nlohmann::json d, sim;
-  RetargetAndSimulate("tapping", " --shape " + mesh + " --shape-size 220 --shape-up z --shape-yaw 0 --offset 9.044,-40.838,0",
-                      "tapping_hand.json", 41, &d, &sim);
+  RetargetAndSimulate("tapping", " --shape " + mesh + " --shape-size 220 --shape-up z --shape-yaw 0 --offset 2.234,-40.835,0",
+                      "tapping_hand.json", 48, &d, &sim);
   if (HasFatalFailure()) return;
-  EXPECT_EQ(d["summary"]["counts"]["containment_components"].get<int>(), 41);  // the tips too
+  EXPECT_EQ(d["summary"]["counts"]["containment_components"].get<int>(), 48);  // the tips too
   int tips = 0;
   double quickest = 1;
   for (const auto& t : sim["runs"][0]["trajectories"]) {
@@ -325,7 +325,7 @@ TEST(CliTapping, RetargetsIntoTheHandAndTapsUnevenly) {
     int down = ((lo - hi) % n + n) % n;
     quickest = std::min(quickest, std::min(down, n - down) / static_cast<double>(n));
   }
-  EXPECT_EQ(tips, 4);
+  EXPECT_EQ(tips, 5);
   EXPECT_LT(quickest, 0.1);
 }
 
