@@ -174,6 +174,11 @@ Result<std::vector<ConstraintTerm>> ExpandHardConstraints(const MechanismTemplat
     const auto& a = t.components[c.a];
     const auto& b = t.components[c.b];
     std::string name = std::string(ConnectionTypeName(c.type)) + " " + a.id + " / " + b.id;
+    if (c.type == ConnectionType::kParallel) {
+      out.push_back(Term(name + ": the linkage's pins stay parallel", "parallel_axes", mech, {c.a, c.b},
+                         ParallelAxes::Create(), {D(c.a), D(c.b)}, c.json_path));
+      continue;
+    }
     if (c.type == ConnectionType::kTouch) {
       if (a.kind == K::kSpurGear)
         out.push_back(Term(name + ": gears mesh", "gear_mesh", mech, {c.a, c.b}, GearMesh::Create(),
@@ -331,7 +336,8 @@ Result<std::vector<ConstraintTerm>> ExpandHardConstraints(const MechanismTemplat
 
 std::vector<std::pair<int, int>> UnconnectedPairs(const MechanismTemplate& t) {
   std::set<std::pair<int, int>> connected;
-  for (const auto& c : t.connections) connected.insert({std::min(c.a, c.b), std::max(c.a, c.b)});
+  for (const auto& c : t.connections)
+    if (c.type != ConnectionType::kParallel) connected.insert({std::min(c.a, c.b), std::max(c.a, c.b)});
   // A handle is part of the link end it sits on, so the pin through that end holds it too.
   for (const auto& h : t.connections) {
     if (h.type != ConnectionType::kFix || t.components[h.a].kind != ComponentKind::kHandle) continue;

@@ -138,8 +138,9 @@ Result<MechanismTemplate> ParseTemplate(const std::string& text, const std::stri
     if (type == "FIX") c.type = ConnectionType::kFix;
     else if (type == "SLIDE") c.type = ConnectionType::kSlide;
     else if (type == "TOUCH") c.type = ConnectionType::kTouch;
+    else if (type == "PARALLEL") c.type = ConnectionType::kParallel;
     else if (type == "COLLISION") return r.Fail(path + ".type", "COLLISION is the default between unconnected parts: leave the pair unconnected");
-    else return r.Fail(path + ".type", "unknown connection type '" + type + "' (FIX, SLIDE or TOUCH)");
+    else return r.Fail(path + ".type", "unknown connection type '" + type + "' (FIX, SLIDE, TOUCH or PARALLEL)");
     COGFORM_TRY_ASSIGN(c.a, ComponentRef(t, r, cj.value("a", json()), path + ".a"));
     COGFORM_TRY_ASSIGN(c.b, ComponentRef(t, r, cj.value("b", json()), path + ".b"));
     if (c.a == c.b) return r.Fail(path, "a component cannot connect to itself");

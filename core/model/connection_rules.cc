@@ -36,6 +36,9 @@ std::string ConnectionProblem(ConnectionType type, ComponentKind a, ComponentKin
       if ((IsGear(a) || a == K::kEllipticGear) && a == b) return "";
       if (a == K::kWheel && b == K::kGroundPlane) return "";
       return pair + " (TOUCH is spur-spur, bevel-bevel, elliptic-elliptic or wheel-ground_plane)";
+    case ConnectionType::kParallel:
+      if (a == K::kPin && b == K::kPin) return at.empty() ? "" : "PARALLEL takes no 'at'";
+      return pair + " (PARALLEL keeps two pins of one linkage parallel)";
   }
   return pair;
 }

@@ -7,6 +7,7 @@ const char* ConnectionTypeName(ConnectionType type) {
     case ConnectionType::kFix: return "FIX";
     case ConnectionType::kSlide: return "SLIDE";
     case ConnectionType::kTouch: return "TOUCH";
+    case ConnectionType::kParallel: return "PARALLEL";
   }
   return "?";
 }

@@ -28,7 +28,9 @@ struct ComponentSpec {
   std::string json_path;   // where it was declared, for messages
 };
 
-enum class ConnectionType { kFix, kSlide, kTouch };
+// PARALLEL is an orientation constraint (paper 4.1.1): the pins of one planar linkage stay
+// parallel. It joins no parts, so the pair is still kept collision free.
+enum class ConnectionType { kFix, kSlide, kTouch, kParallel };
 const char* ConnectionTypeName(ConnectionType type);
 
 struct Connection {

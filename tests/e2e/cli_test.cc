@@ -310,6 +310,9 @@ TEST(CliTapping, RetargetsIntoTheHandAndTapsUnevenly) {
                       "tapping_hand.json", 48, &d, &sim);
   if (HasFatalFailure()) return;
   EXPECT_EQ(d["summary"]["counts"]["containment_components"].get<int>(), 48);  // the tips too
+  // The paper's counts: 64 mechanical and no functional constraints (the pins' PARALLEL is mechanical).
+  EXPECT_EQ(d["summary"]["counts"]["connections"].get<int>(), 57);
+  EXPECT_EQ(d["summary"]["counts"]["functional_specs"].get<int>(), 0);
   int tips = 0;
   double quickest = 1;
   for (const auto& t : sim["runs"][0]["trajectories"]) {

@@ -128,6 +128,22 @@ TEST(TemplateJson, DriverRangeIsReadAndABadOneNamesItsPath) {
 namespace cogform {
 namespace {
 
+TEST(TemplateJson, ParallelPinsAreReadAndAWrongPairNamesItsPath) {
+  std::ifstream in(std::string(COGFORM_SOURCE_DIR) + "/templates/windup.json");
+  std::stringstream ss;
+  ss << in.rdbuf();
+  auto t = ParseTemplate(ss.str(), "windup.json");
+  ASSERT_TRUE(t.ok()) << t.error().message;
+  int parallel = 0;
+  for (const auto& c : t->connections) parallel += c.type == ConnectionType::kParallel;
+  EXPECT_EQ(parallel, 6);  // knee, elbow and shoulder to the crank pin, per side
+  EXPECT_TRUE(t->functionals.empty());
+  std::string e = ErrorOf(Edit(ss.str(), "\"type\": \"PARALLEL\",\n   \"a\": \"knee_l\"",
+                               "\"type\": \"PARALLEL\",\n   \"a\": \"thigh_front_l\""));
+  EXPECT_NE(e.find("a PARALLEL connection between 'bar' and 'pin' is not possible"), std::string::npos) << e;
+  EXPECT_NE(e.find("connections["), std::string::npos) << e;
+}
+
 TEST(TemplateJson, EqualScalarSpecIsReadAndABadScalarNamesItsPath) {
   std::string spec = "{\"type\": \"parallel\", \"a\": \"axle_rear\", \"b\": \"axle_fl\"},";
   auto t = ParseTemplate(

@@ -3,6 +3,8 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+
 #include "io/template_json.h"
 #include "model/connection_rules.h"
 
@@ -52,6 +54,33 @@ TEST(ExpandTemplate, UnconnectedPairsExcludeConnectedOnes) {
   EXPECT_EQ(pairs.size(), static_cast<size_t>(n * (n - 1) / 2 - 7));
 }
 
+// A linkage's pins kept parallel: a mechanical term that holds at the template's own pose, and
+// the two pins, which do not touch, are still kept apart.
+TEST(ExpandTemplate, ParallelPinsAreMechanicalAndStillCollisionChecked) {
+  MechanismTemplate t = Load("tapping.json");
+  auto terms = ExpandHardConstraints(t);
+  ASSERT_TRUE(terms.ok()) << terms.error().message;
+  Design d = Design::FromTemplate(t);
+  int joint = t.IndexOf("joint_thumb"), crank = t.IndexOf("crank_pin_thumb"), parallel = 0, functional = 0;
+  for (const auto& term : *terms) {
+    functional += term.category == ConstraintCategory::kFunctional;
+    if (term.name.rfind("PARALLEL ", 0) != 0) continue;
+    EXPECT_EQ(term.functor, "parallel_axes");
+    EXPECT_EQ(term.category, ConstraintCategory::kMechanical) << term.name;
+    ++parallel;
+    if (term.components != std::vector<int>{joint, crank}) continue;
+    const double* blocks[2] = {d.parts[joint].d, d.parts[crank].d};
+    std::vector<double> r(term.check->num_residuals());
+    ASSERT_TRUE(term.check->Evaluate(blocks, r.data(), nullptr));
+    for (double v : r) EXPECT_LT(std::abs(v), 1e-8) << term.name;
+  }
+  EXPECT_EQ(parallel, 10);  // joint and knuckle of five fingers
+  EXPECT_EQ(functional, 0);
+  auto pairs = UnconnectedPairs(t);
+  EXPECT_NE(std::find(pairs.begin(), pairs.end(), std::make_pair(std::min(joint, crank), std::max(joint, crank))),
+            pairs.end());
+}
+
 TEST(ConnectionRules, PlainReasons) {
   using K = ComponentKind;
   EXPECT_EQ(ConnectionProblem(ConnectionType::kTouch, K::kSpurGear, K::kSpurGear, ""), "");
@@ -64,6 +93,10 @@ TEST(ConnectionRules, PlainReasons) {
   EXPECT_EQ(ConnectionProblem(ConnectionType::kFix, K::kBevelGear, K::kAxle, ""), "");
   std::string mixed = ConnectionProblem(ConnectionType::kTouch, K::kBevelGear, K::kSpurGear, "");
   EXPECT_NE(mixed.find("'bevel_gear' and 'spur_gear' is not possible"), std::string::npos) << mixed;
+  EXPECT_EQ(ConnectionProblem(ConnectionType::kParallel, K::kPin, K::kPin, ""), "");
+  std::string bar = ConnectionProblem(ConnectionType::kParallel, K::kPin, K::kBar, "");
+  EXPECT_NE(bar.find("a PARALLEL connection between 'pin' and 'bar' is not possible"), std::string::npos) << bar;
+  EXPECT_NE(ConnectionProblem(ConnectionType::kParallel, K::kPin, K::kPin, "end+"), "");
 }
 
 }  // namespace
