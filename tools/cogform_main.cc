@@ -146,12 +146,17 @@ int Retarget(int argc, char** argv) {
 
   const auto& sum = j["summary"];
   int rejected = sum["drag_steps"]["rejected"].get<int>();
-  std::printf("%s in %s: %zu components; %d mechanical, %d functional terms (%d connections, %d functional specs), "
-              "%d containment, %d collision pairs\n",
+  // The paper's counts (Fig. 11): pairwise mechanical constraints, functional constraints and
+  // components kept inside the shape; then the residual terms they expand to.
+  const auto& n = sum["counts"];
+  int connections = n["connections"].get<int>(), handles_on_pins = n["handles_on_pins"].get<int>();
+  std::printf("%s in %s: %zu components; %d mechanical constraints (%d connections, %d handles held by the pin "
+              "through their link end), %d functional, %d containment; %d mechanical and %d functional terms with "
+              "the unary ones, %d collision pairs\n",
               s.mechanism().name.c_str(), s.shape().source.c_str(), s.mechanism().components.size(),
-              sum["counts"]["mechanical_terms"].get<int>(), sum["counts"]["functional_terms"].get<int>(),
-              sum["counts"]["connections"].get<int>(), sum["counts"]["functional_specs"].get<int>(),
-              sum["counts"]["containment_components"].get<int>(), sum["counts"]["collision_pairs"].get<int>());
+              connections + handles_on_pins, connections, handles_on_pins, n["functional_specs"].get<int>(),
+              n["containment_components"].get<int>(), n["mechanical_terms"].get<int>(), n["functional_terms"].get<int>(),
+              n["collision_pairs"].get<int>());
   std::printf("steps: %d drag steps (median %.2f ms, %d rejected), %d releases\n", sum["drag_steps"]["count"].get<int>(),
               sum["drag_steps"]["median_ms"].get<double>(), rejected, sum["releases"]["count"].get<int>());
   std::printf("max hard residual %.3g mm, energy %.4g, containment %s by Embree (min margin %.3f mm at %s)\n",

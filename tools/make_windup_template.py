@@ -63,9 +63,9 @@ def pin(cid, x, z, y_lo, y_hi, from_disk=False):
                        "bounds": {"radius": [PIN_R, PIN_R], "length": [length, length + 4]}})
 
 
-def handle(cid, link_id, end, where):
+def handle(cid, link_id, end, where, inside=False):
     components.append({"id": cid, "type": "handle", "position": rounded(where), "axis": [0, 1, 0],
-                       "radius": 2.5, "length": PLATE, "bounds": fixed(radius=2.5, length=PLATE)})
+                       "radius": 2.5, "length": PLATE, "inside": inside, "bounds": fixed(radius=2.5, length=PLATE)})
     connections.append({"type": "FIX", "a": cid, "b": link_id, "at": end})
 
 
@@ -121,10 +121,11 @@ for side, sign, theta in (("l", 1, PHASE_LEFT), ("r", -1, PHASE_LEFT + math.pi))
         c = next(c for c in components if c["id"] == name + side)
         for end, s in (("end+", 1), ("end-", -1)):
             p = [c["position"][i] + s * 0.5 * c["length"] * c["axis"][i] for i in range(3)]
-            handle("hand_" + name.split("_")[1] + ("_shoulder_" if s > 0 else "_elbow_") + side, name + side, end, p)
+            handle("hand_" + name.split("_")[1] + ("_shoulder_" if s > 0 else "_elbow_") + side, name + side, end, p,
+                   inside=True)
     c = next(c for c in components if c["id"] == "rocker_mid_" + side)
     handle("hand_mid_shoulder_" + side, "rocker_mid_" + side, "end+",
-           [c["position"][i] + 0.5 * c["length"] * c["axis"][i] for i in range(3)])
+           [c["position"][i] + 0.5 * c["length"] * c["axis"][i] for i in range(3)], inside=True)
     for name in ("shin_front_", "shin_back_"):
         c = next(c for c in components if c["id"] == name + side)
         p = [c["position"][i] + 0.5 * c["length"] * c["axis"][i] for i in range(3)]

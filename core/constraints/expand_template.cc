@@ -334,17 +334,22 @@ Result<std::vector<ConstraintTerm>> ExpandHardConstraints(const MechanismTemplat
   return out;
 }
 
-std::vector<std::pair<int, int>> UnconnectedPairs(const MechanismTemplate& t) {
-  std::set<std::pair<int, int>> connected;
-  for (const auto& c : t.connections)
-    if (c.type != ConnectionType::kParallel) connected.insert({std::min(c.a, c.b), std::max(c.a, c.b)});
-  // A handle is part of the link end it sits on, so the pin through that end holds it too.
+std::vector<std::pair<int, int>> HandlesOnPins(const MechanismTemplate& t) {
+  std::set<std::pair<int, int>> pairs;
   for (const auto& h : t.connections) {
     if (h.type != ConnectionType::kFix || t.components[h.a].kind != ComponentKind::kHandle) continue;
     for (const auto& c : t.connections)
       if (c.type == ConnectionType::kFix && c.a == h.b && c.at == h.at && t.components[c.b].kind == ComponentKind::kPin)
-        connected.insert({std::min(h.a, c.b), std::max(h.a, c.b)});
+        pairs.insert({h.a, c.b});
   }
+  return {pairs.begin(), pairs.end()};
+}
+
+std::vector<std::pair<int, int>> UnconnectedPairs(const MechanismTemplate& t) {
+  std::set<std::pair<int, int>> connected;
+  for (const auto& c : t.connections)
+    if (c.type != ConnectionType::kParallel) connected.insert({std::min(c.a, c.b), std::max(c.a, c.b)});
+  for (auto [h, p] : HandlesOnPins(t)) connected.insert({std::min(h, p), std::max(h, p)});
   std::vector<std::pair<int, int>> pairs;
   int n = static_cast<int>(t.components.size());
   for (int a = 0; a < n; ++a)

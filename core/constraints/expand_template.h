@@ -19,6 +19,10 @@ Result<std::vector<ConstraintTerm>> ExpandHardConstraints(const MechanismTemplat
 // Pairs of components that are not connected, so COLLISION applies between them.
 std::vector<std::pair<int, int>> UnconnectedPairs(const MechanismTemplate& t);
 
+// (handle, pin) pairs joined without a connection of their own: a handle is part of the link end
+// it sits on, so the pin through that end holds it too (and they are not checked for collision).
+std::vector<std::pair<int, int>> HandlesOnPins(const MechanismTemplate& t);
+
 ConstraintTerm MakeCollisionTerm(const MechanismTemplate& t, const Design& design, int a, int b);
 // clearance: d_O + d_gap + safety margin (mm); weight: lambda of Eq. 6.
 ConstraintTerm MakeContainmentTerm(const MechanismTemplate& t, const Design& design, int i,

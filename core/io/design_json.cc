@@ -1,9 +1,11 @@
 #include "io/design_json.h"
 
+#include "constraints/expand_template.h"
 #include "geometry/part_containment.h"
 #include "io/shape_edit_json.h"
 
 #include <algorithm>
+#include <set>
 
 namespace cogform {
 
@@ -90,6 +92,9 @@ json DesignToJson(Session& session) {
   json constraints = json::array();
   double max_hard = 0;
   int counts[5] = {0, 0, 0, 0, 0};
+  // Components the solver keeps inside the shape: the inside ones, and with a segmentation the
+  // handles held in their part's solid.
+  std::set<int> contained;
   for (const auto& v : session.solver().Evaluate()) {
     json ids = json::array();
     for (int c : v.term->components) ids.push_back(t.components[c].id);
@@ -98,6 +103,7 @@ json DesignToJson(Session& session) {
                            {"residual", v.max_abs_residual}});
     if (v.term->is_hard) max_hard = std::max(max_hard, v.max_abs_residual);
     counts[static_cast<int>(v.term->category)]++;
+    if (v.term->functor == "containment") contained.insert(v.term->components[0]);
   }
   root["constraints"] = constraints;
 
@@ -116,8 +122,6 @@ json DesignToJson(Session& session) {
   int mech = 0, func = 0;
   for (const auto& term : mech_terms) (term.category == ConstraintCategory::kMechanical ? mech : func)++;
   int connections = static_cast<int>(t.connections.size()), functionals = static_cast<int>(t.functionals.size());
-  int inside = 0;
-  for (const auto& c : t.components) inside += c.is_inside;
   root["summary"] = {
       {"max_hard_residual", max_hard},
       {"energy", session.solver().Energy()},
@@ -128,8 +132,9 @@ json DesignToJson(Session& session) {
       {"containment_margins", margins},
       {"containment_checked_by", "embree exact signed distance"},
       {"wheel_speeds_mm_per_driver_rad", speeds},
-      {"counts", {{"components", t.components.size()}, {"connections", connections}, {"functional_specs", functionals},
-                  {"containment_components", inside}, {"mechanical_terms", mech}, {"functional_terms", func},
+      {"counts", {{"components", t.components.size()}, {"connections", connections},
+                  {"handles_on_pins", HandlesOnPins(t).size()}, {"functional_specs", functionals},
+                  {"containment_components", contained.size()}, {"mechanical_terms", mech}, {"functional_terms", func},
                   {"collision_pairs", counts[static_cast<int>(ConstraintCategory::kCollision)]}}},
       {"drag_steps", StepStatistics(session.log(), "drag")},
       {"releases", StepStatistics(session.log(), "release")},

@@ -271,14 +271,21 @@ TEST(CliWindup, RetargetsIntoThePenguinAndWalksAFullCrankTurn) {
   if (HasFatalFailure()) return;
   EXPECT_TRUE(d["summary"]["part_containment"]["ok"].get<bool>()) << d["summary"]["part_containment"]["message"];
   // The solver kept containment per part: each foot handle inside its leg (2 cuts each), each of
-  // the 26 inside components out of both legs; all met.
+  // the 36 inside components out of both legs; all met.
   int part_terms = 0;
   for (const auto& c : d["constraints"])
     if (c["functor"] == "part_side") {
       ++part_terms;
       EXPECT_EQ(c["residual"].get<double>(), 0) << c["name"];
     }
-  EXPECT_EQ(part_terms, 4 * 2 + 26 * 2);
+  EXPECT_EQ(part_terms, 4 * 2 + 36 * 2);
+  // The paper's counts (46 components, 67 mechanical, 0 functional, 36 containment): 60
+  // connections and 10 hand handles held by the pins through their rocker ends; kept inside the
+  // shape, the 36 inside components and the 4 foot handles, in their legs' solid.
+  EXPECT_EQ(d["summary"]["counts"]["connections"].get<int>(), 60);
+  EXPECT_EQ(d["summary"]["counts"]["handles_on_pins"].get<int>(), 10);
+  EXPECT_EQ(d["summary"]["counts"]["functional_specs"].get<int>(), 0);
+  EXPECT_EQ(d["summary"]["counts"]["containment_components"].get<int>(), 40);
   for (const auto& c : d["components"])
     if (c["id"] == "foot_front_r") {  // pulled down to z = 15, then lifted about 2 mm with the crank
       EXPECT_GT(c["position"][2].get<double>(), 14);
@@ -310,8 +317,10 @@ TEST(CliTapping, RetargetsIntoTheHandAndTapsUnevenly) {
                       "tapping_hand.json", 48, &d, &sim);
   if (HasFatalFailure()) return;
   EXPECT_EQ(d["summary"]["counts"]["containment_components"].get<int>(), 48);  // the tips too
-  // The paper's counts: 64 mechanical and no functional constraints (the pins' PARALLEL is mechanical).
+  // The paper's counts: 64 mechanical and no functional constraints (the pins' PARALLEL is
+  // mechanical): 57 connections and the 5 tips held by their joint pins.
   EXPECT_EQ(d["summary"]["counts"]["connections"].get<int>(), 57);
+  EXPECT_EQ(d["summary"]["counts"]["handles_on_pins"].get<int>(), 5);
   EXPECT_EQ(d["summary"]["counts"]["functional_specs"].get<int>(), 0);
   int tips = 0;
   double quickest = 1;
