@@ -47,6 +47,21 @@ struct CollisionPair {
     SampleWorld(kind_b, samples_b[i - na], b[3], b[4], b[5], p, &rho);
     return ProxyDistance(kind_a, p, b[0], b[1], b[2]) - rho - gap;
   }
+  // Every sample's Slack at once (out: num_residuals() values), each part placed once: what the
+  // broad phase and the validity checks need, several times per solver step.
+  void Slacks(double const* const* b, double* out) const {
+    PlacedProxy a = PlaceProxy(kind_a, b[0], b[1], b[2]), o = PlaceProxy(kind_b, b[3], b[4], b[5]);
+    int na = static_cast<int>(samples_a.size());
+    double p[3], rho;
+    for (int i = 0; i < na; ++i) {
+      SampleWorld(a, samples_a[i], p, &rho);
+      out[i] = ProxyDistance(o, p) - rho - gap;
+    }
+    for (size_t i = 0; i < samples_b.size(); ++i) {
+      SampleWorld(o, samples_b[i], p, &rho);
+      out[na + i] = ProxyDistance(a, p) - rho - gap;
+    }
+  }
   template <typename T>
   T Residual(int i, T const* const* b) const {
     T slack = Slack(i, b);

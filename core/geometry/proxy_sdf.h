@@ -55,4 +55,33 @@ T ProxyDistance(ComponentKind kind, const T p[3], const T x[3], const T d[3], co
   }
 }
 
+// A part's proxy at one state (double), placed once so that many distances and samples share
+// its frame and dimensions; the values are those of the templated functions, bit for bit.
+struct PlacedProxy {
+  ComponentKind kind;
+  ProxyShape shape;
+  const double* x;
+  const double* d;
+  double r, h, u[3], v[3];
+};
+
+inline PlacedProxy PlaceProxy(ComponentKind kind, const double x[3], const double d[3], const double s[]) {
+  PlacedProxy q{kind, KindInfo(kind).proxy, x, d, 0, 0, {}, {}};
+  ProxyDimensions(kind, s, &q.r, &q.h);
+  PerpendicularFrame(d, q.u, q.v);
+  return q;
+}
+
+inline double ProxyDistance(const PlacedProxy& q, const double p[3]) {
+  switch (q.shape) {
+    case ProxyShape::kHalfSpace:
+      return HalfSpaceDistance(p, q.x, q.d);
+    case ProxyShape::kCapsule:
+      return CapsuleDistance(p, q.x, q.d, q.r, q.h);
+    case ProxyShape::kCylinder:
+    default:
+      return CylinderDistance(p, q.x, q.d, q.r, q.h);
+  }
+}
+
 }  // namespace cogform

@@ -5,6 +5,12 @@
 
 namespace cogform {
 
+namespace {
+SampleCoefficients At(double along, double radial, double angle, double ball) {
+  return {along, radial, std::cos(angle), std::sin(angle), ball};
+}
+}  // namespace
+
 std::vector<SampleCoefficients> MakeSamples(ComponentKind kind, double initial_length_mm,
                                             double initial_radius_mm, int density) {
   std::vector<SampleCoefficients> out;
@@ -15,7 +21,7 @@ std::vector<SampleCoefficients> MakeSamples(ComponentKind kind, double initial_l
     // grow: the length may double while solving.
     double spacing = std::min(3.0, 1.5 * std::max(initial_radius_mm, 0.5));
     int n = std::max(3, static_cast<int>(std::ceil(2 * initial_length_mm / spacing)) * density + 1);
-    for (int i = 0; i < n; ++i) out.push_back({-1 + 2.0 * i / (n - 1), 0, 0, 1});
+    for (int i = 0; i < n; ++i) out.push_back(At(-1 + 2.0 * i / (n - 1), 0, 0, 1));
     return out;
   }
   // Wide parts: rings on both rims and along the side, and discs on both faces.
@@ -23,14 +29,14 @@ std::vector<SampleCoefficients> MakeSamples(ComponentKind kind, double initial_l
   int rings = std::max(2, static_cast<int>(std::ceil(initial_length_mm / std::max(initial_radius_mm, 1.0) * 2))) * density;
   for (int j = 0; j <= rings; ++j) {
     double along = -1 + 2.0 * j / rings;
-    for (int a = 0; a < angles; ++a) out.push_back({along, 1, 2 * pi * (a + 0.5 * (j % 2)) / angles, 0});
+    for (int a = 0; a < angles; ++a) out.push_back(At(along, 1, 2 * pi * (a + 0.5 * (j % 2)) / angles, 0));
   }
   for (double along : {-1.0, 1.0}) {
-    out.push_back({along, 0, 0, 0});
+    out.push_back(At(along, 0, 0, 0));
     for (int ring = 1; ring < 2 * density + 1; ++ring) {
       double radial = static_cast<double>(ring) / (2 * density + 1);
       int n = 6 * ring;
-      for (int a = 0; a < n; ++a) out.push_back({along, radial, 2 * pi * a / n, 0});
+      for (int a = 0; a < n; ++a) out.push_back(At(along, radial, 2 * pi * a / n, 0));
     }
   }
   return out;

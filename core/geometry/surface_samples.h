@@ -6,6 +6,7 @@
 
 #include <vector>
 
+#include "geometry/proxy_sdf.h"
 #include "model/component_kind.h"
 #include "util/vec3.h"
 
@@ -13,8 +14,9 @@ namespace cogform {
 
 // A sample in proxy coordinates: world = x + d * (along * half_length)
 //   + (u cos(angle) + v sin(angle)) * (radial * radius); ball radius = ball * radius.
+// The angle is kept as its cosine and sine: samples are placed many times per solver step.
 struct SampleCoefficients {
-  double along, radial, angle, ball;
+  double along, radial, cos_angle, sin_angle, ball;
 };
 
 // density 1 is what the solver uses; the report verifies with a denser set (density 3).
@@ -28,9 +30,16 @@ void SampleWorld(ComponentKind kind, const SampleCoefficients& c, const T x[3], 
   ProxyDimensions(kind, s, &r, &h);
   T u[3], v[3];
   PerpendicularFrame(d, u, v);
-  T ca = T(std::cos(c.angle)) * (c.radial * r), sa = T(std::sin(c.angle)) * (c.radial * r);
+  T ca = T(c.cos_angle) * (c.radial * r), sa = T(c.sin_angle) * (c.radial * r);
   for (int k = 0; k < 3; ++k) p[k] = x[k] + d[k] * (c.along * h) + u[k] * ca + v[k] * sa;
   *ball_radius = r * c.ball;
+}
+
+// The same for a part placed once (double): its frame and dimensions are shared by its samples.
+inline void SampleWorld(const PlacedProxy& q, const SampleCoefficients& c, double p[3], double* ball_radius) {
+  double ca = c.cos_angle * (c.radial * q.r), sa = c.sin_angle * (c.radial * q.r);
+  for (int k = 0; k < 3; ++k) p[k] = q.x[k] + q.d[k] * (c.along * q.h) + q.u[k] * ca + q.v[k] * sa;
+  *ball_radius = q.r * c.ball;
 }
 
 }  // namespace cogform

@@ -286,6 +286,7 @@ void MechanismSolver::UpdateCollisionSet() {
   }
   std::vector<int> wanted;
   std::vector<char> held;
+  collision_min_slack_.assign(collisions_.size(), 1e300);
   for (size_t k = 0; k < collisions_.size(); ++k) {
     ConstraintTerm& term = collisions_[k];
     wanted.clear();
@@ -295,8 +296,12 @@ void MechanismSolver::UpdateCollisionSet() {
       const auto& check = static_cast<const SampleHingeCost<CollisionPair>&>(*term.check).functor();
       const double* blocks[6];
       for (int i = 0; i < 6; ++i) blocks[i] = BlockPointer(work_, term.blocks[i]);
+      slack_scratch_.resize(check.num_residuals());
+      check.Slacks(blocks, slack_scratch_.data());
+      double& lowest = collision_min_slack_[k];
       for (int i = 0; i < check.num_residuals(); ++i) {
-        double slack = check.Slack(i, blocks);
+        double slack = slack_scratch_[i];
+        lowest = std::isfinite(slack) ? std::min(lowest, slack) : -1e300;
         if (slack >= margin) continue;
         wanted.push_back(i);
         // The dragged part pushed into it: held for this projection (CollisionPair::holds).
@@ -519,8 +524,23 @@ bool MechanismSolver::IsValidNearSet() const {
   for (const auto& t : hard_)
     if (TermMaxAbs(t, work_) > options_.hard_tolerance_mm) return false;
   for (size_t k = 0; k < collisions_.size(); ++k)
-    if (collision_near_[k] && TermMaxAbs(collisions_[k], work_) > options_.hard_tolerance_mm) return false;
+    if (collision_near_[k] && CollisionResidual(k, work_) > options_.hard_tolerance_mm) return false;
   return true;
+}
+
+double MechanismSolver::CollisionResidual(size_t k, const Design& d) const {
+  const ConstraintTerm& term = collisions_[k];
+  const auto& check = static_cast<const SampleHingeCost<CollisionPair>&>(*term.check).functor();
+  const double* blocks[6];
+  for (int i = 0; i < 6; ++i) blocks[i] = BlockPointer(d, term.blocks[i]);
+  slack_scratch_.resize(check.num_residuals());
+  check.Slacks(blocks, slack_scratch_.data());
+  double worst = 0;
+  for (double slack : slack_scratch_) {
+    if (!std::isfinite(slack)) return 1e300;
+    worst = std::max(worst, -slack);
+  }
+  return worst;
 }
 
 double MechanismSolver::MaxHardResidual(const Design& d, std::vector<std::string>* violated) const {
@@ -533,9 +553,15 @@ double MechanismSolver::MaxHardResidual(const Design& d, std::vector<std::string
   };
   for (const auto& t : hard_) visit(t);
   // Pairs outside the near set are farther apart (bounding spheres) than d_gap plus the
-  // broad-phase margin, so they cannot collide; the set is current after every projection.
-  for (size_t k = 0; k < collisions_.size(); ++k)
-    if (collision_near_[k] || &d != &work_) visit(collisions_[k]);
+  // broad-phase margin, so they cannot collide; the set is current after every projection, and
+  // when it was found at this very state its pass over the samples already gave each pair's worst.
+  const bool is_near_set_state = &d == &work_ && SameStates(near_set_parts_, work_.parts);
+  for (size_t k = 0; k < collisions_.size(); ++k) {
+    if (!collision_near_[k] && &d == &work_) continue;
+    double m = is_near_set_state ? std::max(0.0, -collision_min_slack_[k]) : CollisionResidual(k, d);
+    worst = std::max(worst, m);
+    if (m > options_.hard_tolerance_mm) bad.push_back({m, collisions_[k].name});
+  }
   for (const auto& f : problems_->fixed) {
     double off = std::abs(d.parts[f.component].s[f.slot] - f.value);
     worst = std::max(worst, off);
@@ -546,9 +572,12 @@ double MechanismSolver::MaxHardResidual(const Design& d, std::vector<std::string
 }
 
 double MechanismSolver::ContainmentEnergy(const Design& d) const {
+  if (SameStates(containment_energy_parts_, d.parts)) return containment_energy_;
   double e = 0;
   for (const auto& t : containment_) e += TermSquaredNorm(t, d);
-  return e / options_.containment_weight;
+  containment_energy_parts_ = d.parts;
+  containment_energy_ = e / options_.containment_weight;
+  return containment_energy_;
 }
 
 double MechanismSolver::UserEnergy(const Design& d, int skip) const {

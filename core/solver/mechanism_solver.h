@@ -101,6 +101,8 @@ class MechanismSolver {
   int ProjectWithBfgs();
   int SolveFullWork();
   double MaxHardResidual(const Design& d, std::vector<std::string>* violated) const;
+  // A collision pair's worst residual at d (its largest penetration past d_gap, 0 when clear).
+  double CollisionResidual(size_t k, const Design& d) const;
   // The hard terms and the near collision pairs hold at work_ (what one projection can see).
   bool IsValidNearSet() const;
   double ContainmentEnergy(const Design& d) const;
@@ -124,6 +126,7 @@ class MechanismSolver {
   std::vector<char> collision_near_;               // bounding spheres within reach
   std::vector<std::vector<int>> collision_samples_;  // samples with residuals, per pair
   std::vector<std::vector<char>> collision_held_;    // which of them are held at contact
+  std::vector<double> collision_min_slack_;          // per near pair at near_set_parts_ (all samples)
   int pinned_ = -1;
   // The states the near set and the worst residual were last found for: both depend on the state
   // alone (the near set also on the dragged part, the residual on the fixed scalars), so a step
@@ -133,6 +136,10 @@ class MechanismSolver {
   std::vector<ComponentState> last_projection_parts_;
   std::vector<FixedScalar> last_projection_fixed_;
   double last_projection_worst_ = 0;  // max hard residual at work_ after the last ProjectWork
+  // A drag step measures the containment energy of the same state up to three times.
+  mutable std::vector<ComponentState> containment_energy_parts_;
+  mutable double containment_energy_ = 0;
+  mutable std::vector<double> slack_scratch_;
   std::unique_ptr<Problems> problems_;
 };
 

@@ -1,6 +1,8 @@
 #include "constraints/collision_pair.h"
 
+#include <algorithm>
 #include <memory>
+#include <vector>
 
 #include "support/gradient_check.h"
 
@@ -39,6 +41,28 @@ TEST(CollisionPair, GradientMatchesFiniteDifferencesWhileOverlapping) {
   auto r = Residuals(f.get(), {xa, da, sa, xb, db, sb});
   ASSERT_GT(MaxAbs(r), 0.1) << "the configuration must overlap for the check to mean something";
   EXPECT_TRUE(GradientsAgree(f.get(), {xa, da, sa, xb, db, sb}, 1e-5));
+}
+
+// The batch that the solver's broad phase and checks use gives each sample's Slack bit for bit:
+// a gear's point samples against a bar (capsule), the bar's ball chain against the gear
+// (cylinder), and an axle's chain against the ground (half-space).
+TEST(CollisionPair, SlacksAtOnceAreEachSlackExactly) {
+  auto gear = MakeSamples(ComponentKind::kSpurGear, 4, 11), bar = MakeSamples(ComponentKind::kBar, 30, 1.25);
+  CollisionPair pair{ComponentKind::kSpurGear, ComponentKind::kBar, gear, bar, 0.4, {}};
+  double xa[3] = {0.1, 0, 0.2}, da[3] = {0.0199960012, 0.9993001050, 0.0299940018}, sa[4] = {10, 4, 20, 1};
+  double xb[3] = {3, 2.5, 9}, db[3] = {0.6, 0, 0.8}, sb[4] = {30, 2.5, 0, 0};
+  const double* blocks[6] = {xa, da, sa, xb, db, sb};
+  std::vector<double> all(pair.num_residuals());
+  pair.Slacks(blocks, all.data());
+  for (int i = 0; i < pair.num_residuals(); ++i) EXPECT_EQ(all[i], pair.Slack(i, blocks)) << i;
+  EXPECT_LT(*std::min_element(all.begin(), all.end()), 0);  // they overlap: some slack is negative
+  CollisionPair ground{ComponentKind::kAxle, ComponentKind::kGroundPlane, MakeSamples(ComponentKind::kAxle, 80, 1.5), {}, 0.4, {}};
+  double xg[3] = {0, 0, 0}, dg[3] = {0, 0, 1}, sg[4] = {0, 0, 0, 0}, xx[3] = {0, 0, 1.0}, dx[3] = {0, 0.6, 0.8},
+         sx[4] = {1.5, 80, 0, 0};
+  const double* gb[6] = {xx, dx, sx, xg, dg, sg};
+  std::vector<double> g(ground.num_residuals());
+  ground.Slacks(gb, g.data());
+  for (int i = 0; i < ground.num_residuals(); ++i) EXPECT_EQ(g[i], ground.Slack(i, gb)) << i;
 }
 
 TEST(CollisionPair, AxleBallChainAgainstTheGround) {
