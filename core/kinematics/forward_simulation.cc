@@ -3,6 +3,7 @@
 #include <Eigen/Geometry>
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <queue>
 #include <set>
 
@@ -58,6 +59,16 @@ struct AlongAxisAnchor {
     return true;
   }
 };
+
+// Pins parallel to within this (radians): a design holds them to the solver's 1e-6; 1e-4 over
+// a 30 mm link is 3 micrometres, inside what a joint closes to.
+constexpr double kPlanarTolerance = 1e-4;
+
+std::string FormatDegrees(double radians) {
+  char text[32];
+  std::snprintf(text, sizeof text, "%.3g", radians * 180 / M_PI);
+  return text;
+}
 
 // Loop closure of the planar linkages a run drives. Crank pins follow their disks' phase; bars
 // and the pins that join two bars are unknowns, solved at each sample from the previous pose
@@ -165,6 +176,25 @@ class LinkageClosure {
   }
   bool empty() const { return cranks_.empty(); }
   const std::vector<int>& parts() const { return parts_; }
+
+  // The closure moves links in the planes normal to the first crank pin and holds every pin's
+  // axis: a pin of the linkage (moving, or a pivot in the frame) that is not parallel to it would
+  // bind. Names the first such pin ("" when the linkage is planar).
+  std::string NonPlanarPin(const MechanismTemplate& t) const {
+    if (cranks_.empty()) return "";
+    Eigen::Vector3d axis = state_.axis(cranks_.front().pin).normalized();
+    std::set<int> pins;
+    for (const auto& k : cranks_) pins.insert(k.pin);
+    for (const auto& j : joints_) pins.insert(j.pin);
+    for (int p : pins) {
+      double off = std::asin(std::min(1.0, axis.cross(state_.axis(p).normalized()).norm()));
+      if (off > kPlanarTolerance)
+        return "pin '" + t.components[p].id + "' is " + FormatDegrees(off) + " degrees off the axis of crank pin '" +
+               t.components[cranks_.front().pin].id +
+               "': a linkage moves in a plane, so keep its pins parallel (PARALLEL connections)";
+    }
+    return "";
+  }
 
   // Poses the linkage at the disks' angles; returns the joints that would not close ("" when
   // all did).
@@ -505,6 +535,8 @@ Result<SimulationResult> SimulateMechanism(const MechanismTemplate& t, const Des
       double end = 2 * M_PI / slowest;
       for (int s = 0; s <= n; ++s) run.inputs.push_back(end * s / n);
       linkage = std::make_unique<LinkageClosure>(t, design, run.spin_rates);
+      std::string bent = linkage->NonPlanarPin(t);
+      if (!bent.empty()) return MakeError(t.source + ": driver '" + run.component + "': " + bent);
       for (size_t i = 0; i < t.components.size(); ++i) {
         bool in_linkage = std::count(linkage->parts().begin(), linkage->parts().end(), static_cast<int>(i)) > 0;
         if (in_linkage) {

@@ -77,6 +77,24 @@ Eigen::Vector2d CirclesMeet(const Eigen::Vector2d& a, double ra, const Eigen::Ve
   return p.y() > q.y() ? p : q;
 }
 
+// A pivot pin tilted out of the linkage's plane would bind: the simulation refuses the design
+// and names the pin, rather than moving the links as if it were parallel.
+TEST_F(FourBar, APinOutOfTheLinkagesPlaneIsRefusedAndNamed) {
+  Design d = design;
+  int pivot = t.IndexOf("pivot_pin");
+  Eigen::Vector3d tilted = (d.axis(pivot) + std::tan(2 * M_PI / 180) * Eigen::Vector3d::UnitX()).normalized();
+  for (int k = 0; k < 3; ++k) d.parts[pivot].d[k] = tilted[k];
+  auto r = SimulateMechanism(t, d, nullptr, {});
+  ASSERT_FALSE(r.ok());
+  EXPECT_NE(r.error().message.find("pin 'pivot_pin' is 2 degrees off the axis of crank pin 'crank_pin'"),
+            std::string::npos)
+      << r.error().message;
+  // Within the tolerance (a design's pins are parallel to about 1e-6) it runs.
+  Eigen::Vector3d close = (design.axis(pivot) + 1e-6 * Eigen::Vector3d::UnitX()).normalized();
+  for (int k = 0; k < 3; ++k) d.parts[pivot].d[k] = close[k];
+  EXPECT_TRUE(SimulateMechanism(t, d, nullptr, {}).ok());
+}
+
 TEST_F(FourBar, ACrankTooLongForItsFrameLocksUpAndSaysWhere) {
   // A 35 mm crank on the 40 mm frame brings its pin within 5 mm of the rocker's pivot, but the
   // coupler and the rocker (45 and 30) cannot fold closer than 15 mm: the crank jams.
