@@ -288,6 +288,7 @@ void Editor::RebuildComponentMeshes() {
   if (uploaded_shape_ != view_.shape_version && view_.shape_mesh) {
     uploaded_shape_ = view_.shape_version;
     gpu_shape_.Upload(view_.display_mesh ? *view_.display_mesh : *view_.shape_mesh);
+    parts_key_ = ~uint64_t(0);
     Box3 b = BoundingBox(*view_.shape_mesh);
     double pad = 0.25 * b.size().head<2>().maxCoeff(), step = 10;
     std::vector<Eigen::Vector3f> lines;
@@ -296,6 +297,23 @@ void Editor::RebuildComponentMeshes() {
     for (double x = x0; x <= x1; x += step) lines.emplace_back(x, y0, 0), lines.emplace_back(x, y1, 0);
     for (double y = y0; y <= y1; y += step) lines.emplace_back(x0, y, 0), lines.emplace_back(x1, y, 0);
     gpu_ground_.UploadLines(lines);
+  }
+  // The segmentation's moving parts; during playback each rides on its first handle, turned as
+  // the link that carries it (paper 3.2).
+  if (parts_key_ != key) {
+    parts_key_ = key;
+    gpu_parts_.resize(view_.part_meshes.size());
+    for (size_t p = 0; p < view_.part_meshes.size(); ++p) {
+      Mesh m = *view_.part_meshes[p];
+      const PartMotion* motion = nullptr;
+      if (run)
+        for (const auto& pm : run->parts)
+          if (pm.part == view_.part_names[p] && motion_sample_ < static_cast<int>(pm.handle.size())) motion = &pm;
+      if (motion)
+        for (auto& v : m.vertices) v = motion->At(motion_sample_, v);
+      if (!gpu_parts_[p]) gpu_parts_[p] = std::make_unique<GpuMesh>();
+      gpu_parts_[p]->Upload(m);
+    }
   }
   // Blue crosses at the user constraints' targets.
   std::vector<Eigen::Vector3f> marks;
@@ -494,7 +512,21 @@ void Editor::DrawScene() {
     gpu_ghost_.Upload(ComponentMesh(view_.mechanism->components[dragging_].kind, ghost));
     renderer_.DrawTransparent(gpu_ghost_, {0.12f, 0.35f, 0.95f, 0.45f});
   }
-  if (options_.shape_opacity > 0) renderer_.DrawTransparent(gpu_shape_, {0.85f, 0.86f, 0.9f, options_.shape_opacity});
+  if (options_.shape_opacity > 0) {
+    renderer_.DrawTransparent(gpu_shape_, {0.85f, 0.86f, 0.9f, options_.shape_opacity});
+    // The moving parts a little more opaque than the body, so the cut reads at a glance.
+    for (size_t p = 0; p < gpu_parts_.size(); ++p) {
+      Eigen::Vector4f tint = PartTint(static_cast<int>(p));
+      tint[3] = std::min(1.0f, 1.5f * options_.shape_opacity);
+      renderer_.DrawTransparent(*gpu_parts_[p], tint);
+    }
+  }
+}
+
+Eigen::Vector4f Editor::PartTint(int part) {
+  static const Eigen::Vector4f kTints[] = {
+      {0.1f, 0.7f, 0.75f, 1}, {0.6f, 0.35f, 0.85f, 1}, {0.4f, 0.75f, 0.25f, 1}, {0.85f, 0.5f, 0.75f, 1}};
+  return kTints[part % 4];
 }
 
 void Editor::Screenshot(const std::string& path) {

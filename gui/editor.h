@@ -68,6 +68,8 @@ class Editor {
   bool PixelOf(int component, Eigen::Vector2d* pixel) const;  // a pixel where picking finds it
   void RebuildComponentMeshes();
   Eigen::Vector4f ColorOf(int component) const;
+  // The tint a moving part of the segmented shape is drawn in (and named in, in the panel).
+  static Eigen::Vector4f PartTint(int part);
   nlohmann::json WindowFigures() const;
 
   EditorOptions options_;
@@ -82,6 +84,8 @@ class Editor {
   std::vector<Mesh> component_meshes_;
   std::vector<std::unique_ptr<GpuMesh>> gpu_components_;
   GpuMesh gpu_shape_, gpu_ground_, gpu_markers_, gpu_ghost_;
+  std::vector<std::unique_ptr<GpuMesh>> gpu_parts_;  // the segmentation's moving parts
+  uint64_t parts_key_ = ~uint64_t(0);               // the shown sample they were placed for
   bool framed_ = false;
 
   // Interaction.

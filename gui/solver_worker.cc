@@ -191,6 +191,7 @@ void SolverWorker::Execute(const Command& c) {
     case K::kSimulate: {
       SimulationOptions o;
       if (c.value > 0) o.samples = static_cast<int>(c.value);
+      o.segmentation = session_->segmentation();  // its parts ride on their handles, as in the CLI
       Design moved = session_->design();
       auto result = SimulateMechanism(session_->mechanism(), moved, &session_->shape(), o);
       if (!result) return Fail(result.error().message);
@@ -256,7 +257,21 @@ void SolverWorker::Publish(const std::string& action, const StepReport* report) 
     v.shape_mesh = std::make_shared<Mesh>(session_->shape().mesh);
     // About 1/160 of the shape per cell: the see-through shell looks the same at a fraction of
     // the triangles (the software rasteriser's cost is in its vertices).
-    v.display_mesh = std::make_shared<Mesh>(ClusterVertices(session_->shape().mesh, 160));
+    std::vector<int> source;
+    Mesh light = ClusterVertices(session_->shape().mesh, 160, &source);
+    v.part_meshes.clear();
+    v.part_names.clear();
+    const ShapeSegmentation* seg = session_->segmentation();
+    if (seg && seg->face_part.size() == session_->shape().mesh.triangles.size()) {
+      std::vector<int> label;
+      for (int f : source) label.push_back(seg->face_part[f]);
+      for (size_t p = 0; p < seg->parts.size(); ++p) {
+        v.part_meshes.push_back(std::make_shared<Mesh>(FacesLabelled(light, label, static_cast<int>(p))));
+        v.part_names.push_back(seg->parts[p].name);
+      }
+      light = FacesLabelled(light, label, -1);
+    }
+    v.display_mesh = std::make_shared<Mesh>(std::move(light));
     v.shape_version++;
     published_shape_generation_ = shape_generation_;
   }

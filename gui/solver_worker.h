@@ -39,7 +39,10 @@ struct WorkerView {
   bool containment_ok = true;
   double min_margin = 0;
   std::shared_ptr<const Mesh> shape_mesh;    // replaced when the shape changes
-  std::shared_ptr<const Mesh> display_mesh;  // a lighter copy of it for drawing
+  std::shared_ptr<const Mesh> display_mesh;  // a lighter copy of it for drawing (the body when segmented)
+  // The segmentation's moving parts, as lighter copies of their faces, and their names.
+  std::vector<std::shared_ptr<const Mesh>> part_meshes;
+  std::vector<std::string> part_names;
   uint64_t shape_version = 0;
   Fabrication fabrication;
   ShapeEdit shape_edit;

@@ -459,7 +459,7 @@ void RecordPartPoses(const MechanismTemplate& t, const Design& design, const Des
     m.handle.push_back(at);
     for (size_t j = 1; j < part.handles.size(); ++j) {
       int g = part.handles[j];
-      double off = (R * (design.position(g) - m.handle_at_design) + at - posed.position(g)).norm();
+      double off = (m.At(static_cast<int>(m.handle.size()) - 1, design.position(g)) - posed.position(g)).norm();
       if (off > m.handle_spread_mm) m.handle_spread_mm = off, m.spread_sample = sample, m.spread_handle = t.components[g].id;
     }
   }

@@ -32,6 +32,8 @@ struct PartMotion {
   Eigen::Vector3d handle_at_design = Eigen::Vector3d::Zero();
   std::vector<Eigen::Quaterniond> rotation;
   std::vector<Eigen::Vector3d> handle;
+  // Where a point of the part at the design pose is at sample i (of rotation and handle).
+  Eigen::Vector3d At(int i, const Eigen::Vector3d& x) const { return rotation[i] * (x - handle_at_design) + handle[i]; }
   // How far the part's other handles end up from where the rigid part puts them (mm, worst over
   // the run): a part held by handles that move apart would tear.
   double handle_spread_mm = 0;

@@ -228,8 +228,8 @@ TEST_F(GuiTest, OpensTheWindupInThePenguinWithItsLegsSegmented) {
   // of where it sits with no offset. A yaw that is not a number is refused.
   auto open_at = [&](const std::string& name, const std::string& options) {
     EXPECT_EQ(RunCommand(kXvfb + kGui + " --template " + src + "/templates/windup.json --shape " + mesh +
-                         " --shape-size 250 --shape-up y " + options + " --exit --report " + dir + "/" + name +
-                         ".json > " + dir + "/" + name + ".log 2>&1"),
+                         " --shape-size 250 --shape-up y " + options + " --exit --screenshot " + dir + "/" + name +
+                         ".png --report " + dir + "/" + name + ".json > " + dir + "/" + name + ".log 2>&1"),
               0) << "see " << dir << "/" << name << ".log";
     json r = ReadJson(dir + "/" + name + ".json");
     const json* board = Component(r, "hip_board");
@@ -240,6 +240,22 @@ TEST_F(GuiTest, OpensTheWindupInThePenguinWithItsLegsSegmented) {
   Eigen::Vector3d centred = open_at("centred", ""), offset = open_at("offset", "--offset 20,0,0");
   EXPECT_NEAR((offset - centred).x(), 20, 1e-9);
   EXPECT_NEAR((offset - centred).y(), 0, 1e-9);
+  // The segmented legs are drawn in their tint (teal for the first part, violet for the second):
+  // the same view without the segmentation has next to none of those pixels.
+  open_at("offset_segmented", "--offset 20,0,0 --segmentation " + src + "/templates/segmentations/windup_penguin.json");
+  auto tinted = [](const Image& img) {
+    int n = 0;
+    for (int y = 0; y < img.height; ++y)
+      for (int x = 0; x < img.width; ++x) {
+        auto p = img.at(x, y);
+        bool teal = p[1] > p[0] + 40 && p[2] > p[0] + 40, violet = p[2] > p[1] + 40 && p[0] > p[1] + 25;
+        n += teal || violet;
+      }
+    return n;
+  };
+  int plain_tint = tinted(ReadPng(dir + "/offset.png")), part_tint = tinted(ReadPng(dir + "/offset_segmented.png"));
+  EXPECT_GT(part_tint, 500) << "the legs are not drawn in their tints (" << plain_tint << " without the segmentation)";
+  EXPECT_GT(part_tint, 10 * plain_tint + 100);
   EXPECT_NE(RunCommand(kGui + " --offset 1,2 > /dev/null 2>&1"), 0);
   EXPECT_NE(RunCommand(kGui + " --shape-yaw quarter > /dev/null 2>&1"), 0);
 }

@@ -8,6 +8,7 @@
 #include "io/design_json.h"
 #include "io/mesh_io.h"
 #include "io/session_file.h"
+#include "kinematics/forward_simulation.h"
 #include "session/session.h"
 #include "support/shapes.h"
 
@@ -61,6 +62,30 @@ TEST_F(SessionWithSegmentation, TheSolverKeepsThePartAndDesignJsonReportsIt) {
   ASSERT_TRUE(back.ok()) << back.error().message;
   ASSERT_NE((*back)->segmentation(), nullptr);
   EXPECT_EQ(PartTerms(**back), 1);
+}
+
+// Simulated with the segmentation, the arm rides on the hand: each sample's pose puts the hand
+// where the slider put it, moves every point of the arm rigidly, and the arm goes through the
+// slider's 20 mm stroke (what the editor draws while playing the motion back).
+TEST_F(SessionWithSegmentation, TheArmRidesOnTheHandThroughTheStroke) {
+  auto opened = Open((dir / "seg.json").string());
+  ASSERT_TRUE(opened.ok()) << opened.error().message;
+  const Session& s = **opened;
+  SimulationOptions o;
+  o.segmentation = s.segmentation();
+  auto sim = SimulateMechanism(s.mechanism(), s.design(), &s.shape(), o);
+  ASSERT_TRUE(sim.ok()) << sim.error().message;
+  ASSERT_EQ(sim->runs.front().parts.size(), 1u);
+  const PartMotion& arm = sim->runs.front().parts.front();
+  EXPECT_EQ(arm.part, "arm");
+  Eigen::Vector3d p(hand_x + 10, 3, -2), q(hand_x + 25, -4, 6);
+  double lo = 1e300, hi = -1e300;
+  for (int i = 0; i < static_cast<int>(arm.handle.size()); ++i) {
+    EXPECT_LT((arm.At(i, arm.handle_at_design) - arm.handle[i]).norm(), 1e-9) << i;
+    EXPECT_NEAR((arm.At(i, p) - arm.At(i, q)).norm(), (p - q).norm(), 1e-9) << i;
+    lo = std::min(lo, arm.At(i, p).x()), hi = std::max(hi, arm.At(i, p).x());
+  }
+  EXPECT_NEAR(hi - lo, 20, 0.1);
 }
 
 TEST_F(SessionWithSegmentation, AMissingSegmentationFileIsAnErrorThatNamesIt) {
