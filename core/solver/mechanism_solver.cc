@@ -286,24 +286,18 @@ void MechanismSolver::UpdateCollisionSet() {
   }
   std::vector<int> wanted;
   std::vector<char> held;
-  collision_min_slack_.assign(collisions_.size(), 1e300);
+  collision_worst_.assign(collisions_.size(), 0);
   for (size_t k = 0; k < collisions_.size(); ++k) {
     ConstraintTerm& term = collisions_[k];
     wanted.clear();
     held.clear();
     if (collision_near_[k]) {
       const bool is_dragged_pair = pinned_ >= 0 && (term.components[0] == pinned_ || term.components[1] == pinned_);
-      const auto& check = static_cast<const SampleHingeCost<CollisionPair>&>(*term.check).functor();
-      const double* blocks[6];
-      for (int i = 0; i < 6; ++i) blocks[i] = BlockPointer(work_, term.blocks[i]);
-      slack_scratch_.resize(check.num_residuals());
-      check.Slacks(blocks, slack_scratch_.data());
-      double& lowest = collision_min_slack_[k];
-      for (int i = 0; i < check.num_residuals(); ++i) {
+      collision_worst_[k] = CollisionResidual(k, work_);  // and the slacks, in slack_scratch_
+      for (size_t i = 0; i < slack_scratch_.size(); ++i) {
         double slack = slack_scratch_[i];
-        lowest = std::isfinite(slack) ? std::min(lowest, slack) : -1e300;
         if (slack >= margin) continue;
-        wanted.push_back(i);
+        wanted.push_back(static_cast<int>(i));
         // The dragged part pushed into it: held for this projection (CollisionPair::holds).
         held.push_back(slack < 0 && is_dragged_pair);
       }
@@ -558,7 +552,7 @@ double MechanismSolver::MaxHardResidual(const Design& d, std::vector<std::string
   const bool is_near_set_state = &d == &work_ && SameStates(near_set_parts_, work_.parts);
   for (size_t k = 0; k < collisions_.size(); ++k) {
     if (!collision_near_[k] && &d == &work_) continue;
-    double m = is_near_set_state ? std::max(0.0, -collision_min_slack_[k]) : CollisionResidual(k, d);
+    double m = is_near_set_state ? collision_worst_[k] : CollisionResidual(k, d);
     worst = std::max(worst, m);
     if (m > options_.hard_tolerance_mm) bad.push_back({m, collisions_[k].name});
   }

@@ -101,7 +101,8 @@ class MechanismSolver {
   int ProjectWithBfgs();
   int SolveFullWork();
   double MaxHardResidual(const Design& d, std::vector<std::string>* violated) const;
-  // A collision pair's worst residual at d (its largest penetration past d_gap, 0 when clear).
+  // A collision pair's worst residual at d (its largest penetration past d_gap, 0 when clear);
+  // leaves every sample's slack in slack_scratch_.
   double CollisionResidual(size_t k, const Design& d) const;
   // The hard terms and the near collision pairs hold at work_ (what one projection can see).
   bool IsValidNearSet() const;
@@ -126,7 +127,7 @@ class MechanismSolver {
   std::vector<char> collision_near_;               // bounding spheres within reach
   std::vector<std::vector<int>> collision_samples_;  // samples with residuals, per pair
   std::vector<std::vector<char>> collision_held_;    // which of them are held at contact
-  std::vector<double> collision_min_slack_;          // per near pair at near_set_parts_ (all samples)
+  std::vector<double> collision_worst_;              // per near pair at near_set_parts_ (all samples)
   int pinned_ = -1;
   // The states the near set and the worst residual were last found for: both depend on the state
   // alone (the near set also on the dragged part, the residual on the fixed scalars), so a step
