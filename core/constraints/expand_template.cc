@@ -398,17 +398,21 @@ std::vector<ConstraintTerm> MakePartContainmentTerms(const MechanismTemplate& t,
     int own = segmentation.PartOfComponent(i);
     if (own >= 0) {
       const ShapePart& part = segmentation.parts[own];
-      for (size_t k = 0; k < part.planes.size(); ++k)
-        term(i, part.planes[k], 1, t.components[i].id + " inside part " + part.name + " (cut " + std::to_string(k + 1) + ")");
+      std::vector<CutPlane> planes = part.SolverPlanes();
+      for (size_t k = 0; k < planes.size(); ++k) {
+        std::string which = part.planes.empty() ? "its border" : "cut " + std::to_string(k + 1);
+        term(i, planes[k], 1, t.components[i].id + " inside part " + part.name + " (" + which + ")");
+      }
       if (grid && !t.components[i].is_inside) in_solid.push_back(MakeContainmentTerm(t, design, i, grid, margin, weight));
       continue;
     }
     if (!t.components[i].is_inside) continue;
     for (const ShapePart& part : segmentation.parts) {
-      if (part.planes.empty()) continue;
+      std::vector<CutPlane> planes = part.SolverPlanes();
+      if (planes.empty()) continue;
       const CutPlane* farthest = nullptr;
       double out_by = -1e300;
-      for (const CutPlane& plane : part.planes) {
+      for (const CutPlane& plane : planes) {
         double d = -plane.normal.dot(design.position(i) - plane.point);
         if (d > out_by) out_by = d, farthest = &plane;
       }

@@ -29,10 +29,11 @@ ConstraintTerm MakeContainmentTerm(const MechanismTemplate& t, const Design& des
                                    const SdfGrid* grid, double clearance, double weight);
 ConstraintTerm MakeUserTerm(const MechanismTemplate& t, const UserConstraint& u);
 // Containment per part (soft, like containment), margin mm clear:
-// - for the parts cut by planes, a component of a part stays on the inner side of each of its
-//   planes, and an inside component of the body stays out of each part, on the outer side of the
-//   part's plane it is farthest out of in design (terms "part_side"); parts given by face labels
-//   have no planes and get none (they are checked, not solved for);
+// - a component of a part stays on the inner side of each of its planes (ShapePart::SolverPlanes:
+//   its cutting planes, or for a part given by face labels the plane of its border), and an
+//   inside component of the body stays out of each part, on the outer side of the part's plane
+//   it is farthest out of in design (terms "part_side"); a labelled part whose border is not
+//   near one plane gets none (it is checked, not solved for);
 // - with a grid, a part's components that are not inside parts (its handles: no shell clearance,
 //   they hold the part) lie in the shape's solid by the margin.
 std::vector<ConstraintTerm> MakePartContainmentTerms(const MechanismTemplate& t, const Design& design,

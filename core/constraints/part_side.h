@@ -6,7 +6,7 @@
 
 namespace cogform {
 
-// Containment per part of a segmented shape (paper 3.2), for parts cut by planes: every sample
+// Containment per part of a segmented shape (paper 3.2), for parts with planes: every sample
 // ball of a component stays on one side of one cutting plane, margin clear of it (a leg's handle
 // inside its leg, a body part out of the leg).
 //   r_i = sqrt(lambda) * max(rho_i + margin - n . (l_i - q), 0)     (mm)

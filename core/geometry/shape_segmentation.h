@@ -5,6 +5,7 @@
 // face: right near the surface, a guess deep inside, so cut limbs with planes where you can).
 #pragma once
 
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -25,9 +26,15 @@ struct ShapePart {
   std::vector<int> handles;     // template components the part is held by; the first carries it
   std::vector<int> components;  // other template components that belong inside this part
   std::vector<CutPlane> planes; // empty when the part comes from face labels
+  // A part given by face labels: the plane through its border with the rest of the shape
+  // (normal into the part), for the solver to keep components on their side of; none when the
+  // border is far from one plane (the part is then only checked, by its labels).
+  std::optional<CutPlane> border_plane;
   int faces = 0;                // how many faces of the shape it has
   // On the inner side of all of its planes (false for a part given by face labels).
   bool Contains(const Eigen::Vector3d& p) const;
+  // What the solver keeps components on the right side of: the cutting planes, or the border.
+  std::vector<CutPlane> SolverPlanes() const;
 };
 
 struct ShapeSegmentation {
@@ -43,5 +50,10 @@ struct ShapeSegmentation {
 
 // Labels each face by the first part whose planes all have the face's centre on their inner side.
 std::vector<int> LabelFacesByPlanes(const Mesh& mesh, const std::vector<ShapePart>& parts);
+
+// Fits the border plane of every part given by face labels (least squares through the edges
+// between its faces and the others'); kept when the border lies within a tenth of its radius
+// of the plane, as a limb cut off by hand does.
+void FitBorderPlanes(const Mesh& mesh, ShapeSegmentation* segmentation);
 
 }  // namespace cogform

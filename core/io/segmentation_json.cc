@@ -110,6 +110,7 @@ Result<ShapeSegmentation> LoadSegmentation(const std::string& path, const Mechan
   for (size_t k = 0; k < seg.parts.size(); ++k)
     if (seg.parts[k].faces == 0)
       return r.Fail("parts[" + std::to_string(k) + "]", "'" + seg.parts[k].name + "' has no faces of the shape: its planes cut nothing off (or no label names it)");
+  FitBorderPlanes(shape.mesh, &seg);
   return seg;
 }
 

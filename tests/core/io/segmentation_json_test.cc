@@ -81,6 +81,33 @@ TEST_F(SegmentationJson, FaceLabelsFromAFileBesideIt) {
             std::string::npos);
 }
 
+// A part given by labels gets the plane of its border for the solver when the border is one
+// planar loop (the sphere's cap above z = 80: a circle there, the normal up); two caps far apart
+// labelled as one part have no such plane and are only checked.
+TEST_F(SegmentationJson, LabelledPartsGetTheirBorderPlaneWhenItIsOne) {
+  auto labels_where = [&](auto in_part) {
+    std::string text;
+    for (const auto& f : shape->mesh.triangles) {
+      Eigen::Vector3d c = (shape->mesh.vertices[f[0]] + shape->mesh.vertices[f[1]] + shape->mesh.vertices[f[2]]) / 3;
+      text += in_part(c) ? "cap\n" : "body\n";
+    }
+    Write(Temp("labels.txt"), text);
+    return Load(R"({"parts": [{"name": "cap", "handles": ["hand"]}], "face_labels": "cogform_seg_labels.txt"})");
+  };
+  Box3 box = BoundingBox(shape->mesh);
+  double top = box.max.z() - 0.2 * box.size().z(), bottom = box.min.z() + 0.2 * box.size().z();
+  auto cap = labels_where([&](const Eigen::Vector3d& c) { return c.z() > top; });
+  ASSERT_TRUE(cap.ok()) << cap.error().message;
+  ASSERT_TRUE(cap->parts[0].border_plane.has_value());
+  EXPECT_GT(cap->parts[0].border_plane->normal.z(), 0.999);
+  EXPECT_NEAR(cap->parts[0].border_plane->point.z(), top, 0.05 * box.size().z());
+  ASSERT_EQ(cap->parts[0].SolverPlanes().size(), 1u);
+  auto two = labels_where([&](const Eigen::Vector3d& c) { return c.z() > top || c.z() < bottom; });
+  ASSERT_TRUE(two.ok()) << two.error().message;
+  EXPECT_FALSE(two->parts[0].border_plane.has_value());
+  EXPECT_TRUE(two->parts[0].SolverPlanes().empty());
+}
+
 TEST_F(SegmentationJson, BadInputNamesWhatAndWhere) {
   struct Case {
     std::string text, expected;

@@ -34,6 +34,22 @@ TEST_F(SliderCrankWithArm, TermsNameThePartAndTheSideEachComponentKeepsTo) {
   for (const auto& term : terms) EXPECT_FALSE(term.is_hard);
 }
 
+// Given by face labels, the arm is held to the plane of its border the same way.
+TEST_F(SliderCrankWithArm, ALabelledPartIsHeldToItsBorderPlane) {
+  seg.parts[0].border_plane = seg.parts[0].planes[0];
+  seg.parts[0].planes.clear();
+  auto terms = MakePartContainmentTerms(t, Design::FromTemplate(t), seg, nullptr, 0.15, 100);
+  ASSERT_EQ(terms.size(), 2u);
+  EXPECT_EQ(terms[0].name, "guide out of part arm");
+  EXPECT_EQ(terms[1].name, "hand inside part arm (its border)");
+  auto solver = MechanismSolver::Create(t, Design::FromTemplate(t), nullptr, SolverOptions{}, &seg);
+  ASSERT_TRUE(solver.ok()) << solver.error().message;
+  ASSERT_TRUE((*solver)->SolveFully().is_accepted);
+  EXPECT_GE((*solver)->design().position(t.IndexOf("hand")).x(), 92 + 2.5 * 0.5);
+  seg.parts[0].border_plane.reset();  // a border far from one plane: checked only
+  EXPECT_TRUE(MakePartContainmentTerms(t, Design::FromTemplate(t), seg, nullptr, 0.15, 100).empty());
+}
+
 TEST_F(SliderCrankWithArm, AFullSolveMovesTheHandIntoItsPart) {
   auto solver = MechanismSolver::Create(t, Design::FromTemplate(t), nullptr, SolverOptions{}, &seg);
   ASSERT_TRUE(solver.ok()) << solver.error().message;
