@@ -26,7 +26,7 @@ const char* kUsage =
     "                   [--offset X,Y,Z] [--design DESIGN.json] [--edits EDITS.json] [--method fast|paper]\n"
     "                   [--segmentation SEG.json] --out DIR\n"
     "  cogform profile  --template T --shape MESH [shape options] --edits EDITS.json\n"
-    "                   [--method fast|paper|both] [--json FILE]\n"
+    "                   [--method fast|paper|both] [--segmentation SEG.json] [--json FILE]\n"
     "  cogform simulate --template T --shape MESH [shape options] [--design DESIGN.json] [--samples N]\n"
     "                   [--segmentation SEG.json] --out DIR\n";
 
@@ -253,7 +253,8 @@ int Simulate(int argc, char** argv) {
 }
 
 int Profile(int argc, char** argv) {
-  Args a = ParseArgs(argc, argv, {"template", "shape", "shape-size", "shape-up", "shape-yaw", "offset", "design", "edits", "method", "json"});
+  Args a = ParseArgs(argc, argv, {"template", "shape", "shape-size", "shape-up", "shape-yaw", "offset", "design", "edits",
+                                  "method", "segmentation", "json"});
   if (!a.error.empty()) return Fail(kBadUsage, a.error + "\n" + kUsage);
   if (!a.values.count("edits")) return Fail(kBadUsage, std::string("--edits is required\n") + kUsage);
   auto options = SessionOptionsFrom(a);

@@ -304,6 +304,17 @@ TEST(CliWindup, RetargetsIntoThePenguinAndWalksAFullCrankTurn) {
     }
     EXPECT_NEAR(hi - lo, 12, 0.1) << part["part"];  // the stroke: twice the 6 mm crank
   }
+  // profile replays the same script with the segmentation: the very same solver steps.
+  std::string json = Temp("windup_profile.json");
+  CliRun r = Cli("profile --template " + Source("templates/windup.json") + " --shape " + mesh +
+                 " --shape-size 250 --shape-up y --offset 20,0,0 --segmentation " +
+                 Source("templates/segmentations/windup_penguin.json") + " --edits " +
+                 Source("templates/edits/windup_penguin.json") + " --method fast --json " + json);
+  ASSERT_EQ(r.code, 0) << r.output;
+  std::ifstream in(json);
+  nlohmann::json p = nlohmann::json::parse(in);
+  EXPECT_EQ(p["fast"]["drag_steps"]["iterations"], d["summary"]["drag_steps"]["iterations"]);
+  EXPECT_EQ(p["fast"]["drag_steps"]["count"], d["summary"]["drag_steps"]["count"]);
 }
 
 // TAPPING in the hand, lying palm down: the elliptic chain and the little finger nudged inside
