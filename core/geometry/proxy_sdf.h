@@ -39,20 +39,25 @@ T HalfSpaceDistance(const T p[3], const T c[3], const T d[3]) {
   return Dot3(q, d);
 }
 
+// The distance to a proxy of the given shape, placed at x along d, with radius r and half length h.
 template <typename T>
-T ProxyDistance(ComponentKind kind, const T p[3], const T x[3], const T d[3], const T s[]) {
-  T r, h;
-  switch (KindInfo(kind).proxy) {
+T ShapeDistance(ProxyShape shape, const T p[3], const T x[3], const T d[3], const T& r, const T& h) {
+  switch (shape) {
     case ProxyShape::kHalfSpace:
       return HalfSpaceDistance(p, x, d);
     case ProxyShape::kCapsule:
-      ProxyDimensions(kind, s, &r, &h);
       return CapsuleDistance(p, x, d, r, h);
     case ProxyShape::kCylinder:
     default:
-      ProxyDimensions(kind, s, &r, &h);
       return CylinderDistance(p, x, d, r, h);
   }
+}
+
+template <typename T>
+T ProxyDistance(ComponentKind kind, const T p[3], const T x[3], const T d[3], const T s[]) {
+  T r, h;
+  ProxyDimensions(kind, s, &r, &h);
+  return ShapeDistance(KindInfo(kind).proxy, p, x, d, r, h);
 }
 
 // A part's proxy at one state (double), placed once so that many distances and samples share
@@ -72,16 +77,6 @@ inline PlacedProxy PlaceProxy(ComponentKind kind, const double x[3], const doubl
   return q;
 }
 
-inline double ProxyDistance(const PlacedProxy& q, const double p[3]) {
-  switch (q.shape) {
-    case ProxyShape::kHalfSpace:
-      return HalfSpaceDistance(p, q.x, q.d);
-    case ProxyShape::kCapsule:
-      return CapsuleDistance(p, q.x, q.d, q.r, q.h);
-    case ProxyShape::kCylinder:
-    default:
-      return CylinderDistance(p, q.x, q.d, q.r, q.h);
-  }
-}
+inline double ProxyDistance(const PlacedProxy& q, const double p[3]) { return ShapeDistance(q.shape, p, q.x, q.d, q.r, q.h); }
 
 }  // namespace cogform

@@ -23,6 +23,15 @@ struct SampleCoefficients {
 std::vector<SampleCoefficients> MakeSamples(ComponentKind kind, double initial_length_mm,
                                             double initial_radius_mm, int density = 1);
 
+// A sample of a part at x along d, with frame u, v, radius r and half length h.
+template <typename T>
+void SampleAt(const SampleCoefficients& c, const T x[3], const T d[3], const T u[3], const T v[3], const T& r,
+              const T& h, T p[3], T* ball_radius) {
+  T ca = T(c.cos_angle) * (c.radial * r), sa = T(c.sin_angle) * (c.radial * r);
+  for (int k = 0; k < 3; ++k) p[k] = x[k] + d[k] * (c.along * h) + u[k] * ca + v[k] * sa;
+  *ball_radius = r * c.ball;
+}
+
 template <typename T>
 void SampleWorld(ComponentKind kind, const SampleCoefficients& c, const T x[3], const T d[3],
                  const T s[], T p[3], T* ball_radius) {
@@ -30,16 +39,12 @@ void SampleWorld(ComponentKind kind, const SampleCoefficients& c, const T x[3], 
   ProxyDimensions(kind, s, &r, &h);
   T u[3], v[3];
   PerpendicularFrame(d, u, v);
-  T ca = T(c.cos_angle) * (c.radial * r), sa = T(c.sin_angle) * (c.radial * r);
-  for (int k = 0; k < 3; ++k) p[k] = x[k] + d[k] * (c.along * h) + u[k] * ca + v[k] * sa;
-  *ball_radius = r * c.ball;
+  SampleAt(c, x, d, u, v, r, h, p, ball_radius);
 }
 
 // The same for a part placed once (double): its frame and dimensions are shared by its samples.
 inline void SampleWorld(const PlacedProxy& q, const SampleCoefficients& c, double p[3], double* ball_radius) {
-  double ca = c.cos_angle * (c.radial * q.r), sa = c.sin_angle * (c.radial * q.r);
-  for (int k = 0; k < 3; ++k) p[k] = q.x[k] + q.d[k] * (c.along * q.h) + q.u[k] * ca + q.v[k] * sa;
-  *ball_radius = q.r * c.ball;
+  SampleAt(c, q.x, q.d, q.u, q.v, q.r, q.h, p, ball_radius);
 }
 
 }  // namespace cogform
