@@ -107,7 +107,7 @@ class Editor {
 
   // Panel fields.
   char template_buf_[512] = {}, shape_buf_[512] = {}, session_buf_[512] = {};
-  Fabrication fabrication_edit_;
+  FabricationParameters fabrication_edit_;
   uint64_t fabrication_seen_ = ~uint64_t(0);
   float shape_scale_[3] = {1, 1, 1};
   int slab_axis_ = 0;

@@ -44,7 +44,7 @@ struct WorkerView {
   std::vector<std::shared_ptr<const Mesh>> part_meshes;
   std::vector<std::string> part_names;
   uint64_t shape_version = 0;
-  Fabrication fabrication;
+  FabricationParameters fabrication;
   ShapeEdit shape_edit;
   std::vector<FixedScalar> fixed;
   // The last step and the messages for the status bar, in plain words.
@@ -88,7 +88,7 @@ struct Command {
   Eigen::Vector3d target = Eigen::Vector3d::Zero();
   double value = 0;
   Edit edit{};
-  Fabrication fabrication;
+  FabricationParameters fabrication;
   ShapeEdit shape_edit;
   std::string path, template_path, shape_path;
   SessionOptions options;

@@ -83,7 +83,7 @@ Result<ComponentSpec> ParseComponent(const JsonReader& r, const json& j, const s
 
 }  // namespace
 
-Result<Fabrication> ParseFabrication(const JsonReader& r, const json& f, const std::string& path, Fabrication out) {
+Result<FabricationParameters> ParseFabrication(const JsonReader& r, const json& f, const std::string& path, FabricationParameters out) {
   if (!f.is_object()) return r.Fail(path, "expected an object");
   for (auto [key, value] : {std::pair{"shell_thickness", &out.shell_thickness}, std::pair{"min_gap", &out.min_gap},
                             std::pair{"min_teeth", &out.min_teeth}, std::pair{"gear_module", &out.gear_module}}) {

@@ -13,8 +13,8 @@ namespace cogform {
 Result<MechanismTemplate> LoadTemplate(const std::string& path);
 // The fabrication object (shell_thickness, min_gap, min_teeth, gear_module; none negative) over
 // defaults, for templates and session files; path names the object in messages.
-Result<Fabrication> ParseFabrication(const JsonReader& r, const nlohmann::json& f, const std::string& path,
-                                     Fabrication defaults);
+Result<FabricationParameters> ParseFabrication(const JsonReader& r, const nlohmann::json& f, const std::string& path,
+                                               FabricationParameters defaults);
 Result<MechanismTemplate> ParseTemplate(const std::string& json_text, const std::string& source);
 
 }  // namespace cogform

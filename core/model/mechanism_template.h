@@ -53,7 +53,9 @@ struct FunctionalSpec {
   std::string json_path;
 };
 
-struct Fabrication {
+// The fabrication parameters the solver works with (paper 4.1.3): the geometry of the export
+// itself is configured by fabrication/fab_options.h.
+struct FabricationParameters {
   double shell_thickness = 1.2;  // d_O, mm
   double min_gap = 0.5;          // d_gap, mm
   double min_teeth = 8;
@@ -75,7 +77,7 @@ struct MechanismTemplate {
   std::vector<Connection> connections;
   std::vector<FunctionalSpec> functionals;
   std::vector<Driver> drivers;
-  Fabrication fabrication;
+  FabricationParameters fabrication;
   std::string source;  // file it came from
 
   int IndexOf(const std::string& id) const;

@@ -179,7 +179,7 @@ Status Session::EditShape(const ShapeEdit& edit) {
   return Ok{};
 }
 
-Status Session::SetFabrication(const Fabrication& f) {
+Status Session::SetFabrication(const FabricationParameters& f) {
   auto bad = [](const char* what, const std::string& why) { return MakeError(std::string(what) + " " + why); };
   if (!std::isfinite(f.shell_thickness) || f.shell_thickness < 0 || f.shell_thickness > 20)
     return bad("shell thickness d_O", "must be between 0 and 20 mm");
@@ -187,7 +187,7 @@ Status Session::SetFabrication(const Fabrication& f) {
   if (!std::isfinite(f.min_teeth) || f.min_teeth < 3 || f.min_teeth > 200)
     return bad("minimum teeth", "must be between 3 and 200");
   if (!std::isfinite(f.gear_module) || f.gear_module <= 0) return bad("gear module", "must be positive");
-  Fabrication before = template_->fabrication;
+  FabricationParameters before = template_->fabrication;
   Design start = design();
   std::vector<FixedScalar> fixed = solver_->fixed_scalars();
   template_->fabrication = f;
@@ -224,7 +224,7 @@ Status Session::RestoreSnapshot(const SessionState& state) {
     if (!reshaped) return reshaped.error();
     shape = std::move(*reshaped);
   }
-  Fabrication before = template_->fabrication;
+  FabricationParameters before = template_->fabrication;
   template_->fabrication = state.fabrication;
   auto solver = MakeSolver(shape ? *shape : *shape_, state.design, state.fixed);
   if (!solver) {

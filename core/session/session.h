@@ -68,7 +68,7 @@ class Session {
   const ShapeEdit& shape_edit() const { return shape_edit_; }
   // Fabrication parameters changed live (d_O, d_gap, minimum teeth): the constraints are rebuilt
   // and the mechanism re-solved; refused, with the session unchanged, when no valid state exists.
-  Status SetFabrication(const Fabrication& fabrication);
+  Status SetFabrication(const FabricationParameters& fabrication);
   // The state undo, redo and session files work with, and its exact restoration (no solve).
   SessionState Snapshot() const;
   Status RestoreSnapshot(const SessionState& state);

@@ -12,7 +12,7 @@ namespace cogform {
 struct SessionState {
   Design design;
   std::vector<FixedScalar> fixed;  // parameters held in every solve
-  Fabrication fabrication;         // d_O, d_gap, minimum teeth, module
+  FabricationParameters fabrication;         // d_O, d_gap, minimum teeth, module
   ShapeEdit shape_edit;            // relative to the shape as loaded
 };
 

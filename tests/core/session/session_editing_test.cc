@@ -82,7 +82,7 @@ TEST(SessionEditing, AnEditThatCannotBeAppliedLeavesTheSessionAsItWas) {
 TEST(SessionEditing, FabricationChangeResolvesAndAnImpossibleOneIsRefused) {
   auto s = OpenGearbox();
   ASSERT_TRUE(s);
-  Fabrication f = s->mechanism().fabrication;
+  FabricationParameters f = s->mechanism().fabrication;
   double margin_before = s->VerifyContainment().min_margin_mm;
   f.min_gap += 0.3;
   ASSERT_TRUE(s->SetFabrication(f).ok());
@@ -90,7 +90,7 @@ TEST(SessionEditing, FabricationChangeResolvesAndAnImpossibleOneIsRefused) {
   EXPECT_LE(MaxHard(*s), 1e-6);
   ContainmentCheck c = s->VerifyContainment();  // measured against the new d_O + d_gap
   EXPECT_TRUE(c.is_ok) << c.worst_component << " " << c.min_margin_mm << " (before " << margin_before << ")";
-  Fabrication bad = f;
+  FabricationParameters bad = f;
   bad.min_gap = -1;
   auto r = s->SetFabrication(bad);
   ASSERT_FALSE(r.ok());
@@ -132,7 +132,7 @@ TEST(SessionFile, SaveThenOpenGivesTheSameSessionBitForBit) {
   ShapeEdit e;
   e.slabs.push_back({2, 5, 4});
   ASSERT_TRUE(s->EditShape(e).ok());
-  Fabrication f = s->mechanism().fabrication;
+  FabricationParameters f = s->mechanism().fabrication;
   f.shell_thickness = 1.0;
   ASSERT_TRUE(s->SetFabrication(f).ok());
 
