@@ -2,6 +2,13 @@
 add_library(cogform_core STATIC
   constraints/constraint_term.cc
   constraints/expand_template.cc
+  fabrication/component_solid.cc
+  fabrication/fab_grid.cc
+  fabrication/fab_options.cc
+  fabrication/gear_profile.cc
+  fabrication/polygon2d.cc
+  fabrication/primitive.cc
+  fabrication/progress.cc
   geometry/component_mesh.cc
   geometry/containment_check.cc
   geometry/display_mesh.cc
