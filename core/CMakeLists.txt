@@ -6,6 +6,8 @@ add_library(cogform_core STATIC
   fabrication/fab_grid.cc
   fabrication/fab_options.cc
   fabrication/gear_profile.cc
+  fabrication/motion_track.cc
+  fabrication/part_plan.cc
   fabrication/polygon2d.cc
   fabrication/primitive.cc
   fabrication/progress.cc

@@ -137,7 +137,7 @@ Result<std::vector<SolidPlan>> PlanSolids(const MechanismTemplate& t, const Desi
         break;
       }
       case K::kEllipticGear: {
-        PitchCurve curve = PitchCurve::EllipseAboutFocus(s[slot::kSemiMajor], s[slot::kEccentricity], 1024);
+        PitchCurve curve = PitchCurve::EllipseAboutFocus(s[slot::kSemiMajor], s[slot::kEccentricity]);
         p.teeth = EllipticTeeth(curve.length(), t.fabrication.gear_module);
         p.module = curve.length() / (M_PI * p.teeth);
         p.phase = s[slot::kPhase];

@@ -487,6 +487,7 @@ Result<SimulationResult> SimulateMechanism(const MechanismTemplate& t, const Des
   SimulationResult result;
   result.d_gap = t.fabrication.min_gap;
   std::vector<PairCheck> pairs;
+  if (options.check_motion)
   for (auto [a, b] : UnconnectedPairs(t)) {
     double ra, ha, rb, hb;
     ProxyDimensions(t.components[a].kind, design.parts[a].s, &ra, &ha);
@@ -624,7 +625,7 @@ Result<SimulationResult> SimulateMechanism(const MechanismTemplate& t, const Des
                                                         : RimPoint(st, st.s[slot::kRadius], angles[i]));
       }
       // Spinning parts are round, so their clearances only change when something is carried.
-      if (!poses_change && s > 0) continue;
+      if (!options.check_motion || (!poses_change && s > 0)) continue;
       for (const auto& p : pairs) {
         double c = Clearance(p, posed);
         if (c < run.worst_clearance_mm)

@@ -23,6 +23,9 @@ namespace cogform {
 struct SimulationOptions {
   int samples = 360;  // per driver
   const ShapeSegmentation* segmentation = nullptr;  // moving parts of the shape, carried by handles
+  // false: poses and trajectories only, no clearance or containment check (the export checks the
+  // printed meshes themselves, and needs many more poses than the proxies' check would take).
+  bool check_motion = true;
 };
 
 // A moving part of the shape over a run: at each sample it is turned by rotation about the design
