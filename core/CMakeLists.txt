@@ -10,7 +10,9 @@ add_library(cogform_core STATIC
   fabrication/part_plan.cc
   fabrication/polygon2d.cc
   fabrication/primitive.cc
+  fabrication/shell.cc
   fabrication/progress.cc
+  fabrication/swept_cutaway.cc
   geometry/component_mesh.cc
   geometry/containment_check.cc
   geometry/display_mesh.cc

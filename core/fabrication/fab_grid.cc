@@ -212,28 +212,40 @@ Result<FabGrid> FabGrid::FromMesh(const Mesh& mesh, double voxel_mm, double inte
   }
 }
 
-Result<FabGrid> FabGrid::FromPrimitives(const std::vector<Primitive>& primitives, double voxel_mm,
-                                        const Progress& progress, const std::string& stage) {
+Result<FabGrid> FabGrid::FromSolids(const std::vector<Solid>& solids, double voxel_mm, const Progress& progress,
+                                    const std::string& stage) {
   unsigned threads = std::max(1u, std::min(std::thread::hardware_concurrency(), 8u));
-  threads = std::min<unsigned>(threads, std::max<size_t>(1, primitives.size()));
+  threads = std::min<unsigned>(threads, std::max<size_t>(1, solids.size()));
   std::vector<std::unique_ptr<BandWriter>> writers;
   for (unsigned t = 0; t < threads; ++t) writers.push_back(std::make_unique<BandWriter>(voxel_mm));
   std::atomic<size_t> next{0}, done{0};
   std::vector<std::thread> pool;
   for (unsigned t = 0; t < threads; ++t)
     pool.emplace_back([&, t] {
-      for (size_t i; (i = next++) < primitives.size();) {
+      for (size_t i; (i = next++) < solids.size();) {
         if (progress.cancelled()) return;
-        const Primitive& p = primitives[i];
-        writers[t]->Add([&](const Eigen::Vector3d& x) { return p.Distance(x); }, p.Bounds());
+        writers[t]->Add(solids[i].distance, solids[i].box);
         size_t n = ++done;
-        if (n % 16 == 0) progress.Update(stage, double(n) / primitives.size());
+        if (n % 8 == 0) progress.Update(stage, double(n) / solids.size());
       }
     });
   for (auto& th : pool) th.join();
   if (progress.cancelled()) return Progress::CancelledError();
   for (unsigned t = 1; t < threads; ++t) writers[0]->Merge(*writers[t]);
   return Wrap(writers[0]->Finish(), voxel_mm);
+}
+
+Result<FabGrid> FabGrid::FromPrimitives(const std::vector<Primitive>& primitives, double voxel_mm,
+                                        const Progress& progress, const std::string& stage) {
+  std::vector<Solid> solids;
+  solids.reserve(primitives.size());
+  for (const auto& p : primitives) {
+    Eigen::Isometry3d inverse = p.pose.inverse();
+    Primitive local = p;
+    solids.push_back({[local, inverse](const Eigen::Vector3d& x) { return local.LocalDistance(inverse * x) - local.grow; },
+                      p.Bounds()});
+  }
+  return FromSolids(solids, voxel_mm, progress, stage);
 }
 
 FabGrid FabGrid::FromFunction(const std::function<double(const Eigen::Vector3d&)>& sdf, const Box3& box,

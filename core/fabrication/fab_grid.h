@@ -35,6 +35,13 @@ class FabGrid {
   // The union of primitives (exact distances in the band), evaluated in parallel.
   static Result<FabGrid> FromPrimitives(const std::vector<Primitive>& primitives, double voxel_mm,
                                         const Progress& progress, const std::string& stage);
+  // The union of solids given by 1-Lipschitz signed distances, each inside its box.
+  struct Solid {
+    std::function<double(const Eigen::Vector3d&)> distance;
+    Box3 box;
+  };
+  static Result<FabGrid> FromSolids(const std::vector<Solid>& solids, double voxel_mm, const Progress& progress,
+                                    const std::string& stage);
   // Any 1-Lipschitz signed distance over a box (everything outside the box is outside).
   static FabGrid FromFunction(const std::function<double(const Eigen::Vector3d&)>& sdf, const Box3& box, double voxel_mm);
   static FabGrid Empty(double voxel_mm);
