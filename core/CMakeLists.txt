@@ -2,14 +2,17 @@
 add_library(cogform_core STATIC
   constraints/constraint_term.cc
   constraints/expand_template.cc
+  fabrication/assembly.cc
   fabrication/component_solid.cc
   fabrication/fab_grid.cc
   fabrication/fab_options.cc
+  fabrication/fixation.cc
   fabrication/gear_profile.cc
   fabrication/motion_track.cc
   fabrication/part_plan.cc
   fabrication/polygon2d.cc
   fabrication/primitive.cc
+  fabrication/render_parts.cc
   fabrication/shell.cc
   fabrication/progress.cc
   fabrication/swept_cutaway.cc
@@ -32,6 +35,7 @@ add_library(cogform_core STATIC
   io/edit_script.cc
   io/json_util.cc
   io/mesh_io.cc
+  io/png_image.cc
   io/template_json.cc
   model/component_kind.cc
   model/connection_rules.cc
@@ -49,5 +53,5 @@ add_library(cogform_core STATIC
 target_include_directories(cogform_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(cogform_core
   PUBLIC Ceres::ceres Eigen3::Eigen nlohmann_json::nlohmann_json
-  PRIVATE OpenVDB::openvdb embree TBB::tbb)
+  PRIVATE OpenVDB::openvdb embree TBB::tbb ZLIB::ZLIB)
 target_compile_options(cogform_core PRIVATE -Wall -Wextra -Wno-unused-parameter)

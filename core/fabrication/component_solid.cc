@@ -220,7 +220,9 @@ Result<std::vector<SolidPlan>> PlanSolids(const MechanismTemplate& t, const Desi
       p.pitch_angle = std::atan2(r, ro);
       double cone = std::hypot(r, ro);
       p.apex = d.position(g) + cone * std::cos(p.pitch_angle) * d.axis(g).normalized();
-      p.face_width = std::min(d.parts[g].s[slot::kLength] / std::cos(p.pitch_angle), 0.6 * cone);
+      // Along the cone from the pitch circle towards the apex: a third of the cone at most, and no
+      // more of the axis than half the gear's thickness.
+      p.face_width = std::min(0.5 * d.parts[g].s[slot::kLength] / std::cos(p.pitch_angle), cone / 3);
     }
   }
 
@@ -311,13 +313,20 @@ Result<std::vector<Mesh>> BuildSolid(const MechanismTemplate& t, const Design& d
       Eigen::Vector3d axis = d.axis(i).normalized(), centre = d.position(i);
       double cone = r / std::sin(g), kb = r * std::tan(g);
       Eigen::Vector3d back_apex = centre - kb * axis;
-      double outer = (cone + 0.5 * plan.face_width) / cone, inner = (cone - 0.5 * plan.face_width) / cone;
       Eigen::Vector3d apex = plan.apex;
+      // The teeth run from the design's pitch circle towards the apex, between two planes at right
+      // angles to the axis: so the gear stays within the cylinder the solver keeps clear (pitch
+      // radius plus module, half its thickness each way), where teeth centred on that circle
+      // would reach a module past it at their outer end.
+      double inner = (cone - plan.face_width) / cone;
       st = add(LoftOutline(outline, [&](const Eigen::Vector2d& q, int face) {
         double rho = q.norm(), a = std::atan2(q.y(), q.x());
         Eigen::Vector3d e = frame.linear() * Eigen::Vector3d(std::cos(a), std::sin(a), 0);
         Eigen::Vector3d on_back_cone = back_apex + rho * (r * e + kb * axis) / rv;
-        return Eigen::Vector3d(apex + (face ? inner : outer) * (on_back_cone - apex));
+        // Along the ray from the apex to the plane of the pitch circle.
+        double lambda = (centre - apex).dot(axis) / (on_back_cone - apex).dot(axis);
+        Eigen::Vector3d on_plane = apex + lambda * (on_back_cone - apex);
+        return Eigen::Vector3d(face ? apex + inner * (on_plane - apex) : on_plane);
       }));
       break;
     }

@@ -29,6 +29,20 @@ double PoseStep(const Eigen::Isometry3d& a, const Eigen::Isometry3d& b, const Ei
   return moved.norm() + radius * std::abs(turn.angle());
 }
 
+double TrackSpread(const MotionTrack& track, const std::vector<Eigen::Vector3d>& points) {
+  double worst = 0;
+  for (const auto& run : track.poses)
+    for (const auto& T : run)
+      for (const auto& p : points) worst = std::max(worst, (T * p - p).norm());
+  return worst;
+}
+
+MotionTrack StillTrack() {
+  MotionTrack t;
+  t.poses = {{Eigen::Isometry3d::Identity()}};
+  return t;
+}
+
 MotionTrack Relative(const MotionTrack& frame, const MotionTrack& moving) {
   MotionTrack out;
   out.poses.resize(moving.poses.size());

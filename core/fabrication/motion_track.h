@@ -40,6 +40,11 @@ MotionTracks TracksFromSimulation(const MechanismTemplate& t, const Design& d, c
 // The relative motion of `moving` seen from `frame` (T_frame^-1 T_moving), pose by pose.
 MotionTrack Relative(const MotionTrack& frame, const MotionTrack& moving);
 
+// The farthest any of the points moves from its design position over the track (mm).
+double TrackSpread(const MotionTrack& track, const std::vector<Eigen::Vector3d>& points);
+// A track that holds everything still: one run of one pose (a template without drivers).
+MotionTrack StillTrack();
+
 // How far a point at distance radius from origin moves between two poses (mm, a bound).
 double PoseStep(const Eigen::Isometry3d& a, const Eigen::Isometry3d& b, const Eigen::Vector3d& origin, double radius);
 

@@ -171,6 +171,7 @@ PartPlan PlanParts(const MechanismTemplate& t, const Design& d, const std::vecto
       } else {
         PlannedPart p;
         p.motion = motion;
+        p.carrier = defining[r] >= 0 ? defining[r] : r;
         plan.parts.push_back(p);
         part_of_root[r] = static_cast<int>(plan.parts.size()) - 1;
       }
@@ -212,6 +213,7 @@ PartPlan PlanParts(const MechanismTemplate& t, const Design& d, const std::vecto
       }
       plan.parts[into].shape_part = static_cast<int>(k);
       plan.parts[into].motion = tracks.shape_parts[k];
+      plan.parts[into].carrier = -1;
     }
   // Drop emptied parts and renumber.
   std::vector<PlannedPart> kept;

@@ -22,6 +22,7 @@ struct PlannedPart {
   int shape_part = -1;          // the segmentation part it carries (-1: none)
   bool is_body = false;
   MotionTrack motion;           // world from design pose (identity for the body)
+  int carrier = -1;             // the component whose track the motion is (-1: the body, or a shape part's own)
 };
 
 // A cut the assembly makes because of a joint: shaft's envelope (grown by clearance, negative for

@@ -1,0 +1,676 @@
+#include "fabrication/assembly.h"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <thread>
+
+#include "fabrication/component_solid.h"
+#include "fabrication/polygon2d.h"
+#include "fabrication/swept_cutaway.h"
+
+namespace cogform {
+namespace {
+
+using K = ComponentKind;
+
+double Now() { return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count(); }
+
+class StageTimer {
+ public:
+  explicit StageTimer(Fabrication* f) : f_(f), start_(Now()) {}
+  void Done(const std::string& name) {
+    double now = Now();
+    f_->stages.push_back({name, now - start_});
+    start_ = now;
+  }
+
+ private:
+  Fabrication* f_;
+  double start_;
+};
+
+// The solid of a moving part of the shape: the shape's solid on the inner side of its planes.
+struct Region {
+  const SdfGrid* shape = nullptr;
+  std::vector<CutPlane> planes;
+  Box3 box;  // the shape's box clipped by nothing (a bound)
+  double Planes(const Eigen::Vector3d& p) const {
+    double d = -1e300;
+    for (const auto& c : planes) d = std::max(d, -(p - c.point).dot(c.normal));
+    return d;
+  }
+  double operator()(const Eigen::Vector3d& p) const { return std::max(shape->Distance(p.data()), Planes(p)); }
+};
+
+MotionTracks StillTracks(int components, size_t shape_parts) {
+  MotionTracks t;
+  t.components.assign(components, StillTrack());
+  t.shape_parts.assign(shape_parts, StillTrack());
+  t.run_names = {"no drivers: everything still"};
+  t.run_inputs = {{0.0}};
+  return t;
+}
+
+// The voxel a part is made at: fine enough for its smallest feature (teeth, eyes, bores).
+double PartVoxel(const MechanismTemplate& t, const Design& d, const std::vector<int>& members,
+                 const std::vector<SolidPlan>& solids, bool has_bore, double h, double d_gap) {
+  double v = h;
+  for (int i : members) {
+    const double* s = d.parts[i].s;
+    switch (t.components[i].kind) {
+      case K::kSpurGear: case K::kBevelGear: case K::kEllipticGear:
+        v = std::min(v, solids[i].module / 6);
+        break;
+      case K::kBar: case K::kRod:
+        v = std::min(v, s[slot::kBarWidth] / 4);
+        break;
+      case K::kPropeller:
+        v = std::min(v, std::clamp(0.3 * s[slot::kLength], 0.8, 2.0) / 3);
+        break;
+      default:
+        v = std::min(v, std::max(0.1, s[slot::kRadius] / 3));
+    }
+  }
+  if (has_bore) v = std::min(v, std::max(d_gap, 0.1) / 2);
+  return std::clamp(v, 0.05, h);
+}
+
+Result<FabGrid> SolidGrid(const std::vector<Mesh>& shells, double voxel, const Progress& progress, const std::string& stage) {
+  FabGrid out = FabGrid::Empty(voxel);
+  for (const auto& m : shells) {
+    auto g = FabGrid::FromMesh(m, voxel, 0, progress, stage);
+    if (!g) return g.error();
+    out.Union(std::move(*g));
+  }
+  return out;
+}
+
+// Volume (mm^3) of what `cut` removes from `from`, estimated on a lattice of step 2 h.
+double RemovedVolume(const FabGrid& cut, const FabGrid& from) {
+  Box3 b = cut.Bounds();
+  if (b.empty()) return 0;
+  double step = 2 * cut.voxel();
+  FabGrid::Sampler sc(cut), sf(from);
+  size_t inside = 0;
+  for (double x = b.min.x(); x <= b.max.x(); x += step)
+    for (double y = b.min.y(); y <= b.max.y(); y += step)
+      for (double z = b.min.z(); z <= b.max.z(); z += step) {
+        Eigen::Vector3d p(x, y, z);
+        if (sc(p) < 0 && sf(p) < 0) ++inside;
+      }
+  return inside * step * step * step;
+}
+
+std::vector<Eigen::Vector3d> AxisPoints(const Design& d, int i) {
+  return {d.position(i), d.position(i) + d.axis(i).normalized()};
+}
+
+// Points on a box's surface (its corners, edge middles and face centres) for obstacle tests.
+std::vector<Eigen::Vector3d> BoxPoints(const Primitive& box) {
+  std::vector<Eigen::Vector3d> pts;
+  for (int x = -1; x <= 1; ++x)
+    for (int y = -1; y <= 1; ++y)
+      for (int z = -1; z <= 1; ++z)
+        if (x || y || z) pts.push_back(box.pose * Eigen::Vector3d(x * box.a, y * box.b, z * box.c));
+  return pts;
+}
+
+// Points on a cylinder's surface: rings at both faces and the middle, and the face centres.
+std::vector<Eigen::Vector3d> CylinderPoints(const Primitive& c) {
+  std::vector<Eigen::Vector3d> pts;
+  for (double z : {-c.b, 0.0, c.b}) {
+    for (int k = 0; k < 16; ++k)
+      pts.push_back(c.pose * Eigen::Vector3d(c.a * std::cos(M_PI * k / 8), c.a * std::sin(M_PI * k / 8), z));
+    if (z != 0) pts.push_back(c.pose * Eigen::Vector3d(0, 0, z));
+  }
+  return pts;
+}
+
+bool Clear(const std::vector<Obstacle>& obstacles, const std::vector<Eigen::Vector3d>& pts,
+           const std::vector<std::string>& except, double margin) {
+  for (const auto& p : pts)
+    for (const auto& o : obstacles) {
+      if (std::find(except.begin(), except.end(), o.owner) != except.end()) continue;
+      if (!o.box.empty() && ((p.array() < o.box.min.array()).any() || (p.array() > o.box.max.array()).any())) continue;
+      if (o.distance(p) < margin) return false;
+    }
+  return true;
+}
+
+Obstacle ObstacleOfGrid(const std::string& owner, const FabGrid& grid, double reach) {
+  auto sampler = std::make_shared<FabGrid::Sampler>(grid);
+  Box3 box = grid.Bounds();
+  if (!box.empty()) box.Extend(box.min - Eigen::Vector3d::Constant(reach)), box.Extend(box.max + Eigen::Vector3d::Constant(reach));
+  return {owner, [sampler](const Eigen::Vector3d& p) { return (*sampler)(p); }, box};
+}
+
+Obstacle ObstacleOfPrimitives(const std::string& owner, const std::vector<Primitive>& prims, double reach) {
+  Box3 box;
+  for (const auto& p : prims) {
+    Box3 b = p.Bounds();
+    if (!b.empty()) box.Extend(b.min), box.Extend(b.max);
+  }
+  if (!box.empty()) box.Extend(box.min - Eigen::Vector3d::Constant(reach)), box.Extend(box.max + Eigen::Vector3d::Constant(reach));
+  return {owner, [prims](const Eigen::Vector3d& p) {
+            double d = 1e300;
+            for (const auto& q : prims) d = std::min(d, q.Distance(p));
+            return d;
+          }, box};
+}
+
+}  // namespace
+
+Result<Fabrication> Fabricate(const FabInput& in, const Progress& progress) {
+  const MechanismTemplate& t = *in.mechanism;
+  const Design& d = *in.design;
+  const TargetShape& shape = *in.shape;
+  const FabOptions& o = in.options;
+  const ShapeSegmentation* seg = in.segmentation;
+  Fabrication f;
+  StageTimer timer(&f);
+  f.d_O = t.fabrication.shell_thickness, f.d_gap = t.fabrication.min_gap, f.solid = o.solid;
+  if (shape.mesh.triangles.empty() || !shape.exact || !shape.grid) return MakeError("the target shape is empty");
+  Box3 shape_box = BoundingBox(shape.mesh);
+  double h = o.VoxelFor(shape_box.size().maxCoeff(), f.d_O);
+  f.voxel_mm = h;
+  auto valid = o.Validate(h, f.d_O, f.d_gap, &f.warnings);
+  if (!valid) return valid.error();
+  int n = static_cast<int>(t.components.size());
+  double d_gap = f.d_gap, tol = o.chord_tolerance_mm;
+
+  // 1. What each component's solid is.
+  auto solids_or = PlanSolids(t, d, o, d_gap);
+  if (!solids_or) return solids_or.error();
+  const std::vector<SolidPlan>& solids = *solids_or;
+  for (const ComponentSpec& c : t.components)
+    if (c.kind != K::kGroundPlane && c.kind != K::kMotor && !solids[&c - &t.components[0]].is_printed)
+      f.notes.push_back(c.id + ": not printed (" + solids[&c - &t.components[0]].not_printed + ")");
+  if (seg)
+    for (const auto& p : seg->parts)
+      if (p.SolverPlanes().empty())
+        return MakeError("shape part '" + p.name + "' is given by face labels whose border is not planar: the export cuts " +
+                         "parts along planes; give it cutting planes in the segmentation");
+  if (!progress.Update("plan", 1)) return Progress::CancelledError();
+  timer.Done("plan the solids");
+
+  // 2. The motion: poses for the sweeps, and a denser set for the check, simulated side by side.
+  SimulationOptions gen_options, check_options;
+  gen_options.check_motion = check_options.check_motion = false;
+  gen_options.segmentation = check_options.segmentation = seg;
+  check_options.samples = gen_options.samples * o.check_density;
+  f.generation_samples = gen_options.samples, f.check_samples = check_options.samples;
+  std::vector<Eigen::Vector3d> normals;
+  for (const auto& s : solids) normals.push_back(s.plate_normal);
+  size_t shape_parts = seg ? seg->parts.size() : 0;
+  MotionTracks tracks = StillTracks(n, shape_parts), check_tracks = StillTracks(n, shape_parts);
+  if (!t.drivers.empty()) {
+    Result<SimulationResult> check_sim = MakeError("not run");
+    std::thread checker([&] { check_sim = SimulateMechanism(t, d, &shape, check_options); });
+    auto gen_sim = SimulateMechanism(t, d, &shape, gen_options);
+    checker.join();
+    if (!gen_sim) return gen_sim.error();
+    if (!check_sim) return check_sim.error();
+    tracks = TracksFromSimulation(t, d, *gen_sim, normals);
+    check_tracks = TracksFromSimulation(t, d, *check_sim, normals);
+  }
+  f.run_names = tracks.run_names;
+  if (!progress.Update("motion", 1)) return Progress::CancelledError();
+  timer.Done("simulate the motion");
+
+  // 3. Which parts are printed.
+  PartPlan plan = PlanParts(t, d, solids, tracks, seg, o, d_gap);
+  f.joints = plan.joints;
+  f.notes.insert(f.notes.end(), plan.notes.begin(), plan.notes.end());
+  for (const auto& j : plan.joints) f.notes.push_back(j.why);
+
+  // 4. The solids, and the primitives that hold them.
+  std::vector<std::vector<Mesh>> meshes(n);
+  std::vector<std::vector<Primitive>> envelopes(n);
+  {
+    std::vector<std::string> errors(n);
+    std::atomic<int> next{0};
+    std::vector<std::thread> pool;
+    for (unsigned k = 0; k < std::max(1u, std::min(2u, std::thread::hardware_concurrency())); ++k)
+      pool.emplace_back([&] {
+        for (int i; (i = next++) < n;) {
+          auto m = BuildSolid(t, d, i, solids[i], o);
+          if (!m) errors[i] = m.error().message;
+          else meshes[i] = std::move(*m);
+        }
+      });
+    for (auto& th : pool) th.join();
+    for (const auto& e : errors)
+      if (!e.empty()) return MakeError(e);
+    for (int i = 0; i < n; ++i) envelopes[i] = SolidEnvelope(t, d, i, solids[i], meshes[i]);
+  }
+  if (!progress.Update("component solids", 1)) return Progress::CancelledError();
+  timer.Done("build the component solids");
+
+  // 5. The shell.
+  auto shell = BuildShell(shape.mesh, h, f.d_O, o.solid, o.cache_dir, progress);
+  if (!shell) return shell.error();
+  f.shell = std::move(*shell);
+  timer.Done(f.shell.from_cache ? "shape grid and shell (cached)" : "shape grid and shell");
+
+  // 6. Cutaways of the body: every physical component outside it, swept in the world (the body
+  // never moves), and every moving part of the shape.
+  const double grow = d_gap + 0.5 * h;
+  auto motion_of = [&](int i) -> const MotionTrack& {
+    return plan.part_of[i] > 0 ? plan.parts[plan.part_of[i]].motion : tracks.components[i];
+  };
+  std::vector<int> body_cut_index;  // cutaways that belong to the body
+  for (int i = 0; i < n; ++i) {
+    if (t.components[i].kind == K::kGroundPlane || plan.part_of[i] == 0 || envelopes[i].empty()) continue;
+    SweepPlan sp = PlanSweep(motion_of(i), ShapeOf(envelopes[i]), tol);
+    auto g = SweepPrimitives(envelopes[i], sp, grow, h, progress, "cutaway " + t.components[i].id);
+    if (!g) return g.error();
+    CutawayRecord rec;
+    rec.owner = t.components[i].id, rec.cuts = "body", rec.poses = sp.poses.size(), rec.source_poses = sp.source_poses;
+    rec.chord_bound_mm = sp.max_grow, rec.growth_mm = grow, rec.grid = std::move(*g);
+    body_cut_index.push_back(static_cast<int>(f.cutaways.size()));
+    f.cutaways.push_back(std::move(rec));
+  }
+  std::vector<Region> regions(plan.parts.size());
+  for (size_t p = 0; p < plan.parts.size(); ++p) {
+    const PlannedPart& part = plan.parts[p];
+    if (part.shape_part < 0) continue;
+    const ShapePart& sp = seg->parts[part.shape_part];
+    Region& r = regions[p];
+    r.shape = shape.grid.get();
+    r.planes = sp.SolverPlanes();
+    // The part's box: the shape's box on the inner side of the planes (a bound is enough).
+    r.box = shape_box;
+    SweptShape ss;
+    ss.centre = r.box.center();
+    ss.radius = 0.5 * r.box.size().norm();
+    SweepPlan plan_sweep = PlanSweep(part.motion, ss, tol);
+    std::vector<FabGrid::Solid> posed;
+    for (const auto& pose : plan_sweep.poses) {
+      Eigen::Isometry3d inverse = pose.pose.inverse();
+      double g = grow + pose.grow;
+      Box3 b;
+      for (int c = 0; c < 8; ++c) {
+        Eigen::Vector3d corner((c & 1) ? r.box.max.x() : r.box.min.x(), (c & 2) ? r.box.max.y() : r.box.min.y(),
+                               (c & 4) ? r.box.max.z() : r.box.min.z());
+        b.Extend(pose.pose * corner);
+      }
+      b.Extend(b.min - Eigen::Vector3d::Constant(g)), b.Extend(b.max + Eigen::Vector3d::Constant(g));
+      Region region = r;
+      posed.push_back({[region, inverse, g](const Eigen::Vector3d& x) { return region(inverse * x) - g; }, b});
+    }
+    auto g = FabGrid::FromSolids(posed, h, progress, "cutaway " + part.name);
+    if (!g) return g.error();
+    CutawayRecord rec;
+    rec.owner = part.name, rec.cuts = "body", rec.poses = plan_sweep.poses.size(), rec.source_poses = plan_sweep.source_poses;
+    rec.chord_bound_mm = plan_sweep.max_grow, rec.growth_mm = grow, rec.grid = std::move(*g);
+    body_cut_index.push_back(static_cast<int>(f.cutaways.size()));
+    f.cutaways.push_back(std::move(rec));
+  }
+  timer.Done("sweep the body's cutaways");
+
+  // 7. Relative cutaways of each moving part of the shape: everything else, seen from it.
+  std::vector<std::vector<int>> part_cuts(plan.parts.size());
+  for (size_t p = 0; p < plan.parts.size(); ++p) {
+    const PlannedPart& part = plan.parts[p];
+    if (part.shape_part < 0) continue;
+    Box3 reach = regions[p].box;
+    for (int i = 0; i < n; ++i) {
+      if (t.components[i].kind == K::kGroundPlane || plan.part_of[i] == static_cast<int>(p) || envelopes[i].empty()) continue;
+      const MotionTrack& other = plan.part_of[i] >= 0 ? plan.parts[plan.part_of[i]].motion : tracks.components[i];
+      MotionTrack rel = Relative(part.motion, other);
+      SweepPlan sp = PlanSweep(rel, ShapeOf(envelopes[i]), tol);
+      // Only sweeps that come near the part.
+      bool near = false;
+      for (const auto& pose : sp.poses) {
+        for (const auto& e : envelopes[i]) {
+          Box3 b = e.Moved(pose.pose).Bounds();
+          if (!b.empty() && (b.min.array() <= reach.max.array() + grow).all() && (b.max.array() >= reach.min.array() - grow).all())
+            near = true;
+        }
+        if (near) break;
+      }
+      if (!near) continue;
+      auto g = SweepPrimitives(envelopes[i], sp, grow, h, progress, "cutaway " + t.components[i].id + " in " + part.name);
+      if (!g) return g.error();
+      CutawayRecord rec;
+      rec.owner = t.components[i].id, rec.cuts = part.name, rec.poses = sp.poses.size(), rec.source_poses = sp.source_poses;
+      rec.chord_bound_mm = sp.max_grow, rec.growth_mm = grow, rec.grid = std::move(*g);
+      part_cuts[p].push_back(static_cast<int>(f.cutaways.size()));
+      f.cutaways.push_back(std::move(rec));
+    }
+  }
+  timer.Done("sweep the shape parts' cutaways");
+
+  // 8. Fixations.
+  double strut_reach = 0.5 * o.strut_mm * std::sqrt(2.0) + h;
+  StrutSearch body_search;
+  body_search.shape = shape.exact.get();
+  body_search.shell_mm = o.solid ? 0 : f.d_O;
+  body_search.width_mm = o.strut_mm;
+  body_search.max_length_mm = o.max_strut_mm;
+  body_search.step_mm = std::max(0.25, h);
+  for (int k : body_cut_index) body_search.obstacles.push_back(ObstacleOfGrid(f.cutaways[k].owner, f.cutaways[k].grid, strut_reach));
+  for (int i : plan.parts[0].components)
+    body_search.obstacles.push_back(ObstacleOfPrimitives(t.components[i].id, envelopes[i], strut_reach));
+  std::vector<Fixation> body_fix;
+  std::vector<Primitive> openings;
+  auto held_by_wall = [&](int i) {
+    // A part that reaches into the shell's wall is held there.
+    Eigen::Vector3d x = d.position(i), a = d.axis(i).normalized();
+    double r, half;
+    ProxyDimensions(t.components[i].kind, d.parts[i].s, &r, &half);
+    for (double s = -half; s <= half + 1e-9; s += std::max(0.25, half / 20))
+      if (shape.grid->Distance((x + s * a).eval().data()) > -(f.d_O + 0.5 * h)) return true;
+    return false;
+  };
+  // Bearings for axles that turn in place: a block with the axle's bore near each end that does
+  // not reach the shell's wall, where the axle is free of what it carries; where it is not, the
+  // axle is made longer (a note says by how much) for the block to sit beyond its last gear.
+  for (size_t p = 1; p < plan.parts.size(); ++p) {
+    const PlannedPart& part = plan.parts[p];
+    if (part.shape_part >= 0) continue;
+    for (int i : part.components) {
+      if (t.components[i].kind != K::kAxle) continue;
+      if (TrackSpread(part.motion, AxisPoints(d, i)) > 1e-3) continue;  // carried around, not turning in place
+      Eigen::Vector3d x = d.position(i), a = d.axis(i).normalized();
+      const double* s = d.parts[i].s;
+      double half = 0.5 * s[slot::kLength], r = s[slot::kRadius];
+      double block_half = 0.5 * std::max(o.strut_mm, 2 * o.wall_mm), around = r + d_gap + o.wall_mm;
+      Eigen::Matrix3d axes;
+      axes.col(2) = a, axes.col(0) = a.unitOrthogonal(), axes.col(1) = a.cross(axes.col(0));
+      double extend[2] = {0, 0};
+      for (int end = -1; end <= 1; end += 2) {
+        Eigen::Vector3d tip = x + end * half * a;
+        if (shape.grid->Distance(tip.data()) > -(f.d_O + 0.5 * h)) {
+          Fixation w;
+          w.owner = t.components[i].id, w.kind = "wall", w.anchor = tip;
+          body_fix.push_back(w);
+          continue;
+        }
+        bool done = false;
+        std::string why = "no free length near its end, nor room to lengthen it";
+        std::vector<double> stations;
+        for (double along = half - block_half; along >= 0; along -= 0.5) stations.push_back(along);
+        for (double ext = 0.5; ext <= 4 * block_half + 2 * d_gap; ext += 0.5) stations.push_back(half + ext - block_half);
+        for (double along : stations) {
+          if (done) break;
+          Eigen::Vector3d q = x + end * along * a;
+          Primitive block = Primitive::Cylinder(q, a, around, block_half);
+          if (!Clear(body_search.obstacles, CylinderPoints(block), {t.components[i].id}, 0.5 * h)) {
+            if (getenv("FAB_DEBUG")) {
+              for (const auto& ob : body_search.obstacles) {
+                if (ob.owner == t.components[i].id) continue;
+                for (const auto& pt : CylinderPoints(block)) if (ob.distance(pt) < 0.5 * h) { fprintf(stderr, "%s end %d along %.2f blocked by %s\n", t.components[i].id.c_str(), end, along, ob.owner.c_str()); break; }
+              }
+            }
+            continue;
+          }
+          auto st = FindStrut(body_search, t.components[i].id, q, StrutDirections(*shape.exact, q, &a), around + 0.1);
+          if (!st) {
+            why = st.error().message;
+            continue;
+          }
+          st->kind = "bearing";
+          st->solids.push_back(block);
+          body_fix.push_back(*st);
+          extend[end > 0] = std::max(0.0, along + block_half - half);
+          done = true;
+        }
+        if (!done) return MakeError("axle '" + t.components[i].id + "' cannot get a bearing at its " + (end > 0 ? "+" : "-") +
+                                    " end: " + why);
+      }
+      if (extend[0] > 0 || extend[1] > 0) {
+        Eigen::Isometry3d frame = FrameAlong(x, a);
+        auto stub = ExtrudeOutline(CircleOutline(r, 0.01), frame, -half - extend[0], half + extend[1]);
+        if (!stub) return MakeError("axle '" + t.components[i].id + "': " + stub.error().message);
+        meshes[i] = {std::move(*stub)};
+        envelopes[i] = SolidEnvelope(t, d, i, solids[i], meshes[i]);
+        char buf[160];
+        std::snprintf(buf, sizeof buf, "axle '%s' is printed %.1f mm longer at its - end and %.1f mm at its + end, for its bearings",
+                      t.components[i].id.c_str(), extend[0], extend[1]);
+        f.notes.push_back(buf);
+        // Its cutaway grows with it.
+        for (int k : body_cut_index)
+          if (f.cutaways[k].owner == t.components[i].id) {
+            SweepPlan sp = PlanSweep(motion_of(i), ShapeOf(envelopes[i]), tol);
+            auto g = SweepPrimitives(envelopes[i], sp, grow, h, progress, "cutaway " + t.components[i].id);
+            if (!g) return g.error();
+            f.cutaways[k].grid = std::move(*g);
+            for (auto& ob : body_search.obstacles)
+              if (ob.owner == t.components[i].id) ob = ObstacleOfGrid(ob.owner, f.cutaways[k].grid, strut_reach);
+          }
+      }
+    }
+  }
+  // Still components fused into the body: pivots, fixed axles, boards.
+  for (int i : plan.parts[0].components) {
+    const ComponentSpec& c = t.components[i];
+    if (held_by_wall(i)) {
+      Fixation w;
+      w.owner = c.id, w.kind = "wall", w.anchor = d.position(i);
+      body_fix.push_back(w);
+      continue;
+    }
+    Eigen::Vector3d x = d.position(i), a = d.axis(i).normalized();
+    const double* s = d.parts[i].s;
+    std::vector<Fixation> found;
+    std::string why;
+    if (c.kind == K::kSplitBoard) {
+      auto st = FindStrut(body_search, c.id, x, StrutDirections(*shape.exact, x, &a), s[slot::kRadius] + 0.1);
+      if (st) found.push_back(*st);
+      else why = st.error().message;
+    } else {
+      double r, half;
+      ProxyDimensions(c.kind, s, &r, &half);
+      for (int end = -1; end <= 1; end += 2) {
+        for (double along = half - 0.5 * o.strut_mm; along >= 0; along -= 0.5) {
+          Eigen::Vector3d q = x + end * along * a;
+          auto st = FindStrut(body_search, c.id, q, StrutDirections(*shape.exact, q, &a), r + 0.1);
+          if (st) {
+            found.push_back(*st);
+            break;
+          }
+          why = st.error().message;
+        }
+      }
+    }
+    if (found.empty()) return MakeError(why.empty() ? "no strut can hold '" + c.id + "'" : why);
+    body_fix.insert(body_fix.end(), found.begin(), found.end());
+  }
+  // Motor holders, their struts and the openings to put the motors in.
+  for (int i = 0; i < n; ++i) {
+    const ComponentSpec& c = t.components[i];
+    if (c.kind != K::kMotor) continue;
+    const double* s = d.parts[i].s;
+    Eigen::Vector3d x = d.position(i), a = d.axis(i).normalized();
+    double cavity = s[slot::kRadius] + d_gap, outer = cavity + o.wall_mm;
+    Fixation holder;
+    holder.owner = c.id, holder.kind = "holder", holder.anchor = x, holder.direction = a;
+    // A tube round the motor, closed at the shaft's face (the shaft's own cutaway makes its hole).
+    holder.solids.push_back(Primitive::Cylinder(x + 0.5 * o.wall_mm * a, a, outer, 0.5 * s[slot::kLength] + d_gap + 0.5 * o.wall_mm));
+    body_fix.push_back(holder);
+    if (!held_by_wall(i)) {
+      auto st = FindStrut(body_search, c.id, x, StrutDirections(*shape.exact, x, &a), outer + 0.1);
+      if (!st) return MakeError("motor holder of '" + c.id + "': " + st.error().message);
+      body_fix.push_back(*st);
+    }
+    // The opening (7.6): out of the motor's back along its axis, or else sideways.
+    StrutSearch open = body_search;
+    open.width_mm = 2 * cavity;
+    open.max_length_mm = std::max(o.max_strut_mm, 2 * s[slot::kLength]);
+    std::vector<std::string> own = {c.id};
+    for (const auto& cn : t.connections)
+      if (cn.a == i && cn.type == ConnectionType::kFix) own.push_back(t.components[cn.b].id);
+    open.obstacles.clear();
+    for (const auto& ob : body_search.obstacles)
+      if (std::find(own.begin(), own.end(), ob.owner) == own.end()) open.obstacles.push_back(ob);
+    std::vector<Eigen::Vector3d> back = {-a};
+    auto way = FindStrut(open, c.id, x, back, 0.5 * s[slot::kLength] + d_gap);
+    if (!way) way = FindStrut(open, c.id, x, StrutDirections(*shape.exact, x, &a), cavity);
+    if (way) {
+      Primitive box = way->solids.front();
+      box.a += 0.5 * (f.d_O + 1.0);
+      box.pose.translation() += 0.5 * (f.d_O + 1.0) * way->direction;
+      openings.push_back(box);
+      f.notes.push_back("motor '" + c.id + "' goes in through an opening of " + std::to_string(static_cast<int>(std::lround(2 * cavity))) +
+                        " mm, " + std::to_string(static_cast<int>(std::lround(way->length))) + " mm long");
+    } else {
+      f.warnings.push_back("motor '" + c.id + "' has no straight way in from outside: split the body (--split-plane) to put it in");
+    }
+  }
+  timer.Done("place the fixations");
+
+  // 9. The body: ((O u G_fix) \ G_cut) u its still components, less the bores of its joints.
+  std::vector<Primitive> fix_solids;
+  for (const auto& fx : body_fix) fix_solids.insert(fix_solids.end(), fx.solids.begin(), fx.solids.end());
+  FabGrid body = f.shell.shell.Copy();
+  if (!fix_solids.empty()) {
+    auto fix = FabGrid::FromPrimitives(fix_solids, h, progress, "fixations");
+    if (!fix) return fix.error();
+    FabGrid inside = f.shell.shape.Copy();
+    fix->Intersect(std::move(inside));
+    body.Union(std::move(*fix));
+  }
+  for (int k : body_cut_index) {
+    FabGrid cut = f.cutaways[k].grid.Copy();
+    f.cutaways[k].removed_mm3 = RemovedVolume(cut, body);
+    body.Subtract(std::move(cut));
+  }
+  if (!openings.empty()) {
+    auto g = FabGrid::FromPrimitives(openings, h, progress, "openings");
+    if (!g) return g.error();
+    body.Subtract(std::move(*g));
+  }
+  f.fixations = body_fix;
+  if (!progress.Update("body", 0.5)) return Progress::CancelledError();
+
+  // Joint bores, per part, in its own frame.
+  auto joint_cuts = [&](size_t p, double voxel, FabGrid* grid) -> Status {
+    for (const auto& j : plan.joints) {
+      if (j.part != static_cast<int>(p)) continue;
+      const MotionTrack& shaft = plan.part_of[j.shaft] >= 0 ? plan.parts[plan.part_of[j.shaft]].motion : tracks.components[j.shaft];
+      MotionTrack rel = Relative(plan.parts[p].motion, shaft);
+      double r, half;
+      ProxyDimensions(t.components[j.shaft].kind, d.parts[j.shaft].s, &r, &half);
+      // The shaft's bore runs its whole length and a little past (a bore through the mount).
+      std::vector<Primitive> bore;
+      if (t.components[j.shaft].kind == K::kRod)
+        bore.push_back(Primitive::Cylinder(d.position(j.shaft), d.axis(j.shaft), r, half));
+      else
+        bore.push_back(Primitive::Cylinder(d.position(j.shaft), d.axis(j.shaft), r, half + 2 * voxel));
+      SweepPlan sp = PlanSweep(rel, ShapeOf(bore), tol);
+      double g = j.clearance > 0 ? j.clearance + 0.5 * voxel : j.clearance;
+      auto cut = SweepPrimitives(bore, sp, g, voxel, progress, "bore " + t.components[j.shaft].id);
+      if (!cut) return cut.error();
+      grid->Subtract(std::move(*cut));
+    }
+    return Ok{};
+  };
+
+  {
+    PrintedPart bp;
+    bp.name = "body", bp.is_body = true, bp.voxel_mm = h, bp.motion = plan.parts[0].motion;
+    bp.components = plan.parts[0].components;
+    for (int i : plan.parts[0].components) {
+      auto g = SolidGrid(meshes[i], h, progress, t.components[i].id);
+      if (!g) return g.error();
+      body.Union(std::move(*g));
+    }
+    auto st = joint_cuts(0, h, &body);
+    if (!st) return st.error();
+    body.Normalize();
+    bp.grid = std::move(body);
+    bp.check_motion = bp.motion;
+    f.parts.push_back(std::move(bp));
+  }
+  timer.Done("build the body");
+
+  // 10. The moving parts.
+  for (size_t p = 1; p < plan.parts.size(); ++p) {
+    const PlannedPart& part = plan.parts[p];
+    PrintedPart pp;
+    pp.name = part.name, pp.components = part.components, pp.shape_part = part.shape_part, pp.motion = part.motion;
+    if (part.shape_part >= 0) pp.check_motion = check_tracks.shape_parts[part.shape_part];
+    else pp.check_motion = check_tracks.components[part.carrier];
+    bool has_bore = std::any_of(plan.joints.begin(), plan.joints.end(), [&](const JointCut& j) { return j.part == static_cast<int>(p); });
+    double voxel = part.shape_part >= 0 ? h : PartVoxel(t, d, part.components, solids, has_bore, h, d_gap);
+    pp.voxel_mm = voxel;
+    FabGrid grid = FabGrid::Empty(voxel);
+    if (part.shape_part >= 0) {
+      // Its shell: O on the inner side of its planes, with struts to its handles, less what moves
+      // past it.
+      const Region& region = regions[p];
+      FabGrid side = FabGrid::FromFunction([&](const Eigen::Vector3d& x) { return region.Planes(x); }, shape_box, h);
+      FabGrid limb = f.shell.shell.Copy();
+      limb.Intersect(std::move(side));
+      StrutSearch search = body_search;
+      search.obstacles.clear();
+      for (int k : part_cuts[p]) search.obstacles.push_back(ObstacleOfGrid(f.cutaways[k].owner, f.cutaways[k].grid, strut_reach));
+      const ShapePart& sp = seg->parts[part.shape_part];
+      search.may_end_at = [&](const Eigen::Vector3d& x) { return region.Planes(x) < -h; };
+      std::vector<Primitive> struts;
+      for (int handle : sp.handles) {
+        Eigen::Vector3d x = d.position(handle);
+        if (held_by_wall(handle)) continue;
+        auto st = FindStrut(search, t.components[handle].id, x, StrutDirections(*shape.exact, x, nullptr),
+                            d.parts[handle].s[slot::kRadius] + 0.1);
+        if (!st) return MakeError("part '" + part.name + "': " + st.error().message);
+        struts.insert(struts.end(), st->solids.begin(), st->solids.end());
+        f.fixations.push_back(*st);
+      }
+      if (!struts.empty()) {
+        auto g = FabGrid::FromPrimitives(struts, h, progress, "fixations of " + part.name);
+        if (!g) return g.error();
+        FabGrid inside = f.shell.shape.Copy();
+        g->Intersect(std::move(inside));
+        FabGrid side2 = FabGrid::FromFunction([&](const Eigen::Vector3d& x) { return region.Planes(x); }, shape_box, h);
+        g->Intersect(std::move(side2));
+        limb.Union(std::move(*g));
+      }
+      for (int k : part_cuts[p]) {
+        FabGrid cut = f.cutaways[k].grid.Copy();
+        f.cutaways[k].removed_mm3 = RemovedVolume(cut, limb);
+        limb.Subtract(std::move(cut));
+      }
+      grid.Union(std::move(limb));
+    }
+    for (int i : part.components) {
+      auto g = SolidGrid(meshes[i], voxel, progress, t.components[i].id);
+      if (!g) return g.error();
+      grid.Union(std::move(*g));
+    }
+    auto st = joint_cuts(p, voxel, &grid);
+    if (!st) return st.error();
+    grid.Normalize();
+    pp.grid = std::move(grid);
+    f.parts.push_back(std::move(pp));
+    if (!progress.Update("parts", double(p) / plan.parts.size())) return Progress::CancelledError();
+  }
+  timer.Done("build the moving parts");
+
+  // Pairs in contact by design.
+  for (const auto& c : t.connections)
+    if (c.type == ConnectionType::kTouch && IsGear(t.components[c.a].kind) == IsGear(t.components[c.b].kind) &&
+        (IsGear(t.components[c.a].kind) || t.components[c.a].kind == K::kEllipticGear)) {
+      int pa = plan.part_of[c.a], pb = plan.part_of[c.b];
+      if (pa >= 0 && pb >= 0 && pa != pb) f.meshing.push_back({std::min(pa, pb), std::max(pa, pb)});
+    }
+  for (const auto& j : plan.joints) {
+    int ps = plan.part_of[j.shaft];
+    if (j.clearance < 0 && ps >= 0 && ps != j.part) f.pressed.push_back({std::min(ps, j.part), std::max(ps, j.part)});
+  }
+
+  // 11. Meshes.
+  for (size_t p = 0; p < f.parts.size(); ++p) {
+    auto m = f.parts[p].grid.ToMesh(o.adaptivity, progress, "mesh " + f.parts[p].name);
+    if (!m) return m.error();
+    f.parts[p].mesh = std::move(*m);
+  }
+  timer.Done("mesh the parts");
+  return f;
+}
+
+}  // namespace cogform
