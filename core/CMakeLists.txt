@@ -4,6 +4,7 @@ add_library(cogform_core STATIC
   constraints/expand_template.cc
   fabrication/assembly.cc
   fabrication/component_solid.cc
+  fabrication/fab_check.cc
   fabrication/fab_grid.cc
   fabrication/fab_options.cc
   fabrication/fixation.cc

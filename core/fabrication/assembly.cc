@@ -8,6 +8,7 @@
 #include <thread>
 
 #include "fabrication/component_solid.h"
+#include "fabrication/fab_check.h"
 #include "fabrication/polygon2d.h"
 #include "fabrication/swept_cutaway.h"
 
@@ -106,16 +107,6 @@ double RemovedVolume(const FabGrid& cut, const FabGrid& from) {
 
 std::vector<Eigen::Vector3d> AxisPoints(const Design& d, int i) {
   return {d.position(i), d.position(i) + d.axis(i).normalized()};
-}
-
-// Points on a box's surface (its corners, edge middles and face centres) for obstacle tests.
-std::vector<Eigen::Vector3d> BoxPoints(const Primitive& box) {
-  std::vector<Eigen::Vector3d> pts;
-  for (int x = -1; x <= 1; ++x)
-    for (int y = -1; y <= 1; ++y)
-      for (int z = -1; z <= 1; ++z)
-        if (x || y || z) pts.push_back(box.pose * Eigen::Vector3d(x * box.a, y * box.b, z * box.c));
-  return pts;
 }
 
 // Points on a cylinder's surface: rings at both faces and the middle, and the face centres.
@@ -663,10 +654,45 @@ Result<Fabrication> Fabricate(const FabInput& in, const Progress& progress) {
     if (j.clearance < 0 && ps >= 0 && ps != j.part) f.pressed.push_back({std::min(ps, j.part), std::max(ps, j.part)});
   }
 
-  // 11. Meshes.
+  // 11. Meshes. Cutaways can leave crumbs of shell with nothing to hold them (between two wheel
+  // arches, say): small pieces away from every fixation and component are dropped, and said so;
+  // anything else apart from the main piece stays, for the check to report.
   for (size_t p = 0; p < f.parts.size(); ++p) {
     auto m = f.parts[p].grid.ToMesh(o.adaptivity, progress, "mesh " + f.parts[p].name);
     if (!m) return m.error();
+    std::vector<Mesh> pieces = SplitPieces(*m);
+    if (pieces.size() > 1) {
+      std::vector<Box3> holds;
+      for (int i : f.parts[p].components)
+        for (const auto& e : envelopes[i]) holds.push_back(e.Bounds());
+      if (f.parts[p].is_body)
+        for (const auto& fx : f.fixations)
+          for (const auto& sol : fx.solids) holds.push_back(sol.Bounds());
+      double largest = 0;
+      for (const auto& piece : pieces) largest = std::max(largest, SignedVolume(piece));
+      Mesh kept;
+      int dropped = 0;
+      double dropped_volume = 0;
+      for (const auto& piece : pieces) {
+        double v = SignedVolume(piece);
+        Box3 b = BoundingBox(piece);
+        bool holds_something = false;
+        for (const auto& hb : holds)
+          if (!hb.empty() && (b.min.array() <= hb.max.array()).all() && (b.max.array() >= hb.min.array()).all()) holds_something = true;
+        if (v < largest && (v < 1.0 || (v < 0.002 * largest && !holds_something))) {
+          ++dropped, dropped_volume += v;
+          continue;
+        }
+        AppendMesh(piece, &kept);
+      }
+      if (dropped > 0) {
+        char buf[160];
+        std::snprintf(buf, sizeof buf, "part '%s': %d loose crumbs of %.1f mm^3 in all, left by its cutaways, were dropped",
+                      f.parts[p].name.c_str(), dropped, dropped_volume);
+        f.notes.push_back(buf);
+      }
+      *m = std::move(kept);
+    }
     f.parts[p].mesh = std::move(*m);
   }
   timer.Done("mesh the parts");

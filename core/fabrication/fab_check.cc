@@ -1,0 +1,535 @@
+#include "fabrication/fab_check.h"
+
+#include <embree3/rtcore.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <functional>
+#include <limits>
+#include <numeric>
+#include <thread>
+#include <unordered_map>
+
+namespace cogform {
+namespace {
+
+uint64_t EdgeKey(int a, int b) {
+  if (a > b) std::swap(a, b);
+  return (static_cast<uint64_t>(static_cast<uint32_t>(a)) << 32) | static_cast<uint32_t>(b);
+}
+
+// The closest point of triangle abc to p, and where it lies: 0 inside, 1..3 at a corner (a, b,
+// c), 4..6 on an edge (ab, bc, ca). Ericson, Real-Time Collision Detection, 5.1.5.
+Eigen::Vector3d ClosestWithRegion(const Eigen::Vector3d& p, const Eigen::Vector3d& a, const Eigen::Vector3d& b,
+                                  const Eigen::Vector3d& c, int* region) {
+  Eigen::Vector3d ab = b - a, ac = c - a, ap = p - a;
+  double d1 = ab.dot(ap), d2 = ac.dot(ap);
+  if (d1 <= 0 && d2 <= 0) return *region = 1, a;
+  Eigen::Vector3d bp = p - b;
+  double d3 = ab.dot(bp), d4 = ac.dot(bp);
+  if (d3 >= 0 && d4 <= d3) return *region = 2, b;
+  double vc = d1 * d4 - d3 * d2;
+  if (vc <= 0 && d1 >= 0 && d3 <= 0) return *region = 4, Eigen::Vector3d(a + ab * (d1 / (d1 - d3)));
+  Eigen::Vector3d cp = p - c;
+  double d5 = ab.dot(cp), d6 = ac.dot(cp);
+  if (d6 >= 0 && d5 <= d6) return *region = 3, c;
+  double vb = d5 * d2 - d1 * d6;
+  if (vb <= 0 && d2 >= 0 && d6 <= 0) return *region = 6, Eigen::Vector3d(a + ac * (d2 / (d2 - d6)));
+  double va = d3 * d6 - d5 * d4;
+  if (va <= 0 && (d4 - d3) >= 0 && (d5 - d6) >= 0)
+    return *region = 5, Eigen::Vector3d(b + (c - b) * ((d4 - d3) / ((d4 - d3) + (d5 - d6))));
+  double denom = 1.0 / (va + vb + vc);
+  *region = 0;
+  return a + ab * (vb * denom) + ac * (vc * denom);
+}
+
+// A hash grid of points, to find those in a box quickly.
+class PointGrid {
+ public:
+  PointGrid(const std::vector<Eigen::Vector3d>& pts, double cell) : pts_(pts), cell_(cell) {
+    for (size_t i = 0; i < pts.size(); ++i) cells_[Key(Cell(pts[i]))].push_back(static_cast<int>(i));
+  }
+  template <typename F>
+  void InBox(const Box3& b, const F& visit) const {
+    Eigen::Vector3i lo = Cell(b.min), hi = Cell(b.max);
+    for (int x = lo.x(); x <= hi.x(); ++x)
+      for (int y = lo.y(); y <= hi.y(); ++y)
+        for (int z = lo.z(); z <= hi.z(); ++z) {
+          auto it = cells_.find(Key(Eigen::Vector3i(x, y, z)));
+          if (it == cells_.end()) continue;
+          for (int i : it->second) visit(pts_[i]);
+        }
+  }
+
+ private:
+  Eigen::Vector3i Cell(const Eigen::Vector3d& p) const {
+    return Eigen::Vector3i(static_cast<int>(std::floor(p.x() / cell_)), static_cast<int>(std::floor(p.y() / cell_)),
+                           static_cast<int>(std::floor(p.z() / cell_)));
+  }
+  static uint64_t Key(const Eigen::Vector3i& c) {
+    return (static_cast<uint64_t>(c.x() & 0x1fffff) << 42) | (static_cast<uint64_t>(c.y() & 0x1fffff) << 21) |
+           static_cast<uint64_t>(c.z() & 0x1fffff);
+  }
+  const std::vector<Eigen::Vector3d>& pts_;
+  double cell_;
+  std::unordered_map<uint64_t, std::vector<int>> cells_;
+};
+
+Box3 Transformed(const Box3& b, const Eigen::Isometry3d& T, double pad) {
+  Box3 out;
+  for (int c = 0; c < 8; ++c)
+    out.Extend(T * Eigen::Vector3d((c & 1) ? b.max.x() : b.min.x(), (c & 2) ? b.max.y() : b.min.y(), (c & 4) ? b.max.z() : b.min.z()));
+  out.Extend(out.min - Eigen::Vector3d::Constant(pad));
+  out.Extend(out.max + Eigen::Vector3d::Constant(pad));
+  return out;
+}
+
+bool InBox(const Box3& b, const Eigen::Vector3d& p) {
+  return (p.array() >= b.min.array()).all() && (p.array() <= b.max.array()).all();
+}
+
+std::string At(const Eigen::Vector3d& p) {
+  char buf[96];
+  std::snprintf(buf, sizeof buf, "(%.1f, %.1f, %.1f)", p.x(), p.y(), p.z());
+  return buf;
+}
+
+std::string Mm(double v) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%.3f mm", v);
+  return buf;
+}
+
+}  // namespace
+
+struct MeshDistance::Impl {
+  RTCDevice device = nullptr;
+  RTCScene scene = nullptr;
+  Mesh mesh;
+  std::vector<Eigen::Vector3d> face_normal, vertex_normal;
+  std::unordered_map<uint64_t, Eigen::Vector3d> edge_normal;
+};
+
+namespace {
+
+struct Query {
+  const MeshDistance::Impl* impl = nullptr;
+  Eigen::Vector3d p = Eigen::Vector3d::Zero();
+  double best = std::numeric_limits<double>::infinity();
+  Eigen::Vector3d closest = Eigen::Vector3d::Zero();
+  int face = -1, region = 0;
+};
+
+bool QueryCallback(RTCPointQueryFunctionArguments* args) {
+  auto* q = static_cast<Query*>(args->userPtr);
+  const auto& m = q->impl->mesh;
+  const auto& t = m.triangles[args->primID];
+  int region;
+  Eigen::Vector3d c = ClosestWithRegion(q->p, m.vertices[t[0]], m.vertices[t[1]], m.vertices[t[2]], &region);
+  double d = (c - q->p).norm();
+  if (d < q->best) {
+    q->best = d, q->closest = c, q->face = static_cast<int>(args->primID), q->region = region;
+    args->query->radius = static_cast<float>(d) * 1.0001f + 1e-6f;
+    return true;
+  }
+  return false;
+}
+
+}  // namespace
+
+MeshDistance::MeshDistance(const Mesh& mesh) : impl_(std::make_unique<Impl>()) {
+  Impl& m = *impl_;
+  m.mesh = mesh;
+  m.device = rtcNewDevice("threads=1");
+  m.scene = rtcNewScene(m.device);
+  RTCGeometry g = rtcNewGeometry(m.device, RTC_GEOMETRY_TYPE_TRIANGLE);
+  auto* vb = static_cast<float*>(rtcSetNewGeometryBuffer(g, RTC_BUFFER_TYPE_VERTEX, 0, RTC_FORMAT_FLOAT3, 3 * sizeof(float),
+                                                         std::max<size_t>(1, mesh.vertices.size())));
+  for (size_t i = 0; i < mesh.vertices.size(); ++i)
+    for (int k = 0; k < 3; ++k) vb[3 * i + k] = static_cast<float>(mesh.vertices[i][k]);
+  auto* ib = static_cast<unsigned*>(rtcSetNewGeometryBuffer(g, RTC_BUFFER_TYPE_INDEX, 0, RTC_FORMAT_UINT3, 3 * sizeof(unsigned),
+                                                            mesh.triangles.size()));
+  for (size_t i = 0; i < mesh.triangles.size(); ++i)
+    for (int k = 0; k < 3; ++k) ib[3 * i + k] = static_cast<unsigned>(mesh.triangles[i][k]);
+  rtcSetGeometryPointQueryFunction(g, QueryCallback);
+  rtcCommitGeometry(g);
+  rtcAttachGeometry(m.scene, g);
+  rtcReleaseGeometry(g);
+  rtcCommitScene(m.scene);
+  m.vertex_normal.assign(mesh.vertices.size(), Eigen::Vector3d::Zero());
+  for (const auto& t : mesh.triangles) {
+    const Eigen::Vector3d &a = mesh.vertices[t[0]], &b = mesh.vertices[t[1]], &c = mesh.vertices[t[2]];
+    Eigen::Vector3d n = (b - a).cross(c - a);
+    n = n.norm() > 0 ? Eigen::Vector3d(n.normalized()) : Eigen::Vector3d::Zero();
+    m.face_normal.push_back(n);
+    const Eigen::Vector3d* v[3] = {&a, &b, &c};
+    for (int k = 0; k < 3; ++k) {
+      Eigen::Vector3d e1 = (*v[(k + 1) % 3] - *v[k]), e2 = (*v[(k + 2) % 3] - *v[k]);
+      double angle = std::atan2(e1.cross(e2).norm(), e1.dot(e2));
+      m.vertex_normal[t[k]] += angle * n;
+      // Eigen vectors are not zeroed by default construction.
+      auto it = m.edge_normal.emplace(EdgeKey(t[k], t[(k + 1) % 3]), Eigen::Vector3d::Zero()).first;
+      it->second += n;
+    }
+  }
+}
+
+MeshDistance::~MeshDistance() {
+  if (impl_->scene) rtcReleaseScene(impl_->scene);
+  if (impl_->device) rtcReleaseDevice(impl_->device);
+}
+
+const Mesh& MeshDistance::mesh() const { return impl_->mesh; }
+
+double MeshDistance::Signed(const Eigen::Vector3d& p, double limit) const {
+  if (impl_->mesh.triangles.empty()) return limit;
+  Query q;
+  q.impl = impl_.get(), q.p = p, q.closest = p;
+  RTCPointQuery query;
+  query.x = float(p.x()), query.y = float(p.y()), query.z = float(p.z());
+  query.radius = static_cast<float>(limit), query.time = 0;
+  RTCPointQueryContext ctx;
+  rtcInitPointQueryContext(&ctx);
+  rtcPointQuery(impl_->scene, &query, &ctx, nullptr, &q);
+  if (q.face < 0 || q.best >= limit) return limit;
+  const auto& t = impl_->mesh.triangles[q.face];
+  Eigen::Vector3d n;
+  switch (q.region) {
+    case 0: n = impl_->face_normal[q.face]; break;
+    case 1: case 2: case 3: n = impl_->vertex_normal[t[q.region - 1]]; break;
+    default: {
+      int k = q.region - 4;
+      auto it = impl_->edge_normal.find(EdgeKey(t[k], t[(k + 1) % 3]));
+      n = it != impl_->edge_normal.end() ? it->second : impl_->face_normal[q.face];
+    }
+  }
+  return (p - q.closest).dot(n) < 0 ? -q.best : q.best;
+}
+
+double MeshDistance::Ray(const Eigen::Vector3d& o, const Eigen::Vector3d& dir) const {
+  RTCIntersectContext ctx;
+  rtcInitIntersectContext(&ctx);
+  RTCRayHit rh;
+  rh.ray.org_x = float(o.x()), rh.ray.org_y = float(o.y()), rh.ray.org_z = float(o.z());
+  rh.ray.dir_x = float(dir.x()), rh.ray.dir_y = float(dir.y()), rh.ray.dir_z = float(dir.z());
+  rh.ray.tnear = 0, rh.ray.tfar = std::numeric_limits<float>::infinity();
+  rh.ray.mask = 0xFFFFFFFF, rh.ray.flags = 0, rh.ray.time = 0;
+  rh.hit.geomID = RTC_INVALID_GEOMETRY_ID;
+  rtcIntersect1(impl_->scene, &ctx, &rh);
+  return rh.hit.geomID == RTC_INVALID_GEOMETRY_ID ? -1 : rh.ray.tfar;
+}
+
+int CountPieces(const Mesh& mesh) {
+  std::vector<int> parent(mesh.vertices.size());
+  std::iota(parent.begin(), parent.end(), 0);
+  std::function<int(int)> find = [&](int i) { return parent[i] == i ? i : parent[i] = find(parent[i]); };
+  for (const auto& t : mesh.triangles) {
+    int a = find(t[0]);
+    for (int k = 1; k < 3; ++k) {
+      int b = find(t[k]);
+      if (a != b) parent[b] = a;
+    }
+  }
+  std::vector<char> used(mesh.vertices.size(), 0), seen(mesh.vertices.size(), 0);
+  for (const auto& t : mesh.triangles) used[t[0]] = 1;
+  int pieces = 0;
+  for (size_t i = 0; i < mesh.vertices.size(); ++i) {
+    if (!used[i]) continue;
+    int r = find(static_cast<int>(i));
+    if (!seen[r]) seen[r] = 1, ++pieces;
+  }
+  return pieces;
+}
+
+std::vector<Mesh> SplitPieces(const Mesh& mesh) {
+  std::vector<int> parent(mesh.vertices.size());
+  std::iota(parent.begin(), parent.end(), 0);
+  std::function<int(int)> find = [&](int i) { return parent[i] == i ? i : parent[i] = find(parent[i]); };
+  for (const auto& t : mesh.triangles)
+    for (int k = 1; k < 3; ++k) {
+      int a = find(t[0]), b = find(t[k]);
+      if (a != b) parent[b] = a;
+    }
+  std::unordered_map<int, int> piece_of_root;
+  std::vector<Mesh> pieces;
+  std::vector<int> local(mesh.vertices.size(), -1);
+  for (const auto& t : mesh.triangles) {
+    int r = find(t[0]);
+    auto it = piece_of_root.emplace(r, static_cast<int>(pieces.size())).first;
+    if (it->second == static_cast<int>(pieces.size())) pieces.emplace_back();
+    Mesh& m = pieces[it->second];
+    std::array<int, 3> tri;
+    for (int k = 0; k < 3; ++k) {
+      if (local[t[k]] < 0) local[t[k]] = static_cast<int>(m.vertices.size()), m.vertices.push_back(mesh.vertices[t[k]]);
+      tri[k] = local[t[k]];
+    }
+    m.triangles.push_back(tri);
+  }
+  return pieces;
+}
+
+bool TrianglesIntersect(const Eigen::Vector3d& a0, const Eigen::Vector3d& a1, const Eigen::Vector3d& a2,
+                        const Eigen::Vector3d& b0, const Eigen::Vector3d& b1, const Eigen::Vector3d& b2) {
+  // Separating axes: both normals, the nine edge cross products, and (for coplanar pairs) each
+  // normal crossed with the other triangle's edges.
+  const Eigen::Vector3d A[3] = {a0, a1, a2}, B[3] = {b0, b1, b2};
+  Eigen::Vector3d ea[3] = {a1 - a0, a2 - a1, a0 - a2}, eb[3] = {b1 - b0, b2 - b1, b0 - b2};
+  Eigen::Vector3d na = ea[0].cross(ea[1]), nb = eb[0].cross(eb[1]);
+  double scale = std::max({ea[0].squaredNorm(), ea[1].squaredNorm(), eb[0].squaredNorm(), eb[1].squaredNorm()});
+  auto separates = [&](const Eigen::Vector3d& axis) {
+    double len = axis.norm();
+    if (len < 1e-12 * scale) return false;
+    double amin = 1e300, amax = -1e300, bmin = 1e300, bmax = -1e300;
+    for (int k = 0; k < 3; ++k) {
+      double pa = A[k].dot(axis) / len, pb = B[k].dot(axis) / len;
+      amin = std::min(amin, pa), amax = std::max(amax, pa), bmin = std::min(bmin, pb), bmax = std::max(bmax, pb);
+    }
+    // Touching is not crossing: a margin of a millionth of the triangles' size.
+    double eps = 1e-6 * std::sqrt(scale);
+    return amax <= bmin + eps || bmax <= amin + eps;
+  };
+  if (separates(na) || separates(nb)) return false;
+  for (const auto& x : ea)
+    for (const auto& y : eb)
+      if (separates(x.cross(y))) return false;
+  for (const auto& x : eb)
+    if (separates(na.cross(x))) return false;
+  for (const auto& x : ea)
+    if (separates(nb.cross(x))) return false;
+  return true;
+}
+
+int CountSelfIntersections(const Mesh& mesh, Eigen::Vector3d* first) {
+  size_t n = mesh.triangles.size();
+  if (n < 2) return 0;
+  double edge = 0;
+  for (const auto& t : mesh.triangles) edge += (mesh.vertices[t[0]] - mesh.vertices[t[1]]).norm();
+  double cell = std::max(1e-6, 2 * edge / n);
+  std::vector<Box3> boxes(n);
+  std::unordered_map<uint64_t, std::vector<int>> cells;
+  auto cell_of = [&](const Eigen::Vector3d& p) {
+    return Eigen::Vector3i(static_cast<int>(std::floor(p.x() / cell)), static_cast<int>(std::floor(p.y() / cell)),
+                           static_cast<int>(std::floor(p.z() / cell)));
+  };
+  auto key = [](const Eigen::Vector3i& c) {
+    return (static_cast<uint64_t>(c.x() & 0x1fffff) << 42) | (static_cast<uint64_t>(c.y() & 0x1fffff) << 21) |
+           static_cast<uint64_t>(c.z() & 0x1fffff);
+  };
+  for (size_t i = 0; i < n; ++i) {
+    const auto& t = mesh.triangles[i];
+    for (int k = 0; k < 3; ++k) boxes[i].Extend(mesh.vertices[t[k]]);
+    Eigen::Vector3i lo = cell_of(boxes[i].min), hi = cell_of(boxes[i].max);
+    for (int x = lo.x(); x <= hi.x(); ++x)
+      for (int y = lo.y(); y <= hi.y(); ++y)
+        for (int z = lo.z(); z <= hi.z(); ++z) cells[key(Eigen::Vector3i(x, y, z))].push_back(static_cast<int>(i));
+  }
+  int count = 0;
+  for (const auto& [k, list] : cells)
+    for (size_t u = 0; u < list.size(); ++u)
+      for (size_t v = u + 1; v < list.size(); ++v) {
+        int i = list[u], j = list[v];
+        const auto &ti = mesh.triangles[i], &tj = mesh.triangles[j];
+        bool shared = false;
+        for (int a = 0; a < 3; ++a)
+          for (int b = 0; b < 3; ++b) shared |= ti[a] == tj[b];
+        if (shared) continue;
+        const Box3 &bi = boxes[i], &bj = boxes[j];
+        if ((bi.max.array() < bj.min.array()).any() || (bj.max.array() < bi.min.array()).any()) continue;
+        // Tested in the one cell that holds the corner where the boxes start to overlap.
+        if (key(cell_of(bi.min.cwiseMax(bj.min))) != k) continue;
+        if (TrianglesIntersect(mesh.vertices[ti[0]], mesh.vertices[ti[1]], mesh.vertices[ti[2]], mesh.vertices[tj[0]],
+                               mesh.vertices[tj[1]], mesh.vertices[tj[2]])) {
+          if (count == 0 && first) *first = mesh.vertices[ti[0]];
+          ++count;
+        }
+      }
+  return count;
+}
+
+FabChecks CheckFabrication(const Fabrication& f, const FabOptions& options, const Progress& progress) {
+  FabChecks out;
+  size_t np = f.parts.size();
+  std::vector<std::unique_ptr<MeshDistance>> dist(np);
+  std::vector<Box3> boxes(np);
+  out.parts.resize(np);
+  // Per part: topology, pieces, self-intersections, the thinnest wall.
+  {
+    std::atomic<size_t> next{0};
+    std::vector<std::thread> pool;
+    for (unsigned k = 0; k < std::max(1u, std::min(2u, std::thread::hardware_concurrency())); ++k)
+      pool.emplace_back([&] {
+        for (size_t p; (p = next++) < np;) {
+          const Mesh& m = f.parts[p].mesh;
+          PartReport& r = out.parts[p];
+          r.name = f.parts[p].name;
+          r.triangles = static_cast<int>(m.triangles.size()), r.vertices = static_cast<int>(m.vertices.size());
+          r.topology = CheckMesh(m);
+          r.volume_mm3 = r.topology.signed_volume;
+          for (const auto& t : m.triangles)
+            r.area_mm2 += 0.5 * (m.vertices[t[1]] - m.vertices[t[0]]).cross(m.vertices[t[2]] - m.vertices[t[0]]).norm();
+          r.box = BoundingBox(m);
+          r.pieces = CountPieces(m);
+          r.self_intersections = CountSelfIntersections(m, &r.self_intersection_at);
+          dist[p] = std::make_unique<MeshDistance>(m);
+          boxes[p] = r.box;
+          // Wall thickness: from each vertex straight in to the far side.
+          double skip = 0.25 * f.parts[p].voxel_mm;
+          r.thinnest_wall_mm = 1e300;
+          // Only where the surface is smooth around the vertex: at a sharp edge (a tooth's tip) the
+          // ray straight in meets the other face at once, which is no wall.
+          std::vector<Eigen::Vector3d> normals(m.vertices.size(), Eigen::Vector3d::Zero());
+          std::vector<Eigen::Vector3d> face(m.triangles.size());
+          for (size_t fi = 0; fi < m.triangles.size(); ++fi) {
+            const auto& t = m.triangles[fi];
+            face[fi] = (m.vertices[t[1]] - m.vertices[t[0]]).cross(m.vertices[t[2]] - m.vertices[t[0]]);
+            for (int k = 0; k < 3; ++k) normals[t[k]] += face[fi];
+          }
+          std::vector<double> flatness(m.vertices.size(), 1);
+          for (size_t fi = 0; fi < m.triangles.size(); ++fi) {
+            if (face[fi].norm() == 0) continue;
+            Eigen::Vector3d nf = face[fi].normalized();
+            for (int k = 0; k < 3; ++k) {
+              int v = m.triangles[fi][k];
+              if (normals[v].norm() > 0) flatness[v] = std::min(flatness[v], nf.dot(normals[v].normalized()));
+            }
+          }
+          size_t stride = std::max<size_t>(1, m.vertices.size() / 100000);
+          for (size_t v = 0; v < m.vertices.size(); v += stride) {
+            if (normals[v].norm() == 0 || flatness[v] < std::cos(M_PI / 6)) continue;
+            Eigen::Vector3d in = -normals[v].normalized();
+            double hit = dist[p]->Ray(m.vertices[v] + skip * in, in);
+            if (hit < 0) continue;
+            double wall = hit + skip;
+            if (wall < r.thinnest_wall_mm) r.thinnest_wall_mm = wall, r.thinnest_wall_at = m.vertices[v];
+          }
+          if (r.thinnest_wall_mm == 1e300) r.thinnest_wall_mm = 0;
+        }
+      });
+    for (auto& th : pool) th.join();
+  }
+  for (const auto& r : out.parts) {
+    if (!r.topology.is_valid_solid() || r.topology.degenerate_triangles > 0)
+      out.failures.push_back("part '" + r.name + "': " + r.topology.Describe());
+    if (r.pieces != 1)
+      out.failures.push_back("part '" + r.name + "' is in " + std::to_string(r.pieces) + " pieces: something meant to hold it was cut away");
+    if (r.self_intersections > 0)
+      out.failures.push_back("part '" + r.name + "' intersects itself (" + std::to_string(r.self_intersections) + " pairs of faces, first at " +
+                             At(r.self_intersection_at) + ")");
+    if (r.thinnest_wall_mm > 0 && r.thinnest_wall_mm < options.min_wall_mm)
+      out.thin_walls.push_back("part '" + r.name + "' has a wall of " + Mm(r.thinnest_wall_mm) + " at " + At(r.thinnest_wall_at));
+  }
+  if (!progress.Update("check the meshes", 1)) return out;
+
+  // Clearance, at the design pose and along the motion.
+  std::vector<std::vector<Eigen::Vector3d>> points(np);
+  std::vector<std::unique_ptr<PointGrid>> grids(np);
+  for (size_t p = 0; p < np; ++p) {
+    points[p] = f.parts[p].mesh.vertices;
+    grids[p] = std::make_unique<PointGrid>(points[p], 4.0);
+  }
+  double reach = 0.5;  // beyond what is required, distances are not needed
+  std::vector<PairReport> pairs;
+  for (size_t a = 0; a < np; ++a)
+    for (size_t b = a + 1; b < np; ++b) {
+      PairReport r;
+      r.a = static_cast<int>(a), r.b = static_cast<int>(b);
+      std::pair<int, int> key(static_cast<int>(a), static_cast<int>(b));
+      if (std::find(f.pressed.begin(), f.pressed.end(), key) != f.pressed.end()) r.kind = "pressed";
+      else if (std::find(f.meshing.begin(), f.meshing.end(), key) != f.meshing.end()) r.kind = "meshing";
+      else r.kind = "clearance";
+      double tol = 0.5 * std::max(f.parts[a].voxel_mm, f.parts[b].voxel_mm);
+      r.required_mm = r.kind == "meshing" ? 0.01 : f.d_gap - tol;
+      pairs.push_back(r);
+    }
+  out.tolerance_mm = 0.5 * f.voxel_mm;
+  const MotionTrack& first = f.parts[0].check_motion;
+  size_t runs = first.poses.size();
+  for (size_t r = 0; r < runs; ++r) out.poses += first.poses[r].size();
+  // Distance of a's points to b and b's to a when b sits at T (a's frame to b's), capped.
+  auto measure = [&](size_t a, size_t b, const Eigen::Isometry3d& T, double limit, Eigen::Vector3d* where) {
+    double worst = limit;
+    Box3 in_b = Transformed(boxes[a], T, 0), b_box = boxes[b];
+    Box3 overlap;
+    overlap.min = in_b.min.cwiseMax(b_box.min) - Eigen::Vector3d::Constant(limit);
+    overlap.max = in_b.max.cwiseMin(b_box.max) + Eigen::Vector3d::Constant(limit);
+    if (overlap.empty()) return worst;
+    Eigen::Isometry3d Ti = T.inverse();
+    // b's points near a (in b's frame), measured against a.
+    grids[b]->InBox(overlap, [&](const Eigen::Vector3d& q) {
+      double d = dist[a]->Signed(Ti * q, worst);
+      if (d < worst) worst = d, *where = q;
+    });
+    // a's points that land in the overlap, measured against b.
+    Box3 back = Transformed(overlap, Ti, 0);
+    grids[a]->InBox(back, [&](const Eigen::Vector3d& q) {
+      Eigen::Vector3d x = T * q;
+      if (!InBox(overlap, x)) return;
+      double d = dist[b]->Signed(x, worst);
+      if (d < worst) worst = d, *where = x;
+    });
+    return worst;
+  };
+  std::atomic<size_t> next{0}, done{0};
+  std::vector<std::thread> pool;
+  for (unsigned k = 0; k < std::max(1u, std::min(2u, std::thread::hardware_concurrency())); ++k)
+    pool.emplace_back([&] {
+      for (size_t i; (i = next++) < pairs.size();) {
+        if (progress.cancelled()) return;
+        PairReport& pr = pairs[i];
+        if (pr.kind == "pressed") continue;
+        size_t a = pr.a, b = pr.b;
+        double limit = std::max(pr.required_mm, 0.0) + reach;
+        Eigen::Vector3d where;
+        // The design pose (both parts in their frames).
+        double d0 = measure(a, b, Eigen::Isometry3d::Identity(), limit, &where);
+        if (d0 < pr.worst_mm) pr.worst_mm = d0, pr.run = -1, pr.sample = -1, pr.at = where;
+        if (getenv("FAB_DEBUG")) fprintf(stderr, "design pose %s / %s: %.3f\n", f.parts[a].name.c_str(), f.parts[b].name.c_str(), d0);
+        // The motion: b's frame from a's at each pose; skipped while the parts cannot have come
+        // close since the last measure (conservative advancement).
+        Eigen::Vector3d centre = boxes[a].center();
+        double radius = 0.5 * boxes[a].size().norm();
+        const MotionTrack &ta = f.parts[a].check_motion, &tb = f.parts[b].check_motion;
+        for (size_t r = 0; r < runs && r < ta.poses.size() && r < tb.poses.size(); ++r) {
+          double lower = -1e300;  // a bound below the distance since the last measure
+          Eigen::Isometry3d last = Eigen::Isometry3d::Identity();
+          bool moved = false;
+          for (size_t s = 0; s < ta.poses[r].size() && s < tb.poses[r].size(); ++s) {
+            Eigen::Isometry3d T = tb.poses[r][s].inverse() * ta.poses[r][s];
+            double step = PoseStep(last, T, centre, radius);
+            if (s == 0) step = PoseStep(Eigen::Isometry3d::Identity(), T, centre, radius);
+            if (step < 1e-9 && s > 0) continue;
+            moved = moved || step > 1e-9;
+            if (!moved) continue;
+            lower -= step;
+            last = T;
+            if (lower > pr.required_mm) continue;
+            double dd = measure(a, b, T, limit, &where);
+            lower = dd;
+            if (dd < pr.worst_mm) pr.worst_mm = dd, pr.run = static_cast<int>(r), pr.sample = static_cast<int>(s), pr.at = tb.poses[r][s] * where;
+          }
+        }
+        size_t n = ++done;
+        if (n % 16 == 0) progress.Update("check the clearances", double(n) / pairs.size());
+      }
+    });
+  for (auto& th : pool) th.join();
+  for (auto& pr : pairs) {
+    if (pr.kind != "pressed" && pr.worst_mm >= std::max(pr.required_mm, 0.0) + reach) continue;  // never within reach
+    const std::string &na = f.parts[pr.a].name, &nb = f.parts[pr.b].name;
+    if (!pr.is_ok()) {
+      std::string when = pr.run < 0 ? "at the design pose" : "at sample " + std::to_string(pr.sample) + " of " +
+                                                              (pr.run < static_cast<int>(f.run_names.size()) ? f.run_names[pr.run] : "the motion");
+      if (pr.kind == "meshing")
+        out.failures.push_back("gears of '" + na + "' and '" + nb + "' interfere: " + Mm(pr.worst_mm) + " " + when + " at " + At(pr.at));
+      else
+        out.failures.push_back("parts '" + na + "' and '" + nb + "' come " + Mm(pr.worst_mm) + " apart " + when + " at " + At(pr.at) +
+                               " (d_gap " + Mm(f.d_gap) + ", allowed down to " + Mm(pr.required_mm) + ")");
+    }
+    out.pairs.push_back(pr);
+  }
+  return out;
+}
+
+}  // namespace cogform

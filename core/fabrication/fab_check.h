@@ -1,0 +1,83 @@
+// Checks of the exported meshes themselves, not of the intentions (FABRICATION.md 5.9): every
+// part closed, manifold, oriented, one piece, free of self-intersections; no two parts closer than
+// d_gap (meshing gears: not touching; parts pressed together by design: skipped), at the design
+// pose and at every pose of a motion denser than the one the cutaways were swept at; the thinnest
+// wall of every part with its place.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "fabrication/assembly.h"
+#include "geometry/mesh_check.h"
+
+namespace cogform {
+
+struct PartReport {
+  std::string name;
+  int triangles = 0, vertices = 0;
+  double volume_mm3 = 0, area_mm2 = 0;
+  Box3 box;
+  MeshCheck topology;
+  int pieces = 0;
+  int self_intersections = 0;
+  Eigen::Vector3d self_intersection_at = Eigen::Vector3d::Zero();
+  double thinnest_wall_mm = 0;
+  Eigen::Vector3d thinnest_wall_at = Eigen::Vector3d::Zero();
+  bool is_ok() const {
+    return topology.is_valid_solid() && topology.degenerate_triangles == 0 && pieces == 1 && self_intersections == 0;
+  }
+};
+
+struct PairReport {
+  int a = -1, b = -1;           // parts
+  std::string kind;             // "clearance", "meshing", "pressed"
+  double required_mm = 0;       // what the worst distance must reach
+  double worst_mm = 1e300;      // the smallest distance found (negative: overlapping)
+  int run = -1, sample = -1;    // where (run -1: at the design pose)
+  Eigen::Vector3d at = Eigen::Vector3d::Zero();  // world point of the worst distance at that pose
+  bool is_ok() const { return kind == "pressed" || worst_mm >= required_mm; }
+};
+
+struct FabChecks {
+  std::vector<PartReport> parts;
+  std::vector<PairReport> pairs;  // every pair that comes within reach, the worst of each
+  double tolerance_mm = 0;        // allowed below d_gap: half the coarser voxel of the two parts at most
+  size_t poses = 0;               // poses of the motion check
+  std::vector<std::string> failures;  // plain words, one per failed check
+  std::vector<std::string> thin_walls;
+  bool is_ok() const { return failures.empty(); }
+};
+
+FabChecks CheckFabrication(const Fabrication& f, const FabOptions& options, const Progress& progress);
+
+// Pieces of a mesh connected through shared vertices.
+int CountPieces(const Mesh& mesh);
+// The pieces themselves, each a mesh of its own.
+std::vector<Mesh> SplitPieces(const Mesh& mesh);
+// Pairs of triangles that cross each other (not sharing a vertex); the first crossing's place.
+int CountSelfIntersections(const Mesh& mesh, Eigen::Vector3d* first);
+// Whether two triangles intersect (Moller 1997), coplanar ones by their edges and corners.
+bool TrianglesIntersect(const Eigen::Vector3d& a0, const Eigen::Vector3d& a1, const Eigen::Vector3d& a2,
+                        const Eigen::Vector3d& b0, const Eigen::Vector3d& b1, const Eigen::Vector3d& b2);
+
+// Embree distance queries on one closed mesh, signed by angle-weighted pseudonormals
+// (Baerentzen and Aanaes 2005): negative inside.
+class MeshDistance {
+ public:
+  explicit MeshDistance(const Mesh& mesh);
+  ~MeshDistance();
+  MeshDistance(const MeshDistance&) = delete;
+  MeshDistance& operator=(const MeshDistance&) = delete;
+  // The signed distance when it is below limit in size, otherwise limit (mm).
+  double Signed(const Eigen::Vector3d& p, double limit) const;
+  // The first hit along a ray (mm), or a negative number when there is none.
+  double Ray(const Eigen::Vector3d& origin, const Eigen::Vector3d& direction) const;
+  const Mesh& mesh() const;
+  struct Impl;
+
+ private:
+  std::unique_ptr<Impl> impl_;
+};
+
+}  // namespace cogform
