@@ -19,6 +19,13 @@ find_package(TBB REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
 find_package(Threads REQUIRED)
 find_package(ZLIB REQUIRED)
+# lib3mf 1.8 (Debian's lib3mf-dev). Its pkg-config file asks for -lzip, whose development
+# package it does not pull in; the shared library brings libzip itself.
+find_library(LIB3MF_LIBRARY NAMES 3MF REQUIRED)
+find_path(LIB3MF_INCLUDE_DIR lib3mf/Model/COM/NMR_DLLInterfaces.h REQUIRED)
+add_library(lib3mf UNKNOWN IMPORTED)
+set_target_properties(lib3mf PROPERTIES IMPORTED_LOCATION "${LIB3MF_LIBRARY}"
+  INTERFACE_INCLUDE_DIRECTORIES "${LIB3MF_INCLUDE_DIR}/lib3mf")
 
 add_subdirectory(core)
 add_subdirectory(tools)

@@ -5,6 +5,7 @@ add_library(cogform_core STATIC
   fabrication/assembly.cc
   fabrication/component_solid.cc
   fabrication/fab_check.cc
+  fabrication/fab_export.cc
   fabrication/fab_grid.cc
   fabrication/fab_options.cc
   fabrication/fixation.cc
@@ -35,6 +36,7 @@ add_library(cogform_core STATIC
   io/design_reader.cc
   io/edit_script.cc
   io/json_util.cc
+  io/mesh_3mf.cc
   io/mesh_io.cc
   io/png_image.cc
   io/template_json.cc
@@ -54,5 +56,5 @@ add_library(cogform_core STATIC
 target_include_directories(cogform_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(cogform_core
   PUBLIC Ceres::ceres Eigen3::Eigen nlohmann_json::nlohmann_json
-  PRIVATE OpenVDB::openvdb embree TBB::tbb ZLIB::ZLIB)
+  PRIVATE OpenVDB::openvdb embree TBB::tbb ZLIB::ZLIB lib3mf)
 target_compile_options(cogform_core PRIVATE -Wall -Wextra -Wno-unused-parameter)

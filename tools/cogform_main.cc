@@ -1,12 +1,22 @@
 // cogform: the headless command line. Thin by design: parse arguments, call core, print, and
 // map failures to exit codes (0 ok, 1 bad input, 2 bad usage, 3 the result is not valid).
+#include <atomic>
+#include <chrono>
+#include <csignal>
 #include <cstdio>
+#include <cstdlib>
 #include <cstring>
+#include <unistd.h>
 #include <filesystem>
 #include <map>
 #include <string>
+#include <tuple>
 #include <vector>
 
+#include "fabrication/assembly.h"
+#include "fabrication/component_solid.h"
+#include "fabrication/fab_check.h"
+#include "fabrication/fab_export.h"
 #include "io/design_json.h"
 #include "io/json_util.h"
 #include "io/simulation_json.h"
@@ -28,19 +38,28 @@ const char* kUsage =
     "  cogform profile  --template T --shape MESH [shape options] --edits EDITS.json\n"
     "                   [--method fast|paper|both] [--segmentation SEG.json] [--json FILE]\n"
     "  cogform simulate --template T --shape MESH [shape options] [--design DESIGN.json] [--samples N]\n"
-    "                   [--segmentation SEG.json] --out DIR\n";
+    "                   [--segmentation SEG.json] --out DIR\n"
+    "  cogform export   --template T --shape MESH [shape options] --design DESIGN.json --out DIR\n"
+    "                   [--segmentation SEG.json] [--voxel MM] [--solid] [--split-plane X,Y,Z[:NX,NY,NZ]]\n"
+    "                   [--assembly print-in-place|separate] [--chord MM] [--backlash MM] [--cache DIR|none]\n";
 
 struct Args {
   std::map<std::string, std::string> values;
   std::string error;
 };
 
-Args ParseArgs(int argc, char** argv, const std::vector<std::string>& known) {
+// known: options that take a value; flags: options that take none (their value reads "1").
+Args ParseArgs(int argc, char** argv, const std::vector<std::string>& known, const std::vector<std::string>& flags = {}) {
   Args a;
   for (int i = 2; i < argc; ++i) {
     std::string k = argv[i];
-    bool ok = false;
+    bool ok = false, flag = false;
     for (const auto& n : known) ok |= k == "--" + n;
+    for (const auto& n : flags) flag |= k == "--" + n;
+    if (flag) {
+      a.values[k.substr(2)] = "1";
+      continue;
+    }
     if (!ok) {
       a.error = "unknown option '" + k + "'";
       return a;
@@ -303,6 +322,168 @@ int Profile(int argc, char** argv) {
   return 0;
 }
 
+
+// Ctrl+C asks the export to stop; it then removes what it had staged and leaves the folder as it was.
+std::atomic<bool> g_interrupted{false};
+void OnInterrupt(int) { g_interrupted = true; }
+
+// A progress line on stderr: a bar that redraws itself on a terminal, a line per step elsewhere.
+class ProgressLine {
+ public:
+  ProgressLine() : tty_(isatty(fileno(stderr))) {}
+  bool operator()(const std::string& stage, double fraction) {
+    if (g_interrupted) return false;
+    if (stage != stage_) {
+      if (tty_ && !stage_.empty()) std::fprintf(stderr, "\n");
+      stage_ = stage;
+      if (!tty_) std::fprintf(stderr, "cogform: %s\n", stage.c_str());
+    }
+    if (tty_) {
+      int filled = static_cast<int>(fraction * 30);
+      std::fprintf(stderr, "\r%-40.40s [%-30s] %3d%%", stage.c_str(), std::string(filled, '#').c_str(), static_cast<int>(fraction * 100));
+      std::fflush(stderr);
+    }
+    return true;
+  }
+  void End() {
+    if (tty_ && !stage_.empty()) std::fprintf(stderr, "\n");
+    stage_.clear();
+  }
+
+ private:
+  bool tty_;
+  std::string stage_;
+};
+
+std::string DefaultCacheDir() {
+  if (const char* x = std::getenv("XDG_CACHE_HOME"); x && *x) return std::string(x) + "/cogform";
+  if (const char* h = std::getenv("HOME"); h && *h) return std::string(h) + "/.cache/cogform";
+  return "";
+}
+
+// Printable parts of a design (paper Section 7): writes DIR/*.stl, parts.3mf, fabrication.vdb,
+// fabrication.json and preview.png, and exits 3 when a check of the exported meshes fails.
+int Export(int argc, char** argv) {
+  Args a = ParseArgs(argc, argv, {"template", "shape", "shape-size", "shape-up", "shape-yaw", "offset", "design", "out",
+                                  "segmentation", "voxel", "split-plane", "assembly", "chord", "backlash", "cache"},
+                     {"solid"});
+  if (!a.error.empty()) return Fail(kBadUsage, a.error + "\n" + kUsage);
+  if (!a.values.count("out")) return Fail(kBadUsage, std::string("--out is required\n") + kUsage);
+  if (!a.values.count("design")) return Fail(kBadUsage, std::string("--design is required: export a design written by cogform retarget\n") + kUsage);
+  auto options = SessionOptionsFrom(a);
+  if (!options) return Fail(kBadUsage, options.error().message);
+  FabOptions fab;
+  auto number = [&](const std::string& key, double* out, double lo, double hi) -> Status {
+    if (!a.values.count(key)) return Ok{};
+    char* end = nullptr;
+    const std::string& text = a.values.at(key);
+    double v = std::strtod(text.c_str(), &end);
+    if (end == text.c_str() || *end || !std::isfinite(v) || v < lo || v > hi)
+      return MakeError("--" + key + " takes a number from " + std::to_string(lo) + " to " + std::to_string(hi) + ", not '" + text + "'");
+    *out = v;
+    return Ok{};
+  };
+  for (auto [key, out, lo, hi] : {std::tuple{"voxel", &fab.voxel_mm, 0.01, 5.0}, std::tuple{"chord", &fab.chord_tolerance_mm, 0.001, 1.0},
+                                  std::tuple{"backlash", &fab.backlash_mm, 0.0, 1.0}}) {
+    auto st = number(key, out, lo, hi);
+    if (!st) return Fail(kBadUsage, st.error().message);
+  }
+  fab.solid = a.values.count("solid") > 0;
+  if (a.values.count("split-plane")) {
+    auto split = ParseSplitPlane(a.values.at("split-plane"));
+    if (!split) return Fail(kBadUsage, split.error().message);
+    fab.split = *split;
+  }
+  if (a.values.count("assembly")) {
+    const std::string& m = a.values.at("assembly");
+    if (m == "print-in-place") fab.assembly = AssemblyMode::kPrintInPlace;
+    else if (m == "separate") fab.assembly = AssemblyMode::kSeparate;
+    else return Fail(kBadUsage, "--assembly takes print-in-place or separate, not '" + m + "'");
+  }
+  fab.cache_dir = a.values.count("cache") ? (a.values.at("cache") == "none" ? "" : a.values.at("cache")) : DefaultCacheDir();
+  const std::string out = a.values.at("out");
+  // The folder is tried before the work: a folder that cannot be written says so at once.
+  {
+    std::error_code ec;
+    std::filesystem::create_directories(out, ec);
+    std::string probe = out + "/.cogform-write-test";
+    FILE* f = ec ? nullptr : std::fopen(probe.c_str(), "w");
+    if (!f) return Fail(kBadInput, out + ": cannot write into the output folder" + (ec ? " (" + ec.message() + ")" : ""));
+    std::fclose(f);
+    std::remove(probe.c_str());
+  }
+  std::vector<Edit> edits;
+  auto session = OpenSession(a, *options, &edits);
+  if (!session) return Fail(kBadInput, session.error().message);
+  Session& s = **session;
+  PrintWarnings(s);
+  const MechanismTemplate& t = s.mechanism();
+  // What the design must be before any grid is built: whole teeth, a voxel the shell can take.
+  auto plan = PlanSolids(t, s.design(), fab, t.fabrication.min_gap);
+  if (!plan) return Fail(kBadInput, a.values.at("design") + ": " + plan.error().message);
+  Box3 box = BoundingBox(s.shape().mesh);
+  double h = fab.VoxelFor(box.size().maxCoeff(), t.fabrication.shell_thickness);
+  std::vector<std::string> warnings;
+  auto valid = fab.Validate(h, t.fabrication.shell_thickness, t.fabrication.min_gap, &warnings);
+  if (!valid) return Fail(kBadUsage, valid.error().message);
+
+  std::signal(SIGINT, OnInterrupt);
+  ProgressLine line;
+  Progress progress([&](const std::string& stage, double f) { return line(stage, f); });
+  auto start = std::chrono::steady_clock::now();
+  FabInput in;
+  in.mechanism = &t, in.design = &s.design(), in.shape = &s.shape(), in.segmentation = s.segmentation(), in.options = fab;
+  auto made = Fabricate(in, progress);
+  if (!made) {
+    line.End();
+    if (Progress::Cancelled(made.error()) || g_interrupted) return Fail(130, "export interrupted: " + Progress::CancelledError().message);
+    return Fail(kInvalidResult, "the design cannot be fabricated: " + made.error().message);
+  }
+  auto check_start = std::chrono::steady_clock::now();
+  FabChecks checks = CheckFabrication(*made, fab, progress);
+  made->stages.push_back({"check the meshes and the motion",
+                          std::chrono::duration<double>(std::chrono::steady_clock::now() - check_start).count()});
+  if (g_interrupted) {
+    line.End();
+    return Fail(130, "export interrupted: " + Progress::CancelledError().message);
+  }
+  ExportInfo info;
+  info.template_file = a.values.at("template"), info.template_name = t.name, info.shape_file = a.values.at("shape");
+  info.design_file = a.values.at("design");
+  if (a.values.count("segmentation")) info.segmentation_file = a.values.at("segmentation");
+  for (const auto& [k, v] : a.values) info.options[k] = v;
+  auto write_start = std::chrono::steady_clock::now();
+  auto written = WriteFabrication(*made, checks, fab, info, out, progress);
+  line.End();
+  if (!written) {
+    if (Progress::Cancelled(written.error()) || g_interrupted) return Fail(130, "export interrupted: " + Progress::CancelledError().message);
+    return Fail(kBadInput, written.error().message);
+  }
+  double total = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  double writing = std::chrono::duration<double>(std::chrono::steady_clock::now() - write_start).count();
+  for (const auto& w : made->warnings) std::fprintf(stderr, "cogform: warning: %s\n", w.c_str());
+  std::printf("%s: %zu parts at a voxel of %.3f mm (d_O %.2f mm, d_gap %.2f mm)\n", t.name.c_str(), made->parts.size(),
+              made->voxel_mm, made->d_O, made->d_gap);
+  for (size_t p = 0; p < made->parts.size(); ++p) {
+    const PartReport& r = checks.parts[p];
+    std::printf("  %-24s %8d triangles %10.1f mm^3  %s\n", PartFileName(made->parts[p].name).c_str(), r.triangles, r.volume_mm3,
+                r.is_ok() ? "closed, one piece" : "CHECK FAILED");
+  }
+  for (const auto& n : made->notes) std::printf("  note: %s\n", n.c_str());
+  for (const auto& st : made->stages) std::printf("  %-40s %7.2f s\n", st.name.c_str(), st.seconds);
+  std::printf("  %-40s %7.2f s\n", "write the files", writing);
+  std::printf("  %-40s %7.2f s\n", "total", total);
+  for (const auto& w : checks.thin_walls) std::printf("  thin: %s\n", w.c_str());
+  std::printf("wrote %s (fabrication.json, parts.3mf, fabrication.vdb, preview.png and one STL per part)\n", out.c_str());
+  if (!checks.is_ok()) {
+    for (const auto& x : checks.failures) std::fprintf(stderr, "cogform: check failed: %s\n", x.c_str());
+    return Fail(kInvalidResult, std::to_string(checks.failures.size()) + " check(s) of the exported meshes failed (see fabrication.json)");
+  }
+  std::printf("every check passed: %zu parts closed and in one piece, clear of each other by d_gap over %zu poses\n",
+              made->parts.size(), checks.poses);
+  return 0;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -314,5 +495,6 @@ int main(int argc, char** argv) {
   if (command == "retarget") return Retarget(argc, argv);
   if (command == "profile") return Profile(argc, argv);
   if (command == "simulate") return Simulate(argc, argv);
+  if (command == "export") return Export(argc, argv);
   return Fail(kBadUsage, "unknown command '" + command + "'\n" + kUsage);
 }

@@ -9,7 +9,7 @@ core_packages=(
   libceres-dev libeigen3-dev libgoogle-glog-dev libgflags-dev
   libopenvdb-dev libboost-iostreams-dev libtbb-dev libblosc-dev zlib1g-dev
   libembree-dev
-  nlohmann-json3-dev
+  nlohmann-json3-dev lib3mf-dev
   libgtest-dev libgmock-dev libbenchmark-dev
 )
 gui_packages=(libimgui-dev libstb-dev libglfw3-dev libgl-dev libgl1-mesa-dri xvfb xauth xdotool jq mesa-utils)

@@ -523,6 +523,7 @@ Result<Fabrication> Fabricate(const FabInput& in, const Progress& progress) {
     if (!fix) return fix.error();
     FabGrid inside = f.shell.shape.Copy();
     fix->Intersect(std::move(inside));
+    f.fixation_grid = fix->Copy();
     body.Union(std::move(*fix));
   }
   for (int k : body_cut_index) {
@@ -641,6 +642,9 @@ Result<Fabrication> Fabricate(const FabInput& in, const Progress& progress) {
     if (!progress.Update("parts", double(p) / plan.parts.size())) return Progress::CancelledError();
   }
   timer.Done("build the moving parts");
+
+  for (auto& part : f.parts)
+    for (int i : part.components) part.component_ids.push_back(t.components[i].id);
 
   // Pairs in contact by design.
   for (const auto& c : t.connections)

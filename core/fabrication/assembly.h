@@ -30,6 +30,7 @@ struct FabInput {
 struct PrintedPart {
   std::string name;
   std::vector<int> components;  // template indices fused into it
+  std::vector<std::string> component_ids;
   bool is_body = false;
   int shape_part = -1;          // the segmentation part it is (-1: none)
   double voxel_mm = 0;
@@ -65,6 +66,7 @@ struct Fabrication {
   std::vector<std::pair<int, int>> meshing;  // pairs of parts whose gears mesh (checked for interference, not d_gap)
   std::vector<std::pair<int, int>> pressed;  // pairs pressed together (in contact by design)
   ShellGrids shell;
+  FabGrid fixation_grid;  // every fixation of the body, clipped to the shape (for the .vdb)
   std::vector<FabStage> stages;
   std::vector<std::string> notes;     // decisions: fused parts, bores, openings
   std::vector<std::string> warnings;  // what may not print as meant

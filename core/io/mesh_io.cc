@@ -371,7 +371,8 @@ Status WriteBinaryStl(const Mesh& mesh, const std::string& path) {
     const auto& a = mesh.vertices[t[0]];
     const auto& b = mesh.vertices[t[1]];
     const auto& c = mesh.vertices[t[2]];
-    Eigen::Vector3d nrm = (b - a).cross(c - a).normalized();
+    Eigen::Vector3d nrm = (b - a).cross(c - a);
+    nrm = nrm.norm() > 0 ? Eigen::Vector3d(nrm.normalized()) : Eigen::Vector3d::Zero();
     float f[12] = {float(nrm.x()), float(nrm.y()), float(nrm.z()), float(a.x()), float(a.y()), float(a.z()),
                    float(b.x()), float(b.y()), float(b.z()), float(c.x()), float(c.y()), float(c.z())};
     out.write(reinterpret_cast<const char*>(f), 48);
