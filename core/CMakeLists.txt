@@ -10,6 +10,7 @@ add_library(cogform_core STATIC
   fabrication/fab_options.cc
   fabrication/fixation.cc
   fabrication/gear_profile.cc
+  fabrication/mesh_topology.cc
   fabrication/motion_track.cc
   fabrication/part_plan.cc
   fabrication/polygon2d.cc

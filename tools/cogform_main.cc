@@ -34,14 +34,15 @@ const char* kUsage =
     "usage:\n"
     "  cogform retarget --template T --shape MESH [--shape-size MM] [--shape-up x|y|z] [--shape-yaw DEG]\n"
     "                   [--offset X,Y,Z] [--design DESIGN.json] [--edits EDITS.json] [--method fast|paper]\n"
-    "                   [--segmentation SEG.json] --out DIR\n"
+    "                   [--segmentation SEG.json] [--fractional-teeth] --out DIR\n"
     "  cogform profile  --template T --shape MESH [shape options] --edits EDITS.json\n"
     "                   [--method fast|paper|both] [--segmentation SEG.json] [--json FILE]\n"
     "  cogform simulate --template T --shape MESH [shape options] [--design DESIGN.json] [--samples N]\n"
     "                   [--segmentation SEG.json] --out DIR\n"
     "  cogform export   --template T --shape MESH [shape options] --design DESIGN.json --out DIR\n"
     "                   [--segmentation SEG.json] [--voxel MM] [--solid] [--split-plane X,Y,Z[:NX,NY,NZ]]\n"
-    "                   [--assembly print-in-place|separate] [--chord MM] [--backlash MM] [--cache DIR|none]\n";
+    "                   [--assembly print-in-place|separate] [--chord MM] [--backlash MM] [--adaptivity A]\n"
+    "                   [--cache DIR|none]\n";
 
 struct Args {
   std::map<std::string, std::string> values;
@@ -136,7 +137,8 @@ void PrintWarnings(const Session& s) {
 }
 
 int Retarget(int argc, char** argv) {
-  Args a = ParseArgs(argc, argv, {"template", "shape", "shape-size", "shape-up", "shape-yaw", "offset", "design", "edits", "out", "method", "segmentation"});
+  Args a = ParseArgs(argc, argv, {"template", "shape", "shape-size", "shape-up", "shape-yaw", "offset", "design", "edits", "out", "method", "segmentation"},
+                     {"fractional-teeth"});
   if (!a.error.empty()) return Fail(kBadUsage, a.error + "\n" + kUsage);
   if (!a.values.count("out")) return Fail(kBadUsage, std::string("--out is required\n") + kUsage);
   auto options = SessionOptionsFrom(a);
@@ -151,6 +153,13 @@ int Retarget(int argc, char** argv) {
     if (!applied) return Fail(kBadInput, applied.error().message);
   } else {
     s.Apply({Edit::Kind::kSolve});
+  }
+  // Printed gears have whole teeth: a discrete search over the trains, then a re-solve.
+  if (!a.values.count("fractional-teeth")) {
+    size_t before = s.log().size();
+    s.Apply({Edit::Kind::kRoundTeeth});
+    for (size_t k = before; k < s.log().size(); ++k)
+      if (s.log()[k].action.rfind("round teeth", 0) == 0) std::printf("%s\n", s.log()[k].report.message.c_str());
   }
   std::error_code ec;
   std::filesystem::create_directories(a.values.at("out"), ec);
@@ -365,7 +374,7 @@ std::string DefaultCacheDir() {
 // fabrication.json and preview.png, and exits 3 when a check of the exported meshes fails.
 int Export(int argc, char** argv) {
   Args a = ParseArgs(argc, argv, {"template", "shape", "shape-size", "shape-up", "shape-yaw", "offset", "design", "out",
-                                  "segmentation", "voxel", "split-plane", "assembly", "chord", "backlash", "cache"},
+                                  "segmentation", "voxel", "split-plane", "assembly", "chord", "backlash", "cache", "adaptivity"},
                      {"solid"});
   if (!a.error.empty()) return Fail(kBadUsage, a.error + "\n" + kUsage);
   if (!a.values.count("out")) return Fail(kBadUsage, std::string("--out is required\n") + kUsage);
@@ -384,7 +393,7 @@ int Export(int argc, char** argv) {
     return Ok{};
   };
   for (auto [key, out, lo, hi] : {std::tuple{"voxel", &fab.voxel_mm, 0.01, 5.0}, std::tuple{"chord", &fab.chord_tolerance_mm, 0.001, 1.0},
-                                  std::tuple{"backlash", &fab.backlash_mm, 0.0, 1.0}}) {
+                                  std::tuple{"backlash", &fab.backlash_mm, 0.0, 1.0}, std::tuple{"adaptivity", &fab.adaptivity, 0.0, 1.0}}) {
     auto st = number(key, out, lo, hi);
     if (!st) return Fail(kBadUsage, st.error().message);
   }

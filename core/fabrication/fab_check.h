@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "fabrication/assembly.h"
+#include "fabrication/mesh_topology.h"
 #include "geometry/mesh_check.h"
 
 namespace cogform {
@@ -50,16 +51,6 @@ struct FabChecks {
 };
 
 FabChecks CheckFabrication(const Fabrication& f, const FabOptions& options, const Progress& progress);
-
-// Pieces of a mesh connected through shared vertices.
-int CountPieces(const Mesh& mesh);
-// The pieces themselves, each a mesh of its own.
-std::vector<Mesh> SplitPieces(const Mesh& mesh);
-// Pairs of triangles that cross each other (not sharing a vertex); the first crossing's place.
-int CountSelfIntersections(const Mesh& mesh, Eigen::Vector3d* first);
-// Whether two triangles intersect (Moller 1997), coplanar ones by their edges and corners.
-bool TrianglesIntersect(const Eigen::Vector3d& a0, const Eigen::Vector3d& a1, const Eigen::Vector3d& a2,
-                        const Eigen::Vector3d& b0, const Eigen::Vector3d& b1, const Eigen::Vector3d& b2);
 
 // Embree distance queries on one closed mesh, signed by angle-weighted pseudonormals
 // (Baerentzen and Aanaes 2005): negative inside.

@@ -12,9 +12,12 @@
 #include <algorithm>
 #include <atomic>
 #include <cmath>
+#include <cstring>
+#include <unordered_map>
 #include <thread>
 #include <unordered_set>
 
+#include "fabrication/mesh_topology.h"
 #include "geometry/mesh_check.h"
 
 namespace cogform {
@@ -66,7 +69,10 @@ struct CoordHash {
 // the rest.
 class BandWriter {
  public:
-  static constexpr int kBlock = 8;
+  // Blocks of 4^3 voxels, each inside one leaf of OpenVDB's tree (8^3): small enough that the
+  // voxels evaluated around a surface are not many more than its band, large enough that a
+  // block's centre rules out most of space at once.
+  static constexpr int kBlock = 4;
   explicit BandWriter(double voxel) : grid_(NewLevelSet(voxel)), acc_(grid_->getAccessor()), h_(voxel) {
     bw_ = static_cast<float>(FabGrid::kHalfWidthVoxels * voxel);
   }
@@ -81,26 +87,38 @@ class BandWriter {
              static_cast<int>(std::ceil((world_box.max.z() + pad) / h_)));
     auto floor_block = [](int v) { return static_cast<int>(std::floor(v / double(kBlock))) * kBlock; };
     double block_radius = std::sqrt(3.0) * 0.5 * (kBlock - 1) * h_;
+    float values[kBlock * kBlock * kBlock];
     for (int bx = floor_block(lo.x()); bx <= hi.x(); bx += kBlock)
       for (int by = floor_block(lo.y()); by <= hi.y(); by += kBlock)
         for (int bz = floor_block(lo.z()); bz <= hi.z(); bz += kBlock) {
+          Coord block(bx, by, bz);
+          // Already wholly inside the union: nothing here can change.
+          if (deep_.count(block)) continue;
           Eigen::Vector3d c((bx + 0.5 * (kBlock - 1)) * h_, (by + 0.5 * (kBlock - 1)) * h_, (bz + 0.5 * (kBlock - 1)) * h_);
           double f = sdf(c);
           if (f > block_radius + bw_) continue;
-          Coord block(bx, by, bz);
           if (f < -(block_radius + bw_)) {
             deep_.insert(block);
             continue;
           }
+          bool any = false;
+          int n = 0;
           for (int i = 0; i < kBlock; ++i)
             for (int j = 0; j < kBlock; ++j)
-              for (int k = 0; k < kBlock; ++k) {
-                Coord v(bx + i, by + j, bz + k);
-                double fv = sdf(Eigen::Vector3d(v.x() * h_, v.y() * h_, v.z() * h_));
-                if (fv >= bw_) continue;
-                float value = static_cast<float>(std::max(fv, -static_cast<double>(bw_)));
-                float old;
-                if (!acc_.probeValue(v, old) || value < old) acc_.setValue(v, std::min(value, acc_.isValueOn(v) ? old : value));
+              for (int k = 0; k < kBlock; ++k, ++n) {
+                double fv = sdf(Eigen::Vector3d((bx + i) * h_, (by + j) * h_, (bz + k) * h_));
+                values[n] = static_cast<float>(std::max(fv, -static_cast<double>(bw_)));
+                any = any || fv < bw_;
+              }
+          if (!any) continue;
+          auto* leaf = acc_.touchLeaf(block);
+          n = 0;
+          for (int i = 0; i < kBlock; ++i)
+            for (int j = 0; j < kBlock; ++j)
+              for (int k = 0; k < kBlock; ++k, ++n) {
+                if (values[n] >= bw_) continue;
+                openvdb::Index off = FloatGrid::TreeType::LeafNodeType::coordToOffset(Coord(bx + i, by + j, bz + k));
+                if (!leaf->isValueOn(off) || values[n] < leaf->getValue(off)) leaf->setValueOn(off, values[n]);
               }
         }
   }
@@ -115,12 +133,18 @@ class BandWriter {
   }
 
   FloatGrid::Ptr Finish() {
-    for (auto it = grid_->beginValueOn(); it; ++it) {
-      const Coord& c = it.getCoord();
-      Coord block(static_cast<int>(std::floor(c.x() / double(kBlock))) * kBlock,
-                  static_cast<int>(std::floor(c.y() / double(kBlock))) * kBlock,
-                  static_cast<int>(std::floor(c.z() / double(kBlock))) * kBlock);
-      if (deep_.count(block)) it.setValue(-bw_);
+    // Blocks wholly inside: every voxel of theirs in a leaf that exists is inside (the flood fill
+    // below would take the sign of an inactive voxel from its leaf's scan lines, and a leaf only
+    // partly written has none there).
+    for (const Coord& block : deep_) {
+      auto* leaf = acc_.probeLeaf(block);
+      if (!leaf) continue;
+      for (int i = 0; i < kBlock; ++i)
+        for (int j = 0; j < kBlock; ++j)
+          for (int k = 0; k < kBlock; ++k) {
+            openvdb::Index off = FloatGrid::TreeType::LeafNodeType::coordToOffset(Coord(block.x() + i, block.y() + j, block.z() + k));
+            leaf->setValueOnly(off, -bw_);
+          }
     }
     for (auto it = grid_->beginValueOn(); it; ++it)
       if (std::abs(*it) >= bw_) it.setValueOff();
@@ -237,15 +261,27 @@ Result<FabGrid> FabGrid::FromSolids(const std::vector<Solid>& solids, double vox
 
 Result<FabGrid> FabGrid::FromPrimitives(const std::vector<Primitive>& primitives, double voxel_mm,
                                         const Progress& progress, const std::string& stage) {
-  std::vector<Solid> solids;
-  solids.reserve(primitives.size());
-  for (const auto& p : primitives) {
-    Eigen::Isometry3d inverse = p.pose.inverse();
-    Primitive local = p;
-    solids.push_back({[local, inverse](const Eigen::Vector3d& x) { return local.LocalDistance(inverse * x) - local.grow; },
-                      p.Bounds()});
-  }
-  return FromSolids(solids, voxel_mm, progress, stage);
+  unsigned threads = std::max(1u, std::min(std::thread::hardware_concurrency(), 8u));
+  threads = std::min<unsigned>(threads, std::max<size_t>(1, primitives.size()));
+  std::vector<std::unique_ptr<BandWriter>> writers;
+  for (unsigned t = 0; t < threads; ++t) writers.push_back(std::make_unique<BandWriter>(voxel_mm));
+  std::atomic<size_t> next{0}, done{0};
+  std::vector<std::thread> pool;
+  for (unsigned t = 0; t < threads; ++t)
+    pool.emplace_back([&, t] {
+      for (size_t i; (i = next++) < primitives.size();) {
+        if (progress.cancelled()) return;
+        const Primitive& p = primitives[i];
+        Eigen::Isometry3d inverse = p.pose.inverse();
+        writers[t]->Add([&](const Eigen::Vector3d& x) { return p.LocalDistance(inverse * x) - p.grow; }, p.Bounds());
+        size_t n = ++done;
+        if (n % 16 == 0) progress.Update(stage, double(n) / primitives.size());
+      }
+    });
+  for (auto& th : pool) th.join();
+  if (progress.cancelled()) return Progress::CancelledError();
+  for (unsigned t = 1; t < threads; ++t) writers[0]->Merge(*writers[t]);
+  return Wrap(writers[0]->Finish(), voxel_mm);
 }
 
 FabGrid FabGrid::FromFunction(const std::function<double(const Eigen::Vector3d&)>& sdf, const Box3& box,
@@ -307,35 +343,96 @@ double FabGrid::Sampler::operator()(const Eigen::Vector3d& world) const {
   return openvdb::tools::BoxSampler::sample(impl_->acc, index);
 }
 
+namespace {
+
+// The zero surface as a triangle mesh: OpenVDB's mesher, with adaptivity switched off where the
+// mask is active; vertices at one place welded, faces outward and of non-zero area.
+Mesh Polygonize(const FloatGrid& grid, double adaptivity, const openvdb::BoolTree* mask) {
+  openvdb::tools::VolumeToMesh mesher(0.0, adaptivity, true);
+  if (mask) mesher.setAdaptivityMask(openvdb::BoolTree::ConstPtr(new openvdb::BoolTree(*mask)));
+  mesher(grid);
+  size_t np = mesher.pointListSize();
+  const auto& pts = mesher.pointList();
+  Mesh m;
+  m.vertices.reserve(np);
+  // Where the surface passes through voxel centres exactly, OpenVDB puts several vertices at one
+  // place: they are welded, so that no face has zero area.
+  std::vector<int> id(np);
+  struct Key {
+    float x, y, z;
+    bool operator==(const Key& o) const { return x == o.x && y == o.y && z == o.z; }
+  };
+  struct KeyHash {
+    size_t operator()(const Key& k) const {
+      uint32_t a, b, c;
+      std::memcpy(&a, &k.x, 4), std::memcpy(&b, &k.y, 4), std::memcpy(&c, &k.z, 4);
+      return (size_t(a) * 73856093u) ^ (size_t(b) * 19349663u) ^ (size_t(c) * 83492791u);
+    }
+  };
+  std::unordered_map<Key, int, KeyHash> seen;
+  seen.reserve(np);
+  for (size_t i = 0; i < np; ++i) {
+    Key k{pts[i].x(), pts[i].y(), pts[i].z()};
+    auto it = seen.emplace(k, static_cast<int>(m.vertices.size()));
+    if (it.second) m.vertices.emplace_back(pts[i].x(), pts[i].y(), pts[i].z());
+    id[i] = it.first->second;
+  }
+  // OpenVDB winds its faces inwards: flip them. Quads split along their shorter diagonal; a face
+  // that repeats a welded vertex is dropped (its neighbours keep the mesh closed).
+  auto add = [&](unsigned a0, unsigned b0, unsigned c0) {
+    int a = id[a0], b = id[b0], c = id[c0];
+    if (a != b && b != c && a != c) m.triangles.push_back({a, b, c});
+  };
+  auto& pools = mesher.polygonPoolList();
+  for (size_t n = 0; n < mesher.polygonPoolListSize(); ++n) {
+    const auto& pool = pools[n];
+    for (size_t i = 0; i < pool.numTriangles(); ++i) {
+      const auto& t = pool.triangle(i);
+      add(t[0], t[2], t[1]);
+    }
+    for (size_t i = 0; i < pool.numQuads(); ++i) {
+      const auto& q = pool.quad(i);
+      double d02 = (m.vertices[id[q[0]]] - m.vertices[id[q[2]]]).squaredNorm();
+      double d13 = (m.vertices[id[q[1]]] - m.vertices[id[q[3]]]).squaredNorm();
+      if (d02 <= d13) {
+        add(q[0], q[2], q[1]);
+        add(q[0], q[3], q[2]);
+      } else {
+        add(q[0], q[3], q[1]);
+        add(q[1], q[3], q[2]);
+      }
+    }
+  }
+  return m;
+}
+
+}  // namespace
+
 Result<Mesh> FabGrid::ToMesh(double adaptivity, const Progress& progress, const std::string& stage) const {
   if (progress.cancelled()) return Progress::CancelledError();
-  std::vector<openvdb::Vec3s> points;
-  std::vector<openvdb::Vec3I> triangles;
-  std::vector<openvdb::Vec4I> quads;
   try {
-    openvdb::tools::volumeToMesh(*impl_->grid, points, triangles, quads, 0.0, adaptivity, true);
+    Mesh m = Polygonize(*impl_->grid, adaptivity, nullptr);
+    // Adaptive meshing can fold a face through another where features are thin: mesh those
+    // places again without adaptivity (a few tries, growing the region), then everywhere.
+    openvdb::BoolTree mask(false);
+    double h = impl_->voxel;
+    for (int attempt = 0; attempt < 3 && adaptivity > 0; ++attempt) {
+      std::vector<Eigen::Vector3d> where;
+      if (CountSelfIntersections(m, nullptr, &where) == 0) break;
+      int reach = 4 << attempt;
+      for (const auto& p : where) {
+        Coord c(static_cast<int>(std::lround(p.x() / h)), static_cast<int>(std::lround(p.y() / h)),
+                static_cast<int>(std::lround(p.z() / h)));
+        mask.fill(openvdb::CoordBBox(c.offsetBy(-reach), c.offsetBy(reach)), true, true);
+      }
+      m = Polygonize(*impl_->grid, adaptivity, &mask);
+      if (attempt == 2 && CountSelfIntersections(m, nullptr) > 0) m = Polygonize(*impl_->grid, 0, nullptr);
+    }
+    progress.Update(stage, 1);
+    return m;
   } catch (const std::exception& e) {
     return MakeError(stage + ": OpenVDB could not mesh the grid (" + e.what() + ")");
   }
-  Mesh m;
-  m.vertices.reserve(points.size());
-  for (const auto& p : points) m.vertices.emplace_back(p.x(), p.y(), p.z());
-  m.triangles.reserve(triangles.size() + 2 * quads.size());
-  // OpenVDB winds its faces inwards: flip them. Quads split along their shorter diagonal.
-  for (const auto& t : triangles) m.triangles.push_back({int(t[0]), int(t[2]), int(t[1])});
-  for (const auto& q : quads) {
-    double d02 = (m.vertices[q[0]] - m.vertices[q[2]]).squaredNorm();
-    double d13 = (m.vertices[q[1]] - m.vertices[q[3]]).squaredNorm();
-    if (d02 <= d13) {
-      m.triangles.push_back({int(q[0]), int(q[2]), int(q[1])});
-      m.triangles.push_back({int(q[0]), int(q[3]), int(q[2])});
-    } else {
-      m.triangles.push_back({int(q[0]), int(q[3]), int(q[1])});
-      m.triangles.push_back({int(q[1]), int(q[3]), int(q[2])});
-    }
-  }
-  progress.Update(stage, 1);
-  return m;
 }
 
 Status FabGrid::WriteVdb(const std::string& path, const std::vector<std::pair<std::string, const FabGrid*>>& grids,

@@ -27,7 +27,7 @@ struct SplitPlane {
 struct FabOptions {
   double voxel_mm = 0;              // h of the body's grids; 0: 0.25 mm per 200 mm of the shape, at most d_O / 3
   bool solid = false;               // d_O = infinity: a solid body instead of a shell
-  double chord_tolerance_mm = 0.05; // largest distance a point of a moving part travels between two sweep samples / 2
+  double chord_tolerance_mm = 0.1;  // half of how far a point of a moving part may travel between two sweep poses (the overcut)
   double backlash_mm = 0.15;        // circular backlash of a meshing pair at the pitch circle (each gear's teeth lose half)
   double press_fit_mm = 0.05;       // radial interference of a press-fit bore (kSeparate mounts, motor shafts)
   double wall_mm = 1.2;             // wall of bearing blocks, motor holders and eyes around bores

@@ -100,13 +100,18 @@ SweepPlan PlanSweep(const MotionTrack& relative, const SweptShape& shape, double
   }
   // Poses that leave the shape where another already does (a still part, a round part turning
   // about its axis, the design pose of every run) are dropped.
+  // Poses within a chord tolerance of one kept already are dropped, that one grown by the step
+  // between them: a part that stands still, turns about its own round axis, or passes the same
+  // place twice (a steering sweep goes 0, +25, -25, 0 degrees) needs it once.
   for (const auto& p : kept) {
     bool same = false;
-    size_t n = plan.poses.size();
-    for (size_t k = 0; k < n && !same; ++k) {
-      if (k >= 32 && k + 32 < n) continue;  // the first poses (every run starts at the design) and the latest
-      SweepPose& q = plan.poses[k];
-      if (Step(p.pose, q.pose, shape) < 1e-7) q.grow = std::max(q.grow, p.grow), same = true;
+    for (auto& q : plan.poses) {
+      double step = Step(p.pose, q.pose, shape);
+      if (step <= 0.5 * tol && step + std::max(q.grow, p.grow) <= tol + 1e-12) {
+        q.grow = std::max(q.grow, std::max(p.grow, step));
+        same = true;
+        break;
+      }
     }
     if (!same) plan.poses.push_back(p);
   }
