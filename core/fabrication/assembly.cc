@@ -357,86 +357,147 @@ Result<Fabrication> Fabricate(const FabInput& in, const Progress& progress) {
       if (shape.grid->Distance((x + s * a).eval().data()) > -(f.d_O + 0.5 * h)) return true;
     return false;
   };
-  // Bearings for axles that turn in place: a block with the axle's bore near each end that does
-  // not reach the shell's wall, where the axle is free of what it carries; where it is not, the
-  // axle is made longer (a note says by how much) for the block to sit beyond its last gear.
+  // Holding a round shaft at its ends (FABRICATION.md 5.6): at each end that does not reach the
+  // shell's wall, the first place from the end inwards where a strut gets through, or past the
+  // end when the shaft carries parts right to it (the shaft is printed that much longer, and a note
+  // says so). A shaft that turns in place gets a bearing there (a collar round its bore) and, held
+  // at one end only, a longer one. One end held is enough; none is a named failure.
+  struct Held {
+    std::vector<Fixation> fixations;
+    double extend[2] = {0, 0};
+    std::string note;
+  };
+  auto hold_shaft = [&](int i, bool turns) -> Result<Held> {
+    Held held;
+    const std::string& id = t.components[i].id;
+    Eigen::Vector3d x = d.position(i), a = d.axis(i).normalized();
+    const double* s = d.parts[i].s;
+    double half = 0.5 * s[slot::kLength], r = s[slot::kRadius];
+    double block_half = 0.5 * std::max(o.strut_mm, 2 * o.wall_mm);
+    double collar = turns ? r + d_gap + o.wall_mm : r;
+    std::string failed[2];
+    int ends_held = 0;
+    std::vector<std::pair<int, double>> found;  // (end, station) with a strut
+    std::vector<std::string> on_it = {id};      // the shaft, and what turns or slides on it
+    for (const auto& cn : t.connections)
+      if ((cn.type == ConnectionType::kFix || cn.type == ConnectionType::kSlide) && cn.b == i) on_it.push_back(t.components[cn.a].id);
+    for (int end = -1; end <= 1; end += 2) {
+      Eigen::Vector3d tip = x + end * half * a;
+      if (shape.grid->Distance(tip.data()) > -(f.d_O + 0.5 * h)) {
+        Fixation w;
+        w.owner = id, w.kind = "wall", w.anchor = tip;
+        held.fixations.push_back(w);
+        ++ends_held;
+        continue;
+      }
+      std::string why = "no free length near its end, nor room to lengthen it";
+      std::vector<double> stations;
+      for (double along = half - block_half; along >= 0; along -= 0.5) stations.push_back(along);
+      for (double ext = 0.5; ext <= 4 * block_half + 2 * d_gap; ext += 0.5) stations.push_back(half + ext - block_half);
+      bool done = false;
+      for (double along : stations) {
+        Eigen::Vector3d q = x + end * along * a;
+        // The collar must keep clear of the rest, and the shaft where it is lengthened of all but
+        // what turns on it (their sweeps, grown by d_gap, reach just past the shaft's end).
+        std::vector<Eigen::Vector3d> pts = CylinderPoints(Primitive::Cylinder(q, a, collar, block_half));
+        if (along + block_half > half) {
+          auto more = CylinderPoints(Primitive::Cylinder(x + end * 0.5 * (half + along + block_half) * a, a, r,
+                                                         0.5 * (along + block_half - half)));
+          if (!Clear(body_search.obstacles, more, on_it, 0.5 * h)) continue;
+        }
+        if (!Clear(body_search.obstacles, pts, {id}, 0.5 * h)) {
+          if (getenv("FAB_DEBUG"))
+            for (const auto& ob : body_search.obstacles)
+              for (const auto& pt : pts)
+                if (ob.owner != id && ob.distance(pt) < 0.5 * h) {
+                  fprintf(stderr, "%s end %d along %.2f blocked by %s at %.2f %.2f %.2f\n", id.c_str(), end, along, ob.owner.c_str(), pt.x(), pt.y(), pt.z());
+                  break;
+                }
+          continue;
+        }
+        auto st = FindStrut(body_search, id, q, StrutDirections(*shape.exact, q, &a), collar + 0.1);
+        if (!st) {
+          why = st.error().message;
+          continue;
+        }
+        st->kind = turns ? "bearing" : "strut";
+        held.fixations.push_back(*st);
+        found.push_back({end, along});
+        held.extend[end > 0] = std::max(0.0, along + block_half - half);
+        done = true;
+        break;
+      }
+      if (!done) failed[end > 0] = why;
+      else ++ends_held;
+    }
+    if (ends_held == 0) return MakeError("'" + id + "' cannot be held: at its - end " + failed[0] + "; at its + end " + failed[1]);
+    // The bearings' collars, the longer one when the axle is held at one place only: as long as it
+    // stays clear, up to three times the axle's diameter.
+    bool alone = ends_held == 1 && found.size() == 1;
+    for (size_t k = 0; k < found.size() && turns; ++k) {
+      auto [end, along] = found[k];
+      double length_half = block_half;
+      if (alone)
+        for (double l = block_half + 0.5; l <= 3 * r && along - (l - block_half) >= 0; l += 0.5) {
+          Eigen::Vector3d q = x + end * (along - (l - block_half)) * a;
+          if (!Clear(body_search.obstacles, CylinderPoints(Primitive::Cylinder(q, a, collar, l)), {id}, 0.5 * h)) break;
+          length_half = l;
+        }
+      Fixation& fx = held.fixations[held.fixations.size() - found.size() + k];
+      fx.solids.push_back(Primitive::Cylinder(x + end * (along - (length_half - block_half)) * a, a, collar, length_half));
+      if (alone) {
+        char buf[240];
+        std::snprintf(buf, sizeof buf, "'%s' turns in one bearing %.1f mm long at its %s end (at its %s end %s)", id.c_str(),
+                      2 * length_half, end > 0 ? "+" : "-", end > 0 ? "-" : "+", failed[end > 0 ? 0 : 1].c_str());
+        held.note = buf;
+      }
+    }
+    if (alone && !turns)
+      held.note = "'" + id + "' is held at one end only (at its other end " + failed[found[0].first > 0 ? 0 : 1] + ")";
+    return held;
+  };
+  // A shaft printed longer: its solid and what it sweeps grow with it.
+  auto lengthen = [&](int i, const double extend[2]) -> Status {
+    if (extend[0] <= 0 && extend[1] <= 0) return Ok{};
+    Eigen::Vector3d x = d.position(i), a = d.axis(i).normalized();
+    double half = 0.5 * d.parts[i].s[slot::kLength], r = d.parts[i].s[slot::kRadius];
+    auto longer = ExtrudeOutline(CircleOutline(r, 0.01), FrameAlong(x, a), -half - extend[0], half + extend[1]);
+    if (!longer) return MakeError("'" + t.components[i].id + "': " + longer.error().message);
+    meshes[i] = {std::move(*longer)};
+    envelopes[i] = SolidEnvelope(t, d, i, solids[i], meshes[i]);
+    char buf[200];
+    std::snprintf(buf, sizeof buf, "'%s' is printed %.1f mm longer at its - end and %.1f mm at its + end, to be held",
+                  t.components[i].id.c_str(), extend[0], extend[1]);
+    f.notes.push_back(buf);
+    for (auto& ob : body_search.obstacles)
+      if (ob.owner == t.components[i].id && plan.part_of[i] == 0) ob = ObstacleOfPrimitives(ob.owner, envelopes[i], strut_reach);
+    for (int k : body_cut_index)
+      if (f.cutaways[k].owner == t.components[i].id) {
+        SweepPlan sp = PlanSweep(motion_of(i), ShapeOf(envelopes[i]), tol);
+        auto g = SweepPrimitives(envelopes[i], sp, grow, h, progress, "cutaway " + t.components[i].id);
+        if (!g) return g.error();
+        f.cutaways[k].grid = std::move(*g);
+        for (auto& ob : body_search.obstacles)
+          if (ob.owner == t.components[i].id) ob = ObstacleOfGrid(ob.owner, f.cutaways[k].grid, strut_reach);
+      }
+    return Ok{};
+  };
+  // Axles that turn in place get bearings.
   for (size_t p = 1; p < plan.parts.size(); ++p) {
     const PlannedPart& part = plan.parts[p];
     if (part.shape_part >= 0) continue;
     for (int i : part.components) {
       if (t.components[i].kind != K::kAxle) continue;
       if (TrackSpread(part.motion, AxisPoints(d, i)) > 1e-3) continue;  // carried around, not turning in place
-      Eigen::Vector3d x = d.position(i), a = d.axis(i).normalized();
-      const double* s = d.parts[i].s;
-      double half = 0.5 * s[slot::kLength], r = s[slot::kRadius];
-      double block_half = 0.5 * std::max(o.strut_mm, 2 * o.wall_mm), around = r + d_gap + o.wall_mm;
-      Eigen::Matrix3d axes;
-      axes.col(2) = a, axes.col(0) = a.unitOrthogonal(), axes.col(1) = a.cross(axes.col(0));
-      double extend[2] = {0, 0};
-      for (int end = -1; end <= 1; end += 2) {
-        Eigen::Vector3d tip = x + end * half * a;
-        if (shape.grid->Distance(tip.data()) > -(f.d_O + 0.5 * h)) {
-          Fixation w;
-          w.owner = t.components[i].id, w.kind = "wall", w.anchor = tip;
-          body_fix.push_back(w);
-          continue;
-        }
-        bool done = false;
-        std::string why = "no free length near its end, nor room to lengthen it";
-        std::vector<double> stations;
-        for (double along = half - block_half; along >= 0; along -= 0.5) stations.push_back(along);
-        for (double ext = 0.5; ext <= 4 * block_half + 2 * d_gap; ext += 0.5) stations.push_back(half + ext - block_half);
-        for (double along : stations) {
-          if (done) break;
-          Eigen::Vector3d q = x + end * along * a;
-          Primitive block = Primitive::Cylinder(q, a, around, block_half);
-          if (!Clear(body_search.obstacles, CylinderPoints(block), {t.components[i].id}, 0.5 * h)) {
-            if (getenv("FAB_DEBUG")) {
-              for (const auto& ob : body_search.obstacles) {
-                if (ob.owner == t.components[i].id) continue;
-                for (const auto& pt : CylinderPoints(block)) if (ob.distance(pt) < 0.5 * h) { fprintf(stderr, "%s end %d along %.2f blocked by %s\n", t.components[i].id.c_str(), end, along, ob.owner.c_str()); break; }
-              }
-            }
-            continue;
-          }
-          auto st = FindStrut(body_search, t.components[i].id, q, StrutDirections(*shape.exact, q, &a), around + 0.1);
-          if (!st) {
-            why = st.error().message;
-            continue;
-          }
-          st->kind = "bearing";
-          st->solids.push_back(block);
-          body_fix.push_back(*st);
-          extend[end > 0] = std::max(0.0, along + block_half - half);
-          done = true;
-        }
-        if (!done) return MakeError("axle '" + t.components[i].id + "' cannot get a bearing at its " + (end > 0 ? "+" : "-") +
-                                    " end: " + why);
-      }
-      if (extend[0] > 0 || extend[1] > 0) {
-        Eigen::Isometry3d frame = FrameAlong(x, a);
-        auto stub = ExtrudeOutline(CircleOutline(r, 0.01), frame, -half - extend[0], half + extend[1]);
-        if (!stub) return MakeError("axle '" + t.components[i].id + "': " + stub.error().message);
-        meshes[i] = {std::move(*stub)};
-        envelopes[i] = SolidEnvelope(t, d, i, solids[i], meshes[i]);
-        char buf[160];
-        std::snprintf(buf, sizeof buf, "axle '%s' is printed %.1f mm longer at its - end and %.1f mm at its + end, for its bearings",
-                      t.components[i].id.c_str(), extend[0], extend[1]);
-        f.notes.push_back(buf);
-        // Its cutaway grows with it.
-        for (int k : body_cut_index)
-          if (f.cutaways[k].owner == t.components[i].id) {
-            SweepPlan sp = PlanSweep(motion_of(i), ShapeOf(envelopes[i]), tol);
-            auto g = SweepPrimitives(envelopes[i], sp, grow, h, progress, "cutaway " + t.components[i].id);
-            if (!g) return g.error();
-            f.cutaways[k].grid = std::move(*g);
-            for (auto& ob : body_search.obstacles)
-              if (ob.owner == t.components[i].id) ob = ObstacleOfGrid(ob.owner, f.cutaways[k].grid, strut_reach);
-          }
-      }
+      auto held = hold_shaft(i, true);
+      if (!held) return MakeError("axle " + held.error().message);
+      body_fix.insert(body_fix.end(), held->fixations.begin(), held->fixations.end());
+      if (!held->note.empty()) f.notes.push_back(held->note);
+      auto st = lengthen(i, held->extend);
+      if (!st) return st.error();
     }
   }
-  // Still components fused into the body: pivots, fixed axles, boards.
+  // Still components fused into the body: pivots and fixed axles at their ends, boards at their rim.
   for (int i : plan.parts[0].components) {
     const ComponentSpec& c = t.components[i];
     if (held_by_wall(i)) {
@@ -445,31 +506,22 @@ Result<Fabrication> Fabricate(const FabInput& in, const Progress& progress) {
       body_fix.push_back(w);
       continue;
     }
-    Eigen::Vector3d x = d.position(i), a = d.axis(i).normalized();
-    const double* s = d.parts[i].s;
-    std::vector<Fixation> found;
-    std::string why;
-    if (c.kind == K::kSplitBoard) {
-      auto st = FindStrut(body_search, c.id, x, StrutDirections(*shape.exact, x, &a), s[slot::kRadius] + 0.1);
-      if (st) found.push_back(*st);
-      else why = st.error().message;
-    } else {
-      double r, half;
-      ProxyDimensions(c.kind, s, &r, &half);
-      for (int end = -1; end <= 1; end += 2) {
-        for (double along = half - 0.5 * o.strut_mm; along >= 0; along -= 0.5) {
-          Eigen::Vector3d q = x + end * along * a;
-          auto st = FindStrut(body_search, c.id, q, StrutDirections(*shape.exact, q, &a), r + 0.1);
-          if (st) {
-            found.push_back(*st);
-            break;
-          }
-          why = st.error().message;
-        }
-      }
+    if (c.kind == K::kPin || c.kind == K::kAxle) {
+      auto held = hold_shaft(i, false);
+      if (!held) return MakeError(std::string(c.kind == K::kPin ? "pin " : "axle ") + held.error().message);
+      body_fix.insert(body_fix.end(), held->fixations.begin(), held->fixations.end());
+      if (!held->note.empty()) f.notes.push_back(held->note);
+      auto st = lengthen(i, held->extend);
+      if (!st) return st.error();
+      continue;
     }
-    if (found.empty()) return MakeError(why.empty() ? "no strut can hold '" + c.id + "'" : why);
-    body_fix.insert(body_fix.end(), found.begin(), found.end());
+    Eigen::Vector3d x = d.position(i), a = d.axis(i).normalized();
+    double r, half_length;
+    ProxyDimensions(c.kind, d.parts[i].s, &r, &half_length);
+    auto dirs = c.kind == K::kSplitBoard ? StrutDirections(*shape.exact, x, &a) : StrutDirections(*shape.exact, x, nullptr);
+    auto st = FindStrut(body_search, c.id, x, dirs, (c.kind == K::kSplitBoard ? r : std::hypot(r, half_length)) + 0.1);
+    if (!st) return MakeError(st.error().message);
+    body_fix.push_back(*st);
   }
   // Motor holders, their struts and the openings to put the motors in.
   for (int i = 0; i < n; ++i) {

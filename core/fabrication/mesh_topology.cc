@@ -9,29 +9,8 @@
 
 namespace cogform {
 
-int CountPieces(const Mesh& mesh) {
-  std::vector<int> parent(mesh.vertices.size());
-  std::iota(parent.begin(), parent.end(), 0);
-  std::function<int(int)> find = [&](int i) { return parent[i] == i ? i : parent[i] = find(parent[i]); };
-  for (const auto& t : mesh.triangles) {
-    int a = find(t[0]);
-    for (int k = 1; k < 3; ++k) {
-      int b = find(t[k]);
-      if (a != b) parent[b] = a;
-    }
-  }
-  std::vector<char> used(mesh.vertices.size(), 0), seen(mesh.vertices.size(), 0);
-  for (const auto& t : mesh.triangles) used[t[0]] = 1;
-  int pieces = 0;
-  for (size_t i = 0; i < mesh.vertices.size(); ++i) {
-    if (!used[i]) continue;
-    int r = find(static_cast<int>(i));
-    if (!seen[r]) seen[r] = 1, ++pieces;
-  }
-  return pieces;
-}
-
-std::vector<Mesh> SplitPieces(const Mesh& mesh) {
+// The connected surfaces of a mesh, each a mesh of its own.
+std::vector<Mesh> SplitSurfaces(const Mesh& mesh) {
   std::vector<int> parent(mesh.vertices.size());
   std::iota(parent.begin(), parent.end(), 0);
   std::function<int(int)> find = [&](int i) { return parent[i] == i ? i : parent[i] = find(parent[i]); };
@@ -57,6 +36,65 @@ std::vector<Mesh> SplitPieces(const Mesh& mesh) {
   }
   return pieces;
 }
+
+namespace {
+
+// Crossings of the ray from p along +x with a closed surface: odd inside. The ray is tilted off
+// the axes a little so that it does not run along edges of voxel-made meshes.
+bool Inside(const Mesh& surface, const Eigen::Vector3d& p) {
+  const Eigen::Vector3d dir = Eigen::Vector3d(1, 0.0001234, 0.0002345).normalized();
+  int crossings = 0;
+  for (const auto& t : surface.triangles) {
+    const Eigen::Vector3d &a = surface.vertices[t[0]];
+    Eigen::Vector3d e1 = surface.vertices[t[1]] - a, e2 = surface.vertices[t[2]] - a;
+    Eigen::Vector3d q = dir.cross(e2);
+    double det = e1.dot(q);
+    if (std::abs(det) < 1e-14) continue;
+    Eigen::Vector3d sv = p - a;
+    double u = sv.dot(q) / det;
+    if (u < 0 || u > 1) continue;
+    Eigen::Vector3d r = sv.cross(e1);
+    double v = dir.dot(r) / det;
+    if (v < 0 || u + v > 1) continue;
+    if (e2.dot(r) / det > 0) ++crossings;
+  }
+  return crossings % 2 == 1;
+}
+
+}  // namespace
+
+std::vector<Mesh> SplitPieces(const Mesh& mesh) {
+  // A solid piece is an outer surface and the surfaces of the cavities inside it (a hollow shell
+  // is one piece with two surfaces): each inward-facing surface goes with the smallest outward
+  // one around it.
+  std::vector<Mesh> surfaces = SplitSurfaces(mesh);
+  std::vector<int> outer;
+  std::vector<double> volume(surfaces.size());
+  for (size_t k = 0; k < surfaces.size(); ++k) {
+    volume[k] = SignedVolume(surfaces[k]);
+    if (volume[k] > 0) outer.push_back(static_cast<int>(k));
+  }
+  std::vector<Mesh> pieces;
+  std::vector<int> piece_of(surfaces.size(), -1);
+  for (int k : outer) piece_of[k] = static_cast<int>(pieces.size()), pieces.push_back(surfaces[k]);
+  for (size_t k = 0; k < surfaces.size(); ++k) {
+    if (volume[k] > 0) continue;
+    int best = -1;
+    for (int o : outer)
+      if (Inside(surfaces[o], surfaces[k].vertices[0]) && (best < 0 || volume[o] < volume[best])) best = o;
+    if (best < 0) {
+      piece_of[k] = static_cast<int>(pieces.size()), pieces.push_back(surfaces[k]);  // a loose inside-out surface
+      continue;
+    }
+    Mesh& into = pieces[piece_of[best]];
+    int base = static_cast<int>(into.vertices.size());
+    into.vertices.insert(into.vertices.end(), surfaces[k].vertices.begin(), surfaces[k].vertices.end());
+    for (const auto& t : surfaces[k].triangles) into.triangles.push_back({t[0] + base, t[1] + base, t[2] + base});
+  }
+  return pieces;
+}
+
+int CountPieces(const Mesh& mesh) { return static_cast<int>(SplitPieces(mesh).size()); }
 
 bool TrianglesIntersect(const Eigen::Vector3d& a0, const Eigen::Vector3d& a1, const Eigen::Vector3d& a2,
                         const Eigen::Vector3d& b0, const Eigen::Vector3d& b1, const Eigen::Vector3d& b2) {

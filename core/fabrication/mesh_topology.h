@@ -8,10 +8,12 @@
 
 namespace cogform {
 
-// Pieces of a mesh connected through shared vertices.
-int CountPieces(const Mesh& mesh);
-// The pieces themselves, each a mesh of its own.
+// The solid pieces of a mesh: each outer surface with the surfaces of the cavities inside it
+// (a hollow shell is one piece of two surfaces), each a mesh of its own; and their number.
 std::vector<Mesh> SplitPieces(const Mesh& mesh);
+int CountPieces(const Mesh& mesh);
+// The connected surfaces (through shared vertices), each a mesh of its own.
+std::vector<Mesh> SplitSurfaces(const Mesh& mesh);
 // Pairs of triangles that cross each other (not sharing a vertex); where each pair is (a corner
 // of its first triangle), when asked.
 int CountSelfIntersections(const Mesh& mesh, Eigen::Vector3d* first, std::vector<Eigen::Vector3d>* where = nullptr);
