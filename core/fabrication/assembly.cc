@@ -7,6 +7,7 @@
 #include <cstdlib>
 #include <thread>
 
+#include "constraints/expand_template.h"
 #include "fabrication/component_solid.h"
 #include "fabrication/fab_check.h"
 #include "fabrication/polygon2d.h"
@@ -107,6 +108,16 @@ double RemovedVolume(const FabGrid& cut, const FabGrid& from) {
 
 std::vector<Eigen::Vector3d> AxisPoints(const Design& d, int i) {
   return {d.position(i), d.position(i) + d.axis(i).normalized()};
+}
+
+// The box of a box moved by a pose, grown by pad.
+Box3 Transformed(const Box3& b, const Eigen::Isometry3d& T, double pad) {
+  Box3 out;
+  for (int c = 0; c < 8; ++c)
+    out.Extend(T * Eigen::Vector3d((c & 1) ? b.max.x() : b.min.x(), (c & 2) ? b.max.y() : b.min.y(), (c & 4) ? b.max.z() : b.min.z()));
+  out.Extend(out.min - Eigen::Vector3d::Constant(pad));
+  out.Extend(out.max + Eigen::Vector3d::Constant(pad));
+  return out;
 }
 
 // Points on a cylinder's surface: rings at both faces and the middle, and the face centres.
@@ -253,14 +264,29 @@ Result<Fabrication> Fabricate(const FabInput& in, const Progress& progress) {
     return plan.part_of[i] > 0 ? plan.parts[plan.part_of[i]].motion : tracks.components[i];
   };
   std::vector<int> body_cut_index;  // cutaways that belong to the body
+  // A sweep that stays deep inside the cavity cuts nothing from the shell; it is swept coarser
+  // (twice the voxel, a chord tolerance of one voxel), for the fixations to keep clear of.
+  auto reaches_shell = [&](const std::vector<Primitive>& prims, const SweepPlan& sp) {
+    for (const auto& pose : sp.poses)
+      for (const auto& pr : prims)
+        for (const auto& [c, r] : pr.Moved(pose.pose).CoveringBalls())
+          if (shape.grid->Distance(c.data()) + r + grow + pose.grow > -(f.d_O + 2 * h)) return true;
+    return false;
+  };
   for (int i = 0; i < n; ++i) {
     if (t.components[i].kind == K::kGroundPlane || plan.part_of[i] == 0 || envelopes[i].empty()) continue;
     SweepPlan sp = PlanSweep(motion_of(i), ShapeOf(envelopes[i]), tol);
-    auto g = SweepPrimitives(envelopes[i], sp, grow, h, progress, "cutaway " + t.components[i].id);
+    bool cuts_shell = o.solid || reaches_shell(envelopes[i], sp);
+    double voxel = h;
+    if (!cuts_shell) {
+      sp = PlanSweep(motion_of(i), ShapeOf(envelopes[i]), std::max(tol, h));
+      voxel = 2 * h;
+    }
+    auto g = SweepPrimitives(envelopes[i], sp, grow, voxel, progress, "cutaway " + t.components[i].id);
     if (!g) return g.error();
     CutawayRecord rec;
     rec.owner = t.components[i].id, rec.cuts = "body", rec.poses = sp.poses.size(), rec.source_poses = sp.source_poses;
-    rec.chord_bound_mm = sp.max_grow, rec.growth_mm = grow, rec.grid = std::move(*g);
+    rec.chord_bound_mm = sp.max_grow, rec.growth_mm = grow, rec.grid = std::move(*g), rec.is_subtracted = cuts_shell;
     body_cut_index.push_back(static_cast<int>(f.cutaways.size()));
     f.cutaways.push_back(std::move(rec));
   }
@@ -272,8 +298,11 @@ Result<Fabrication> Fabricate(const FabInput& in, const Progress& progress) {
     Region& r = regions[p];
     r.shape = shape.grid.get();
     r.planes = sp.SolverPlanes();
-    // The part's box: the shape's box on the inner side of the planes (a bound is enough).
-    r.box = shape_box;
+    // The part's box: the shape's vertices on the inner side of its planes.
+    for (const auto& v : shape.mesh.vertices)
+      if (r.Planes(v) <= h) r.box.Extend(v);
+    if (r.box.empty()) return MakeError("shape part '" + sp.name + "' holds none of the shape");
+    r.box.Extend(r.box.min - Eigen::Vector3d::Constant(h)), r.box.Extend(r.box.max + Eigen::Vector3d::Constant(h));
     SweptShape ss;
     ss.centre = r.box.center();
     ss.radius = 0.5 * r.box.size().norm();
@@ -333,6 +362,34 @@ Result<Fabrication> Fabricate(const FabInput& in, const Progress& progress) {
       f.cutaways.push_back(std::move(rec));
     }
   }
+  // Moving parts of the shape against each other: the later one keeps d_gap from every pose of
+  // the earlier one (two legs cut apart by one plane would otherwise touch there).
+  for (size_t p = 0; p < plan.parts.size(); ++p)
+    for (size_t q = p + 1; q < plan.parts.size(); ++q) {
+      if (plan.parts[p].shape_part < 0 || plan.parts[q].shape_part < 0) continue;
+      MotionTrack rel = Relative(plan.parts[q].motion, plan.parts[p].motion);
+      SweptShape ss;
+      ss.centre = regions[p].box.center();
+      ss.radius = 0.5 * regions[p].box.size().norm();
+      SweepPlan sp = PlanSweep(rel, ss, tol);
+      std::vector<FabGrid::Solid> posed;
+      for (const auto& pose : sp.poses) {
+        Eigen::Isometry3d inverse = pose.pose.inverse();
+        double g = grow + pose.grow;
+        Box3 b = Transformed(regions[p].box, pose.pose, g);
+        if ((b.min.array() > regions[q].box.max.array()).any() || (b.max.array() < regions[q].box.min.array()).any()) continue;
+        Region region = regions[p];
+        posed.push_back({[region, inverse, g](const Eigen::Vector3d& x) { return region(inverse * x) - g; }, b});
+      }
+      if (posed.empty()) continue;
+      auto g = FabGrid::FromSolids(posed, h, progress, "cutaway " + plan.parts[p].name + " in " + plan.parts[q].name);
+      if (!g) return g.error();
+      CutawayRecord rec;
+      rec.owner = plan.parts[p].name, rec.cuts = plan.parts[q].name, rec.poses = posed.size(), rec.source_poses = sp.source_poses;
+      rec.chord_bound_mm = sp.max_grow, rec.growth_mm = grow, rec.grid = std::move(*g);
+      part_cuts[q].push_back(static_cast<int>(f.cutaways.size()));
+      f.cutaways.push_back(std::move(rec));
+    }
   timer.Done("sweep the shape parts' cutaways");
 
   // 8. Fixations.
@@ -381,6 +438,8 @@ Result<Fabrication> Fabricate(const FabInput& in, const Progress& progress) {
     std::vector<std::string> on_it = {id};      // the shaft, and what turns or slides on it
     for (const auto& cn : t.connections)
       if ((cn.type == ConnectionType::kFix || cn.type == ConnectionType::kSlide) && cn.b == i) on_it.push_back(t.components[cn.a].id);
+    for (auto [handle, pin] : HandlesOnPins(t))
+      if (pin == i) on_it.push_back(t.components[handle].id);
     for (int end = -1; end <= 1; end += 2) {
       Eigen::Vector3d tip = x + end * half * a;
       if (shape.grid->Distance(tip.data()) > -(f.d_O + 0.5 * h)) {
@@ -569,6 +628,23 @@ Result<Fabrication> Fabricate(const FabInput& in, const Progress& progress) {
   // 9. The body: ((O u G_fix) \ G_cut) u its still components, less the bores of its joints.
   std::vector<Primitive> fix_solids;
   for (const auto& fx : body_fix) fix_solids.insert(fix_solids.end(), fx.solids.begin(), fx.solids.end());
+  // A coarse sweep that reaches a fixation (an axle in its bearing) cuts it: swept again finely.
+  for (int k : body_cut_index) {
+    CutawayRecord& rec = f.cutaways[k];
+    if (rec.is_subtracted) continue;
+    Box3 b = rec.grid.Bounds();
+    bool touches = false;
+    for (const auto& fs : fix_solids) {
+      Box3 fb = fs.Bounds();
+      touches = touches || ((b.min.array() <= fb.max.array()).all() && (b.max.array() >= fb.min.array()).all());
+    }
+    if (!touches) continue;
+    int i = t.IndexOf(rec.owner);
+    SweepPlan sp = PlanSweep(motion_of(i), ShapeOf(envelopes[i]), tol);
+    auto g = SweepPrimitives(envelopes[i], sp, grow, h, progress, "cutaway " + rec.owner);
+    if (!g) return g.error();
+    rec.grid = std::move(*g), rec.poses = sp.poses.size(), rec.chord_bound_mm = sp.max_grow, rec.is_subtracted = true;
+  }
   FabGrid body = f.shell.shell.Copy();
   if (!fix_solids.empty()) {
     auto fix = FabGrid::FromPrimitives(fix_solids, h, progress, "fixations");
@@ -579,6 +655,7 @@ Result<Fabrication> Fabricate(const FabInput& in, const Progress& progress) {
     body.Union(std::move(*fix));
   }
   for (int k : body_cut_index) {
+    if (!f.cutaways[k].is_subtracted) continue;
     FabGrid cut = f.cutaways[k].grid.Copy();
     f.cutaways[k].removed_mm3 = RemovedVolume(cut, body);
     body.Subtract(std::move(cut));

@@ -48,6 +48,9 @@ struct CutawayRecord {
   double chord_bound_mm = 0;
   double growth_mm = 0;  // d_gap (or the joint's clearance) and the voxel allowance
   double removed_mm3 = 0;
+  // False for a sweep that never comes near the shell nor a fixation: made coarser (twice the
+  // voxel), it only kept the fixations away, and is not subtracted (it would cut nothing).
+  bool is_subtracted = true;
   FabGrid grid;
 };
 

@@ -139,7 +139,8 @@ Status WriteFabrication(const Fabrication& f, const FabChecks& checks, const Fab
   for (const auto& c : f.cutaways)
     cuts.push_back({{"component", c.owner}, {"cut_from", c.cuts}, {"poses", c.poses}, {"source_poses", c.source_poses},
                     {"chord_bound_mm", Round(c.chord_bound_mm)}, {"growth_mm", Round(c.growth_mm)},
-                    {"removed_volume_mm3", Round(c.removed_mm3, 0.1)}});
+                    {"removed_volume_mm3", Round(c.removed_mm3, 0.1)}, {"subtracted", c.is_subtracted},
+                    {"voxel_mm", c.grid.voxel()}});
   j["cutaways"] = cuts;
   json fix = json::array();
   for (const auto& x : f.fixations)

@@ -110,6 +110,36 @@ double Primitive::BoundingRadius() const {
   return 1e300;
 }
 
+std::vector<std::pair<Eigen::Vector3d, double>> Primitive::CoveringBalls() const {
+  std::vector<std::pair<Eigen::Vector3d, double>> out;
+  // The long axis (local), its half length, and the half size across it.
+  Eigen::Vector3d along;
+  double half, across;
+  switch (kind) {
+    case Kind::kCylinder: along = Eigen::Vector3d::UnitZ(), half = b, across = a; break;
+    case Kind::kCapsule: along = Eigen::Vector3d::UnitZ(), half = b, across = a; break;
+    case Kind::kSlab: along = Eigen::Vector3d::UnitX(), half = b, across = std::hypot(std::max(a, c), d); break;
+    case Kind::kBox: {
+      Eigen::Vector3d e(a, b, c);
+      int k;
+      e.maxCoeff(&k);
+      along = Eigen::Vector3d::Unit(k), half = e[k];
+      e[k] = 0;
+      across = e.norm();
+      break;
+    }
+    default:
+      out.push_back({pose.translation(), 1e300});
+      return out;
+  }
+  double step = std::max(across, 1e-3);
+  int n = std::max(1, static_cast<int>(std::ceil(2 * half / step)));
+  double piece = 2 * half / n;
+  double r = std::hypot(across, 0.5 * piece) + grow;
+  for (int k = 0; k < n; ++k) out.push_back({pose * (along * (-half + (k + 0.5) * piece)), r});
+  return out;
+}
+
 Box3 Primitive::Bounds() const {
   Box3 box;
   if (kind == Kind::kHalfSpace) return box;

@@ -4,6 +4,8 @@
 #pragma once
 
 #include <Eigen/Geometry>
+#include <utility>
+#include <vector>
 
 #include "geometry/mesh.h"
 
@@ -37,6 +39,9 @@ struct Primitive {
   Box3 Bounds() const;
   // The radius of a ball about the frame's origin holding the whole solid (the half-space: infinite).
   double BoundingRadius() const;
+  // Balls (world centre, radius) that together hold the solid: along its long axis, a ball per
+  // step of its thickness (a long pin is not one big ball).
+  std::vector<std::pair<Eigen::Vector3d, double>> CoveringBalls() const;
   bool is_axisymmetric() const { return kind == Kind::kCylinder || kind == Kind::kCapsule; }
   Primitive Moved(const Eigen::Isometry3d& motion) const {
     Primitive p = *this;
