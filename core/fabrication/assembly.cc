@@ -772,6 +772,80 @@ Result<Fabrication> Fabricate(const FabInput& in, const Progress& progress) {
   }
   timer.Done("build the moving parts");
 
+  // A body split by a plane (FABRICATION.md 5.7), for printers that cannot print an assembly in
+  // place: the lower half, and the upper half d_gap above the plane; alignment pins stand on the
+  // lower half's face where the wall is thick enough, in holes of the upper one.
+  if (o.split) {
+    Eigen::Vector3d pt = o.split->point, nrm = o.split->normal.normalized();
+    FabGrid& body_grid = f.parts[0].grid;
+    Box3 bb = body_grid.Bounds();
+    bb.Extend(bb.min - Eigen::Vector3d::Constant(2)), bb.Extend(bb.max + Eigen::Vector3d::Constant(2));
+    double pin_r = std::max(0.8, 0.5 * o.strut_mm), pin_up = 3.0, pin_down = 1.0, wall = 0.6;
+    // Where pins fit: points of the plane deep enough in the body, spread out (farthest first).
+    std::vector<Eigen::Vector3d> spots;
+    {
+      FabGrid::Sampler at(body_grid);
+      Eigen::Vector3d u = nrm.unitOrthogonal(), v = nrm.cross(u);
+      std::vector<Eigen::Vector3d> candidates;
+      double reach = 0.5 * bb.size().norm();
+      for (double a = -reach; a <= reach; a += 1.0)
+        for (double b = -reach; b <= reach; b += 1.0) {
+          Eigen::Vector3d q = pt + (bb.center() - pt - (bb.center() - pt).dot(nrm) * nrm) + a * u + b * v;
+          bool deep = true;
+          for (double along : {-pin_down, 0.0, 0.5 * pin_up, pin_up + d_gap})
+            deep = deep && at(q + along * nrm) < -(pin_r + d_gap + wall);
+          if (deep) candidates.push_back(q);
+        }
+      while (spots.size() < 3 && !candidates.empty()) {
+        size_t best = 0;
+        double best_d = -1;
+        for (size_t k = 0; k < candidates.size(); ++k) {
+          double dmin = 1e300;
+          for (const auto& q : spots) dmin = std::min(dmin, (q - candidates[k]).norm());
+          if (spots.empty()) dmin = (candidates[k] - bb.center()).norm();
+          if (dmin > best_d) best_d = dmin, best = k;
+        }
+        if (!spots.empty() && best_d < 4 * pin_r) break;
+        spots.push_back(candidates[best]);
+      }
+    }
+    auto side = [&](double offset, bool upper) {
+      return FabGrid::FromFunction([=](const Eigen::Vector3d& x) {
+        double above = (x - pt).dot(nrm);
+        return upper ? offset - above : above;
+      }, bb, h);
+    };
+    FabGrid upper = body_grid.Copy();
+    upper.Intersect(side(d_gap, true));
+    body_grid.Intersect(side(0, false));
+    if (!spots.empty()) {
+      std::vector<Primitive> pins, holes;
+      for (const auto& q : spots) {
+        pins.push_back(Primitive::Cylinder(q + 0.5 * (pin_up - pin_down) * nrm, nrm, pin_r, 0.5 * (pin_up + pin_down)));
+        Primitive hole = Primitive::Cylinder(q + 0.5 * (pin_up + d_gap) * nrm, nrm, pin_r, 0.5 * (pin_up + d_gap) + d_gap);
+        hole.grow = d_gap;
+        holes.push_back(hole);
+      }
+      auto pg = FabGrid::FromPrimitives(pins, h, progress, "alignment pins");
+      auto hg = FabGrid::FromPrimitives(holes, h, progress, "alignment holes");
+      if (!pg) return pg.error();
+      if (!hg) return hg.error();
+      body_grid.Union(std::move(*pg));
+      upper.Subtract(std::move(*hg));
+      f.notes.push_back("the body is split by the plane through (" + std::to_string(pt.x()) + ", " + std::to_string(pt.y()) + ", " +
+                        std::to_string(pt.z()) + "), with " + std::to_string(spots.size()) + " alignment pins");
+    } else {
+      f.warnings.push_back("the body's walls at the split plane are too thin for alignment pins: the halves align by their outline");
+    }
+    body_grid.Normalize();
+    upper.Normalize();
+    f.parts[0].name = "body_lower";
+    PrintedPart up;
+    up.name = "body_upper", up.is_body = true, up.voxel_mm = h, up.motion = f.parts[0].motion, up.check_motion = f.parts[0].check_motion;
+    up.grid = std::move(upper);
+    f.parts.push_back(std::move(up));
+  }
+
   for (auto& part : f.parts)
     for (int i : part.components) part.component_ids.push_back(t.components[i].id);
 
