@@ -459,12 +459,17 @@ Status FabGrid::WriteVdb(const std::string& path, const std::vector<std::pair<st
   return Ok{};
 }
 
-Result<std::vector<std::pair<std::string, FabGrid>>> FabGrid::ReadVdb(const std::string& path) {
+Result<std::vector<std::pair<std::string, FabGrid>>> FabGrid::ReadVdb(const std::string& path,
+                                                                     std::map<std::string, std::string>* metadata) {
   std::vector<std::pair<std::string, FabGrid>> out;
   try {
     openvdb::initialize();
     openvdb::io::File file(path);
     file.open();
+    if (metadata) {
+      openvdb::MetaMap::Ptr meta = file.getMetadata();
+      for (auto it = meta->beginMeta(); it != meta->endMeta(); ++it) (*metadata)[it->first] = it->second->str();
+    }
     for (auto it = file.beginName(); it != file.endName(); ++it) {
       auto base = file.readGrid(it.gridName());
       FloatGrid::Ptr g = openvdb::gridPtrCast<FloatGrid>(base);

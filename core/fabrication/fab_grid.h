@@ -79,8 +79,10 @@ class FabGrid {
   // Named grids and numeric metadata into one .vdb file (blosc compressed when available).
   static Status WriteVdb(const std::string& path, const std::vector<std::pair<std::string, const FabGrid*>>& grids,
                          const std::map<std::string, double>& metadata, const std::map<std::string, std::string>& text);
-  // A .vdb this project wrote (the export's cache; never open files from elsewhere with OpenVDB 10).
-  static Result<std::vector<std::pair<std::string, FabGrid>>> ReadVdb(const std::string& path);
+  // A .vdb this project wrote (the export's cache; never open files from elsewhere with OpenVDB 10);
+  // metadata, when asked, gets the file's metadata as text.
+  static Result<std::vector<std::pair<std::string, FabGrid>>> ReadVdb(const std::string& path,
+                                                                     std::map<std::string, std::string>* metadata = nullptr);
 
   struct Impl;
   Impl& impl() const { return *impl_; }

@@ -2,6 +2,8 @@
 
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
+#include <vector>
 
 namespace cogform {
 namespace {
@@ -53,23 +55,36 @@ Status FabOptions::Validate(double h, double d_O, double d_gap, std::vector<std:
 
 Result<std::optional<SplitPlane>> ParseSplitPlane(const std::string& text) {
   if (text == "off" || text == "none") return std::optional<SplitPlane>();
-  double v[6];
-  char rest;
-  int n = std::sscanf(text.c_str(), "%lf,%lf,%lf:%lf,%lf,%lf%c", v, v + 1, v + 2, v + 3, v + 4, v + 5, &rest);
-  SplitPlane p;
-  if (n == 3 && text.find(':') == std::string::npos) {
-    p.point = Eigen::Vector3d(v[0], v[1], v[2]);
-  } else if (n == 6) {
-    p.point = Eigen::Vector3d(v[0], v[1], v[2]);
-    p.normal = Eigen::Vector3d(v[3], v[4], v[5]);
-  } else {
+  auto bad = [&]() {
     return MakeError("--split-plane takes X,Y,Z (a horizontal cut through that point) or X,Y,Z:NX,NY,NZ, in mm, or "
                      "'off', not '" + text + "'");
+  };
+  // Numbers separated by commas, three or three and three around a colon.
+  std::vector<double> v;
+  size_t colon = std::string::npos;
+  const char* p = text.c_str();
+  while (*p) {
+    char* end = nullptr;
+    double x = std::strtod(p, &end);
+    if (end == p || !std::isfinite(x)) return bad();
+    v.push_back(x);
+    p = end;
+    if (*p == ',') ++p;
+    else if (*p == ':' && colon == std::string::npos && v.size() == 3) colon = v.size(), ++p;
+    else if (*p) return bad();
   }
-  if (!p.point.allFinite() || !p.normal.allFinite() || p.normal.norm() < 1e-9)
-    return MakeError("--split-plane needs finite numbers and a non-zero normal, not '" + text + "'");
-  p.normal.normalize();
-  return std::optional<SplitPlane>(p);
+  SplitPlane plane;
+  if (v.size() == 3 && colon == std::string::npos) {
+    plane.point = Eigen::Vector3d(v[0], v[1], v[2]);
+  } else if (v.size() == 6 && colon == 3) {
+    plane.point = Eigen::Vector3d(v[0], v[1], v[2]);
+    plane.normal = Eigen::Vector3d(v[3], v[4], v[5]);
+  } else {
+    return bad();
+  }
+  if (plane.normal.norm() < 1e-9) return MakeError("--split-plane needs a non-zero normal, not '" + text + "'");
+  plane.normal.normalize();
+  return std::optional<SplitPlane>(plane);
 }
 
 }  // namespace cogform

@@ -104,7 +104,9 @@ bool TrianglesIntersect(const Eigen::Vector3d& a0, const Eigen::Vector3d& a1, co
   Eigen::Vector3d ea[3] = {a1 - a0, a2 - a1, a0 - a2}, eb[3] = {b1 - b0, b2 - b1, b0 - b2};
   Eigen::Vector3d na = ea[0].cross(ea[1]), nb = eb[0].cross(eb[1]);
   double scale = std::max({ea[0].squaredNorm(), ea[1].squaredNorm(), eb[0].squaredNorm(), eb[1].squaredNorm()});
-  auto separates = [&](const Eigen::Vector3d& axis) {
+  // Touching is not crossing: on the edge axes a margin of a millionth of the triangles' size
+  // separates; on the normals only a real gap does (coplanar triangles overlap there in a point).
+  auto separates = [&](const Eigen::Vector3d& axis, bool strict = false) {
     double len = axis.norm();
     if (len < 1e-12 * scale) return false;
     double amin = 1e300, amax = -1e300, bmin = 1e300, bmax = -1e300;
@@ -112,14 +114,17 @@ bool TrianglesIntersect(const Eigen::Vector3d& a0, const Eigen::Vector3d& a1, co
       double pa = A[k].dot(axis) / len, pb = B[k].dot(axis) / len;
       amin = std::min(amin, pa), amax = std::max(amax, pa), bmin = std::min(bmin, pb), bmax = std::max(bmax, pb);
     }
-    // Touching is not crossing: a margin of a millionth of the triangles' size.
-    double eps = 1e-6 * std::sqrt(scale);
+    double eps = (strict ? -1e-9 : 1e-6) * std::sqrt(scale);
     return amax <= bmin + eps || bmax <= amin + eps;
   };
-  if (separates(na) || separates(nb)) return false;
+  if (separates(na, true) || separates(nb, true)) return false;
   for (const auto& x : ea)
-    for (const auto& y : eb)
-      if (separates(x.cross(y))) return false;
+    for (const auto& y : eb) {
+      Eigen::Vector3d axis = x.cross(y);
+      // Coplanar triangles: an edge cross product along the normal is the normal again.
+      bool along_normal = axis.cross(na).norm() <= 1e-9 * axis.norm() * na.norm();
+      if (separates(axis, along_normal)) return false;
+    }
   for (const auto& x : eb)
     if (separates(na.cross(x))) return false;
   for (const auto& x : ea)

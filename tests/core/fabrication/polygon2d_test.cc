@@ -1,0 +1,63 @@
+#include "fabrication/polygon2d.h"
+
+#include <gtest/gtest.h>
+
+#include "geometry/mesh_check.h"
+
+namespace cogform {
+namespace {
+
+TEST(Polygon2d, ANonConvexOutlineTriangulatesAndExtrudesClosed) {
+  // A star: every other corner reflex.
+  Polygon2 star;
+  for (int k = 0; k < 10; ++k) {
+    double r = k % 2 ? 4 : 10, a = M_PI * k / 5;
+    star.emplace_back(r * std::cos(a), r * std::sin(a));
+  }
+  auto tris = Triangulate(star);
+  ASSERT_TRUE(tris.ok()) << tris.error().message;
+  EXPECT_EQ(tris->size(), star.size() - 2);
+  double area = 0;
+  for (const auto& t : *tris) area += SignedArea({star[t[0]], star[t[1]], star[t[2]]});
+  EXPECT_NEAR(area, SignedArea(star), 1e-9);
+  auto prism = ExtrudeOutline(star, Eigen::Isometry3d::Identity(), -1, 2);
+  ASSERT_TRUE(prism.ok());
+  MeshCheck c = CheckMesh(*prism);
+  EXPECT_TRUE(c.is_valid_solid()) << c.Describe();
+  EXPECT_NEAR(c.signed_volume, 3 * SignedArea(star), 1e-9);
+}
+
+TEST(Polygon2d, AClockwiseOutlineIsRefused) {
+  Polygon2 cw = {{0, 0}, {0, 1}, {1, 1}, {1, 0}};
+  EXPECT_FALSE(Triangulate(cw).ok());
+}
+
+TEST(Polygon2d, ARevolvedProfileTouchingTheAxisIsClosed) {
+  // A wheel's half section: hub, web, rim; two corners on the axis.
+  Polygon2 profile = {{0, -5}, {4, -5}, {4, -1}, {15, -1}, {15, -5}, {18, -5}, {18, 5}, {15, 5}, {15, 1}, {4, 1}, {4, 5}, {0, 5}};
+  auto wheel = RevolveProfile(profile, Eigen::Isometry3d::Identity(), 64);
+  ASSERT_TRUE(wheel.ok());
+  MeshCheck c = CheckMesh(*wheel);
+  EXPECT_TRUE(c.is_valid_solid()) << c.Describe();
+  // Pappus: the area times the path of its centroid, less the polygon's chords.
+  double exact = M_PI * (4 * 4 * 10 + (15 * 15 - 4 * 4) * 2 + (18 * 18 - 15 * 15) * 10);
+  EXPECT_NEAR(c.signed_volume / exact, 1, 0.01);
+}
+
+TEST(Polygon2d, SimplifyKeepsEveryPointWithinTheTolerance) {
+  Polygon2 circle = CircleOutline(10, 1e-4);
+  Polygon2 coarse = Simplify(circle, 0.01);
+  EXPECT_LT(coarse.size(), circle.size());
+  for (const auto& p : circle) {
+    double best = 1e9;
+    for (size_t i = 0; i < coarse.size(); ++i) {
+      Eigen::Vector2d a = coarse[i], b = coarse[(i + 1) % coarse.size()];
+      double t = std::clamp((p - a).dot(b - a) / (b - a).squaredNorm(), 0.0, 1.0);
+      best = std::min(best, (a + t * (b - a) - p).norm());
+    }
+    EXPECT_LE(best, 0.01 + 1e-9);
+  }
+}
+
+}  // namespace
+}  // namespace cogform
