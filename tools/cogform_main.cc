@@ -373,6 +373,9 @@ std::string DefaultCacheDir() {
 // Printable parts of a design (paper Section 7): writes DIR/*.stl, parts.3mf, fabrication.vdb,
 // fabrication.json and preview.png, and exits 3 when a check of the exported meshes fails.
 int Export(int argc, char** argv) {
+  // From here on Ctrl+C asks the export to stop cleanly.
+  std::signal(SIGINT, OnInterrupt);
+  auto interrupted = [] { return Fail(130, "export interrupted: " + Progress::CancelledError().message); };
   Args a = ParseArgs(argc, argv, {"template", "shape", "shape-size", "shape-up", "shape-yaw", "offset", "design", "out",
                                   "segmentation", "voxel", "split-plane", "assembly", "chord", "backlash", "cache", "adaptivity"},
                      {"solid"});
@@ -436,7 +439,7 @@ int Export(int argc, char** argv) {
   auto valid = fab.Validate(h, t.fabrication.shell_thickness, t.fabrication.min_gap, &warnings);
   if (!valid) return Fail(kBadUsage, valid.error().message);
 
-  std::signal(SIGINT, OnInterrupt);
+  if (g_interrupted) return interrupted();
   ProgressLine line;
   Progress progress([&](const std::string& stage, double f) { return line(stage, f); });
   auto start = std::chrono::steady_clock::now();
@@ -445,7 +448,7 @@ int Export(int argc, char** argv) {
   auto made = Fabricate(in, progress);
   if (!made) {
     line.End();
-    if (Progress::Cancelled(made.error()) || g_interrupted) return Fail(130, "export interrupted: " + Progress::CancelledError().message);
+    if (Progress::Cancelled(made.error()) || g_interrupted) return interrupted();
     return Fail(kInvalidResult, "the design cannot be fabricated: " + made.error().message);
   }
   auto check_start = std::chrono::steady_clock::now();
@@ -454,7 +457,7 @@ int Export(int argc, char** argv) {
                           std::chrono::duration<double>(std::chrono::steady_clock::now() - check_start).count()});
   if (g_interrupted) {
     line.End();
-    return Fail(130, "export interrupted: " + Progress::CancelledError().message);
+    return interrupted();
   }
   ExportInfo info;
   info.template_file = a.values.at("template"), info.template_name = t.name, info.shape_file = a.values.at("shape");
@@ -465,7 +468,7 @@ int Export(int argc, char** argv) {
   auto written = WriteFabrication(*made, checks, fab, info, out, progress);
   line.End();
   if (!written) {
-    if (Progress::Cancelled(written.error()) || g_interrupted) return Fail(130, "export interrupted: " + Progress::CancelledError().message);
+    if (Progress::Cancelled(written.error()) || g_interrupted) return interrupted();
     return Fail(kBadInput, written.error().message);
   }
   double total = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
