@@ -17,5 +17,8 @@ if [[ -e "$out/gui/cogform-gui" ]]; then
   exit 1
 fi
 cd "$out"
-ctest --output-on-failure -j"$(nproc)" --timeout 900
+# The four templates' exports (CliExport) ran in the full build a moment ago on the very same core
+# code: here they would only double CI's time.
+ctest --output-on-failure -j"$(nproc)" --timeout 900 -E '^CliExport\.'
+
 echo "check-core-without-gui: core, the CLI and their tests build and pass without any GUI package"

@@ -63,9 +63,10 @@ RenderView ViewOf(const Box3& box, int width, int height) {
   v.target = box.center();
   double radius = 0.5 * box.size().norm();
   Eigen::Vector3d dir = Eigen::Vector3d(-0.55, -0.75, 0.42).normalized();
-  v.eye = v.target + dir * (radius / std::tan(0.5 * v.fov_deg * M_PI / 180) * 1.05);
+  v.eye = v.target + dir * (radius / std::tan(0.5 * v.fov_deg * M_PI / 180) * 0.8);
+  // The roof and the side towards the camera come off: the mechanism shows from above.
   v.section_point = v.target;
-  v.section_normal = Eigen::Vector3d(dir.x(), dir.y(), 0).normalized();
+  v.section_normal = (Eigen::Vector3d(dir.x(), dir.y(), 0).normalized() + 1.5 * Eigen::Vector3d::UnitZ()).normalized();
   return v;
 }
 
