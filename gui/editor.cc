@@ -152,6 +152,15 @@ void Editor::Quit() {
       motion_sample_ = std::max(0, view_.simulation->runs[motion_run_].worst_sample);
     }
   }
+  if (!options_.export_path.empty() && !export_posted_) {
+    export_posted_ = true;
+    view_ = worker_->View();
+    PostExport(options_.export_path);
+    worker_->WaitIdle();
+    view_ = worker_->View();
+    if (!view_.export_result || !view_.export_result->is_ok) exit_code_ = 3;
+    std::printf("cogform-gui: %s\n", view_.message.c_str());
+  }
   view_ = worker_->View();
   RebuildComponentMeshes();  // the figures below describe the final state
   // Closing the window never loses work: edits since the session opened are saved beside the
@@ -242,6 +251,7 @@ void Editor::Frame() {
   DrawPanels();
   DrawConstraintPanel();
   DrawMotionPanel();
+  DrawExportPanel();
   DrawStatusBar();
   ImGui::Render();
 
@@ -511,6 +521,16 @@ void Editor::DrawScene() {
     for (int k = 0; k < 3; ++k) ghost.x[k] = drag_target_[k];
     gpu_ghost_.Upload(ComponentMesh(view_.mechanism->components[dragging_].kind, ghost));
     renderer_.DrawTransparent(gpu_ghost_, {0.12f, 0.35f, 0.95f, 0.45f});
+  }
+  // The last export: its fixations solid, its cutaways see-through red.
+  if (view_.export_result && uploaded_export_ != view_.export_version) {
+    uploaded_export_ = view_.export_version;
+    gpu_cutaways_.Upload(*view_.export_result->cutaways);
+    gpu_fixations_.Upload(*view_.export_result->fixations);
+  }
+  if (show_export_ && view_.export_result) {
+    if (!gpu_fixations_.empty()) renderer_.DrawOpaque(gpu_fixations_, {0.2f, 0.65f, 0.3f, 1});
+    if (!gpu_cutaways_.empty()) renderer_.DrawTransparent(gpu_cutaways_, {0.95f, 0.1f, 0.05f, 0.5f});
   }
   if (options_.shape_opacity > 0) {
     renderer_.DrawTransparent(gpu_shape_, {0.85f, 0.86f, 0.9f, options_.shape_opacity});

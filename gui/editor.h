@@ -29,6 +29,7 @@ struct EditorOptions {
   std::string artefact_dir;     // --artefacts: hover, drag and sticky screenshots of the first drag
   bool exit_after_script = false;  // --exit: quit when the script is done (or once opened)
   bool simulate_at_end = false;    // --simulate: run the forward simulation before quitting
+  std::string export_path;         // --export: cogform export into this folder before quitting
   float shape_opacity = 0.3f;      // of the target shape drawn over the mechanism
   int width = 1280, height = 800;
 };
@@ -57,6 +58,10 @@ class Editor {
   void DrawConstraintPanel();
   void DrawStatusBar();
   void DrawMotionPanel();
+  void DrawExportPanel();
+  // Posts the export into folder; a design with fractional teeth gets whole ones first (an edit
+  // that undo takes back), as cogform retarget does.
+  void PostExport(const std::string& folder);
   // The simulation being shown, when it still belongs to the design on screen (else null).
   const DriverRun* ShownRun() const;
   void StepScript();
@@ -104,6 +109,13 @@ class Editor {
   uint64_t motion_seen_ = 0, shown_key_ = ~uint64_t(0);
   GpuMesh gpu_paths_;
   bool simulate_posted_ = false;
+  // The Export panel: where to, the voxel (0: the default), solid; the last export's cutaways and
+  // fixations in the viewport.
+  char export_buf_[512] = "out/print";
+  float export_voxel_ = 0;
+  bool export_solid_ = false, show_export_ = true, export_posted_ = false;
+  GpuMesh gpu_cutaways_, gpu_fixations_;
+  uint64_t uploaded_export_ = 0;
 
   // Panel fields.
   char template_buf_[512] = {}, shape_buf_[512] = {}, session_buf_[512] = {};

@@ -18,6 +18,7 @@ const char* kUsage =
     "                   [--offset X,Y,Z] [--segmentation SEG.json] [--session FILE]\n"
     "                   [--script EDITS.json] [--screenshot OUT.png] [--report OUT.json] [--exit]\n"
     "                   [--probe FILE] [--artefacts DIR] [--size WxH] [--shape-opacity 0..1] [--simulate]\n"
+    "                   [--export DIR]   (export the printable parts before quitting, shown in the last frame)\n"
     "With no template and shape it opens DRIVETRAIN in the project's car (assets/car.obj).\n";
 
 }  // namespace
@@ -54,6 +55,7 @@ int main(int argc, char** argv) {
     else if (k == "--report") o.report_path = v;
     else if (k == "--probe") o.probe_path = v;
     else if (k == "--artefacts") o.artefact_dir = v;
+    else if (k == "--export") o.export_path = v;
     else if (k == "--shape-opacity") {
       char* end = nullptr;
       o.shape_opacity = std::strtof(v.c_str(), &end);

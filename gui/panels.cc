@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <cstdio>
 
+#include "fabrication/component_solid.h"
 #include "gui/editor.h"
 
 namespace cogform::gui {
@@ -252,6 +253,54 @@ void Editor::DrawMotionPanel() {
   } else if (!show_motion_ && view_.simulation) {
     ImGui::SameLine();
     ImGui::Checkbox("show", &show_motion_);
+  }
+  ImGui::End();
+}
+
+// Printable parts (paper Section 7) from the editor: cogform export on the worker thread, with its
+// progress, a cancel button, and the cutaways and fixations shown in the viewport.
+void Editor::PostExport(const std::string& folder) {
+  bool fractional = false;
+  if (view_.mechanism)
+    for (size_t i = 0; i < view_.mechanism->components.size(); ++i) {
+      double z = view_.design.parts[i].s[slot::kTeeth];
+      fractional = fractional || (IsGear(view_.mechanism->components[i].kind) && std::abs(z - std::round(z)) > kWholeTeethTolerance);
+    }
+  if (fractional) {
+    Command round{Command::Kind::kEdit};
+    round.edit.kind = Edit::Kind::kRoundTeeth;
+    worker_->Post(round);
+  }
+  Command c{Command::Kind::kExport};
+  c.path = folder;
+  c.fab.voxel_mm = std::max(0.0f, export_voxel_);
+  c.fab.solid = export_solid_;
+  worker_->Post(c);
+}
+
+void Editor::DrawExportPanel() {
+  if (!view_.has_session) return;
+  ImGui::SetNextWindowPos(ImVec2(kLeftWidth + 10, 400), ImGuiCond_Once);
+  ImGui::SetNextWindowSize(ImVec2(300, 0), ImGuiCond_Always);
+  ImGui::Begin("Export", nullptr, ImGuiWindowFlags_NoCollapse | ImGuiWindowFlags_AlwaysAutoResize);
+  ImGui::InputText("folder", export_buf_, sizeof export_buf_);
+  ImGui::InputFloat("voxel mm (0: auto)", &export_voxel_, 0.05f, 0.1f, "%.2f");
+  ImGui::Checkbox("solid body", &export_solid_);
+  if (view_.is_exporting) {
+    ImGui::ProgressBar(static_cast<float>(view_.export_fraction), ImVec2(-1, 0), view_.export_stage.c_str());
+    if (ImGui::Button("Cancel")) worker_->CancelExport();
+  } else if (ImGui::Button("Export")) {
+    PostExport(export_buf_);
+  }
+  if (const auto& r = view_.export_result) {
+    ImGui::Checkbox("show cutaways and fixations", &show_export_);
+    ImGui::TextColored(r->is_ok ? kGreen : kRed, "%s", r->summary.c_str());
+    for (const auto& f : r->failures) ImGui::TextColored(kRed, "%s", f.c_str());
+    if (ImGui::TreeNode("parts and notes")) {
+      for (const auto& p : r->parts) ImGui::BulletText("%s", p.c_str());
+      for (const auto& n : r->notes) ImGui::TextWrapped("%s", n.c_str());
+      ImGui::TreePop();
+    }
   }
   ImGui::End();
 }

@@ -4,6 +4,10 @@
 #include <fstream>
 #include <optional>
 
+#include "fabrication/assembly.h"
+#include "fabrication/fab_check.h"
+#include "fabrication/fab_export.h"
+#include "fabrication/polygon2d.h"
 #include "geometry/display_mesh.h"
 #include "io/design_json.h"
 #include "io/json_util.h"
@@ -80,6 +84,65 @@ void SolverWorker::Fail(const std::string& message) {
   view_.message = message;
   view_.message_is_error = true;
   view_.version++;
+}
+
+// cogform export of the design as it is, with the window kept up to date on its progress; the
+// cutaways and fixations come back as meshes for the viewport.
+void SolverWorker::Export(const Command& c) {
+  cancel_export_ = false;
+  {
+    std::lock_guard<std::mutex> lock(mutex_);
+    view_.is_exporting = true, view_.export_stage = "starting", view_.export_fraction = 0;
+    view_.version++;
+  }
+  Progress progress([this](const std::string& stage, double fraction) {
+    std::lock_guard<std::mutex> lock(mutex_);
+    view_.export_stage = stage, view_.export_fraction = fraction;
+    view_.version++;
+    return !cancel_export_.load();
+  });
+  auto finish = [this](const std::string& message, bool is_error, std::shared_ptr<const ExportResult> result) {
+    std::lock_guard<std::mutex> lock(mutex_);
+    view_.is_exporting = false;
+    if (result) view_.export_result = result, view_.export_version++;
+    view_.message = message, view_.message_is_error = is_error;
+    view_.version++;
+  };
+  FabInput in;
+  in.mechanism = &session_->mechanism(), in.design = &session_->design(), in.shape = &session_->shape();
+  in.segmentation = session_->segmentation(), in.options = c.fab;
+  auto made = Fabricate(in, progress);
+  if (!made) {
+    if (Progress::Cancelled(made.error())) return finish("export cancelled: " + c.path + " is as it was", false, nullptr);
+    return finish("cannot export: " + made.error().message, true, nullptr);
+  }
+  FabChecks checks = CheckFabrication(*made, c.fab, progress);
+  ExportInfo info;
+  info.template_file = session_->mechanism().source, info.template_name = session_->mechanism().name;
+  info.shape_file = session_->shape().source, info.design_file = "(the editor's design)";
+  auto written = WriteFabrication(*made, checks, c.fab, info, c.path, progress);
+  if (!written) {
+    if (Progress::Cancelled(written.error())) return finish("export cancelled: " + c.path + " is as it was", false, nullptr);
+    return finish("cannot export: " + written.error().message, true, nullptr);
+  }
+  auto result = std::make_shared<ExportResult>();
+  result->folder = c.path, result->is_ok = checks.is_ok(), result->failures = checks.failures, result->notes = made->notes;
+  for (const auto& p : made->parts) result->parts.push_back(p.name);
+  Mesh cuts, fixes;
+  for (const auto& cut : made->cutaways)
+    if (cut.cuts == "body" && cut.is_subtracted) {
+      auto m = cut.grid.ToMesh(0.5, Progress(), "cutaway");
+      if (m) AppendMesh(*m, &cuts);
+    }
+  if (made->fixation_grid.active_voxels() > 0) {
+    auto m = made->fixation_grid.ToMesh(0.2, Progress(), "fixations");
+    if (m) fixes = std::move(*m);
+  }
+  result->cutaways = std::make_shared<Mesh>(std::move(cuts));
+  result->fixations = std::make_shared<Mesh>(std::move(fixes));
+  result->summary = std::to_string(made->parts.size()) + " parts written to " + c.path +
+                    (checks.is_ok() ? "; every check passed" : "; " + std::to_string(checks.failures.size()) + " check(s) failed");
+  finish("exported: " + result->summary, !checks.is_ok(), result);
 }
 
 void SolverWorker::PushHistory(const std::string& label) { history_.Push(session_->Snapshot(), label); }
@@ -212,6 +275,8 @@ void SolverWorker::Execute(const Command& c) {
       }
       return;
     }
+    case K::kExport:
+      return Export(c);
     default:
       return;
   }

@@ -4,6 +4,7 @@
 // breaks a hard constraint. Undo and redo live here because every edit passes through.
 #pragma once
 
+#include <atomic>
 #include <condition_variable>
 #include <deque>
 #include <memory>
@@ -12,6 +13,7 @@
 #include <thread>
 #include <vector>
 
+#include "fabrication/fab_options.h"
 #include "io/edit_script.h"
 #include "kinematics/forward_simulation.h"
 #include "session/edit_history.h"
@@ -25,6 +27,18 @@ struct TermRow {
   bool is_hard = false;
   bool is_violated = false;  // hard and above the tolerance, or soft and not zero
   double residual = 0;
+};
+
+// The last export (cogform export from the editor): what it wrote and what to show of it.
+struct ExportResult {
+  std::string folder;
+  bool is_ok = false;                 // every check of the exported meshes passed
+  std::vector<std::string> failures;  // the checks that did not, in plain words
+  std::vector<std::string> notes;     // what the export decided (fused parts, bores, openings)
+  std::string summary;
+  std::vector<std::string> parts;
+  std::shared_ptr<const Mesh> cutaways;    // the body's cutaways (world, design pose)
+  std::shared_ptr<const Mesh> fixations;   // struts, bearings, holders
 };
 
 // What the window draws, published by the worker.
@@ -64,6 +78,12 @@ struct WorkerView {
   std::shared_ptr<const SimulationResult> simulation;
   std::shared_ptr<const Design> simulated_design;
   uint64_t simulation_version = 0;
+  // An export running (its step and how far) or done.
+  bool is_exporting = false;
+  std::string export_stage;
+  double export_fraction = 0;
+  std::shared_ptr<const ExportResult> export_result;
+  uint64_t export_version = 0;
 };
 
 struct Command {
@@ -81,6 +101,7 @@ struct Command {
     kUndo,
     kRedo,
     kSimulate,      // forward simulation of the current design (value: samples per driver)
+    kExport,        // printable parts of the current design into path (fab)
   };
   Command(Kind k) : kind(k) {}  // NOLINT: implicit, so Post({Command::Kind::kUndo}) reads well
   Kind kind;
@@ -93,6 +114,7 @@ struct Command {
   std::string path, template_path, shape_path;
   SessionOptions options;
   nlohmann::json extra;
+  FabOptions fab;
 };
 
 class SolverWorker {
@@ -105,6 +127,8 @@ class SolverWorker {
   // Blocks until every posted command has run (scripts and the exit path use it).
   void WaitIdle() const;
   std::vector<double> step_milliseconds() const;  // every drag step so far
+  // Asks a running export to stop; it then leaves its folder as it was.
+  void CancelExport() { cancel_export_ = true; }
 
  private:
   void Run();
@@ -112,12 +136,14 @@ class SolverWorker {
   void Publish(const std::string& action, const StepReport* report);
   void PushHistory(const std::string& label);
   void Fail(const std::string& message);
+  void Export(const Command& c);
 
   mutable std::mutex mutex_;
   mutable std::condition_variable wake_, idle_;
   std::deque<Command> queue_;
   bool running_command_ = false;
   bool stop_ = false;
+  std::atomic<bool> cancel_export_{false};
   WorkerView view_;
   std::vector<double> step_ms_;
 

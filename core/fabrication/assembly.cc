@@ -541,6 +541,58 @@ Result<Fabrication> Fabricate(const FabInput& in, const Progress& progress) {
       }
     return Ok{};
   };
+  // Motor holders and the openings to put the motors in (7.6), before any strut: every strut,
+  // the holder's own too, keeps out of the openings.
+  for (int i = 0; i < n; ++i) {
+    const ComponentSpec& c = t.components[i];
+    if (c.kind != K::kMotor) continue;
+    const double* s = d.parts[i].s;
+    Eigen::Vector3d x = d.position(i), a = d.axis(i).normalized();
+    double cavity = s[slot::kRadius] + d_gap, outer = cavity + o.wall_mm;
+    Fixation holder;
+    holder.owner = c.id, holder.kind = "holder", holder.anchor = x, holder.direction = a;
+    // A tube round the motor, closed at the shaft's face (the shaft's own cutaway makes its hole).
+    holder.solids.push_back(Primitive::Cylinder(x + 0.5 * o.wall_mm * a, a, outer, 0.5 * s[slot::kLength] + d_gap + 0.5 * o.wall_mm));
+    body_fix.push_back(holder);
+    // The opening: out of the motor's back along its axis, or else sideways.
+    StrutSearch open = body_search;
+    open.width_mm = 2 * cavity;
+    open.max_length_mm = std::max(o.max_strut_mm, 2 * s[slot::kLength]);
+    std::vector<std::string> own = {c.id};
+    for (const auto& cn : t.connections)
+      if (cn.a == i && cn.type == ConnectionType::kFix) own.push_back(t.components[cn.b].id);
+    open.obstacles.clear();
+    for (const auto& ob : body_search.obstacles)
+      if (std::find(own.begin(), own.end(), ob.owner) == own.end()) open.obstacles.push_back(ob);
+    std::vector<Eigen::Vector3d> back = {-a};
+    auto way = FindStrut(open, c.id, x, back, 0.5 * s[slot::kLength] + d_gap);
+    bool along_axis = way.ok();
+    if (!way) way = FindStrut(open, c.id, x, StrutDirections(*shape.exact, x, &a), cavity);
+    if (way) {
+      // Out of the back, a round hole the motor's size; sideways, a slot as wide as it.
+      Primitive box = way->solids.front();
+      double reach = way->length + f.d_O + 1.0;
+      if (along_axis) box = Primitive::Cylinder(x - 0.5 * reach * a, a, cavity, 0.5 * reach);
+      else box.a += 0.5 * (f.d_O + 1.0), box.pose.translation() += 0.5 * (f.d_O + 1.0) * way->direction;
+      openings.push_back(box);
+      Primitive keep_out = box;
+      keep_out.grow = d_gap;
+      body_search.obstacles.push_back(ObstacleOfPrimitives("the opening for " + c.id, {keep_out}, strut_reach));
+      f.notes.push_back("motor '" + c.id + "' goes in through an opening of " + std::to_string(static_cast<int>(std::lround(2 * cavity))) +
+                        " mm, " + std::to_string(static_cast<int>(std::lround(way->length))) + " mm long");
+    } else {
+      f.warnings.push_back("motor '" + c.id + "' has no straight way in from outside: split the body (--split-plane) to put it in");
+    }
+  }
+  for (int i = 0; i < n; ++i) {
+    const ComponentSpec& c = t.components[i];
+    if (c.kind != K::kMotor || held_by_wall(i)) continue;
+    Eigen::Vector3d x = d.position(i), a = d.axis(i).normalized();
+    double outer = d.parts[i].s[slot::kRadius] + d_gap + o.wall_mm;
+    auto st = FindStrut(body_search, c.id, x, StrutDirections(*shape.exact, x, &a), outer + 0.1);
+    if (!st) return MakeError("motor holder of '" + c.id + "': " + st.error().message);
+    body_fix.push_back(*st);
+  }
   // Axles that turn in place get bearings.
   for (size_t p = 1; p < plan.parts.size(); ++p) {
     const PlannedPart& part = plan.parts[p];
@@ -581,47 +633,6 @@ Result<Fabrication> Fabricate(const FabInput& in, const Progress& progress) {
     auto st = FindStrut(body_search, c.id, x, dirs, (c.kind == K::kSplitBoard ? r : std::hypot(r, half_length)) + 0.1);
     if (!st) return MakeError(st.error().message);
     body_fix.push_back(*st);
-  }
-  // Motor holders, their struts and the openings to put the motors in.
-  for (int i = 0; i < n; ++i) {
-    const ComponentSpec& c = t.components[i];
-    if (c.kind != K::kMotor) continue;
-    const double* s = d.parts[i].s;
-    Eigen::Vector3d x = d.position(i), a = d.axis(i).normalized();
-    double cavity = s[slot::kRadius] + d_gap, outer = cavity + o.wall_mm;
-    Fixation holder;
-    holder.owner = c.id, holder.kind = "holder", holder.anchor = x, holder.direction = a;
-    // A tube round the motor, closed at the shaft's face (the shaft's own cutaway makes its hole).
-    holder.solids.push_back(Primitive::Cylinder(x + 0.5 * o.wall_mm * a, a, outer, 0.5 * s[slot::kLength] + d_gap + 0.5 * o.wall_mm));
-    body_fix.push_back(holder);
-    if (!held_by_wall(i)) {
-      auto st = FindStrut(body_search, c.id, x, StrutDirections(*shape.exact, x, &a), outer + 0.1);
-      if (!st) return MakeError("motor holder of '" + c.id + "': " + st.error().message);
-      body_fix.push_back(*st);
-    }
-    // The opening (7.6): out of the motor's back along its axis, or else sideways.
-    StrutSearch open = body_search;
-    open.width_mm = 2 * cavity;
-    open.max_length_mm = std::max(o.max_strut_mm, 2 * s[slot::kLength]);
-    std::vector<std::string> own = {c.id};
-    for (const auto& cn : t.connections)
-      if (cn.a == i && cn.type == ConnectionType::kFix) own.push_back(t.components[cn.b].id);
-    open.obstacles.clear();
-    for (const auto& ob : body_search.obstacles)
-      if (std::find(own.begin(), own.end(), ob.owner) == own.end()) open.obstacles.push_back(ob);
-    std::vector<Eigen::Vector3d> back = {-a};
-    auto way = FindStrut(open, c.id, x, back, 0.5 * s[slot::kLength] + d_gap);
-    if (!way) way = FindStrut(open, c.id, x, StrutDirections(*shape.exact, x, &a), cavity);
-    if (way) {
-      Primitive box = way->solids.front();
-      box.a += 0.5 * (f.d_O + 1.0);
-      box.pose.translation() += 0.5 * (f.d_O + 1.0) * way->direction;
-      openings.push_back(box);
-      f.notes.push_back("motor '" + c.id + "' goes in through an opening of " + std::to_string(static_cast<int>(std::lround(2 * cavity))) +
-                        " mm, " + std::to_string(static_cast<int>(std::lround(way->length))) + " mm long");
-    } else {
-      f.warnings.push_back("motor '" + c.id + "' has no straight way in from outside: split the body (--split-plane) to put it in");
-    }
   }
   timer.Done("place the fixations");
 

@@ -200,6 +200,40 @@ TEST_F(GuiTest, TheEditorSimulatesTheRetargetedCarAndShowsItsTightestSample) {
   ExpectNotBlank(ReadPng(dir + "/worst_sample.png"), "worst_sample.png");
 }
 
+// The editor exports the printable parts on its worker (the teeth made whole first, an edit undo
+// takes back): the files are written and checked, and the cutaways show in the viewport in red
+// and the fixations in green, which the same view before the export has none of.
+TEST_F(GuiTest, TheEditorExportsTheCarAndShowsItsCutawaysAndFixations) {
+  std::string dir = ArtefactDir("export");
+  fs::remove_all(dir + "/print");
+  std::string script = std::string(COGFORM_SOURCE_DIR) + "/templates/edits/drivetrain_car.json";
+  ASSERT_EQ(RunCommand(kXvfb + kGui + " --script " + script + " --exit --size 1280x800 --screenshot " + dir + "/before.png > " +
+                       dir + "/before.log 2>&1"),
+            0);
+  ASSERT_EQ(RunCommand(kXvfb + kGui + " --script " + script + " --export " + dir + "/print --exit --size 1280x800 --screenshot " +
+                       dir + "/exported.png > " + dir + "/gui.log 2>&1"),
+            0)
+      << "see " << dir << "/gui.log";
+  json report = ReadJson(dir + "/print/fabrication.json");
+  ASSERT_TRUE(report.is_object());
+  EXPECT_TRUE(report["checks"]["ok"].get<bool>()) << report["checks"]["failures"].dump();
+  for (const auto& file : report["files"]) EXPECT_TRUE(fs::exists(dir + "/print/" + file.get<std::string>())) << file;
+  auto marked = [](const Image& img) {
+    int red = 0, green = 0;
+    for (int y = 0; y < img.height; ++y)
+      for (int x = 0; x < img.width; ++x) {
+        auto p = img.at(x, y);
+        red += p[0] > p[1] + 40 && p[0] > p[2] + 40;
+        green += p[1] > p[0] + 50 && p[1] > p[2] + 40;
+      }
+    return std::pair<int, int>(red, green);
+  };
+  auto [red_before, green_before] = marked(ReadPng(dir + "/before.png"));
+  auto [red, green] = marked(ReadPng(dir + "/exported.png"));
+  EXPECT_GT(red, red_before + 2000) << "no cutaways drawn";
+  EXPECT_GT(green, green_before + 300) << "no fixations drawn";
+}
+
 // The editor places a shape as the CLI does (--offset) and takes its segmentation: WIND-UP in the
 // penguin with its two legs cut off, after the CLI's edit script every component inside its part.
 TEST_F(GuiTest, OpensTheWindupInThePenguinWithItsLegsSegmented) {
