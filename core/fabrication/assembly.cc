@@ -464,16 +464,7 @@ Result<Fabrication> Fabricate(const FabInput& in, const Progress& progress) {
                                                          0.5 * (along + block_half - half)));
           if (!Clear(body_search.obstacles, more, on_it, 0.5 * h)) continue;
         }
-        if (!Clear(body_search.obstacles, pts, {id}, 0.5 * h)) {
-          if (getenv("FAB_DEBUG"))
-            for (const auto& ob : body_search.obstacles)
-              for (const auto& pt : pts)
-                if (ob.owner != id && ob.distance(pt) < 0.5 * h) {
-                  fprintf(stderr, "%s end %d along %.2f blocked by %s at %.2f %.2f %.2f\n", id.c_str(), end, along, ob.owner.c_str(), pt.x(), pt.y(), pt.z());
-                  break;
-                }
-          continue;
-        }
+        if (!Clear(body_search.obstacles, pts, {id}, 0.5 * h)) continue;
         auto st = FindStrut(body_search, id, q, StrutDirections(*shape.exact, q, &a), collar + 0.1);
         if (!st) {
           why = st.error().message;

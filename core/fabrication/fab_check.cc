@@ -358,7 +358,6 @@ FabChecks CheckFabrication(const Fabrication& f, const FabOptions& options, cons
         // The design pose (both parts in their frames).
         double d0 = measure(a, b, Eigen::Isometry3d::Identity(), limit, &where);
         if (d0 < pr.worst_mm) pr.worst_mm = d0, pr.run = -1, pr.sample = -1, pr.at = where;
-        if (getenv("FAB_DEBUG")) fprintf(stderr, "design pose %s / %s: %.3f\n", f.parts[a].name.c_str(), f.parts[b].name.c_str(), d0);
         // The motion: b's frame from a's at each pose; skipped while the parts cannot have come
         // close since the last measure (conservative advancement).
         Eigen::Vector3d centre = boxes[a].center();
