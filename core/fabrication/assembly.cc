@@ -110,16 +110,6 @@ std::vector<Eigen::Vector3d> AxisPoints(const Design& d, int i) {
   return {d.position(i), d.position(i) + d.axis(i).normalized()};
 }
 
-// The box of a box moved by a pose, grown by pad.
-Box3 Transformed(const Box3& b, const Eigen::Isometry3d& T, double pad) {
-  Box3 out;
-  for (int c = 0; c < 8; ++c)
-    out.Extend(T * Eigen::Vector3d((c & 1) ? b.max.x() : b.min.x(), (c & 2) ? b.max.y() : b.min.y(), (c & 4) ? b.max.z() : b.min.z()));
-  out.Extend(out.min - Eigen::Vector3d::Constant(pad));
-  out.Extend(out.max + Eigen::Vector3d::Constant(pad));
-  return out;
-}
-
 // Points on a cylinder's surface: rings at both faces and the middle, and the face centres.
 std::vector<Eigen::Vector3d> CylinderPoints(const Primitive& c) {
   std::vector<Eigen::Vector3d> pts;
@@ -376,7 +366,7 @@ Result<Fabrication> Fabricate(const FabInput& in, const Progress& progress) {
       for (const auto& pose : sp.poses) {
         Eigen::Isometry3d inverse = pose.pose.inverse();
         double g = grow + pose.grow;
-        Box3 b = Transformed(regions[p].box, pose.pose, g);
+        Box3 b = TransformedBox(regions[p].box, pose.pose, g);
         if ((b.min.array() > regions[q].box.max.array()).any() || (b.max.array() < regions[q].box.min.array()).any()) continue;
         Region region = regions[p];
         posed.push_back({[region, inverse, g](const Eigen::Vector3d& x) { return region(inverse * x) - g; }, b});

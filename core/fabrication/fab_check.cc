@@ -77,15 +77,6 @@ class PointGrid {
   std::unordered_map<uint64_t, std::vector<int>> cells_;
 };
 
-Box3 Transformed(const Box3& b, const Eigen::Isometry3d& T, double pad) {
-  Box3 out;
-  for (int c = 0; c < 8; ++c)
-    out.Extend(T * Eigen::Vector3d((c & 1) ? b.max.x() : b.min.x(), (c & 2) ? b.max.y() : b.min.y(), (c & 4) ? b.max.z() : b.min.z()));
-  out.Extend(out.min - Eigen::Vector3d::Constant(pad));
-  out.Extend(out.max + Eigen::Vector3d::Constant(pad));
-  return out;
-}
-
 bool InBox(const Box3& b, const Eigen::Vector3d& p) {
   return (p.array() >= b.min.array()).all() && (p.array() <= b.max.array()).all();
 }
@@ -323,7 +314,7 @@ FabChecks CheckFabrication(const Fabrication& f, const FabOptions& options, cons
   // Distance of a's points to b and b's to a when b sits at T (a's frame to b's), capped.
   auto measure = [&](size_t a, size_t b, const Eigen::Isometry3d& T, double limit, Eigen::Vector3d* where) {
     double worst = limit;
-    Box3 in_b = Transformed(boxes[a], T, 0), b_box = boxes[b];
+    Box3 in_b = TransformedBox(boxes[a], T, 0), b_box = boxes[b];
     Box3 overlap;
     overlap.min = in_b.min.cwiseMax(b_box.min) - Eigen::Vector3d::Constant(limit);
     overlap.max = in_b.max.cwiseMin(b_box.max) + Eigen::Vector3d::Constant(limit);
@@ -335,7 +326,7 @@ FabChecks CheckFabrication(const Fabrication& f, const FabOptions& options, cons
       if (d < worst) worst = d, *where = q;
     });
     // a's points that land in the overlap, measured against b.
-    Box3 back = Transformed(overlap, Ti, 0);
+    Box3 back = TransformedBox(overlap, Ti, 0);
     grids[a]->InBox(back, [&](const Eigen::Vector3d& q) {
       Eigen::Vector3d x = T * q;
       if (!InBox(overlap, x)) return;

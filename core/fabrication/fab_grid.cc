@@ -236,21 +236,25 @@ Result<FabGrid> FabGrid::FromMesh(const Mesh& mesh, double voxel_mm, double inte
   }
 }
 
-Result<FabGrid> FabGrid::FromSolids(const std::vector<Solid>& solids, double voxel_mm, const Progress& progress,
-                                    const std::string& stage) {
+namespace {
+
+// Writes count solids into one band, spread over the cores: each thread has its own writer and
+// the writers are merged at the end. add(i, writer) writes solid i.
+Result<FabGrid> WriteInParallel(size_t count, double voxel_mm, const Progress& progress, const std::string& stage,
+                                const std::function<void(size_t, BandWriter&)>& add) {
   unsigned threads = std::max(1u, std::min(std::thread::hardware_concurrency(), 8u));
-  threads = std::min<unsigned>(threads, std::max<size_t>(1, solids.size()));
+  threads = std::min<unsigned>(threads, std::max<size_t>(1, count));
   std::vector<std::unique_ptr<BandWriter>> writers;
   for (unsigned t = 0; t < threads; ++t) writers.push_back(std::make_unique<BandWriter>(voxel_mm));
   std::atomic<size_t> next{0}, done{0};
   std::vector<std::thread> pool;
   for (unsigned t = 0; t < threads; ++t)
     pool.emplace_back([&, t] {
-      for (size_t i; (i = next++) < solids.size();) {
+      for (size_t i; (i = next++) < count;) {
         if (progress.cancelled()) return;
-        writers[t]->Add(solids[i].distance, solids[i].box);
+        add(i, *writers[t]);
         size_t n = ++done;
-        if (n % 8 == 0) progress.Update(stage, double(n) / solids.size());
+        if (n % 8 == 0) progress.Update(stage, double(n) / count);
       }
     });
   for (auto& th : pool) th.join();
@@ -259,29 +263,21 @@ Result<FabGrid> FabGrid::FromSolids(const std::vector<Solid>& solids, double vox
   return Wrap(writers[0]->Finish(), voxel_mm);
 }
 
+}  // namespace
+
+Result<FabGrid> FabGrid::FromSolids(const std::vector<Solid>& solids, double voxel_mm, const Progress& progress,
+                                    const std::string& stage) {
+  return WriteInParallel(solids.size(), voxel_mm, progress, stage,
+                         [&](size_t i, BandWriter& w) { w.Add(solids[i].distance, solids[i].box); });
+}
+
 Result<FabGrid> FabGrid::FromPrimitives(const std::vector<Primitive>& primitives, double voxel_mm,
                                         const Progress& progress, const std::string& stage) {
-  unsigned threads = std::max(1u, std::min(std::thread::hardware_concurrency(), 8u));
-  threads = std::min<unsigned>(threads, std::max<size_t>(1, primitives.size()));
-  std::vector<std::unique_ptr<BandWriter>> writers;
-  for (unsigned t = 0; t < threads; ++t) writers.push_back(std::make_unique<BandWriter>(voxel_mm));
-  std::atomic<size_t> next{0}, done{0};
-  std::vector<std::thread> pool;
-  for (unsigned t = 0; t < threads; ++t)
-    pool.emplace_back([&, t] {
-      for (size_t i; (i = next++) < primitives.size();) {
-        if (progress.cancelled()) return;
-        const Primitive& p = primitives[i];
-        Eigen::Isometry3d inverse = p.pose.inverse();
-        writers[t]->Add([&](const Eigen::Vector3d& x) { return p.LocalDistance(inverse * x) - p.grow; }, p.Bounds());
-        size_t n = ++done;
-        if (n % 16 == 0) progress.Update(stage, double(n) / primitives.size());
-      }
-    });
-  for (auto& th : pool) th.join();
-  if (progress.cancelled()) return Progress::CancelledError();
-  for (unsigned t = 1; t < threads; ++t) writers[0]->Merge(*writers[t]);
-  return Wrap(writers[0]->Finish(), voxel_mm);
+  return WriteInParallel(primitives.size(), voxel_mm, progress, stage, [&](size_t i, BandWriter& w) {
+    const Primitive& p = primitives[i];
+    Eigen::Isometry3d inverse = p.pose.inverse();
+    w.Add([&](const Eigen::Vector3d& x) { return p.LocalDistance(inverse * x) - p.grow; }, p.Bounds());
+  });
 }
 
 FabGrid FabGrid::FromFunction(const std::function<double(const Eigen::Vector3d&)>& sdf, const Box3& box,

@@ -44,20 +44,9 @@ namespace {
 bool Inside(const Mesh& surface, const Eigen::Vector3d& p) {
   const Eigen::Vector3d dir = Eigen::Vector3d(1, 0.0001234, 0.0002345).normalized();
   int crossings = 0;
-  for (const auto& t : surface.triangles) {
-    const Eigen::Vector3d &a = surface.vertices[t[0]];
-    Eigen::Vector3d e1 = surface.vertices[t[1]] - a, e2 = surface.vertices[t[2]] - a;
-    Eigen::Vector3d q = dir.cross(e2);
-    double det = e1.dot(q);
-    if (std::abs(det) < 1e-14) continue;
-    Eigen::Vector3d sv = p - a;
-    double u = sv.dot(q) / det;
-    if (u < 0 || u > 1) continue;
-    Eigen::Vector3d r = sv.cross(e1);
-    double v = dir.dot(r) / det;
-    if (v < 0 || u + v > 1) continue;
-    if (e2.dot(r) / det > 0) ++crossings;
-  }
+  double t;
+  for (const auto& tri : surface.triangles)
+    crossings += RayCrossesTriangle(p, dir, surface.vertices[tri[0]], surface.vertices[tri[1]], surface.vertices[tri[2]], &t);
   return crossings % 2 == 1;
 }
 

@@ -108,22 +108,10 @@ Mesh ComponentMesh(ComponentKind kind, const ComponentState& state, int segments
 }
 
 bool RayHitsMesh(const Mesh& mesh, const Eigen::Vector3d& origin, const Eigen::Vector3d& direction, double* t_hit) {
-  double best = 1e300;
-  for (const auto& tri : mesh.triangles) {
-    const Eigen::Vector3d& a = mesh.vertices[tri[0]];
-    Eigen::Vector3d e1 = mesh.vertices[tri[1]] - a, e2 = mesh.vertices[tri[2]] - a;
-    Eigen::Vector3d p = direction.cross(e2);
-    double det = e1.dot(p);
-    if (std::abs(det) < 1e-14) continue;
-    Eigen::Vector3d s = origin - a;
-    double u = s.dot(p) / det;
-    if (u < 0 || u > 1) continue;
-    Eigen::Vector3d q = s.cross(e1);
-    double v = direction.dot(q) / det;
-    if (v < 0 || u + v > 1) continue;
-    double t = e2.dot(q) / det;
-    if (t > 0 && t < best) best = t;
-  }
+  double best = 1e300, t;
+  for (const auto& tri : mesh.triangles)
+    if (RayCrossesTriangle(origin, direction, mesh.vertices[tri[0]], mesh.vertices[tri[1]], mesh.vertices[tri[2]], &t))
+      best = std::min(best, t);
   if (best == 1e300) return false;
   *t_hit = best;
   return true;

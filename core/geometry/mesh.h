@@ -28,6 +28,14 @@ struct Box3 {
 
 Box3 BoundingBox(const Mesh& mesh);
 
+// The box around a box moved by a pose, grown by pad on every side.
+Box3 TransformedBox(const Box3& box, const Eigen::Isometry3d& pose, double pad = 0);
+
+// Where a ray origin + t * direction (direction need not be unit) crosses the triangle abc ahead
+// of its origin (Moller-Trumbore): true and t when it does, false when it misses or t <= 0.
+bool RayCrossesTriangle(const Eigen::Vector3d& origin, const Eigen::Vector3d& direction, const Eigen::Vector3d& a,
+                        const Eigen::Vector3d& b, const Eigen::Vector3d& c, double* t);
+
 // Signed volume (mm^3): positive when the faces are oriented outwards.
 double SignedVolume(const Mesh& mesh);
 

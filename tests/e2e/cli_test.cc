@@ -9,25 +9,15 @@
 #include <fstream>
 #include <nlohmann/json.hpp>
 
+#include "e2e/cli_run.h"
+
 namespace {
 
 std::string Source(const std::string& p) { return std::string(COGFORM_SOURCE_DIR) + "/" + p; }
 std::string Temp(const std::string& p) { return ::testing::TempDir() + "/cogform_e2e_" + p; }
 
-struct CliRun {
-  int code;
-  std::string output;  // stdout and stderr
-};
-
-CliRun Cli(const std::string& args) {
-  std::string cmd = std::string(COGFORM_CLI) + " " + args + " 2>&1";
-  FILE* pipe = popen(cmd.c_str(), "r");
-  std::string out;
-  std::array<char, 4096> buf;
-  while (pipe && fgets(buf.data(), buf.size(), pipe)) out += buf.data();
-  int status = pipe ? pclose(pipe) : -1;
-  return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, out};
-}
+using cogform_e2e::Cli;
+using cogform_e2e::CliRun;
 
 nlohmann::json ReadDesign(const std::string& dir) {
   std::ifstream in(dir + "/design.json");

@@ -15,6 +15,7 @@
 #include <sstream>
 #include <thread>
 
+#include "e2e/cli_run.h"
 #include "io/mesh_3mf.h"
 #include "io/mesh_io.h"
 
@@ -27,20 +28,8 @@ std::string Temp(const std::string& p) { return ::testing::TempDir() + "/cogform
 // The shape grids and shells of the tests are kept here between them.
 std::string Cache() { return " --cache " + Temp("cache"); }
 
-struct CliRun {
-  int code;
-  std::string output;
-};
-
-CliRun Cli(const std::string& args) {
-  std::string cmd = std::string(COGFORM_CLI) + " " + args + " 2>&1";
-  FILE* pipe = popen(cmd.c_str(), "r");
-  std::string out;
-  std::array<char, 4096> buf;
-  while (pipe && fgets(buf.data(), buf.size(), pipe)) out += buf.data();
-  int status = pipe ? pclose(pipe) : -1;
-  return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, out};
-}
+using cogform_e2e::Cli;
+using cogform_e2e::CliRun;
 
 nlohmann::json ReadJson(const std::string& path) {
   std::ifstream in(path);
