@@ -15,7 +15,6 @@
 #include <cstring>
 #include <unordered_map>
 #include <thread>
-#include <unordered_set>
 
 #include "fabrication/mesh_topology.h"
 #include "geometry/mesh_check.h"
@@ -63,102 +62,163 @@ struct CoordHash {
   }
 };
 
-// Writes signed distances into the band of a level set as a union (min) of solids. Voxels deep
-// inside one solid may sit in another's outer band, so blocks found wholly inside a solid are
-// remembered and everything in them is inside at the end, before the flood fill sets the signs of
-// the rest.
-class BandWriter {
+// A solid for WriteUnion: a 1-Lipschitz signed distance and the box it is inside of.
+struct UnionItem {
+  std::function<double(const Eigen::Vector3d&)> sdf;
+  Box3 box;
+};
+
+// The union (min) of many solids as a narrow-band level set. Space is cut into tiles of 16^3
+// voxels (2^3 of OpenVDB's leaves) and tiles into blocks of 4^3. A tile looks only at the solids
+// whose boxes reach it, a block only at those of them that can put one of its voxels in the band:
+// a solid's distance at a centre bounds it over the tile or block around it, so most solids are
+// ruled out at a tile's centre and most voxels deep inside the union (where the sweep of many
+// overlapping poses is) are never evaluated. Tiles are disjoint, so each thread writes its own
+// tree and the trees are merged node by node.
+class UnionWriter {
  public:
-  // Blocks of 4^3 voxels, each inside one leaf of OpenVDB's tree (8^3): small enough that the
-  // voxels evaluated around a surface are not many more than its band, large enough that a
-  // block's centre rules out most of space at once.
-  static constexpr int kBlock = 4;
-  explicit BandWriter(double voxel) : grid_(NewLevelSet(voxel)), acc_(grid_->getAccessor()), h_(voxel) {
-    bw_ = static_cast<float>(FabGrid::kHalfWidthVoxels * voxel);
+  static constexpr int kTile = 16, kBlock = 4;
+
+  UnionWriter(const std::vector<UnionItem>& items, double voxel)
+      : items_(items), h_(voxel), bw_(static_cast<float>(FabGrid::kHalfWidthVoxels * voxel)) {
+    double pad = bw_ + h_, side = kTile * h_;
+    std::unordered_map<Coord, std::vector<uint32_t>, CoordHash> tiles;
+    for (uint32_t i = 0; i < items_.size(); ++i) {
+      const Box3& b = items_[i].box;
+      if (b.empty()) continue;
+      Coord lo = TileOf(b.min, -pad, side), hi = TileOf(b.max, pad, side);
+      for (int x = lo.x(); x <= hi.x(); ++x)
+        for (int y = lo.y(); y <= hi.y(); ++y)
+          for (int z = lo.z(); z <= hi.z(); ++z) tiles[Coord(x, y, z)].push_back(i);
+    }
+    tiles_.reserve(tiles.size());
+    for (auto& t : tiles) tiles_.push_back({t.first, std::move(t.second)});
   }
 
-  template <typename Sdf>
-  void Add(const Sdf& sdf, const Box3& world_box) {
-    if (world_box.empty()) return;
+  Result<FloatGrid::Ptr> Write(const Progress& progress, const std::string& stage) {
+    unsigned threads = std::max(1u, std::min(std::thread::hardware_concurrency(), 8u));
+    threads = std::min<unsigned>(threads, std::max<size_t>(1, tiles_.size()));
+    std::vector<FloatGrid::Ptr> grids(threads);
+    std::atomic<size_t> next{0};
+    std::vector<std::thread> pool;
+    for (unsigned t = 0; t < threads; ++t)
+      pool.emplace_back([&, t] {
+        grids[t] = NewLevelSet(h_);
+        FloatGrid::Accessor acc = grids[t]->getAccessor();
+        std::vector<std::pair<double, uint32_t>> near;
+        std::vector<uint32_t> active;
+        for (size_t i; (i = next++) < tiles_.size();) {
+          if (progress.cancelled()) return;
+          WriteTile(tiles_[i], &acc, &near, &active);
+          if (i % 64 == 0) progress.Update(stage, double(i) / tiles_.size());
+        }
+      });
+    for (auto& th : pool) th.join();
+    if (progress.cancelled()) return Progress::CancelledError();
+    for (unsigned t = 1; t < threads; ++t) grids[0]->tree().merge(grids[t]->tree(), openvdb::MERGE_NODES);
+    FloatGrid::Ptr g = grids[0];
+    // A leaf written only with values clamped deep inside has no band to take its sign from in
+    // the flood fill below (it would take that of its first voxel, background): it is all inside,
+    // since between deep inside and far outside there is always band.
+    for (auto leaf = g->tree().beginLeaf(); leaf; ++leaf) {
+      if (leaf->isEmpty()) continue;
+      bool band = false;
+      for (auto v = leaf->cbeginValueOn(); v && !band; ++v) band = std::abs(*v) < bw_;
+      if (!band) leaf->fill(-bw_, false);
+    }
+    for (auto it = g->beginValueOn(); it; ++it)
+      if (std::abs(*it) >= bw_) it.setValueOff();
+    openvdb::tools::signedFloodFill(g->tree());
+    openvdb::tools::pruneLevelSet(g->tree());
+    return g;
+  }
+
+ private:
+  struct Tile {
+    Coord at;  // in tiles
+    std::vector<uint32_t> items;
+  };
+
+  static Coord TileOf(const Eigen::Vector3d& p, double pad, double side) {
+    return Coord(static_cast<int>(std::floor((p.x() + pad) / side)), static_cast<int>(std::floor((p.y() + pad) / side)),
+                 static_cast<int>(std::floor((p.z() + pad) / side)));
+  }
+  Eigen::Vector3d Centre(const Coord& first_voxel, int n) const {
+    return Eigen::Vector3d(first_voxel.x() + 0.5 * (n - 1), first_voxel.y() + 0.5 * (n - 1), first_voxel.z() + 0.5 * (n - 1)) * h_;
+  }
+  bool Reaches(const Box3& b, const Coord& first_voxel) const {
     double pad = bw_ + h_;
-    Coord lo(static_cast<int>(std::floor((world_box.min.x() - pad) / h_)), static_cast<int>(std::floor((world_box.min.y() - pad) / h_)),
-             static_cast<int>(std::floor((world_box.min.z() - pad) / h_)));
-    Coord hi(static_cast<int>(std::ceil((world_box.max.x() + pad) / h_)), static_cast<int>(std::ceil((world_box.max.y() + pad) / h_)),
-             static_cast<int>(std::ceil((world_box.max.z() + pad) / h_)));
-    auto floor_block = [](int v) { return static_cast<int>(std::floor(v / double(kBlock))) * kBlock; };
-    double block_radius = std::sqrt(3.0) * 0.5 * (kBlock - 1) * h_;
+    for (int a = 0; a < 3; ++a) {
+      double lo = first_voxel[a] * h_, hi = (first_voxel[a] + kBlock - 1) * h_;
+      if (b.min[a] - pad > hi || b.max[a] + pad < lo) return false;
+    }
+    return true;
+  }
+
+  void WriteTile(const Tile& tile, FloatGrid::Accessor* acc, std::vector<std::pair<double, uint32_t>>* near,
+                 std::vector<uint32_t>* active) const {
+    const Coord base(tile.at.x() * kTile, tile.at.y() * kTile, tile.at.z() * kTile);
+    const Eigen::Vector3d tc = Centre(base, kTile);
+    const double tile_r = std::sqrt(3.0) * 0.5 * (kTile - 1) * h_, block_r = std::sqrt(3.0) * 0.5 * (kBlock - 1) * h_;
+    near->clear();
+    for (uint32_t i : tile.items) {
+      double f = items_[i].sdf(tc);
+      if (f < -(tile_r + bw_)) return;  // the whole tile is inside: nothing of the band is here
+      if (f <= tile_r + bw_) near->push_back({f, i});
+    }
+    if (near->empty()) return;
+    // The deepest first: a block inside one of them is found at once.
+    std::sort(near->begin(), near->end());
     float values[kBlock * kBlock * kBlock];
-    for (int bx = floor_block(lo.x()); bx <= hi.x(); bx += kBlock)
-      for (int by = floor_block(lo.y()); by <= hi.y(); by += kBlock)
-        for (int bz = floor_block(lo.z()); bz <= hi.z(); bz += kBlock) {
-          Coord block(bx, by, bz);
-          // Already wholly inside the union: nothing here can change.
-          if (deep_.count(block)) continue;
-          Eigen::Vector3d c((bx + 0.5 * (kBlock - 1)) * h_, (by + 0.5 * (kBlock - 1)) * h_, (bz + 0.5 * (kBlock - 1)) * h_);
-          double f = sdf(c);
-          if (f > block_radius + bw_) continue;
-          if (f < -(block_radius + bw_)) {
-            deep_.insert(block);
-            continue;
+    for (int bx = 0; bx < kTile; bx += kBlock)
+      for (int by = 0; by < kTile; by += kBlock)
+        for (int bz = 0; bz < kTile; bz += kBlock) {
+          const Coord b0 = base.offsetBy(bx, by, bz);
+          const Eigen::Vector3d bc = Centre(b0, kBlock);
+          const double off_centre = (bc - tc).norm();
+          active->clear();
+          bool inside = false;
+          for (const auto& [f_tile, i] : *near) {
+            if (f_tile - off_centre > block_r + bw_) continue;  // cannot reach this block's band
+            if (!Reaches(items_[i].box, b0)) continue;
+            double f = items_[i].sdf(bc);
+            if (f < -(block_r + bw_)) {
+              inside = true;
+              break;
+            }
+            if (f <= block_r + bw_) active->push_back(i);
           }
+          if (inside || active->empty()) continue;
           bool any = false;
           int n = 0;
           for (int i = 0; i < kBlock; ++i)
             for (int j = 0; j < kBlock; ++j)
               for (int k = 0; k < kBlock; ++k, ++n) {
-                double fv = sdf(Eigen::Vector3d((bx + i) * h_, (by + j) * h_, (bz + k) * h_));
-                values[n] = static_cast<float>(std::max(fv, -static_cast<double>(bw_)));
-                any = any || fv < bw_;
+                Eigen::Vector3d x((b0.x() + i) * h_, (b0.y() + j) * h_, (b0.z() + k) * h_);
+                double v = bw_;
+                for (uint32_t a : *active) {
+                  v = std::min(v, items_[a].sdf(x));
+                  if (v <= -bw_) break;
+                }
+                // Decided on the stored float: a double just under the band's edge can round to it.
+                values[n] = static_cast<float>(std::max(v, -static_cast<double>(bw_)));
+                any = any || values[n] < bw_;
               }
           if (!any) continue;
-          auto* leaf = acc_.touchLeaf(block);
+          auto* leaf = acc->touchLeaf(b0);
           n = 0;
           for (int i = 0; i < kBlock; ++i)
             for (int j = 0; j < kBlock; ++j)
-              for (int k = 0; k < kBlock; ++k, ++n) {
-                if (values[n] >= bw_) continue;
-                openvdb::Index off = FloatGrid::TreeType::LeafNodeType::coordToOffset(Coord(bx + i, by + j, bz + k));
-                if (!leaf->isValueOn(off) || values[n] < leaf->getValue(off)) leaf->setValueOn(off, values[n]);
-              }
+              for (int k = 0; k < kBlock; ++k, ++n)
+                if (values[n] < bw_)
+                  leaf->setValueOn(FloatGrid::TreeType::LeafNodeType::coordToOffset(b0.offsetBy(i, j, k)), values[n]);
         }
   }
 
-  // Takes another writer's voxels and deep blocks (the per-thread writers of one grid).
-  void Merge(BandWriter& other) {
-    for (auto it = other.grid_->cbeginValueOn(); it; ++it) {
-      float old;
-      if (!acc_.probeValue(it.getCoord(), old) || *it < old) acc_.setValue(it.getCoord(), *it);
-    }
-    deep_.insert(other.deep_.begin(), other.deep_.end());
-  }
-
-  FloatGrid::Ptr Finish() {
-    // Blocks wholly inside: every voxel of theirs in a leaf that exists is inside (the flood fill
-    // below would take the sign of an inactive voxel from its leaf's scan lines, and a leaf only
-    // partly written has none there).
-    for (const Coord& block : deep_) {
-      auto* leaf = acc_.probeLeaf(block);
-      if (!leaf) continue;
-      for (int i = 0; i < kBlock; ++i)
-        for (int j = 0; j < kBlock; ++j)
-          for (int k = 0; k < kBlock; ++k) {
-            openvdb::Index off = FloatGrid::TreeType::LeafNodeType::coordToOffset(Coord(block.x() + i, block.y() + j, block.z() + k));
-            leaf->setValueOnly(off, -bw_);
-          }
-    }
-    for (auto it = grid_->beginValueOn(); it; ++it)
-      if (std::abs(*it) >= bw_) it.setValueOff();
-    openvdb::tools::signedFloodFill(grid_->tree());
-    openvdb::tools::pruneLevelSet(grid_->tree());
-    return grid_;
-  }
-
- private:
-  FloatGrid::Ptr grid_;
-  FloatGrid::Accessor acc_;
+  const std::vector<UnionItem>& items_;
   double h_;
   float bw_;
-  std::unordered_set<Coord, CoordHash> deep_;
+  std::vector<Tile> tiles_;
 };
 
 FabGrid Wrap(FloatGrid::Ptr grid, double voxel) {
@@ -238,60 +298,45 @@ Result<FabGrid> FabGrid::FromMesh(const Mesh& mesh, double voxel_mm, double inte
 
 namespace {
 
-// Writes count solids into one band, spread over the cores: each thread has its own writer and
-// the writers are merged at the end. add(i, writer) writes solid i.
-Result<FabGrid> WriteInParallel(size_t count, double voxel_mm, const Progress& progress, const std::string& stage,
-                                const std::function<void(size_t, BandWriter&)>& add) {
-  unsigned threads = std::max(1u, std::min(std::thread::hardware_concurrency(), 8u));
-  threads = std::min<unsigned>(threads, std::max<size_t>(1, count));
-  std::vector<std::unique_ptr<BandWriter>> writers;
-  for (unsigned t = 0; t < threads; ++t) writers.push_back(std::make_unique<BandWriter>(voxel_mm));
-  std::atomic<size_t> next{0}, done{0};
-  std::vector<std::thread> pool;
-  for (unsigned t = 0; t < threads; ++t)
-    pool.emplace_back([&, t] {
-      for (size_t i; (i = next++) < count;) {
-        if (progress.cancelled()) return;
-        add(i, *writers[t]);
-        size_t n = ++done;
-        if (n % 8 == 0) progress.Update(stage, double(n) / count);
-      }
-    });
-  for (auto& th : pool) th.join();
-  if (progress.cancelled()) return Progress::CancelledError();
-  for (unsigned t = 1; t < threads; ++t) writers[0]->Merge(*writers[t]);
-  return Wrap(writers[0]->Finish(), voxel_mm);
+Result<FabGrid> WriteUnion(const std::vector<UnionItem>& items, double voxel_mm, const Progress& progress,
+                           const std::string& stage) {
+  auto g = UnionWriter(items, voxel_mm).Write(progress, stage);
+  if (!g) return g.error();
+  return Wrap(std::move(*g), voxel_mm);
 }
 
 }  // namespace
 
 Result<FabGrid> FabGrid::FromSolids(const std::vector<Solid>& solids, double voxel_mm, const Progress& progress,
                                     const std::string& stage) {
-  return WriteInParallel(solids.size(), voxel_mm, progress, stage,
-                         [&](size_t i, BandWriter& w) { w.Add(solids[i].distance, solids[i].box); });
+  std::vector<UnionItem> items;
+  items.reserve(solids.size());
+  for (const auto& s : solids) items.push_back({s.distance, s.box});
+  return WriteUnion(items, voxel_mm, progress, stage);
 }
 
 Result<FabGrid> FabGrid::FromPrimitives(const std::vector<Primitive>& primitives, double voxel_mm,
                                         const Progress& progress, const std::string& stage) {
-  return WriteInParallel(primitives.size(), voxel_mm, progress, stage, [&](size_t i, BandWriter& w) {
-    const Primitive& p = primitives[i];
+  std::vector<UnionItem> items;
+  items.reserve(primitives.size());
+  for (const auto& p : primitives) {
     Eigen::Isometry3d inverse = p.pose.inverse();
-    w.Add([&](const Eigen::Vector3d& x) { return p.LocalDistance(inverse * x) - p.grow; }, p.Bounds());
-  });
+    items.push_back({[p, inverse](const Eigen::Vector3d& x) { return p.LocalDistance(inverse * x) - p.grow; }, p.Bounds()});
+  }
+  return WriteUnion(items, voxel_mm, progress, stage);
 }
 
 FabGrid FabGrid::FromFunction(const std::function<double(const Eigen::Vector3d&)>& sdf, const Box3& box,
                               double voxel_mm) {
-  BandWriter w(voxel_mm);
   // Outside the box the solid is not: clip the function by the box so its band closes there.
   Eigen::Vector3d centre = box.center(), half = 0.5 * box.size();
-  auto clipped = [&](const Eigen::Vector3d& x) {
+  auto clipped = [sdf, centre, half](const Eigen::Vector3d& x) {
     Eigen::Vector3d q = (x - centre).cwiseAbs() - half;
     double box_d = q.cwiseMax(0.0).norm() + std::min(q.maxCoeff(), 0.0);
     return std::max(sdf(x), box_d);
   };
-  w.Add(clipped, box);
-  return Wrap(w.Finish(), voxel_mm);
+  auto g = WriteUnion({{clipped, box}}, voxel_mm, Progress(), "");
+  return g ? std::move(*g) : FabGrid::Empty(voxel_mm);
 }
 
 void FabGrid::MakeShell(double t) {

@@ -8,16 +8,20 @@
 namespace cogform {
 namespace {
 
+// sqrt(x^2 + y^2) without std::hypot's guard against overflow, which costs several times more
+// and is never needed at millimetre scale (the sweeps call this hundreds of millions of times).
+inline double Length(double x, double y) { return std::sqrt(x * x + y * y); }
+
 // Exact distance of an extruded 2D region: d2 its 2D distance, z the height, h the half height.
 double Extruded(double d2, double z, double h) {
   double wx = d2, wy = std::abs(z) - h;
-  return std::min(std::max(wx, wy), 0.0) + std::hypot(std::max(wx, 0.0), std::max(wy, 0.0));
+  return std::min(std::max(wx, wy), 0.0) + Length(std::max(wx, 0.0), std::max(wy, 0.0));
 }
 
 // Exact distance to the axis-aligned rectangle |x| <= a, |y| <= b.
 double Rectangle(double x, double y, double a, double b) {
   double qx = std::abs(x) - a, qy = std::abs(y) - b;
-  return std::hypot(std::max(qx, 0.0), std::max(qy, 0.0)) + std::min(std::max(qx, qy), 0.0);
+  return Length(std::max(qx, 0.0), std::max(qy, 0.0)) + std::min(std::max(qx, qy), 0.0);
 }
 
 }  // namespace
@@ -79,7 +83,7 @@ Primitive Primitive::HalfSpace(const Eigen::Vector3d& point, const Eigen::Vector
 double Primitive::LocalDistance(const Eigen::Vector3d& q) const {
   switch (kind) {
     case Kind::kCylinder:
-      return Extruded(std::hypot(q.x(), q.y()) - a, q.z(), b);
+      return Extruded(Length(q.x(), q.y()) - a, q.z(), b);
     case Kind::kCapsule: {
       double z = std::clamp(q.z(), -b, b);
       return std::sqrt(q.x() * q.x() + q.y() * q.y() + (q.z() - z) * (q.z() - z)) - a;
@@ -89,7 +93,7 @@ double Primitive::LocalDistance(const Eigen::Vector3d& q) const {
       return w.cwiseMax(0.0).norm() + std::min(w.maxCoeff(), 0.0);
     }
     case Kind::kSlab: {
-      double discs = std::hypot(std::abs(q.x()) - b, q.y()) - a;
+      double discs = Length(std::abs(q.x()) - b, q.y()) - a;
       double d2 = std::min(discs, Rectangle(q.x(), q.y(), b, c));
       return Extruded(d2, q.z(), d);
     }

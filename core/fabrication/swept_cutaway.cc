@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <unordered_map>
 
 namespace cogform {
 namespace {
@@ -65,55 +66,74 @@ Eigen::Isometry3d ScrewBetween(const Eigen::Isometry3d& a, const Eigen::Isometry
 
 SweepPlan PlanSweep(const MotionTrack& relative, const SweptShape& shape, double tol) {
   SweepPlan plan;
-  double limit = 2 * tol;
-  std::vector<SweepPose> kept;
+  // The dense path: every simulated pose, with screw poses between those too far apart, so that no
+  // point moves more than a quarter of the tolerance from one to the next. reach is how far the
+  // moving solid gets from a dense pose before the path is nearer the next one.
+  struct Dense {
+    Eigen::Isometry3d pose;
+    double reach;
+    Eigen::Vector3d centre;  // of the shape at this pose, for the spatial look-up below
+  };
+  const double spacing = 0.25 * tol;
+  std::vector<Dense> dense;
+  std::vector<size_t> run_end;  // one past each run's last dense pose
   for (const auto& run : relative.poses) {
     plan.source_poses += run.size();
     if (run.empty()) continue;
-    // The dense sequence: every simulated pose, with screw poses between those too far apart.
-    std::vector<Eigen::Isometry3d> dense = {run[0]};
-    std::vector<double> step_after;
+    dense.push_back({run[0], 0, Eigen::Vector3d::Zero()});
     for (size_t s = 1; s < run.size(); ++s) {
       double step = Step(run[s - 1], run[s], shape);
-      int pieces = std::max(1, static_cast<int>(std::ceil(step / limit)));
-      pieces = std::min(pieces, 4096);
+      int pieces = std::min(4096, std::max(1, static_cast<int>(std::ceil(step / spacing))));
+      double half = 0.5 * kNonScrewAllowance * step / pieces;
       for (int k = 1; k <= pieces; ++k) {
-        dense.push_back(k == pieces ? run[s] : ScrewBetween(run[s - 1], run[s], double(k) / pieces));
-        step_after.push_back(kNonScrewAllowance * step / pieces);
+        dense.back().reach = std::max(dense.back().reach, half);
+        dense.push_back({k == pieces ? run[s] : ScrewBetween(run[s - 1], run[s], double(k) / pieces), half, Eigen::Vector3d::Zero()});
       }
     }
-    // Thin: keep a pose when the path since the last kept one would pass the limit.
-    std::vector<size_t> keep = {0};
-    double path = 0;
-    for (size_t i = 1; i < dense.size(); ++i) {
-      if (path + step_after[i - 1] > limit) keep.push_back(i - 1), path = 0;
-      path += step_after[i - 1];
-    }
-    if (keep.back() != dense.size() - 1) keep.push_back(dense.size() - 1);
-    std::vector<double> span(keep.size(), 0);  // path from kept pose k to k + 1
-    for (size_t k = 0; k + 1 < keep.size(); ++k)
-      for (size_t i = keep[k]; i < keep[k + 1]; ++i) span[k] += step_after[i];
-    for (size_t k = 0; k < keep.size(); ++k) {
-      double before = k > 0 ? span[k - 1] : 0, after = k + 1 < keep.size() ? span[k] : 0;
-      kept.push_back({dense[keep[k]], 0.5 * std::max(before, after)});
-    }
+    run_end.push_back(dense.size());
   }
-  // Poses that leave the shape where another already does (a still part, a round part turning
-  // about its axis, the design pose of every run) are dropped.
-  // Poses within a chord tolerance of one kept already are dropped, that one grown by the step
-  // between them: a part that stands still, turns about its own round axis, or passes the same
-  // place twice (a steering sweep goes 0, +25, -25, 0 degrees) needs it once.
-  for (const auto& p : kept) {
-    bool same = false;
-    for (auto& q : plan.poses) {
-      double step = Step(p.pose, q.pose, shape);
-      if (step <= 0.5 * tol && step + std::max(q.grow, p.grow) <= tol + 1e-12) {
-        q.grow = std::max(q.grow, std::max(p.grow, step));
-        same = true;
-        break;
-      }
-    }
-    if (!same) plan.poses.push_back(p);
+  if (dense.empty()) return plan;
+  for (auto& d : dense) d.centre = d.pose * shape.centre;
+
+  // A cover of the path by balls of poses: a kept pose q stands for every dense pose d with
+  // step(d, q) + reach(d) <= tol, and is grown by the largest of those. A part that stands still,
+  // turns about its own round axis, or passes the same place again (a steering sweep goes 0, +25,
+  // -25, 0 degrees; a drive goes round many times) is covered by the poses of its first pass.
+  // Dense poses are found by their shape's centre, which moves no more than the step.
+  std::unordered_map<uint64_t, std::vector<size_t>> cells;
+  auto key = [&](const Eigen::Vector3i& c) {
+    return (uint64_t(uint32_t(c.x())) * 73856093u) ^ (uint64_t(uint32_t(c.y())) * 19349663u) ^
+           (uint64_t(uint32_t(c.z())) * 83492791u);
+  };
+  auto cell_of = [&](const Eigen::Vector3d& p) { return Eigen::Vector3i((p / tol).array().floor().cast<int>()); };
+  for (size_t k = 0; k < dense.size(); ++k) cells[key(cell_of(dense[k].centre))].push_back(k);
+  std::vector<char> covered(dense.size(), 0);
+  auto coverable = [&](size_t d, size_t q) { return Step(dense[d].pose, dense[q].pose, shape) + dense[d].reach <= tol; };
+  size_t run = 0;
+  for (size_t i = 0; i < dense.size(); ++i) {
+    while (i >= run_end[run]) ++run;
+    if (covered[i]) continue;
+    // The first pose not yet covered: its ball is centred as far down the path as still covers it.
+    size_t q = i;
+    while (q + 1 < run_end[run] && coverable(i, q + 1)) ++q;
+    double grow = 0;
+    Eigen::Vector3i c = cell_of(dense[q].centre);
+    for (int dx = -1; dx <= 1; ++dx)
+      for (int dy = -1; dy <= 1; ++dy)
+        for (int dz = -1; dz <= 1; ++dz) {
+          auto it = cells.find(key(c + Eigen::Vector3i(dx, dy, dz)));
+          if (it == cells.end()) continue;
+          for (size_t d : it->second) {
+            if (covered[d] && d != i) continue;
+            double need = Step(dense[d].pose, dense[q].pose, shape) + dense[d].reach;
+            if (need > tol) continue;
+            covered[d] = 1;
+            grow = std::max(grow, need);
+          }
+        }
+    covered[i] = 1;
+    grow = std::max(grow, Step(dense[i].pose, dense[q].pose, shape) + dense[i].reach);
+    plan.poses.push_back({dense[q].pose, grow});
   }
   for (const auto& p : plan.poses) plan.max_grow = std::max(plan.max_grow, p.grow);
   return plan;

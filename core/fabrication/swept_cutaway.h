@@ -1,8 +1,10 @@
 // Cutaways of moving components (paper 7.2): the union of a component's exclusion region over its
 // motion, in the frame of the part it cuts. Poses come from the forward simulation; between two of
-// them the motion is taken as a screw, thinned or refined so that no point of the component moves
-// more than twice the chord tolerance from one kept pose to the next, and each kept pose is grown
-// by half the path next to it, so the sweep is never under-cut (FABRICATION.md 5.4).
+// them the motion is taken as a screw, refined so that no point of the component moves more than a
+// quarter of the chord tolerance from one pose to the next; the path is then covered by few kept
+// poses, each grown by how far the solid gets from it along the stretch it stands for (at most the
+// tolerance), so the sweep is never under-cut (FABRICATION.md 5.4) and a motion that passes the
+// same place again costs nothing more.
 #pragma once
 
 #include <string>
