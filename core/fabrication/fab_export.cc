@@ -6,6 +6,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <set>
+#include <thread>
 #include <unistd.h>
 
 #include "fabrication/render_parts.h"
@@ -76,15 +77,16 @@ Status WriteFabrication(const Fabrication& f, const FabChecks& checks, const Fab
     files.push_back(name);
     if (!progress.Update("write the meshes", double(p + 1) / f.parts.size())) return fail(Progress::CancelledError());
   }
+  // The 3MF and the grids take about as long as each other and touch nothing in common: they are
+  // written side by side, the picture after the 3MF.
   std::vector<Named3mfObject> objects;
   for (const auto& p : f.parts) objects.push_back({p.name, &p.mesh});
   std::vector<bool> manifold;
-  auto st = Write3mf(objects, (stage / "parts.3mf").string(), &manifold);
-  if (!st) return fail(st.error());
-  files.push_back("parts.3mf");
-  if (!progress.Update("write parts.3mf", 1)) return fail(Progress::CancelledError());
-
-  // Grids.
+  Status mesh_files = Ok{};
+  std::thread meshes([&] {
+    mesh_files = Write3mf(objects, (stage / "parts.3mf").string(), &manifold);
+    if (mesh_files && progress.Update("write parts.3mf", 1)) mesh_files = WritePng(Preview(f), (stage / "preview.png").string());
+  });
   std::vector<std::pair<std::string, const FabGrid*>> grids = {{"shape", &f.shell.shape}, {"shell", &f.shell.shell}};
   if (f.fixation_grid.active_voxels() > 0) grids.push_back({"fixations", &f.fixation_grid});
   for (const auto& c : f.cutaways) grids.push_back({"cut/" + c.owner + (c.cuts == "body" ? "" : "@" + c.cuts), &c.grid});
@@ -93,15 +95,15 @@ Status WriteFabrication(const Fabrication& f, const FabChecks& checks, const Fab
                                         {"chord_tolerance_mm", options.chord_tolerance_mm}, {"backlash_mm", options.backlash_mm}};
   std::map<std::string, std::string> text = {{"generator", "cogform export"}, {"template", info.template_name},
                                              {"shape", info.shape_file}};
-  st = FabGrid::WriteVdb((stage / "fabrication.vdb").string(), grids, meta, text);
-  if (!st) return fail(st.error());
+  Status grid_file = FabGrid::WriteVdb((stage / "fabrication.vdb").string(), grids, meta, text);
+  meshes.join();
+  if (!mesh_files) return fail(mesh_files.error());
+  if (!grid_file) return fail(grid_file.error());
+  if (progress.cancelled()) return fail(Progress::CancelledError());
+  files.push_back("parts.3mf");
   files.push_back("fabrication.vdb");
-  if (!progress.Update("write fabrication.vdb", 1)) return fail(Progress::CancelledError());
-
-  // The picture.
-  st = WritePng(Preview(f), (stage / "preview.png").string());
-  if (!st) return fail(st.error());
   files.push_back("preview.png");
+  if (!progress.Update("write fabrication.vdb", 1)) return fail(Progress::CancelledError());
 
   // The report.
   json j;
@@ -166,7 +168,7 @@ Status WriteFabrication(const Fabrication& f, const FabChecks& checks, const Fab
   j["stages"] = stages;
   files.push_back("fabrication.json");
   j["files"] = files;
-  st = WriteFileAtomically((stage / "fabrication.json").string(), j.dump(2) + "\n");
+  Status st = WriteFileAtomically((stage / "fabrication.json").string(), j.dump(2) + "\n");
   if (!st) return fail(st.error());
   if (progress.cancelled()) return fail(Progress::CancelledError());
 

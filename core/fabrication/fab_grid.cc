@@ -482,7 +482,8 @@ Status FabGrid::WriteVdb(const std::string& path, const std::vector<std::pair<st
     openvdb::initialize();
     openvdb::GridPtrVec out;
     for (const auto& [name, g] : grids) {
-      FloatGrid::Ptr copy = g->impl().grid->deepCopy();
+      // A copy that shares the tree: only the name and class are its own.
+      FloatGrid::Ptr copy = g->impl().grid->copy();
       copy->setName(name);
       copy->setGridClass(openvdb::GRID_LEVEL_SET);
       out.push_back(copy);
