@@ -102,14 +102,27 @@ Result<Mesh> ReadOff(const std::string& path, std::istream& in) {
   std::string magic;
   header >> magic;
   long nv = -1, nf = -1;
-  if (magic == "OFF") {
-    if (!(header >> nv >> nf)) {
-      if (!next(&l)) return At(path, line, "missing vertex and face counts");
-      std::istringstream counts(l);
-      counts >> nv >> nf;
-    }
-  } else {
-    return At(path, line, "expected 'OFF' header");
+  // The header is [ST][C][N][4][n]OFF: texture coordinates, colours and normals follow a vertex's
+  // x y z and are not needed; 4 (homogeneous) and n (other dimensions) change what a vertex is.
+  size_t off = magic.size() >= 3 ? magic.size() - 3 : std::string::npos;
+  std::string prefix = off == std::string::npos ? "" : magic.substr(0, off);
+  bool is_off = off != std::string::npos && magic.compare(off, 3, "OFF") == 0 &&
+                prefix.find_first_not_of("STCN4n") == std::string::npos;
+  if (!is_off) return At(path, line, "expected an 'OFF' header (or COFF, NOFF, STOFF ...), found '" + magic + "'");
+  if (prefix.find('4') != std::string::npos)
+    return At(path, line, "'" + magic + "' has 4-dimensional (homogeneous) vertices: save the mesh as a plain OFF");
+  if (prefix.find('n') != std::string::npos) {
+    int dimension = 0;
+    if (!(header >> dimension) || dimension != 3)
+      return At(path, line, "'" + magic + "' vertices must have dimension 3, found " + std::to_string(dimension));
+  }
+  std::string rest;
+  if (std::istringstream(l.substr(l.find(magic) + magic.size())) >> rest && rest == "BINARY")
+    return At(path, line, "binary OFF is not read: save the mesh as a text OFF, OBJ or STL");
+  if (!(header >> nv >> nf)) {
+    if (!next(&l)) return At(path, line, "missing vertex and face counts");
+    std::istringstream counts(l);
+    counts >> nv >> nf;
   }
   if (nv < 0 || nf < 0) return At(path, line, "bad vertex or face count");
   for (long i = 0; i < nv; ++i) {
@@ -337,7 +350,7 @@ Result<Mesh> ReadMesh(const std::string& path) {
   if (ext == "obj") {
     std::istringstream in(bytes);
     mesh = ReadObj(path, in);
-  } else if (ext == "off") {
+  } else if (ext == "off" || ext == "coff") {
     std::istringstream in(bytes);
     mesh = ReadOff(path, in);
   } else if (ext == "stl") {

@@ -51,6 +51,36 @@ TEST(MeshIo, AsciiStlPlyAndOff) {
   EXPECT_EQ(off->triangles.size(), 2u);
 }
 
+TEST(MeshIo, OffWithColoursNormalsOrTextureIsReadAndOtherDimensionsAreNamed) {
+  // CGAL writes COFF: RGBA after each vertex and each face.
+  WriteText(Temp("quad.coff"),
+            "COFF\n4 1 0\n0 0 0 255 0 0 255\n1 0 0 0 255 0 255\n1 1 0 0 0 255 255\n0 1 0 9 9 9 255\n4 0 1 2 3 10 20 30 255\n");
+  WriteText(Temp("quad_n.off"), "NOFF 4 1 0\n0 0 0 0 0 1\n1 0 0 0 0 1\n1 1 0 0 0 1\n0 1 0 0 0 1\n4 0 1 2 3\n");
+  WriteText(Temp("quad_st.off"), "STCNOFF\n4 1 0\n0 0 0 0 0 1 1 1 1 1 0 0\n1 0 0 0 0 1 1 1 1 1 1 0\n"
+                                 "1 1 0 0 0 1 1 1 1 1 1 1\n0 1 0 0 0 1 1 1 1 1 0 1\n4 0 1 2 3\n");
+  WriteText(Temp("quad_dim.off"), "nOFF 3\n4 1 0\n0 0 0\n1 0 0\n1 1 0\n0 1 0\n4 0 1 2 3\n");
+  for (const char* name : {"quad.coff", "quad_n.off", "quad_st.off", "quad_dim.off"}) {
+    auto m = ReadMesh(Temp(name));
+    ASSERT_TRUE(m.ok()) << name << ": " << m.error().message;
+    EXPECT_EQ(m->triangles.size(), 2u) << name;
+    EXPECT_EQ(m->vertices[2], Eigen::Vector3d(1, 1, 0)) << name;
+  }
+  struct Bad {
+    const char* text;
+    const char* says;
+  } bad[] = {{"4OFF\n1 0 0\n0 0 0 1\n", "homogeneous"},
+             {"nOFF 2\n1 0 0\n0 0\n", "dimension 3"},
+             {"OFF BINARY\n", "binary OFF"},
+             {"PLY\n", "found 'PLY'"}};
+  for (const auto& b : bad) {
+    WriteText(Temp("bad.off"), b.text);
+    auto m = ReadMesh(Temp("bad.off"));
+    ASSERT_FALSE(m.ok()) << b.text;
+    EXPECT_NE(m.error().message.find(b.says), std::string::npos) << m.error().message;
+    EXPECT_NE(m.error().message.find("bad.off"), std::string::npos) << m.error().message;
+  }
+}
+
 TEST(MeshIo, BinaryPly) {
   std::string header =
       "ply\nformat binary_little_endian 1.0\nelement vertex 3\nproperty float x\nproperty float y\nproperty float z\n"
