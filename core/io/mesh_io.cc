@@ -136,11 +136,15 @@ Result<Mesh> ReadOff(const std::string& path, std::istream& in) {
   for (long i = 0; i < nf; ++i) {
     if (!next(&l)) return At(path, line, "file ends after " + std::to_string(i) + " of " + std::to_string(nf) + " faces");
     std::istringstream ls(l);
-    int n = 0;
-    ls >> n;
-    std::vector<int> poly(std::max(n, 0));
-    for (auto& v : poly)
-      if (!(ls >> v)) return At(path, line, "face has fewer indices than announced");
+    long n = 0;
+    if (!(ls >> n) || n < 0) return At(path, line, "a face must start with its number of corners");
+    // Read corner by corner: the count comes from the file and must not size anything by itself.
+    std::vector<int> poly;
+    for (long k = 0; k < n; ++k) {
+      int v;
+      if (!(ls >> v)) return At(path, line, "face has fewer indices than announced (" + std::to_string(n) + ")");
+      poly.push_back(v);
+    }
     auto s = AddPolygon(poly, static_cast<int>(nv), path, line, &mesh);
     if (!s) return s.error();
   }
@@ -274,7 +278,9 @@ Result<Mesh> ReadPly(const std::string& path, const std::string& bytes) {
     }
   }
   if (!header_done) return At(path, line, "PLY header has no 'end_header'");
-  size_t offset = static_cast<size_t>(in.tellg());
+  // An 'end_header' on the last line, with no newline after it, leaves the stream at its end.
+  std::streamoff at = in.tellg();
+  size_t offset = at < 0 ? bytes.size() : std::min(static_cast<size_t>(at), bytes.size());
   auto type_size = [](const std::string& t) -> int {
     if (t == "char" || t == "uchar" || t == "int8" || t == "uint8") return 1;
     if (t == "short" || t == "ushort" || t == "int16" || t == "uint16") return 2;

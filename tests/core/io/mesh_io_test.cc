@@ -81,6 +81,23 @@ TEST(MeshIo, OffWithColoursNormalsOrTextureIsReadAndOtherDimensionsAreNamed) {
   }
 }
 
+TEST(MeshIo, CountsFromTheFileSizeNothingAndAHeaderAtTheEndIsNotRead) {
+  // A face announcing two billion corners is an error about that line, not an allocation.
+  WriteText(Temp("huge_face.off"), "OFF\n3 1 0\n0 0 0\n1 0 0\n0 1 0\n2000000000 0 1 2\n");
+  auto off = ReadMesh(Temp("huge_face.off"));
+  ASSERT_FALSE(off.ok());
+  EXPECT_NE(off.error().message.find("huge_face.off:6"), std::string::npos) << off.error().message;
+  EXPECT_NE(off.error().message.find("fewer indices"), std::string::npos) << off.error().message;
+  // A PLY whose 'end_header' ends the file, with no newline: no data, said so, for both formats.
+  for (const char* format : {"ascii", "binary_little_endian"}) {
+    WriteText(Temp("no_data.ply"), std::string("ply\nformat ") + format +
+                                       " 1.0\nelement vertex 3\nproperty float x\nproperty float y\nproperty float z\nend_header");
+    auto ply = ReadMesh(Temp("no_data.ply"));
+    ASSERT_FALSE(ply.ok()) << format;
+    EXPECT_NE(ply.error().message.find("cut short"), std::string::npos) << ply.error().message;
+  }
+}
+
 TEST(MeshIo, BinaryPly) {
   std::string header =
       "ply\nformat binary_little_endian 1.0\nelement vertex 3\nproperty float x\nproperty float y\nproperty float z\n"
