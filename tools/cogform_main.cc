@@ -13,6 +13,8 @@
 #include <tuple>
 #include <vector>
 
+#include <nlohmann/json.hpp>
+
 #include "fabrication/assembly.h"
 #include "fabrication/component_solid.h"
 #include "fabrication/fab_check.h"
@@ -504,9 +506,20 @@ int main(int argc, char** argv) {
     return argc < 2 ? kBadUsage : 0;
   }
   std::string command = argv[1];
-  if (command == "retarget") return Retarget(argc, argv);
-  if (command == "profile") return Profile(argc, argv);
-  if (command == "simulate") return Simulate(argc, argv);
-  if (command == "export") return Export(argc, argv);
+  // The readers report bad input by its JSON path; what one of them still lets through must end
+  // in a message and an exit code, never in an abort.
+  try {
+    if (command == "retarget") return Retarget(argc, argv);
+    if (command == "profile") return Profile(argc, argv);
+    if (command == "simulate") return Simulate(argc, argv);
+    if (command == "export") return Export(argc, argv);
+  } catch (const nlohmann::json::exception& e) {
+    return Fail(kBadInput, std::string("an input file has a value of the wrong type or shape (") + e.what() +
+                               "): check it against templates/FORMAT.md");
+  } catch (const std::bad_alloc&) {
+    return Fail(kBadInput, "out of memory: an input asks for more than this machine can hold");
+  } catch (const std::exception& e) {
+    return Fail(kBadInput, std::string("stopped on an unexpected error: ") + e.what());
+  }
   return Fail(kBadUsage, "unknown command '" + command + "'\n" + kUsage);
 }

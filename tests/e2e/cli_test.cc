@@ -141,6 +141,24 @@ TEST_F(CliBadInput, UsageErrors) {
   EXPECT_NE(up.output.find("--shape-up takes x, y or z"), std::string::npos);
 }
 
+TEST_F(CliBadInput, AValueOfTheWrongTypeIsAnErrorNotAnAbort) {
+  // What the readers do not yet check by JSON path must still end in a message and exit 1.
+  std::ifstream in(Source("templates/gear_train.json"));
+  std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  size_t at = text.find("\"name\"");
+  ASSERT_NE(at, std::string::npos);
+  size_t value = text.find(':', at) + 1, end = text.find_first_of(",\n}", value);
+  std::ofstream(Temp("typed.json")) << text.substr(0, value) << " 5" << text.substr(end);
+  CliRun r = Retarget(Temp("typed.json"), Source("assets/gearbox.obj"));
+  EXPECT_EQ(r.code, 1) << r.output;
+  EXPECT_NE(r.output.find("a value of the wrong type"), std::string::npos) << r.output;
+  EXPECT_EQ(r.output.find("terminate called"), std::string::npos) << r.output;
+  std::ofstream(Temp("typed_edits.json")) << R"({"edits": [{"set": 5}]})";
+  CliRun e = Retarget(Source("templates/gear_train.json"), Source("assets/gearbox.obj"), "--edits " + Temp("typed_edits.json"));
+  EXPECT_EQ(e.code, 1) << e.output;
+  EXPECT_EQ(e.output.find("terminate called"), std::string::npos) << e.output;
+}
+
 TEST_F(CliBadInput, UnknownComponentInTheEditScript) {
   std::ofstream(Temp("edits.json")) << R"({"edits": [{"drag": "flywheel", "to": [0, 0, 0]}]})";
   CliRun r = Retarget(Source("templates/gear_train.json"), Source("assets/gearbox.obj"), "--edits " + Temp("edits.json"));
