@@ -80,20 +80,20 @@ SweepPlan PlanSweep(const MotionTrack& relative, const SweptShape& shape, double
   for (const auto& run : relative.poses) {
     plan.source_poses += run.size();
     if (run.empty()) continue;
-    dense.push_back({run[0], 0, Eigen::Vector3d::Zero()});
+    dense.push_back({run[0], 0, run[0] * shape.centre});
     for (size_t s = 1; s < run.size(); ++s) {
       double step = Step(run[s - 1], run[s], shape);
       int pieces = std::min(4096, std::max(1, static_cast<int>(std::ceil(step / spacing))));
       double half = 0.5 * kNonScrewAllowance * step / pieces;
       for (int k = 1; k <= pieces; ++k) {
         dense.back().reach = std::max(dense.back().reach, half);
-        dense.push_back({k == pieces ? run[s] : ScrewBetween(run[s - 1], run[s], double(k) / pieces), half, Eigen::Vector3d::Zero()});
+        Eigen::Isometry3d pose = k == pieces ? run[s] : ScrewBetween(run[s - 1], run[s], double(k) / pieces);
+        dense.push_back({pose, half, pose * shape.centre});
       }
     }
     run_end.push_back(dense.size());
   }
   if (dense.empty()) return plan;
-  for (auto& d : dense) d.centre = d.pose * shape.centre;
 
   // A cover of the path by balls of poses: a kept pose q stands for every dense pose d with
   // step(d, q) + reach(d) <= tol, and is grown by the largest of those. A part that stands still,
