@@ -50,7 +50,9 @@ add_library(cogform_core STATIC
   io/segmentation_json.cc
   io/simulation_json.cc
   session/edit_history.cc
+  session/placement.cc
   session/session.cc
+  session/session_fit.cc
   solver/mechanism_solver.cc
   solver/solver_options.cc
 )

@@ -36,7 +36,7 @@ const char* kUsage =
     "usage:\n"
     "  cogform retarget --template T --shape MESH [--shape-size MM] [--shape-up x|y|z] [--shape-yaw DEG]\n"
     "                   [--offset X,Y,Z] [--design DESIGN.json] [--edits EDITS.json] [--method fast|paper]\n"
-    "                   [--segmentation SEG.json] [--fractional-teeth] --out DIR\n"
+    "                   [--segmentation SEG.json] [--fractional-teeth] [--no-fit] --out DIR\n"
     "  cogform profile  --template T --shape MESH [shape options] --edits EDITS.json\n"
     "                   [--method fast|paper|both] [--segmentation SEG.json] [--json FILE]\n"
     "  cogform simulate --template T --shape MESH [shape options] [--design DESIGN.json] [--samples N]\n"
@@ -138,9 +138,41 @@ void PrintWarnings(const Session& s) {
   for (const auto& w : s.warnings()) std::fprintf(stderr, "cogform: warning: %s\n", w.c_str());
 }
 
+// Ctrl+C asks a fit or an export to stop; an export it then removes what it had staged and leaves the folder as it was.
+std::atomic<bool> g_interrupted{false};
+void OnInterrupt(int) { g_interrupted = true; }
+
+// A progress line on stderr: a bar that redraws itself on a terminal, a line per step elsewhere.
+class ProgressLine {
+ public:
+  ProgressLine() : tty_(isatty(fileno(stderr))) {}
+  bool operator()(const std::string& stage, double fraction) {
+    if (g_interrupted) return false;
+    if (stage != stage_) {
+      if (tty_ && !stage_.empty()) std::fprintf(stderr, "\n");
+      stage_ = stage;
+      if (!tty_) std::fprintf(stderr, "cogform: %s\n", stage.c_str());
+    }
+    if (tty_) {
+      int filled = static_cast<int>(fraction * 30);
+      std::fprintf(stderr, "\r%-40.40s [%-30s] %3d%%", stage.c_str(), std::string(filled, '#').c_str(), static_cast<int>(fraction * 100));
+      std::fflush(stderr);
+    }
+    return true;
+  }
+  void End() {
+    if (tty_ && !stage_.empty()) std::fprintf(stderr, "\n");
+    stage_.clear();
+  }
+
+ private:
+  bool tty_;
+  std::string stage_;
+};
+
 int Retarget(int argc, char** argv) {
   Args a = ParseArgs(argc, argv, {"template", "shape", "shape-size", "shape-up", "shape-yaw", "offset", "design", "edits", "out", "method", "segmentation"},
-                     {"fractional-teeth"});
+                     {"fractional-teeth", "no-fit"});
   if (!a.error.empty()) return Fail(kBadUsage, a.error + "\n" + kUsage);
   if (!a.values.count("out")) return Fail(kBadUsage, std::string("--out is required\n") + kUsage);
   auto options = SessionOptionsFrom(a);
@@ -150,14 +182,33 @@ int Retarget(int argc, char** argv) {
   if (!session) return Fail(kBadInput, session.error().message);
   Session& s = **session;
   PrintWarnings(s);
+  // With neither drags nor a design to continue, the template is placed by the automatic fit.
+  const bool fit = !a.values.count("edits") && !a.values.count("design") && !a.values.count("no-fit");
   if (a.values.count("edits")) {
     auto applied = s.ApplyAll(edits);
     if (!applied) return Fail(kBadInput, applied.error().message);
+  } else if (fit) {
+    FitOptions fo;
+    fo.whole_teeth = !a.values.count("fractional-teeth");
+    ProgressLine line;
+    std::signal(SIGINT, OnInterrupt);
+    fo.progress = [&line](const std::string& stage, double fraction) { return line("fit: " + stage, fraction); };
+    FitReport report = s.Fit(fo);
+    std::printf("fit: %d placements screened, %zu solved in %.1f s\n", report.screened, report.attempts.size(), report.seconds);
+    for (size_t k = 0; k < report.attempts.size(); ++k) {
+      const FitAttempt& t = report.attempts[k];
+      std::printf("  %s %-42s %s, %s, margin %+.3f mm at %s%s%s\n", static_cast<int>(k) == report.chosen ? "*" : " ",
+                  t.placement.Describe().c_str(), t.valid ? "valid" : "not valid", t.contained ? "contained" : "not contained",
+                  t.margin_mm > -1e299 ? t.margin_mm : 0.0, t.worst.empty() ? "-" : t.worst.c_str(), t.note.empty() ? "" : ": ",
+                  t.note.c_str());
+    }
+    std::printf("%s\n", report.message.c_str());
   } else {
     s.Apply({Edit::Kind::kSolve});
   }
-  // Printed gears have whole teeth: a discrete search over the trains, then a re-solve.
-  if (!a.values.count("fractional-teeth")) {
+  // Printed gears have whole teeth: a discrete search over the trains, then a re-solve (the fit
+  // has rounded already).
+  if (!a.values.count("fractional-teeth") && !fit) {
     size_t before = s.log().size();
     s.Apply({Edit::Kind::kRoundTeeth});
     for (size_t k = before; k < s.log().size(); ++k)
@@ -334,37 +385,6 @@ int Profile(int argc, char** argv) {
 }
 
 
-// Ctrl+C asks the export to stop; it then removes what it had staged and leaves the folder as it was.
-std::atomic<bool> g_interrupted{false};
-void OnInterrupt(int) { g_interrupted = true; }
-
-// A progress line on stderr: a bar that redraws itself on a terminal, a line per step elsewhere.
-class ProgressLine {
- public:
-  ProgressLine() : tty_(isatty(fileno(stderr))) {}
-  bool operator()(const std::string& stage, double fraction) {
-    if (g_interrupted) return false;
-    if (stage != stage_) {
-      if (tty_ && !stage_.empty()) std::fprintf(stderr, "\n");
-      stage_ = stage;
-      if (!tty_) std::fprintf(stderr, "cogform: %s\n", stage.c_str());
-    }
-    if (tty_) {
-      int filled = static_cast<int>(fraction * 30);
-      std::fprintf(stderr, "\r%-40.40s [%-30s] %3d%%", stage.c_str(), std::string(filled, '#').c_str(), static_cast<int>(fraction * 100));
-      std::fflush(stderr);
-    }
-    return true;
-  }
-  void End() {
-    if (tty_ && !stage_.empty()) std::fprintf(stderr, "\n");
-    stage_.clear();
-  }
-
- private:
-  bool tty_;
-  std::string stage_;
-};
 
 std::string DefaultCacheDir() {
   if (const char* x = std::getenv("XDG_CACHE_HOME"); x && *x) return std::string(x) + "/cogform";

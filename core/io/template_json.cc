@@ -1,5 +1,7 @@
 #include "io/template_json.h"
 
+#include <cmath>
+#include <cstdlib>
 #include <set>
 
 #include "io/json_util.h"
@@ -25,6 +27,57 @@ Result<int> ComponentRef(const MechanismTemplate& t, const JsonReader& r, const 
   int i = t.IndexOf(*id);
   if (i < 0) return r.Fail(path, "no component has id '" + *id + "'");
   return i;
+}
+
+// A bound's end given as a share of the shape, "45% height" (height, length or width), or as
+// {"max": [32, "45% height"]} / {"min": [...]}: the larger or smaller of a number (mm, left in mm)
+// and a share. A plain number gives an unset share and leaves mm alone.
+Result<ShapeShare> ParseShapeShare(const JsonReader& r, const json& j, const std::string& path, double* mm) {
+  ShapeShare share;
+  auto parse_text = [&](const std::string& text, const std::string& at) -> Status {
+    const char* p = text.c_str();
+    char* end = nullptr;
+    double percent = std::strtod(p, &end);
+    std::string rest = end == p ? text : std::string(end);
+    auto trim = [](std::string t) {
+      size_t a = t.find_first_not_of(' '), b = t.find_last_not_of(' ');
+      return a == std::string::npos ? std::string() : t.substr(a, b - a + 1);
+    };
+    rest = trim(rest);
+    const std::string what = "expected a number (mm) or a share of the shape such as \"45% height\" (height, length or width), not '" + text + "'";
+    if (end == p || !std::isfinite(percent) || percent <= 0 || percent > 1000 || rest.empty() || rest[0] != '%')
+      return r.Fail(at, what);
+    rest = trim(rest.substr(1));
+    if (rest == "height") share.extent = 'z';
+    else if (rest == "length") share.extent = 'x';
+    else if (rest == "width") share.extent = 'y';
+    else return r.Fail(at, what);
+    share.fraction = percent / 100;
+    return Ok{};
+  };
+  if (j.is_number()) {
+    COGFORM_TRY_ASSIGN(*mm, r.Number(j, path));
+    return share;
+  }
+  if (j.is_string()) {
+    auto s = parse_text(j.get<std::string>(), path);
+    if (!s) return s.error();
+    return share;
+  }
+  const char* how = "expected a number (mm), a share of the shape (\"45% height\") or {\"max\": [MM, SHARE]} / {\"min\": [MM, SHARE]}";
+  if (!j.is_object() || j.size() != 1 || !(j.contains("max") || j.contains("min"))) return r.Fail(path, how);
+  const bool larger = j.contains("max");
+  const json& pair = larger ? j["max"] : j["min"];
+  const std::string pp = path + (larger ? ".max" : ".min");
+  if (!pair.is_array() || pair.size() != 2) return r.Fail(pp, "expected [MM, SHARE]: a number and a share such as \"45% height\"");
+  int number = pair[0].is_number() ? 0 : pair[1].is_number() ? 1 : -1;
+  if (number < 0 || !pair[1 - number].is_string())
+    return r.Fail(pp, "expected [MM, SHARE]: a number and a share such as \"45% height\"");
+  COGFORM_TRY_ASSIGN(*mm, r.Number(pair[number], pp + "[" + std::to_string(number) + "]"));
+  auto s = parse_text(pair[1 - number].get<std::string>(), pp + "[" + std::to_string(1 - number) + "]");
+  if (!s) return s.error();
+  share.combine = larger ? '>' : '<';
+  return share;
 }
 
 Result<ComponentSpec> ParseComponent(const JsonReader& r, const json& j, const std::string& path) {
@@ -59,13 +112,19 @@ Result<ComponentSpec> ParseComponent(const JsonReader& r, const json& j, const s
       int s = ScalarSlot(c.kind, it.key());
       if (s < 0) return r.Fail(bp, "a " + type + " has no parameter '" + it.key() + "'");
       if (!it->is_array() || it->size() != 2) return r.Fail(bp, "expected [lo, hi]");
-      double lo, hi;
-      COGFORM_TRY_ASSIGN(lo, r.Number((*it)[0], bp + "[0]"));
-      COGFORM_TRY_ASSIGN(hi, r.Number((*it)[1], bp + "[1]"));
-      if (lo > hi) return r.Fail(bp, "lower bound above upper bound");
-      if (c.scalars[s] < lo || c.scalars[s] > hi)
+      ScalarBound bound;
+      COGFORM_TRY_ASSIGN(bound.lo_share, ParseShapeShare(r, (*it)[0], bp + "[0]", &bound.lo));
+      COGFORM_TRY_ASSIGN(bound.hi_share, ParseShapeShare(r, (*it)[1], bp + "[1]", &bound.hi));
+      if (bound.lo_share.is_set() && !bound.lo_share.combine) bound.lo = -1e300;
+      if (bound.hi_share.is_set() && !bound.hi_share.combine) bound.hi = 1e300;
+      if (bound.lo > bound.hi) return r.Fail(bp, "lower bound above upper bound");
+      // A share of the shape is checked when the shape is known (ResolveShapeBounds).
+      if (!bound.is_relative() && (c.scalars[s] < bound.lo || c.scalars[s] > bound.hi))
         return r.Fail(bp, "the value " + std::to_string(c.scalars[s]) + " lies outside its bounds");
-      c.bounds[s] = {lo, hi};
+      if (bound.lo_share.is_set() && bound.hi_share.is_set() && bound.lo_share.extent == bound.hi_share.extent &&
+          bound.lo_share.fraction > bound.hi_share.fraction)
+        return r.Fail(bp, "lower bound above upper bound");
+      c.bounds[s] = bound;
     }
   }
   for (auto it = j.begin(); it != j.end(); ++it) {

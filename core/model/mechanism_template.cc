@@ -1,5 +1,8 @@
 #include "model/mechanism_template.h"
 
+#include <algorithm>
+#include <cstdio>
+
 namespace cogform {
 
 const char* ConnectionTypeName(ConnectionType type) {
@@ -34,6 +37,35 @@ int MechanismTemplate::ground() const {
   for (size_t i = 0; i < components.size(); ++i)
     if (components[i].kind == ComponentKind::kGroundPlane) return static_cast<int>(i);
   return -1;
+}
+
+Status ResolveShapeBounds(MechanismTemplate* t, const Eigen::Vector3d& extent) {
+  auto resolve = [&](const ShapeShare& share) { return share.fraction * extent[share.extent - 'x']; };
+  for (auto& c : t->components) {
+    const auto& info = KindInfo(c.kind);
+    for (size_t s = 0; s < info.scalars.size(); ++s) {
+      ScalarBound& b = c.bounds[s];
+      if (!b.is_relative()) continue;
+      auto end = [&](const ShapeShare& share, double mm) {
+        if (!share.is_set()) return mm;
+        double v = resolve(share);
+        return share.combine == '>' ? std::max(v, mm) : share.combine == '<' ? std::min(v, mm) : v;
+      };
+      b.lo = end(b.lo_share, b.lo);
+      b.hi = end(b.hi_share, b.hi);
+      b.lo_share = b.hi_share = ShapeShare{};
+      if (b.lo > b.hi) {
+        char buf[320];
+        std::snprintf(buf, sizeof buf,
+                      "%s: %s.bounds.%s: for this shape (%.1f x %.1f x %.1f mm) the bounds are [%.2f, %.2f] mm, lower above "
+                      "upper; the shape is too small or too large for this template at this size (--shape-size)",
+                      t->source.c_str(), c.json_path.c_str(), info.scalars[s], extent.x(), extent.y(), extent.z(), b.lo, b.hi);
+        return MakeError(buf);
+      }
+      c.scalars[s] = std::clamp(c.scalars[s], b.lo, b.hi);
+    }
+  }
+  return Ok{};
 }
 
 }  // namespace cogform

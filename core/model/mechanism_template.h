@@ -9,12 +9,25 @@
 #include <vector>
 
 #include "model/component_kind.h"
+#include "util/result.h"
 
 namespace cogform {
 
+// A bound given as a share of the target shape's extent ("45% height"), alone or as the larger
+// or smaller of it and a number of mm: the template scales with the shape. Resolved into plain
+// millimetres when a session places the shape.
+struct ShapeShare {
+  double fraction = 0;  // 0.45 for "45%"
+  char extent = 0;      // 'x' (length), 'y' (width), 'z' (height); 0: the bound is plain mm
+  char combine = 0;     // 0: the share alone; '>': the larger of it and the bound's mm; '<': the smaller
+  bool is_set() const { return extent != 0; }
+};
+
 struct ScalarBound {
   double lo = -1e300, hi = 1e300;
-  bool is_fixed() const { return lo == hi; }
+  ShapeShare lo_share, hi_share;  // when set, lo / hi are placeholders until resolved
+  bool is_fixed() const { return lo == hi && !lo_share.is_set() && !hi_share.is_set(); }
+  bool is_relative() const { return lo_share.is_set() || hi_share.is_set(); }
 };
 
 struct ComponentSpec {
@@ -83,5 +96,10 @@ struct MechanismTemplate {
   int IndexOf(const std::string& id) const;
   int ground() const;  // index of the ground plane, -1 when none
 };
+
+// Turns every bound given as a share of the shape into millimetres for a shape of the given
+// extent (x length, y width, z height, mm), and brings each scalar within its bounds. An error
+// names the bound whose share falls below its other end (the shape is too small for it).
+Status ResolveShapeBounds(MechanismTemplate* t, const Eigen::Vector3d& shape_extent);
 
 }  // namespace cogform

@@ -78,6 +78,9 @@ Result<std::unique_ptr<Session>> Session::Open(MechanismTemplate t, const std::s
   s->shape_ = std::move(*shape);
   s->loaded_mesh_ = s->shape_->mesh;
   if (!s->shape_->repairs.empty()) s->warnings_.push_back(shape_path + ": repaired: " + s->shape_->repairs);
+  // Bounds given as shares of the shape are sized by the shape as loaded (a shape edit keeps them).
+  auto resolved = ResolveShapeBounds(&mech, BoundingBox(s->shape_->mesh).size());
+  if (!resolved) return resolved.error();
 
   // Initial placement: the ground plane at the shape's lowest point (z = 0 after normalising),
   // the mechanism centred in the shape's footprint, then the user's offset.

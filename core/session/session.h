@@ -2,6 +2,7 @@
 // GUI and the tests all drive this one object.
 #pragma once
 
+#include <functional>
 #include <memory>
 #include <optional>
 #include <string>
@@ -13,6 +14,7 @@
 #include "io/design_reader.h"
 #include "io/edit_script.h"
 #include "model/design.h"
+#include "session/placement.h"
 #include "session/session_state.h"
 #include "solver/mechanism_solver.h"
 
@@ -38,6 +40,36 @@ struct SessionOptions {
 // "X,Y,Z" in mm, the --offset of the CLI and the editor.
 Result<Eigen::Vector3d> ParseOffset(const std::string& text);
 
+// The automatic fit (issue 12): placements screened, the best few solved, one kept.
+struct FitOptions {
+  bool whole_teeth = true;  // round every gear train to whole teeth as part of the fit
+  int solved = 8;           // placements that get the full local solve
+  // Called with what the fit does and the share done; returning false cancels (the best result
+  // so far is kept).
+  std::function<bool(const std::string& stage, double fraction)> progress;
+};
+
+struct FitAttempt {
+  Placement placement;
+  double screen_energy = 0;  // containment energy of the placed template before any solve
+  bool valid = false;        // the hard constraints hold after the local solve
+  bool contained = false;    // Embree's check passes
+  double containment_energy = 0, margin_mm = -1e300;
+  std::string worst;         // the inside component with the least margin
+  double score = -1e300;     // what ranks contained attempts (see Session::Fit)
+  std::string note;          // why this one lost, or what happened to it
+  double seconds = 0;
+};
+
+struct FitReport {
+  int screened = 0;              // placements scored before solving
+  std::vector<FitAttempt> attempts;  // the ones solved, in the order they were ranked
+  int chosen = -1;               // index into attempts, -1 when none is valid
+  bool contained = false, whole_teeth = false, cancelled = false;
+  std::string message;           // one paragraph in plain words: what was kept, or why nothing fits
+  double seconds = 0;
+};
+
 class Session {
  public:
   static Result<std::unique_ptr<Session>> Open(const std::string& template_path, const std::string& shape_path,
@@ -56,6 +88,12 @@ class Session {
   // Applies one edit; a rejected drag step is recorded and the edit goes on with the next target.
   Status Apply(const Edit& edit);
   Status ApplyAll(const std::vector<Edit>& edits);
+  // Places the template in the shape with no drags: screens turns, scales and shifts of the
+  // template's own state, solves the most promising ones from where they start, and keeps the
+  // best valid one (contained first, then the larger containment margin and the scale closer
+  // to the template's). With options.whole_teeth the kept one is rounded to whole teeth (the
+  // next-best is tried when rounding fails). The session then holds the result.
+  FitReport Fit(const FitOptions& options = {});
   // A fresh solver on the same template and shape, started from design (for replays).
   Status Reset(const Design& design);
   // The moving parts of the shape (SessionOptions::segmentation_path), null without one.

@@ -89,6 +89,8 @@ class MechanismSolver {
   // E of Eq. 6 at the current valid state, and its containment part without lambda.
   double Energy() const { return UserEnergy(valid_, -1) + options_.containment_weight * ContainmentEnergy(valid_); }
   double ContainmentEnergy() const { return ContainmentEnergy(valid_); }
+  // The containment energy of any state, valid or not (screening placements before a solve).
+  double ContainmentEnergyAt(const Design& d) const { return ContainmentEnergy(d); }
 
  private:
   MechanismSolver() = default;

@@ -97,7 +97,7 @@ TEST(TemplateJson, ImpossibleConnectionAndDuplicateId) {
 }
 
 TEST(TemplateJson, ValueOutsideItsBoundsAndUnknownParameter) {
-  EXPECT_NE(ErrorOf(Edit(DrivetrainText(), "\"radius\": 20, \"thickness\": 10,", "\"radius\": 40, \"thickness\": 10,"))
+  EXPECT_NE(ErrorOf(Edit(DrivetrainText(), "\"radius\": 1.5, \"length\": 80,", "\"radius\": 1.5, \"length\": 200,"))
                 .find("outside its bounds"),
             std::string::npos);
   EXPECT_NE(ErrorOf(Edit(DrivetrainText(), "\"radius\": 20, \"thickness\": 10,", "\"radius\": 20, \"thickness\": 10, \"teeth\": 3,"))
@@ -160,6 +160,56 @@ TEST(TemplateJson, EqualScalarSpecIsReadAndABadScalarNamesItsPath) {
   std::string m = ErrorOf(
       Edit(DrivetrainText(), spec, spec + " {\"type\": \"equal\", \"a\": \"wheel_fl\", \"b\": \"axle_rear\", \"scalar\": \"thickness\"},"));
   EXPECT_NE(m.find("functional[1].scalar: 'axle_rear' (axle) has no scalar 'thickness'"), std::string::npos) << m;
+}
+
+}  // namespace
+}  // namespace cogform
+
+namespace cogform {
+namespace {
+
+// Bounds given as shares of the shape (FORMAT.md, "components"): read as shares, sized by the
+// shape the session places, and a share that is not one names its path.
+TEST(TemplateJson, BoundsGivenAsSharesOfTheShapeAreSizedByTheShape) {
+  const std::string wheel = "\"bounds\": {\"radius\": [12, {\"max\": [32, \"45% height\"]}]";
+  auto t = ParseTemplate(DrivetrainText(), "drivetrain.json");
+  ASSERT_TRUE(t.ok()) << t.error().message;
+  int rl = t->IndexOf("wheel_rl");
+  ASSERT_TRUE(t->components[rl].bounds[slot::kRadius].is_relative());
+  EXPECT_FALSE(t->components[rl].bounds[slot::kRadius].is_fixed());
+  // A tall shape lifts the cap, a low one keeps the 32 mm floor of the larger-of.
+  MechanismTemplate tall = *t, low = *t;
+  ASSERT_TRUE(ResolveShapeBounds(&tall, Eigen::Vector3d(200, 90, 120)).ok());
+  EXPECT_DOUBLE_EQ(tall.components[rl].bounds[slot::kRadius].hi, 54);
+  EXPECT_DOUBLE_EQ(tall.components[rl].bounds[slot::kRadius].lo, 12);
+  EXPECT_FALSE(tall.components[rl].bounds[slot::kRadius].is_relative());
+  ASSERT_TRUE(ResolveShapeBounds(&low, Eigen::Vector3d(200, 90, 40)).ok());
+  EXPECT_DOUBLE_EQ(low.components[rl].bounds[slot::kRadius].hi, 32);
+
+  // A share alone, of each extent; the value is brought within the resolved bounds.
+  auto alone = ParseTemplate(Edit(DrivetrainText(), wheel, "\"bounds\": {\"radius\": [\"5% width\", \"10%length\"]"), "t.json");
+  ASSERT_TRUE(alone.ok()) << alone.error().message;
+  ASSERT_TRUE(ResolveShapeBounds(&*alone, Eigen::Vector3d(150, 100, 50)).ok());
+  EXPECT_DOUBLE_EQ(alone->components[rl].bounds[slot::kRadius].lo, 5);
+  EXPECT_DOUBLE_EQ(alone->components[rl].bounds[slot::kRadius].hi, 15);
+  EXPECT_DOUBLE_EQ(alone->components[rl].scalars[slot::kRadius], 15);  // 20 clamped
+  // A shape so small that the share falls below the other end is refused with the bound's path.
+  std::string small;
+  {
+    auto smaller = ParseTemplate(Edit(DrivetrainText(), wheel, "\"bounds\": {\"radius\": [12, \"45% height\"]"), "t.json");
+    ASSERT_TRUE(smaller.ok()) << smaller.error().message;
+    auto s = ResolveShapeBounds(&*smaller, Eigen::Vector3d(100, 50, 20));
+    ASSERT_FALSE(s.ok());
+    small = s.error().message;
+  }
+  EXPECT_NE(small.find("components[2].bounds.radius"), std::string::npos) << small;
+  EXPECT_NE(small.find("[12.00, 9.00]"), std::string::npos) << small;
+
+  for (const char* bad : {"\"45% depth\"", "\"45 height\"", "\"-5% height\"", "{\"max\": [32]}",
+                          "{\"max\": [\"45% height\", \"10% width\"]}", "{\"most\": [32, \"45% height\"]}", "null"}) {
+    std::string e = ErrorOf(Edit(DrivetrainText(), wheel, std::string("\"bounds\": {\"radius\": [12, ") + bad + "]"));
+    EXPECT_NE(e.find("components[2].bounds.radius[1]"), std::string::npos) << bad << ": " << e;
+  }
 }
 
 }  // namespace

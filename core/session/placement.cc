@@ -1,0 +1,107 @@
+#include "session/placement.h"
+
+#include <Eigen/Geometry>
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <cstring>
+
+namespace cogform {
+namespace {
+
+// Scalars that are lengths (mm) and so follow the scale; teeth follow it too (fixed module).
+bool IsScaledScalar(const char* name) {
+  for (const char* n : {"radius", "length", "thickness", "width", "pitch_radius", "semi_major", "crank_radius", "teeth"})
+    if (std::strcmp(name, n) == 0) return true;
+  return false;
+}
+
+Box3 DesignBox(const MechanismTemplate& t, const Design& d, bool inside_only) {
+  Box3 box;
+  for (size_t i = 0; i < t.components.size(); ++i) {
+    const auto& c = t.components[i];
+    if (c.kind == ComponentKind::kGroundPlane || (inside_only && !c.is_inside)) continue;
+    double r, h;
+    ProxyDimensions(c.kind, d.parts[i].s, &r, &h);
+    double reach = std::sqrt(r * r + h * h);
+    box.Extend(d.position(i) + Eigen::Vector3d::Constant(reach));
+    box.Extend(d.position(i) - Eigen::Vector3d::Constant(reach));
+  }
+  return box;
+}
+
+}  // namespace
+
+std::string Placement::Describe() const {
+  char buf[128];
+  std::snprintf(buf, sizeof buf, "yaw %.0f, scale %.2f, shift (%+.0f, %+.0f, %+.0f) mm", yaw_deg, scale, shift.x(),
+                shift.y(), shift.z());
+  return buf;
+}
+
+Eigen::Vector3d PlacementPivot(const MechanismTemplate& t, const Design& d) {
+  Box3 box = DesignBox(t, d, false);
+  Eigen::Vector3d pivot = box.empty() ? Eigen::Vector3d::Zero() : box.center();
+  int ground = t.ground();
+  if (ground >= 0) pivot.z() = d.parts[ground].x[2];
+  return pivot;
+}
+
+Design PlaceDesign(const MechanismTemplate& t, const Design& d, const Eigen::Vector3d& pivot, const Placement& p) {
+  Design out = d;
+  const Eigen::Matrix3d turn = Eigen::AngleAxisd(p.yaw_deg * M_PI / 180, Eigen::Vector3d::UnitZ()).toRotationMatrix();
+  for (size_t i = 0; i < t.components.size(); ++i) {
+    const auto& c = t.components[i];
+    if (c.kind == ComponentKind::kGroundPlane) continue;
+    out.SetPosition(static_cast<int>(i), pivot + p.shift + p.scale * (turn * (d.position(static_cast<int>(i)) - pivot)));
+    Eigen::Vector3d axis = turn * d.axis(static_cast<int>(i));
+    for (int k = 0; k < 3; ++k) out.parts[i].d[k] = axis[k];
+    const auto& info = KindInfo(c.kind);
+    for (size_t s = 0; s < info.scalars.size(); ++s) {
+      double& v = out.parts[i].s[s];
+      if (IsScaledScalar(info.scalars[s])) v *= p.scale;
+      v = std::clamp(v, c.bounds[s].lo, c.bounds[s].hi);
+    }
+  }
+  // The user's placements move with the mechanism.
+  for (auto& u : out.user) u.target = pivot + p.shift + p.scale * (turn * (u.target - pivot));
+  return out;
+}
+
+std::vector<Placement> CandidatePlacements(const MechanismTemplate& t, const Design& d, const Box3& shape_box) {
+  const bool grounded = t.ground() >= 0;
+  const Eigen::Vector3d pivot = PlacementPivot(t, d);
+  const Eigen::Vector3d have = shape_box.size();
+  std::vector<double> yaws = {0, 180};
+  double aspect = std::max(have.x(), have.y()) / std::max(1e-9, std::min(have.x(), have.y()));
+  if (aspect < 1.3) yaws = {0, 90, 180, 270};
+  // A grounded mechanism stays on the ground; another one starts with its box's centre at the
+  // shape's.
+  Eigen::Vector3d centre_shift = Eigen::Vector3d::Zero();
+  if (!grounded) centre_shift = shape_box.center() - pivot;
+  if (grounded) centre_shift.head<2>() = shape_box.center().head<2>() - pivot.head<2>();
+  std::vector<Eigen::Vector3d> shifts;
+  const std::vector<double> along = {0, -0.125, 0.125, -0.25, 0.25}, across = {0, -0.15, 0.15};
+  const std::vector<double> up = grounded ? std::vector<double>{0} : std::vector<double>{0, -0.125, 0.125, -0.25, 0.25};
+  for (double fz : up)
+    for (double fy : across)
+      for (double fx : along) shifts.push_back(centre_shift + Eigen::Vector3d(fx * have.x(), fy * have.y(), fz * have.z()));
+  std::vector<Placement> out;
+  for (double scale : {1.0, 0.9, 1.15, 0.75, 1.35, 0.6, 1.6, 1.9, 2.25, 2.7, 3.2}) {
+    for (double yaw : yaws) {
+      Placement p;
+      p.yaw_deg = yaw;
+      p.scale = scale;
+      // Inside parts larger than the shape cannot fit whatever the shift (scale 1 is always kept).
+      Box3 need = DesignBox(t, PlaceDesign(t, d, pivot, p), true);
+      if (scale != 1 && !need.empty() && (need.size().array() > have.array() * 1.02).any()) continue;
+      for (const auto& s : shifts) {
+        p.shift = s;
+        out.push_back(p);
+      }
+    }
+  }
+  return out;
+}
+
+}  // namespace cogform

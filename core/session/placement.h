@@ -1,0 +1,37 @@
+// Where a whole mechanism goes in a shape before the local solve: a turn about the vertical, a
+// uniform scale and a shift (issue 12's automatic fit searches over these).
+#pragma once
+
+#include <Eigen/Core>
+#include <string>
+#include <vector>
+
+#include "geometry/mesh.h"
+#include "model/design.h"
+
+namespace cogform {
+
+struct Placement {
+  double yaw_deg = 0;                                 // about the vertical through the pivot
+  double scale = 1;                                   // every length, about the pivot
+  Eigen::Vector3d shift = Eigen::Vector3d::Zero();    // mm, after turning and scaling
+  std::string Describe() const;                       // "yaw 180, scale 1.45, shift (+12, 0, 0) mm"
+};
+
+// The design moved by a placement about pivot. Lengths (radii, lengths, thicknesses, widths) and
+// teeth scale together, so a gear keeps its module and meshing gears stay meshed; each scalar is
+// then brought within its bounds (the projection that follows repairs what that breaks). A ground
+// plane does not move: with the pivot on it, what rests on the ground stays there.
+Design PlaceDesign(const MechanismTemplate& t, const Design& d, const Eigen::Vector3d& pivot, const Placement& p);
+
+// The pivot placements turn and scale about: on the ground below the centre of the mechanism's
+// box when it has a ground plane, else the centre of its box (ground plane excluded).
+Eigen::Vector3d PlacementPivot(const MechanismTemplate& t, const Design& d);
+
+// The placements worth screening for design d in a shape of the given box: turns of 0 and 180
+// degrees (and 90 and 270 when the shape's footprint is nearly square), scales from 0.6 to 3.2 that
+// keep the mechanism's inside parts no larger than the shape, and shifts over the shape's box
+// (horizontal only for a grounded mechanism, which stays on the ground).
+std::vector<Placement> CandidatePlacements(const MechanismTemplate& t, const Design& d, const Box3& shape_box);
+
+}  // namespace cogform
