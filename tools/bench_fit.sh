@@ -81,11 +81,12 @@ for t, shape, retarget, simulate, seconds, out in rows:
         clear = worst >= gap - 1e-9 and simulate == "0"
         clear_text = f"{worst:+.3f}/{gap:.2f}"
     why = ""
-    said = [m.group(1) for m in re.finditer(r"^(?:cogform: )?(.*)$", log, re.M)
-            if re.search(r"does not fit|cannot|no combination|error|refused|stays fractional", m.group(1))
-            and not m.group(1).startswith("warning")]
+    # The fit's own verdict first ("no placement fits ... held at their bounds: ..."), else the
+    # CLI's error line.
+    said = [m.group(1) for m in re.finditer(r"^(no placement.*|no combination.*)$", log, re.M)]
+    said = said or [m.group(1) for m in re.finditer(r"^cogform: (?!warning|fit)(.*)$", log, re.M)]
     if said and not (valid and teeth):
-        why = said[-1][:90]
+        why = said[-1][:160]
     ok = valid and contained and teeth and clear
     tally.setdefault(t, [0, 0])
     tally[t][0] += ok

@@ -197,10 +197,15 @@ int Retarget(int argc, char** argv) {
     std::printf("fit: %d placements screened, %zu solved in %.1f s\n", report.screened, report.attempts.size(), report.seconds);
     for (size_t k = 0; k < report.attempts.size(); ++k) {
       const FitAttempt& t = report.attempts[k];
-      std::printf("  %s %-42s %s, %s, margin %+.3f mm at %s%s%s\n", static_cast<int>(k) == report.chosen ? "*" : " ",
+      std::string margin = "-";
+      if (t.margin_mm > -1e299) {
+        char buf[96];
+        std::snprintf(buf, sizeof buf, "margin %+.3f mm at %s", t.margin_mm, t.worst.c_str());
+        margin = buf;
+      }
+      std::printf("  %s %-56s %s, %s, %s%s%s\n", static_cast<int>(k) == report.chosen ? "*" : " ",
                   t.placement.Describe().c_str(), t.valid ? "valid" : "not valid", t.contained ? "contained" : "not contained",
-                  t.margin_mm > -1e299 ? t.margin_mm : 0.0, t.worst.empty() ? "-" : t.worst.c_str(), t.note.empty() ? "" : ": ",
-                  t.note.c_str());
+                  margin.c_str(), t.note.empty() ? "" : ": ", t.note.c_str());
     }
     std::printf("%s\n", report.message.c_str());
   } else {

@@ -5,6 +5,7 @@
 #include <cmath>
 #include <cstdio>
 #include <cstring>
+#include <string>
 
 namespace cogform {
 namespace {
@@ -33,9 +34,10 @@ Box3 DesignBox(const MechanismTemplate& t, const Design& d, bool inside_only) {
 }  // namespace
 
 std::string Placement::Describe() const {
-  char buf[128];
-  std::snprintf(buf, sizeof buf, "yaw %.0f, scale %.2f, shift (%+.0f, %+.0f, %+.0f) mm", yaw_deg, scale, shift.x(),
-                shift.y(), shift.z());
+  char buf[160];
+  std::snprintf(buf, sizeof buf, "yaw %.0f, scale %.2f, %sshift (%+.0f, %+.0f, %+.0f) mm", yaw_deg, scale,
+                lift_mm > 0 ? ("lift " + std::to_string(static_cast<int>(std::lround(lift_mm))) + " mm, ").c_str() : "",
+                shift.x(), shift.y(), shift.z());
   return buf;
 }
 
@@ -63,8 +65,23 @@ Design PlaceDesign(const MechanismTemplate& t, const Design& d, const Eigen::Vec
       v = std::clamp(v, c.bounds[s].lo, c.bounds[s].hi);
     }
   }
+  if (p.lift_mm != 0) {
+    int ground = t.ground();
+    std::vector<char> resting(t.components.size(), 0);
+    for (const auto& c : t.connections)
+      if (c.type == ConnectionType::kTouch && (c.a == ground || c.b == ground)) resting[c.a == ground ? c.b : c.a] = 1;
+    for (size_t i = 0; i < t.components.size(); ++i) {
+      if (static_cast<int>(i) == ground) continue;
+      out.parts[i].x[2] += p.lift_mm;
+      if (resting[i])
+        out.parts[i].s[slot::kRadius] =
+            std::clamp(out.parts[i].s[slot::kRadius] + p.lift_mm, t.components[i].bounds[slot::kRadius].lo,
+                       t.components[i].bounds[slot::kRadius].hi);
+    }
+  }
   // The user's placements move with the mechanism.
-  for (auto& u : out.user) u.target = pivot + p.shift + p.scale * (turn * (u.target - pivot));
+  for (auto& u : out.user)
+    u.target = pivot + p.shift + p.scale * (turn * (u.target - pivot)) + Eigen::Vector3d(0, 0, p.lift_mm);
   return out;
 }
 
@@ -86,6 +103,9 @@ std::vector<Placement> CandidatePlacements(const MechanismTemplate& t, const Des
   for (double fz : up)
     for (double fy : across)
       for (double fx : along) shifts.push_back(centre_shift + Eigen::Vector3d(fx * have.x(), fy * have.y(), fz * have.z()));
+  std::vector<double> lifts = {0};
+  if (grounded)
+    for (double f : {0.1, 0.2, 0.3, 0.4}) lifts.push_back(std::round(f * have.z()));
   std::vector<Placement> out;
   for (double scale : {1.0, 0.9, 1.15, 0.75, 1.35, 0.6, 1.6, 1.9, 2.25, 2.7, 3.2}) {
     for (double yaw : yaws) {
@@ -95,9 +115,12 @@ std::vector<Placement> CandidatePlacements(const MechanismTemplate& t, const Des
       // Inside parts larger than the shape cannot fit whatever the shift (scale 1 is always kept).
       Box3 need = DesignBox(t, PlaceDesign(t, d, pivot, p), true);
       if (scale != 1 && !need.empty() && (need.size().array() > have.array() * 1.02).any()) continue;
-      for (const auto& s : shifts) {
-        p.shift = s;
-        out.push_back(p);
+      for (double lift : lifts) {
+        p.lift_mm = lift;
+        for (const auto& s : shifts) {
+          p.shift = s;
+          out.push_back(p);
+        }
       }
     }
   }

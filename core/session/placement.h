@@ -15,7 +15,10 @@ struct Placement {
   double yaw_deg = 0;                                 // about the vertical through the pivot
   double scale = 1;                                   // every length, about the pivot
   Eigen::Vector3d shift = Eigen::Vector3d::Zero();    // mm, after turning and scaling
-  std::string Describe() const;                       // "yaw 180, scale 1.45, shift (+12, 0, 0) mm"
+  // mm: everything rises this much and whatever rests on the ground plane (a wheel) grows by as
+  // much to keep touching it; a body high above the ground is reached with the rest unscaled.
+  double lift_mm = 0;
+  std::string Describe() const;  // "yaw 180, scale 1.45, lift 20 mm, shift (+12, 0, 0) mm"
 };
 
 // The design moved by a placement about pivot. Lengths (radii, lengths, thicknesses, widths) and
@@ -30,8 +33,9 @@ Eigen::Vector3d PlacementPivot(const MechanismTemplate& t, const Design& d);
 
 // The placements worth screening for design d in a shape of the given box: turns of 0 and 180
 // degrees (and 90 and 270 when the shape's footprint is nearly square), scales from 0.6 to 3.2 that
-// keep the mechanism's inside parts no larger than the shape, and shifts over the shape's box
-// (horizontal only for a grounded mechanism, which stays on the ground).
+// keep the mechanism's inside parts no larger than the shape, shifts over the shape's box
+// (horizontal only for a grounded mechanism, which stays on the ground) and, for a grounded one,
+// lifts up to 40 % of the shape's height.
 std::vector<Placement> CandidatePlacements(const MechanismTemplate& t, const Design& d, const Box3& shape_box);
 
 }  // namespace cogform

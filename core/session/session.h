@@ -43,7 +43,9 @@ Result<Eigen::Vector3d> ParseOffset(const std::string& text);
 // The automatic fit (issue 12): placements screened, the best few solved, one kept.
 struct FitOptions {
   bool whole_teeth = true;  // round every gear train to whole teeth as part of the fit
-  int solved = 8;           // placements that get the full local solve
+  int solved = 10;          // placements that get the full local solve
+  int max_solves_per_placement = 4;  // full solves in a row while each still gains
+  double budget_seconds = 8;  // no placement starts solving after this (the first two always do)
   // Called with what the fit does and the share done; returning false cancels (the best result
   // so far is kept).
   std::function<bool(const std::string& stage, double fraction)> progress;

@@ -10,6 +10,7 @@
 #include <map>
 #include <mutex>
 #include <thread>
+#include <tuple>
 
 #include "session/session.h"
 
@@ -72,10 +73,10 @@ FitReport Session::Fit(const FitOptions& options) {
   const std::vector<Placement> placements = CandidatePlacements(t, base, BoundingBox(shape_->mesh));
   report.screened = static_cast<int>(placements.size());
 
-  // 1. Screen: containment energy of each placed template, the best shift per turn and scale.
+  // 1. Screen: containment energy of each placed template, the best shift per turn, scale and lift.
   //    A small penalty on the scale keeps the template's own size among equals.
-  auto screen_key = [](const Placement& p) { return std::make_pair(p.yaw_deg, p.scale); };
-  std::map<std::pair<double, double>, FitAttempt> best_of;
+  auto screen_key = [](const Placement& p) { return std::make_tuple(p.yaw_deg, p.scale, p.lift_mm); };
+  std::map<std::tuple<double, double, double>, FitAttempt> best_of;
   for (size_t k = 0; k < placements.size(); ++k) {
     if (k % 64 == 0 && !progress("screening placements", 0.1 * k / placements.size())) break;
     FitAttempt a;
@@ -86,7 +87,9 @@ FitReport Session::Fit(const FitOptions& options) {
   }
   std::vector<FitAttempt> ranked;
   for (auto& [key, a] : best_of) ranked.push_back(a);
-  auto screen_rank = [](const FitAttempt& a) { return a.screen_energy + 1e-3 * std::abs(std::log(a.placement.scale)); };
+  auto screen_rank = [](const FitAttempt& a) {
+    return a.screen_energy + 1e-3 * (std::abs(std::log(a.placement.scale)) + a.placement.lift_mm / 100);
+  };
   std::stable_sort(ranked.begin(), ranked.end(),
                    [&](const FitAttempt& a, const FitAttempt& b) { return screen_rank(a) < screen_rank(b); });
   if (ranked.size() > static_cast<size_t>(std::max(1, options.solved))) ranked.resize(std::max(1, options.solved));
@@ -101,6 +104,11 @@ FitReport Session::Fit(const FitOptions& options) {
     for (size_t k; (k = next++) < ranked.size();) {
       if (cancelled) return;
       FitAttempt& a = ranked[k];
+      // Past the budget only the first placement of each thread is still solved.
+      if (k >= 2 && Now() - start > options.budget_seconds) {
+        a.note = "not solved: the fit's time budget was spent";
+        continue;
+      }
       double t0 = Now();
       Design placed = PlaceDesign(t, base, pivot, a.placement);
       auto solver = MechanismSolver::Create(t, placed, shape_->grid.get(), solver_->options(), segmentation());
@@ -111,7 +119,15 @@ FitReport Session::Fit(const FitOptions& options) {
         if (!projected.is_accepted) {
           a.note = "the constraints cannot be met from this placement";
         } else {
-          (*solver)->SolveFully();
+          // One full solve stops after its descent steps; from a placement far from its fit
+          // a second or third one still gains (penguin: containment energy 25000 -> 2400).
+          double e = 1e300;
+          for (int round = 0; round < options.max_solves_per_placement; ++round) {
+            (*solver)->SolveFully();
+            double now = (*solver)->ContainmentEnergy();
+            if (now <= 1e-12 || now > 0.9 * e || Now() - start > options.budget_seconds) break;
+            e = now;
+          }
           a.valid = (*solver)->MaxHardResidual() <= (*solver)->options().hard_tolerance_mm;
           solved[k] = (*solver)->design();
           a.containment_energy = (*solver)->ContainmentEnergy();
@@ -176,6 +192,7 @@ FitReport Session::Fit(const FitOptions& options) {
     ContainmentCheck check = VerifyContainment();
     if (whole && solver_->MaxHardResidual() <= solver_->options().hard_tolerance_mm && (check.is_ok || !a.contained)) {
       chosen_index = static_cast<int>(k);
+      a.note = "kept; its margin is the one with whole teeth";
       a.margin_mm = check.min_margin_mm;
       a.worst = check.worst_component;
       a.contained = check.is_ok;

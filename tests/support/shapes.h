@@ -1,8 +1,10 @@
-// Analytic test shapes as meshes: an axis-aligned box and a sphere (subdivided octahedron).
+// Analytic test shapes as meshes: an axis-aligned box, a sphere (subdivided octahedron) and a
+// prism (a simple polygon in the x-z plane extruded along y).
 #pragma once
 
 #include <cmath>
 #include <map>
+#include <vector>
 
 #include "geometry/mesh.h"
 
@@ -44,6 +46,46 @@ inline Mesh MakeSphere(double radius, int subdivisions, const Eigen::Vector3d& c
     m.triangles = next;
   }
   for (auto& v : m.vertices) v = v.normalized() * radius + centre;
+  return m;
+}
+
+// A closed prism: the simple polygon xz (counter-clockwise seen from -y, x right and z up)
+// extruded from y = -half_width to +half_width; the caps are ear-clipped, so it may be concave.
+inline Mesh MakePrism(const std::vector<Eigen::Vector2d>& xz, double half_width) {
+  Mesh m;
+  const int n = static_cast<int>(xz.size());
+  for (double y : {-half_width, half_width})
+    for (const auto& p : xz) m.vertices.emplace_back(p.x(), y, p.y());
+  auto cross = [](const Eigen::Vector2d& a, const Eigen::Vector2d& b, const Eigen::Vector2d& c) {
+    return (b - a).x() * (c - a).y() - (b - a).y() * (c - a).x();
+  };
+  std::vector<int> left(n);
+  for (int i = 0; i < n; ++i) left[i] = i;
+  while (left.size() > 2) {
+    const int k = static_cast<int>(left.size());
+    bool clipped = false;
+    for (int i = 0; i < k && !clipped; ++i) {
+      int a = left[(i + k - 1) % k], b = left[i], c = left[(i + 1) % k];
+      if (cross(xz[a], xz[b], xz[c]) <= 1e-12) continue;  // reflex or flat corner
+      bool empty = true;
+      for (int v : left) {
+        if (v == a || v == b || v == c) continue;
+        if (cross(xz[a], xz[b], xz[v]) >= 0 && cross(xz[b], xz[c], xz[v]) >= 0 && cross(xz[c], xz[a], xz[v]) >= 0) empty = false;
+      }
+      if (!empty) continue;
+      // Seen from -y the polygon runs counter-clockwise, so (a, b, c) faces -y, out of the cap.
+      m.triangles.push_back({a, b, c});
+      m.triangles.push_back({n + a, n + c, n + b});
+      left.erase(left.begin() + i);
+      clipped = true;
+    }
+    if (!clipped) break;  // not simple: the caps stay open and the mesh check says so
+  }
+  for (int i = 0; i < n; ++i) {
+    int j = (i + 1) % n;
+    m.triangles.push_back({i, n + j, j});
+    m.triangles.push_back({i, n + i, n + j});
+  }
   return m;
 }
 

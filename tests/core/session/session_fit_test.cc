@@ -1,0 +1,172 @@
+// The automatic fit (Session::Fit) and the placements it searches over.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <filesystem>
+
+#include "io/mesh_io.h"
+#include "io/template_json.h"
+#include "session/placement.h"
+#include "session/session.h"
+#include "support/shapes.h"
+
+namespace cogform {
+namespace {
+
+std::string Source(const std::string& p) { return std::string(COGFORM_SOURCE_DIR) + "/" + p; }
+
+// A body on two thin legs, like a table or a cow seen from the side: 200 mm long, 90 wide, 110
+// high, its underside 30 mm above the ground. The template's own start (wheels of radius 20)
+// leaves its gears below the body, and wheels capped at 32 mm could not lift them into it.
+std::string BodyOnLegs() {
+  std::string path = (std::filesystem::temp_directory_path() / "cogform_body_on_legs.obj").string();
+  std::vector<Eigen::Vector2d> side = {{-100, 0}, {-92, 0}, {-92, 30}, {92, 30}, {92, 0}, {100, 0}, {100, 30},
+                                       {100, 110}, {-100, 110}, {-100, 30}};
+  Mesh m = testing::MakePrism(side, 45);
+  EXPECT_GT(SignedVolume(m), 0);
+  EXPECT_TRUE(WriteObj(m, path).ok());
+  return path;
+}
+
+double WorstHard(const Session& s) { return s.solver().MaxHardResidual(); }
+
+TEST(SessionFit, LiftsTheDrivetrainIntoABodyAboveTheGroundThatOneSolveMisses) {
+  const std::string shape = BodyOnLegs();
+  SessionOptions o;
+  o.shape.yaw_deg = 0;
+  // One local solve from the template's start: valid, but the gears stay under the body.
+  auto once = Session::Open(Source("templates/drivetrain.json"), shape, o);
+  ASSERT_TRUE(once.ok()) << once.error().message;
+  ASSERT_TRUE((*once)->Apply({Edit::Kind::kSolve}).ok());
+  EXPECT_FALSE((*once)->VerifyContainment().is_ok);
+
+  auto s = Session::Open(Source("templates/drivetrain.json"), shape, o);
+  ASSERT_TRUE(s.ok()) << s.error().message;
+  Session& session = **s;
+  std::vector<std::string> stages;
+  FitOptions fo;
+  fo.progress = [&](const std::string& stage, double fraction) {
+    EXPECT_GE(fraction, 0);
+    EXPECT_LE(fraction, 1);
+    stages.push_back(stage);
+    return true;
+  };
+  FitReport r = session.Fit(fo);
+  for (const auto& a : r.attempts)
+    std::printf("  %s: %s%s, margin %.3f at %s %s\n", a.placement.Describe().c_str(), a.valid ? "valid" : "not valid",
+                a.contained ? ", contained" : "", a.margin_mm, a.worst.c_str(), a.note.c_str());
+  std::printf("%s (%.1f s)\n", r.message.c_str(), r.seconds);
+  for (const auto& step : session.log()) std::printf("  log: %s: %s\n", step.action.c_str(), step.report.message.c_str());
+  EXPECT_GT(r.screened, 20);
+  ASSERT_GE(r.chosen, 0) << r.message;
+  EXPECT_TRUE(r.contained) << r.message;
+  EXPECT_TRUE(r.whole_teeth) << r.message;
+  EXPECT_FALSE(r.cancelled);
+  EXPECT_NE(r.message.find("fitted at"), std::string::npos) << r.message;
+  EXPECT_FALSE(stages.empty());
+  // The session holds what the report says: valid, contained, whole teeth, and wheels grown past
+  // the template's 32 mm floor of the cap (45% of the 110 mm height) to reach the body.
+  EXPECT_LE(WorstHard(session), session.solver().options().hard_tolerance_mm);
+  ContainmentCheck check = session.VerifyContainment();
+  EXPECT_TRUE(check.is_ok) << check.worst_component << " " << check.min_margin_mm;
+  const MechanismTemplate& t = session.mechanism();
+  for (size_t i = 0; i < t.components.size(); ++i) {
+    if (IsGear(t.components[i].kind)) {
+      double z = session.design().parts[i].s[slot::kTeeth];
+      EXPECT_NEAR(z, std::round(z), 1e-6) << t.components[i].id;
+    }
+    if (t.components[i].kind == ComponentKind::kWheel) {
+      EXPECT_GT(session.design().parts[i].s[slot::kRadius], 32) << t.components[i].id;
+      EXPECT_LE(session.design().parts[i].s[slot::kRadius], 49.5 + 1e-9) << t.components[i].id;
+    }
+  }
+  // Attempts are listed best first: the chosen one is contained, the ones after it rank lower.
+  ASSERT_LT(r.chosen, static_cast<int>(r.attempts.size()));
+  EXPECT_TRUE(r.attempts[r.chosen].contained);
+}
+
+TEST(SessionFit, CancelledAtOnceItKeepsAValidStateAndSaysSo) {
+  auto s = Session::Open(Source("templates/drivetrain.json"), BodyOnLegs(), SessionOptions{});
+  ASSERT_TRUE(s.ok()) << s.error().message;
+  FitOptions fo;
+  fo.progress = [](const std::string&, double) { return false; };
+  FitReport r = (*s)->Fit(fo);
+  EXPECT_TRUE(r.cancelled);
+  EXPECT_NE(r.message.find("cancelled"), std::string::npos) << r.message;
+  EXPECT_LE(WorstHard(**s), (*s)->solver().options().hard_tolerance_mm);
+}
+
+TEST(SessionFit, WhenNothingFitsTheReportNamesThePartAndWhatHoldsIt) {
+  // The drivetrain cannot fit a 60 mm sphere: the report says which part is short and which
+  // parameters sit at their bounds, in the template's terms.
+  std::string path = (std::filesystem::temp_directory_path() / "cogform_small_ball.obj").string();
+  ASSERT_TRUE(WriteObj(testing::MakeSphere(30, 3), path).ok());
+  auto s = Session::Open(Source("templates/drivetrain.json"), path, SessionOptions{});
+  ASSERT_TRUE(s.ok()) << s.error().message;
+  FitOptions fo;
+  fo.solved = 3;
+  FitReport r = (*s)->Fit(fo);
+  EXPECT_FALSE(r.contained);
+  EXPECT_NE(r.message.find("no placement fits inside the shape"), std::string::npos) << r.message;
+  EXPECT_NE(r.message.find("short of clearance"), std::string::npos) << r.message;
+  EXPECT_NE(r.message.find(".bounds."), std::string::npos) << r.message;
+  EXPECT_LE(WorstHard(**s), (*s)->solver().options().hard_tolerance_mm);
+}
+
+TEST(Placement, TurningAndShiftingKeepsEveryHardConstraintAndScalingKeepsWheelsOnTheGround) {
+  auto t = LoadTemplate(Source("templates/drivetrain.json"));
+  ASSERT_TRUE(t.ok()) << t.error().message;
+  ASSERT_TRUE(ResolveShapeBounds(&*t, Eigen::Vector3d(200, 90, 120)).ok());
+  Design d = Design::FromTemplate(*t);
+  Eigen::Vector3d pivot = PlacementPivot(*t, d);
+  EXPECT_DOUBLE_EQ(pivot.z(), 0);  // grounded: on the ground plane
+  Placement turn;
+  turn.yaw_deg = 180;
+  turn.shift = Eigen::Vector3d(12, -5, 0);
+  auto rigid = MechanismSolver::Create(*t, PlaceDesign(*t, d, pivot, turn), nullptr, SolverOptions{});
+  ASSERT_TRUE(rigid.ok()) << rigid.error().message;
+  std::vector<std::string> violated;
+  EXPECT_LE((*rigid)->MaxHardResidual(&violated), 1e-6) << (violated.empty() ? "" : violated[0]);
+
+  Placement grow;
+  grow.scale = 1.5;
+  Design big = PlaceDesign(*t, d, pivot, grow);
+  for (size_t i = 0; i < t->components.size(); ++i) {
+    const auto& c = t->components[i];
+    for (int k = 0; k < kScalarCount; ++k) {
+      EXPECT_GE(big.parts[i].s[k], c.bounds[k].lo) << c.id;
+      EXPECT_LE(big.parts[i].s[k], c.bounds[k].hi) << c.id;
+    }
+    if (c.kind == ComponentKind::kWheel) EXPECT_NEAR(big.parts[i].x[2], big.parts[i].s[slot::kRadius], 1e-9) << c.id;
+    if (IsGear(c.kind))  // module kept: pitch radius and teeth scaled together
+      EXPECT_NEAR(big.parts[i].s[slot::kRadius], big.parts[i].s[slot::kModule] * big.parts[i].s[slot::kTeeth] / 2, 1e-9) << c.id;
+  }
+}
+
+TEST(Placement, CandidatesStayOnTheGroundAndNeverOutgrowTheShape) {
+  auto t = LoadTemplate(Source("templates/drivetrain.json"));
+  ASSERT_TRUE(t.ok()) << t.error().message;
+  Design d = Design::FromTemplate(*t);
+  Box3 shape;
+  shape.Extend({-100, -45, 0});
+  shape.Extend({100, 45, 100});
+  auto all = CandidatePlacements(*t, d, shape);
+  ASSERT_FALSE(all.empty());
+  bool scaled_down = false, scaled_up = false;
+  for (const auto& p : all) {
+    EXPECT_EQ(p.shift.z(), 0) << p.Describe();
+    scaled_down |= p.scale < 1;
+    scaled_up |= p.scale > 1;
+    EXPECT_LE(p.scale, 3.2);
+  }
+  EXPECT_TRUE(scaled_down);
+  EXPECT_TRUE(scaled_up);
+  // A shape just the size of the mechanism's inside parts admits no larger scale.
+  Box3 tight;
+  tight.Extend({-70, -30, 0});
+  tight.Extend({70, 30, 50});
+  for (const auto& p : CandidatePlacements(*t, d, tight)) EXPECT_LE(p.scale, 1.0) << p.Describe();
+}
+
+}  // namespace
+}  // namespace cogform
