@@ -52,6 +52,19 @@ void Editor::DrawPanels() {
   std::string redo = "Redo " + view_.redo_label;
   if (ImGui::Button(redo.c_str())) worker_->Post({Command::Kind::kRedo});
   ImGui::EndDisabled();
+  if (view_.is_fitting) {
+    ImGui::ProgressBar(static_cast<float>(view_.fit_fraction), ImVec2(-1, 0), view_.fit_stage.c_str());
+    if (ImGui::Button("Cancel fit")) worker_->CancelFit();
+  } else {
+    ImGui::BeginDisabled(!view_.has_session);
+    if (ImGui::Button("Fit")) worker_->Post({Command::Kind::kFit});
+    ImGui::EndDisabled();
+    if (ImGui::IsItemHovered())
+      ImGui::SetTooltip("Place the template in the shape by itself: turns, scales, lifts and shifts\n"
+                        "are tried from the template's own start and the best valid fit is kept\n"
+                        "(the user's drags are replaced; Undo brings them back).");
+  }
+  if (!view_.fit_message.empty()) ImGui::TextWrapped("%s", view_.fit_message.c_str());
   bool paused = view_.is_paused;
   if (ImGui::Checkbox("Pause optimisation", &paused)) {
     Command c{Command::Kind::kPause};

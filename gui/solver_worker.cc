@@ -86,6 +86,36 @@ void SolverWorker::Fail(const std::string& message) {
   view_.version++;
 }
 
+// The automatic fit from the template's own start, as cogform retarget does without edits; the
+// window shows its progress and can cancel it (the best placement so far is kept).
+void SolverWorker::Fit() {
+  cancel_fit_ = false;
+  {
+    std::lock_guard<std::mutex> lock(mutex_);
+    view_.is_fitting = true, view_.fit_stage = "starting", view_.fit_fraction = 0;
+    view_.version++;
+  }
+  FitOptions o;
+  o.progress = [this](const std::string& stage, double fraction) {
+    std::lock_guard<std::mutex> lock(mutex_);
+    view_.fit_stage = stage, view_.fit_fraction = fraction;
+    view_.version++;
+    return !cancel_fit_.load();
+  };
+  FitReport r = session_->Fit(o);
+  {
+    std::lock_guard<std::mutex> lock(mutex_);
+    view_.is_fitting = false;
+    view_.fit_message = r.message;
+  }
+  PushHistory("fit");
+  StepReport last = session_->log().empty() ? StepReport{} : session_->log().back().report;
+  Publish("fit: " + r.message, session_->log().empty() ? nullptr : &last);
+  std::lock_guard<std::mutex> lock(mutex_);
+  view_.message_is_error = !(r.contained && r.whole_teeth);
+  view_.version++;
+}
+
 // cogform export of the design as it is, with the window kept up to date on its progress; the
 // cutaways and fixations come back as meshes for the viewport.
 void SolverWorker::Export(const Command& c) {
@@ -277,6 +307,8 @@ void SolverWorker::Execute(const Command& c) {
     }
     case K::kExport:
       return Export(c);
+    case K::kFit:
+      return Fit();
     default:
       return;
   }

@@ -78,6 +78,11 @@ struct WorkerView {
   std::shared_ptr<const SimulationResult> simulation;
   std::shared_ptr<const Design> simulated_design;
   uint64_t simulation_version = 0;
+  // The automatic fit running (its step and how far), and what the last one said.
+  bool is_fitting = false;
+  std::string fit_stage;
+  double fit_fraction = 0;
+  std::string fit_message;
   // An export running (its step and how far) or done.
   bool is_exporting = false;
   std::string export_stage;
@@ -102,6 +107,7 @@ struct Command {
     kRedo,
     kSimulate,      // forward simulation of the current design (value: samples per driver)
     kExport,        // printable parts of the current design into path (fab)
+    kFit,           // the automatic fit (Session::Fit): placements searched, the best kept
   };
   Command(Kind k) : kind(k) {}  // NOLINT: implicit, so Post({Command::Kind::kUndo}) reads well
   Kind kind;
@@ -129,6 +135,8 @@ class SolverWorker {
   std::vector<double> step_milliseconds() const;  // every drag step so far
   // Asks a running export to stop; it then leaves its folder as it was.
   void CancelExport() { cancel_export_ = true; }
+  // Asks a running fit to stop; it keeps the best placement found so far.
+  void CancelFit() { cancel_fit_ = true; }
 
  private:
   void Run();
@@ -137,6 +145,7 @@ class SolverWorker {
   void PushHistory(const std::string& label);
   void Fail(const std::string& message);
   void Export(const Command& c);
+  void Fit();
 
   mutable std::mutex mutex_;
   mutable std::condition_variable wake_, idle_;
@@ -144,6 +153,7 @@ class SolverWorker {
   bool running_command_ = false;
   bool stop_ = false;
   std::atomic<bool> cancel_export_{false};
+  std::atomic<bool> cancel_fit_{false};
   WorkerView view_;
   std::vector<double> step_ms_;
 

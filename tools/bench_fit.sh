@@ -3,8 +3,8 @@
 # named below, in every mesh of ../shared/meshes/ and the project's assets, at the size and up
 # axis of the table below. For each pair: the retarget's verdict (valid and contained), whole
 # teeth, the simulated motion's worst clearance against d_gap, and the fit's time; then the share
-# of pairs that pass everything, per template. Parts meant to stay outside are not checked yet:
-# the column says so. Needs a Release build (tools/build.sh).
+# of pairs that pass everything, per template. "outside": the template's parts kept outside the
+# shape are (n/a: it has none). Needs a Release build (tools/build.sh).
 # Usage: tools/bench_fit.sh [TEMPLATE ...]   (default: drivetrain rotors windup tapping)
 set -euo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)
@@ -61,7 +61,7 @@ python3 - "$results" <<'EOF'
 import json, os, re, sys
 rows = [line.rstrip("\n").split("\t") for line in open(sys.argv[1]) if line.strip()]
 print("zero-drag fits (valid: retarget exit 0; contained: Embree margin >= 0; teeth: all whole;")
-print("clear: simulate's worst clearance >= d_gap; outside parts: not checked yet)")
+print("clear: simulate's worst clearance >= d_gap; outside: every part kept outside is, n/a: none)")
 print(f"  {'template':11s} {'shape':11s} {'valid':>5s} {'contained':>9s} {'teeth':>5s} {'clear':>14s} {'outside':>7s} {'fit s':>6s}  why not")
 tally = {}
 for t, shape, retarget, simulate, seconds, out in rows:
@@ -80,6 +80,12 @@ for t, shape, retarget, simulate, seconds, out in rows:
         worst, gap = s["worst_clearance"], s["d_gap"]
         clear = worst >= gap - 1e-9 and simulate == "0"
         clear_text = f"{worst:+.3f}/{gap:.2f}"
+    out_ok, out_text = True, "n/a"
+    if d is not None and "outside" in d["summary"]:
+        out_ok = d["summary"]["outside"]["ok"]
+        out_text = "yes" if out_ok else "no"
+    elif d is None:
+        out_ok, out_text = False, "-"
     why = ""
     # The fit's own verdict first ("no placement fits ... held at their bounds: ..."), else the
     # CLI's error line.
@@ -87,12 +93,12 @@ for t, shape, retarget, simulate, seconds, out in rows:
     said = said or [m.group(1) for m in re.finditer(r"^cogform: (?!warning|fit)(.*)$", log, re.M)]
     if said and not (valid and teeth):
         why = said[-1][:160]
-    ok = valid and contained and teeth and clear
+    ok = valid and contained and teeth and clear and out_ok
     tally.setdefault(t, [0, 0])
     tally[t][0] += ok
     tally[t][1] += 1
     yes = lambda b: "yes" if b else "no"
-    print(f"  {t:11s} {shape:11s} {yes(valid):>5s} {yes(contained):>9s} {yes(teeth):>5s} {clear_text:>14s} {'n/a':>7s} {float(seconds):6.1f}  {why}")
+    print(f"  {t:11s} {shape:11s} {yes(valid):>5s} {yes(contained):>9s} {yes(teeth):>5s} {clear_text:>14s} {out_text:>7s} {float(seconds):6.1f}  {why}")
 for t, (ok, n) in tally.items():
-    print(f"  {t}: {ok} of {n} pass valid, contained, whole teeth and clear ({100.0 * ok / max(n, 1):.0f} %)")
+    print(f"  {t}: {ok} of {n} pass valid, contained, whole teeth, clear and outside ({100.0 * ok / max(n, 1):.0f} %)")
 EOF

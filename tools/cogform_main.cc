@@ -257,6 +257,12 @@ int Retarget(int argc, char** argv) {
   if (!sum["containment_ok"].get<bool>())
     return Fail(kInvalidResult, "the mechanism does not fit inside the shape: " +
                                     sum["worst_contained_component"].get<std::string>() + " is short of clearance");
+  if (sum.contains("outside") && !sum["outside"]["ok"].get<bool>()) {
+    char buf[64];
+    std::snprintf(buf, sizeof buf, "%.3f", -sum["outside"]["min_margin"].get<double>());
+    return Fail(kInvalidResult, sum["outside"]["worst"].get<std::string>() + " must stay outside the shape but its outer half is " +
+                                    buf + " mm short of d_gap outside it");
+  }
   if (sum.contains("part_containment")) {
     if (!sum["part_containment"]["ok"].get<bool>())
       return Fail(kInvalidResult, "a part is not inside its part of the shape: " +

@@ -28,6 +28,7 @@
 #include "constraints/point_on_line.h"
 #include "constraints/scalar_at_least.h"
 #include "constraints/scalar_within_bounds.h"
+#include "constraints/exclusion.h"
 #include "constraints/user_placement.h"
 #include "constraints/wheel_on_ground.h"
 
@@ -431,6 +432,17 @@ ConstraintTerm MakeContainmentTerm(const MechanismTemplate& t, const Design& des
                    std::sqrt(weight)};
   ConstraintTerm ct = Term(t.components[i].id + " inside the shape", "containment", ConstraintCategory::kContainment,
                            {i}, Containment::Create(std::move(term)), {X(i), D(i), S(i)}, t.components[i].json_path);
+  ct.is_hard = false;
+  return ct;
+}
+
+ConstraintTerm MakeExclusionTerm(const MechanismTemplate& t, const Design& design, int i, const SdfGrid* grid,
+                                 double clearance, double weight) {
+  double r, h;
+  ProxyDimensions(t.components[i].kind, design.parts[i].s, &r, &h);
+  Exclusion term{{t.components[i].kind, OutsideSamples(t.components[i].kind, 2 * h, r)}, grid, clearance, std::sqrt(weight)};
+  ConstraintTerm ct = Term(t.components[i].id + " outside the shape", "exclusion", ConstraintCategory::kContainment, {i},
+                           Exclusion::Create(std::move(term)), {X(i), D(i), S(i)}, t.components[i].json_path);
   ct.is_hard = false;
   return ct;
 }

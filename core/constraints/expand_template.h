@@ -27,6 +27,9 @@ ConstraintTerm MakeCollisionTerm(const MechanismTemplate& t, const Design& desig
 // clearance: d_O + d_gap + safety margin (mm); weight: lambda of Eq. 6.
 ConstraintTerm MakeContainmentTerm(const MechanismTemplate& t, const Design& design, int i,
                                    const SdfGrid* grid, double clearance, double weight);
+// The outer half of a part kept outside the shape stays clearance (d_gap + safety) outside it (soft).
+ConstraintTerm MakeExclusionTerm(const MechanismTemplate& t, const Design& design, int i, const SdfGrid* grid,
+                                 double clearance, double weight);
 ConstraintTerm MakeUserTerm(const MechanismTemplate& t, const UserConstraint& u);
 // Containment per part (soft, like containment), margin mm clear:
 // - a component of a part stays on the inner side of each of its planes (ShapePart::SolverPlanes:

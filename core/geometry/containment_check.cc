@@ -30,4 +30,31 @@ ContainmentCheck CheckContainment(const MechanismTemplate& t, const TargetShape&
   return check;
 }
 
+bool HasOutsideParts(const MechanismTemplate& t) {
+  for (const auto& c : t.components)
+    if (c.is_outside) return true;
+  return false;
+}
+
+ContainmentCheck CheckOutside(const MechanismTemplate& t, const TargetShape& shape, const Design& d) {
+  ContainmentCheck check;
+  for (size_t i = 0; i < t.components.size(); ++i) {
+    const auto& c = t.components[i];
+    if (!c.is_outside) continue;
+    double r, h;
+    ProxyDimensions(c.kind, d.parts[i].s, &r, &h);
+    double least = 1e300;
+    for (const auto& sc : OutsideSamples(c.kind, 2 * h, r, 3)) {
+      double p[3], rho;
+      SampleWorld(c.kind, sc, d.parts[i].x, d.parts[i].d, d.parts[i].s, p, &rho);
+      least = std::min(least, shape.exact->SignedDistance(Eigen::Vector3d(p[0], p[1], p[2])) - rho);
+    }
+    double margin = least - t.fabrication.min_gap;
+    check.margins.push_back({c.id, margin});
+    if (margin < check.min_margin_mm) check.min_margin_mm = margin, check.worst_component = c.id;
+  }
+  check.is_ok = check.min_margin_mm >= 0;
+  return check;
+}
+
 }  // namespace cogform

@@ -22,4 +22,9 @@ struct ContainmentCheck {
 ContainmentCheck CheckContainment(const MechanismTemplate& t, const TargetShape& shape, const Design& design,
                                   const std::vector<int>* only = nullptr);
 
+// Parts kept outside the shape (FORMAT.md "outside"), by the same exact distance: the margin of
+// each is the least distance of its outer half's samples outside the surface, less d_gap.
+ContainmentCheck CheckOutside(const MechanismTemplate& t, const TargetShape& shape, const Design& design);
+bool HasOutsideParts(const MechanismTemplate& t);
+
 }  // namespace cogform

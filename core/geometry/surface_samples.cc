@@ -42,4 +42,17 @@ std::vector<SampleCoefficients> MakeSamples(ComponentKind kind, double initial_l
   return out;
 }
 
+bool HasOutsideSamples(ComponentKind kind) {
+  return KindInfo(kind).proxy == ProxyShape::kCylinder && kind != ComponentKind::kAxle && kind != ComponentKind::kPin;
+}
+
+std::vector<SampleCoefficients> OutsideSamples(ComponentKind kind, double initial_length_mm, double initial_radius_mm,
+                                               int density) {
+  std::vector<SampleCoefficients> out;
+  if (!HasOutsideSamples(kind)) return out;
+  for (const auto& c : MakeSamples(kind, initial_length_mm, initial_radius_mm, density))
+    if (c.radial >= 0.5 - 1e-9) out.push_back(c);
+  return out;
+}
+
 }  // namespace cogform

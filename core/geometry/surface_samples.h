@@ -23,6 +23,12 @@ struct SampleCoefficients {
 std::vector<SampleCoefficients> MakeSamples(ComponentKind kind, double initial_length_mm,
                                             double initial_radius_mm, int density = 1);
 
+// The samples of a part kept outside the shape: those of its outer half (at half its radius from
+// its axis or farther); the inner half is where it is attached. Slender parts have none.
+std::vector<SampleCoefficients> OutsideSamples(ComponentKind kind, double initial_length_mm, double initial_radius_mm,
+                                               int density = 1);
+bool HasOutsideSamples(ComponentKind kind);
+
 // A sample of a part at x along d, with frame u, v, radius r and half length h.
 template <typename T>
 void SampleAt(const SampleCoefficients& c, const T x[3], const T d[3], const T u[3], const T v[3], const T& r,

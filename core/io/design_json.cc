@@ -139,6 +139,13 @@ json DesignToJson(Session& session) {
       {"drag_steps", StepStatistics(session.log(), "drag")},
       {"releases", StepStatistics(session.log(), "release")},
       {"steps", steps}};
+  if (HasOutsideParts(t)) {
+    ContainmentCheck out = session.VerifyOutside();
+    json list = json::object();
+    for (auto& [id, m] : out.margins) list[id] = m;
+    root["summary"]["outside"] = {{"ok", out.is_ok}, {"min_margin", out.min_margin_mm}, {"worst", out.worst_component},
+                                  {"margins", list}};
+  }
   if (const ShapeSegmentation* seg = session.segmentation()) {
     PartContainmentCheck parts = CheckPartContainment(t, session.shape(), *seg, session.design());
     json list = json::array();

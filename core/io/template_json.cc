@@ -4,6 +4,7 @@
 #include <cstdlib>
 #include <set>
 
+#include "geometry/surface_samples.h"
 #include "io/json_util.h"
 #include "model/connection_rules.h"
 
@@ -128,7 +129,7 @@ Result<ComponentSpec> ParseComponent(const JsonReader& r, const json& j, const s
     }
   }
   for (auto it = j.begin(); it != j.end(); ++it) {
-    static const std::set<std::string> common = {"id", "type", "position", "axis", "bounds", "inside", "note"};
+    static const std::set<std::string> common = {"id", "type", "position", "axis", "bounds", "inside", "outside", "note"};
     bool known = common.count(it.key()) > 0;
     for (const char* s : info.scalars) known |= it.key() == s;
     if (!known) return r.Fail(path + "." + it.key(), "a " + type + " has no parameter '" + it.key() + "'");
@@ -136,6 +137,13 @@ Result<ComponentSpec> ParseComponent(const JsonReader& r, const json& j, const s
   if (j.contains("inside")) {
     if (!j["inside"].is_boolean()) return r.Fail(path + ".inside", "expected true or false");
     c.is_inside = j["inside"].get<bool>();
+  }
+  if (j.contains("outside")) {
+    if (!j["outside"].is_boolean()) return r.Fail(path + ".outside", "expected true or false");
+    c.is_outside = j["outside"].get<bool>();
+    if (c.is_outside && c.is_inside) return r.Fail(path + ".outside", "a part cannot be both inside and outside the shape");
+    if (c.is_outside && !HasOutsideSamples(c.kind))
+      return r.Fail(path + ".outside", "only wide parts (wheels, propellers, gears, disks, boards) can be kept outside, not a " + type);
   }
   return c;
 }

@@ -38,6 +38,7 @@ struct ComponentSpec {
   std::array<double, kScalarCount> scalars{};          // slot meaning: KindInfo(kind).scalars
   std::array<ScalarBound, kScalarCount> bounds{};
   bool is_inside = false;  // must lie inside the target shape
+  bool is_outside = false; // must stay outside it, but for the inner half where it is attached
   std::string json_path;   // where it was declared, for messages
 };
 

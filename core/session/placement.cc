@@ -103,9 +103,12 @@ std::vector<Placement> CandidatePlacements(const MechanismTemplate& t, const Des
   for (double fz : up)
     for (double fy : across)
       for (double fx : along) shifts.push_back(centre_shift + Eigen::Vector3d(fx * have.x(), fy * have.y(), fz * have.z()));
-  std::vector<double> lifts = {0};
-  if (grounded)
-    for (double f : {0.1, 0.2, 0.3, 0.4}) lifts.push_back(std::round(f * have.z()));
+  // What rests on the ground grows by the lift: no lift past the least room any of them has
+  // below its upper bound (a wheel clamped at its bound would no longer touch the ground).
+  std::vector<int> resting;
+  for (const auto& c : t.connections)
+    if (c.type == ConnectionType::kTouch && grounded && (c.a == t.ground() || c.b == t.ground()))
+      resting.push_back(c.a == t.ground() ? c.b : c.a);
   std::vector<Placement> out;
   for (double scale : {1.0, 0.9, 1.15, 0.75, 1.35, 0.6, 1.6, 1.9, 2.25, 2.7, 3.2}) {
     for (double yaw : yaws) {
@@ -115,6 +118,16 @@ std::vector<Placement> CandidatePlacements(const MechanismTemplate& t, const Des
       // Inside parts larger than the shape cannot fit whatever the shift (scale 1 is always kept).
       Box3 need = DesignBox(t, PlaceDesign(t, d, pivot, p), true);
       if (scale != 1 && !need.empty() && (need.size().array() > have.array() * 1.02).any()) continue;
+      std::vector<double> lifts = {0};
+      if (grounded) {
+        double room = 1e300;
+        Design scaled = PlaceDesign(t, d, pivot, p);
+        for (int i : resting) room = std::min(room, t.components[i].bounds[slot::kRadius].hi - scaled.parts[i].s[slot::kRadius]);
+        for (double f : {0.1, 0.2, 0.3, 0.4})
+          if (std::round(f * have.z()) <= room) lifts.push_back(std::round(f * have.z()));
+        if (room < 1e299 && room >= 1 && std::round(room) < 0.4 * have.z() && std::round(room) > lifts.back())
+          lifts.push_back(std::floor(room));
+      }
       for (double lift : lifts) {
         p.lift_mm = lift;
         for (const auto& s : shifts) {

@@ -413,6 +413,7 @@ void Session::RoundTeeth() {
 }
 
 ContainmentCheck Session::VerifyContainment() const { return CheckContainment(*template_, *shape_, design()); }
+ContainmentCheck Session::VerifyOutside() const { return CheckOutside(*template_, *shape_, design()); }
 
 std::vector<std::pair<std::string, double>> Session::WheelSpeeds() const {
   std::vector<std::pair<std::string, double>> out;

@@ -45,7 +45,7 @@ struct FitOptions {
   bool whole_teeth = true;  // round every gear train to whole teeth as part of the fit
   int solved = 10;          // placements that get the full local solve
   int max_solves_per_placement = 4;  // full solves in a row while each still gains
-  double budget_seconds = 8;  // no placement starts solving after this (the first two always do)
+  double budget_seconds = 6;  // no placement starts solving after this while one has been solved
   // Called with what the fit does and the share done; returning false cancels (the best result
   // so far is kept).
   std::function<bool(const std::string& stage, double fraction)> progress;
@@ -53,11 +53,13 @@ struct FitOptions {
 
 struct FitAttempt {
   Placement placement;
-  double screen_energy = 0;  // containment energy of the placed template before any solve
+  double screen_energy = 0;  // containment energy of the placed template before any solve, plus
+                             // 1e4 / mm^2 times the square of its largest hard residual
   bool valid = false;        // the hard constraints hold after the local solve
   bool contained = false;    // Embree's check passes
   double containment_energy = 0, margin_mm = -1e300;
-  std::string worst;         // the inside component with the least margin
+  std::string worst;         // the inside (or outside) component with the least margin
+  bool motion_checked = false, motion_clear = false;  // simulate's check of the kept candidates
   double score = -1e300;     // what ranks contained attempts (see Session::Fit)
   std::string note;          // why this one lost, or what happened to it
   double seconds = 0;
@@ -68,6 +70,7 @@ struct FitReport {
   std::vector<FitAttempt> attempts;  // the ones solved, in the order they were ranked
   int chosen = -1;               // index into attempts, -1 when none is valid
   bool contained = false, whole_teeth = false, cancelled = false;
+  bool motion_clear = false;     // the kept one's drive and steering sweeps keep d_gap (as simulate checks)
   std::string message;           // one paragraph in plain words: what was kept, or why nothing fits
   double seconds = 0;
 };
@@ -116,6 +119,8 @@ class Session {
 
   // Containment verified with Embree's exact signed distance on a dense sample set.
   ContainmentCheck VerifyContainment() const;
+  // Parts kept outside the shape, by the same exact distance (empty and ok when there are none).
+  ContainmentCheck VerifyOutside() const;
   // Linear speed (mm per driver radian) of each driven wheel, through its gear train.
   std::vector<std::pair<std::string, double>> WheelSpeeds() const;
   Design initial_design() const { return initial_; }

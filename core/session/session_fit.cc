@@ -12,6 +12,7 @@
 #include <thread>
 #include <tuple>
 
+#include "kinematics/forward_simulation.h"
 #include "session/session.h"
 
 namespace cogform {
@@ -85,30 +86,37 @@ FitReport Session::Fit(const FitOptions& options) {
     auto it = best_of.find(screen_key(a.placement));
     if (it == best_of.end() || a.screen_energy < it->second.screen_energy) best_of[screen_key(a.placement)] = a;
   }
+  // The best of each group is also charged for the hard constraints it breaks (1e4 / mm^2): a
+  // small mechanism lifted high scores well on containment but its grown wheels overlap.
   std::vector<FitAttempt> ranked;
-  for (auto& [key, a] : best_of) ranked.push_back(a);
+  for (auto& [key, a] : best_of) {
+    double off = solver_->MaxHardResidualAt(PlaceDesign(t, base, pivot, a.placement));
+    a.screen_energy += 1e4 * off * off;
+    ranked.push_back(a);
+  }
   auto screen_rank = [](const FitAttempt& a) {
     return a.screen_energy + 1e-3 * (std::abs(std::log(a.placement.scale)) + a.placement.lift_mm / 100);
   };
   std::stable_sort(ranked.begin(), ranked.end(),
                    [&](const FitAttempt& a, const FitAttempt& b) { return screen_rank(a) < screen_rank(b); });
-  if (ranked.size() > static_cast<size_t>(std::max(1, options.solved))) ranked.resize(std::max(1, options.solved));
 
   // 2. Solve each from where it was placed, two at a time (a solver per attempt; the grid, the
-  //    exact shape and the template are only read).
+  //    exact shape and the template are only read), best screened first, until options.solved
+  //    of them could be projected onto the constraints: one that cannot (grown wheels that
+  //    overlap, a train that cannot close) costs a projection only, and the next one is taken.
+  //    At most four times options.solved are tried; past the budget only while none has projected.
+  const int quota = std::max(1, options.solved);
   std::vector<Design> solved(ranked.size());
+  std::vector<char> tried(ranked.size(), 0);
   std::atomic<size_t> next{0};
-  std::atomic<int> done{0};
+  std::atomic<int> projected_ok{0};
   std::mutex report_mutex;
   auto work = [&]() {
     for (size_t k; (k = next++) < ranked.size();) {
-      if (cancelled) return;
+      if (cancelled || projected_ok >= quota || static_cast<int>(k) >= 4 * quota) return;
+      if (projected_ok > 0 && Now() - start > options.budget_seconds) return;
       FitAttempt& a = ranked[k];
-      // Past the budget only the first placement of each thread is still solved.
-      if (k >= 2 && Now() - start > options.budget_seconds) {
-        a.note = "not solved: the fit's time budget was spent";
-        continue;
-      }
+      tried[k] = 1;
       double t0 = Now();
       Design placed = PlaceDesign(t, base, pivot, a.placement);
       auto solver = MechanismSolver::Create(t, placed, shape_->grid.get(), solver_->options(), segmentation());
@@ -119,6 +127,7 @@ FitReport Session::Fit(const FitOptions& options) {
         if (!projected.is_accepted) {
           a.note = "the constraints cannot be met from this placement";
         } else {
+          ++projected_ok;
           // One full solve stops after its descent steps; from a placement far from its fit
           // a second or third one still gains (penguin: containment energy 25000 -> 2400).
           double e = 1e300;
@@ -132,7 +141,9 @@ FitReport Session::Fit(const FitOptions& options) {
           solved[k] = (*solver)->design();
           a.containment_energy = (*solver)->ContainmentEnergy();
           ContainmentCheck check = CheckContainment(t, *shape_, solved[k]);
-          a.contained = a.valid && check.is_ok;
+          ContainmentCheck out = CheckOutside(t, *shape_, solved[k]);
+          if (out.min_margin_mm < check.min_margin_mm) check.min_margin_mm = out.min_margin_mm, check.worst_component = out.worst_component;
+          a.contained = a.valid && check.is_ok && out.is_ok;
           a.margin_mm = check.min_margin_mm;
           a.worst = check.worst_component;
           // Contained attempts rank by margin (up to 2 mm counts) and by a scale near the
@@ -143,15 +154,22 @@ FitReport Session::Fit(const FitOptions& options) {
       }
       a.seconds = Now() - t0;
       std::lock_guard<std::mutex> lock(report_mutex);
-      ++done;
-      progress("solving placement " + std::to_string(done.load()) + " of " + std::to_string(ranked.size()) + " (" +
+      progress("solving placement " + std::to_string(projected_ok.load()) + " of " + std::to_string(quota) + " (" +
                    a.placement.Describe() + ")",
-               0.1 + 0.7 * done / ranked.size());
+               0.1 + 0.7 * std::min(1.0, static_cast<double>(projected_ok) / quota));
     }
   };
   std::thread helper(work);
   work();
   helper.join();
+  {  // only what was tried is reported
+    std::vector<FitAttempt> kept;
+    std::vector<Design> kept_designs;
+    for (size_t k = 0; k < ranked.size(); ++k)
+      if (tried[k]) kept.push_back(ranked[k]), kept_designs.push_back(solved[k]);
+    ranked.swap(kept);
+    solved.swap(kept_designs);
+  }
 
   // 3. Rank: valid and contained first (by score), then valid ones by containment energy.
   std::vector<size_t> order(ranked.size());
@@ -180,7 +198,7 @@ FitReport Session::Fit(const FitOptions& options) {
     Record("fit", r);
     return true;
   };
-  int chosen_index = -1, tries = 0;
+  int chosen_index = -1, tries = 0, fallback = -1;
   for (size_t k : order) {
     FitAttempt& a = ranked[k];
     if (!a.valid || !options.whole_teeth || tries >= 3 || (tries > 0 && !a.contained) || cancelled) break;
@@ -189,8 +207,31 @@ FitReport Session::Fit(const FitOptions& options) {
     progress("rounding to whole teeth (" + a.placement.Describe() + ")", 0.8 + 0.05 * tries);
     RoundTeeth();
     bool whole = HasWholeTeeth(t, design());
-    ContainmentCheck check = VerifyContainment();
-    if (whole && solver_->MaxHardResidual() <= solver_->options().hard_tolerance_mm && (check.is_ok || !a.contained)) {
+    ContainmentCheck check = VerifyContainment(), out = VerifyOutside();
+    if (out.min_margin_mm < check.min_margin_mm) check.min_margin_mm = out.min_margin_mm, check.worst_component = out.worst_component;
+    check.is_ok = check.is_ok && out.is_ok;
+    bool ok = whole && solver_->MaxHardResidual() <= solver_->options().hard_tolerance_mm && (check.is_ok || !a.contained);
+    // The motion check simulate makes: a contained result whose drive or steering sweep brings
+    // parts closer than d_gap, or locks up, gives way to the next one.
+    if (ok && check.is_ok) {
+      SimulationOptions so;
+      so.segmentation = segmentation();
+      auto sim = SimulateMechanism(t, design(), shape_.get(), so);
+      if (sim) {
+        a.motion_checked = true;
+        a.motion_clear = sim->is_collision_free() && !sim->has_lockup();
+        if (!a.motion_clear) {
+          const DriverRun& run = sim->runs[std::max(0, sim->worst_run)];
+          a.note = sim->has_lockup() ? "its mechanism locks up during its cycle"
+                                     : "its motion brings " + run.worst_a + " and " + run.worst_b +
+                                           Format(" to %.3f mm (d_gap %.2f)", run.worst_clearance_mm, sim->d_gap) +
+                                           " during " + run.component + "'s " + run.role;
+          if (fallback < 0) fallback = static_cast<int>(k);
+          continue;
+        }
+      }
+    }
+    if (ok) {
       chosen_index = static_cast<int>(k);
       a.note = "kept; its margin is the one with whole teeth";
       a.margin_mm = check.min_margin_mm;
@@ -199,6 +240,14 @@ FitReport Session::Fit(const FitOptions& options) {
       break;
     }
     a.note = !whole ? "no combination of whole teeth keeps it valid" : "with whole teeth it no longer fits inside";
+  }
+  // Nothing clear of its own motion: the first contained one whose motion collides, rounded again.
+  if (chosen_index < 0 && fallback >= 0 && keep(fallback)) {
+    RoundTeeth();
+    chosen_index = fallback;
+    ContainmentCheck check = VerifyContainment(), out = VerifyOutside();
+    ranked[fallback].contained = check.is_ok && out.is_ok && HasWholeTeeth(t, design());
+    ranked[fallback].margin_mm = std::min(check.min_margin_mm, out.min_margin_mm);
   }
   if (chosen_index < 0)
     for (size_t k : order)
@@ -221,11 +270,18 @@ FitReport Session::Fit(const FitOptions& options) {
   if (chosen >= 0) {
     const FitAttempt& a = report.attempts[chosen];
     report.contained = a.contained;
-    if (a.contained) {
-      report.message = "fitted at " + a.placement.Describe() + Format(": every inside part clears the shell by %.3f mm or more", a.margin_mm);
+    report.motion_clear = a.motion_checked && a.motion_clear;
+    if (a.contained && a.motion_checked && !a.motion_clear) {
+      report.message = "fitted at " + a.placement.Describe() + ", but " + a.note +
+                       "; no placement tried keeps its motion clear";
+    } else if (a.contained) {
+      report.message = "fitted at " + a.placement.Describe() +
+                       Format(": every inside part clears the shell, and every outside part the shape, by %.3f mm or more", a.margin_mm);
     } else {
+      const int w = t.IndexOf(a.worst);
+      const bool outside = w >= 0 && t.components[w].is_outside;
       report.message = "no placement fits inside the shape; the closest (" + a.placement.Describe() + ") leaves " + a.worst +
-                       Format(" %.1f mm short of clearance", -a.margin_mm);
+                       Format(" %.1f mm short of clearance", -a.margin_mm) + (outside ? " outside the shape" : "");
       std::string held = ScalarsAtBounds(t, design());
       if (!held.empty()) report.message += "; held at their bounds: " + held;
     }

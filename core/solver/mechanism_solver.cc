@@ -160,6 +160,13 @@ Result<std::unique_ptr<MechanismSolver>> MechanismSolver::Create(const Mechanism
       if (t.components[i].is_inside)
         s->containment_.push_back(MakeContainmentTerm(t, initial, static_cast<int>(i), grid, clearance,
                                                       options.containment_weight));
+  // Parts kept outside: their outer half d_gap clear of the shape, in the same soft energy.
+  if (grid)
+    for (size_t i = 0; i < t.components.size(); ++i)
+      if (t.components[i].is_outside)
+        s->containment_.push_back(MakeExclusionTerm(t, initial, static_cast<int>(i), grid,
+                                                    t.fabrication.min_gap + options.containment_safety_mm,
+                                                    options.containment_weight));
   if (segmentation)
     for (auto& term : MakePartContainmentTerms(t, initial, *segmentation, grid, options.containment_safety_mm,
                                                options.containment_weight))

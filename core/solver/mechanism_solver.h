@@ -91,6 +91,8 @@ class MechanismSolver {
   double ContainmentEnergy() const { return ContainmentEnergy(valid_); }
   // The containment energy of any state, valid or not (screening placements before a solve).
   double ContainmentEnergyAt(const Design& d) const { return ContainmentEnergy(d); }
+  // The largest hard residual of any state (collisions of every pair included), mm.
+  double MaxHardResidualAt(const Design& d) const { return MaxHardResidual(d, nullptr); }
 
  private:
   MechanismSolver() = default;

@@ -115,6 +115,26 @@ TEST_F(SolverWorkerTest, UndoAndRedoCoverShapeAndFabricationEdits) {
   EXPECT_EQ(worker.View().message, "nothing to redo");
 }
 
+// The editor's Fit button: the worker runs the automatic fit, says what it kept, and the fit is
+// one step of the undo history (undo brings back the drag made before it).
+TEST_F(SolverWorkerTest, FitKeepsAValidContainedStateAndUndoesInOneStep) {
+  Drag({start + Eigen::Vector3d(0, 0, 2)});
+  worker.Post({Command::Kind::kFit});
+  worker.WaitIdle();
+  WorkerView v = worker.View();
+  EXPECT_FALSE(v.is_fitting);
+  EXPECT_NE(v.fit_message.find("fitted at"), std::string::npos) << v.fit_message;
+  EXPECT_LE(v.max_hard_residual, 1e-6);
+  EXPECT_TRUE(v.containment_ok);
+  EXPECT_TRUE(v.design.user.empty());  // the fit starts from the template, not from the drag
+  EXPECT_EQ(v.undo_label, "fit");
+  worker.Post({Command::Kind::kUndo});
+  worker.WaitIdle();
+  v = worker.View();
+  ASSERT_EQ(v.design.user.size(), 1u);
+  EXPECT_EQ(v.design.user[0].component, part);
+}
+
 TEST_F(SolverWorkerTest, BadEditsSayWhatIsWrongAndChangeNothing) {
   WorkerView before = worker.View();
   Command fab{Command::Kind::kFabrication};

@@ -1,0 +1,111 @@
+// Parts kept outside the shape (FORMAT.md "outside"): read from the template, held by the solver
+// as a soft energy like containment, and measured by Embree's exact distance.
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+
+#include "geometry/containment_check.h"
+#include "io/mesh_io.h"
+#include "io/template_json.h"
+#include "session/session.h"
+#include "support/shapes.h"
+
+namespace cogform {
+namespace {
+
+// A shaft standing in a 100 x 100 x 60 mm box: a gear on it inside, a propeller flush with its
+// top end, meant to turn above the box. At the start the propeller is still in the box's top.
+std::string PropellerTemplate(const std::string& outside) {
+  return R"({"name": "PROP",
+  "fabrication": {"shell_thickness": 1.2, "min_gap": 0.4, "min_teeth": 8, "gear_module": 1.0},
+  "components": [
+    {"id": "shaft", "type": "axle", "position": [0, 0, 38], "axis": [0, 0, 1], "radius": 1.5, "length": 40,
+     "bounds": {"radius": [1.5, 1.5], "length": [20, 150]}},
+    {"id": "gear", "type": "spur_gear", "position": [0, 0, 30], "axis": [0, 0, 1], "inside": true,
+     "pitch_radius": 10, "thickness": 4, "teeth": 20, "module": 1,
+     "bounds": {"pitch_radius": [10, 10], "thickness": [4, 4], "teeth": [20, 20], "module": [1, 1]}},
+    {"id": "propeller", "type": "propeller", "position": [0, 0, 56.5], "axis": [0, 0, 1])" + outside + R"(,
+     "radius": 20, "thickness": 3, "bounds": {"radius": [20, 20], "thickness": [3, 3]}}
+  ],
+  "connections": [
+    {"type": "FIX", "a": "gear", "b": "shaft"},
+    {"type": "FIX", "a": "propeller", "b": "shaft", "at": "end+"}
+  ],
+  "functional": [], "drivers": []})";
+}
+
+std::string Write(const std::string& name, const std::string& text) {
+  std::string path = (std::filesystem::temp_directory_path() / name).string();
+  std::ofstream(path) << text;
+  return path;
+}
+
+std::string BoxShape() {
+  std::string path = (std::filesystem::temp_directory_path() / "cogform_outside_box.obj").string();
+  EXPECT_TRUE(WriteObj(testing::MakeBox({-50, -50, 0}, {50, 50, 60}), path).ok());
+  return path;
+}
+
+TEST(OutsideParts, TheTemplateSaysWhichPartsAndRefusesWhatCannotBe) {
+  auto t = ParseTemplate(PropellerTemplate(R"(, "outside": true)"), "prop.json");
+  ASSERT_TRUE(t.ok()) << t.error().message;
+  EXPECT_TRUE(t->components[t->IndexOf("propeller")].is_outside);
+  EXPECT_FALSE(t->components[t->IndexOf("shaft")].is_outside);
+  EXPECT_TRUE(HasOutsideParts(*t));
+  auto both = ParseTemplate(PropellerTemplate(R"(, "outside": true, "inside": true)"), "prop.json");
+  ASSERT_FALSE(both.ok());
+  EXPECT_NE(both.error().message.find("components[2].outside: a part cannot be both inside and outside"), std::string::npos)
+      << both.error().message;
+  auto word = ParseTemplate(PropellerTemplate(R"(, "outside": "yes")"), "prop.json");
+  ASSERT_FALSE(word.ok());
+  EXPECT_NE(word.error().message.find("components[2].outside: expected true or false"), std::string::npos);
+  std::string shaft = PropellerTemplate("");
+  shaft.replace(shaft.find("\"radius\": 1.5, \"length\": 40,"), 0, "\"outside\": true, ");
+  auto slender = ParseTemplate(shaft, "prop.json");
+  ASSERT_FALSE(slender.ok());
+  EXPECT_NE(slender.error().message.find("components[0].outside: only wide parts"), std::string::npos)
+      << slender.error().message;
+}
+
+TEST(OutsideParts, TheCheckMeasuresTheExactGapBelowAPropellerAboveTheShape) {
+  auto s = Session::Open(Write("cogform_prop_out.json", PropellerTemplate(R"(, "outside": true)")), BoxShape(), SessionOptions{});
+  ASSERT_TRUE(s.ok()) << s.error().message;
+  const MechanismTemplate& t = (*s)->mechanism();
+  int prop = t.IndexOf("propeller");
+  // Lift the whole part by hand: its lower face (z - 1.5) is 2.5 mm over the box's top (60).
+  Design d = (*s)->design();
+  Eigen::Vector3d where = d.position(prop);
+  d.SetPosition(prop, Eigen::Vector3d(where.x(), where.y(), 64));
+  ContainmentCheck above = CheckOutside(t, (*s)->shape(), d);
+  ASSERT_EQ(above.margins.size(), 1u);
+  EXPECT_NEAR(above.min_margin_mm, 64 - 1.5 - 60 - t.fabrication.min_gap, 1e-6);
+  EXPECT_TRUE(above.is_ok);
+  // Sunk into the box its outer half is inside: the margin is how far, and the check fails.
+  d.SetPosition(prop, Eigen::Vector3d(where.x(), where.y(), 55));
+  ContainmentCheck sunk = CheckOutside(t, (*s)->shape(), d);
+  EXPECT_FALSE(sunk.is_ok);
+  EXPECT_EQ(sunk.worst_component, "propeller");
+  EXPECT_LT(sunk.min_margin_mm, -5);
+}
+
+TEST(OutsideParts, TheSolverLiftsThePropellerOutAndKeepsTheGearIn) {
+  auto held = Session::Open(Write("cogform_prop_out.json", PropellerTemplate(R"(, "outside": true)")), BoxShape(), SessionOptions{});
+  ASSERT_TRUE(held.ok()) << held.error().message;
+  EXPECT_FALSE((*held)->VerifyOutside().is_ok);  // the start: the propeller in the box's top
+  ASSERT_TRUE((*held)->Apply({Edit::Kind::kSolve}).ok());
+  ContainmentCheck out = (*held)->VerifyOutside();
+  EXPECT_TRUE(out.is_ok) << out.worst_component << " " << out.min_margin_mm;
+  EXPECT_TRUE((*held)->VerifyContainment().is_ok);
+  EXPECT_LE((*held)->solver().MaxHardResidual(), (*held)->solver().options().hard_tolerance_mm);
+  // Without the flag nothing asks the propeller out: the same solve leaves it in the box.
+  auto free = Session::Open(Write("cogform_prop_in.json", PropellerTemplate("")), BoxShape(), SessionOptions{});
+  ASSERT_TRUE(free.ok()) << free.error().message;
+  ASSERT_TRUE((*free)->Apply({Edit::Kind::kSolve}).ok());
+  int prop = (*free)->mechanism().IndexOf("propeller");
+  EXPECT_LT((*free)->design().position(prop).z(), 60);
+  EXPECT_TRUE((*free)->VerifyOutside().margins.empty());
+}
+
+}  // namespace
+}  // namespace cogform
