@@ -297,35 +297,42 @@ Result<std::vector<ConstraintTerm>> ExpandHardConstraints(const MechanismTemplat
           if (!train) return MakeError(train.error().message + " (" + f.json_path + ")");
           trains.push_back(*train);
         }
-        auto blocks_of = [&](int w, const std::vector<std::pair<int, int>>& train,
-                             std::vector<BlockRef>* blocks, std::vector<int>* comps) {
-          blocks->push_back(S(w));
-          comps->push_back(w);
+        // One block per part: a train names an idler twice and two trains share their first gears.
+        auto train_of = [&](int w, const std::vector<std::pair<int, int>>& train, std::vector<int>* comps) {
+          auto index = [&](int c) {
+            auto it = std::find(comps->begin(), comps->end(), c);
+            if (it != comps->end()) return static_cast<int>(it - comps->begin());
+            comps->push_back(c);
+            return static_cast<int>(comps->size()) - 1;
+          };
+          std::vector<int> out_train = {index(w)};
           for (auto [g1, g2] : train) {
-            blocks->push_back(S(g1));
-            blocks->push_back(S(g2));
-            comps->push_back(g1);
-            comps->push_back(g2);
+            out_train.push_back(index(g1));
+            out_train.push_back(index(g2));
           }
+          return out_train;
+        };
+        auto blocks_of = [&](const std::vector<int>& comps) {
+          std::vector<BlockRef> blocks;
+          for (int c : comps) blocks.push_back(S(c));
+          return blocks;
         };
         if (f.speed > 0) {
           for (size_t k = 0; k < f.parts.size(); ++k) {
-            std::vector<BlockRef> blocks;
             std::vector<int> comps;
-            blocks_of(f.parts[k], trains[k], &blocks, &comps);
+            std::vector<int> a = train_of(f.parts[k], trains[k], &comps);
             out.push_back(Term(ids[k] + " rolls at " + std::to_string(f.speed) + " mm per motor radian", "linear_speed",
-                               func, comps, LinearSpeed::Create(static_cast<int>(trains[k].size()), -1, f.speed),
-                               blocks, f.json_path));
+                               func, comps, LinearSpeed::Create(a, {}, f.speed, static_cast<int>(comps.size())),
+                               blocks_of(comps), f.json_path));
           }
         } else {
           for (size_t k = 1; k < f.parts.size(); ++k) {
-            std::vector<BlockRef> blocks;
             std::vector<int> comps;
-            blocks_of(f.parts[k], trains[k], &blocks, &comps);
-            blocks_of(f.parts[0], trains[0], &blocks, &comps);
+            std::vector<int> a = train_of(f.parts[k], trains[k], &comps);
+            std::vector<int> b = train_of(f.parts[0], trains[0], &comps);
             out.push_back(Term(ids[k] + " rolls as fast as " + ids[0], "linear_speed", func, comps,
-                               LinearSpeed::Create(static_cast<int>(trains[k].size()), static_cast<int>(trains[0].size()), 0),
-                               blocks, f.json_path));
+                               LinearSpeed::Create(a, b, 0, static_cast<int>(comps.size())), blocks_of(comps),
+                               f.json_path));
           }
         }
         break;

@@ -70,6 +70,35 @@ TEST(Cli, RetargetsDrivetrainIntoTheSportsCar) {
     }
 }
 
+// Zero drags: retarget places the template by itself (the automatic fit), and what it accepts
+// passes simulate, outside parts outside and teeth whole.
+void ExpectZeroDragFit(const std::string& name, const std::string& mesh, const std::string& shape_options) {
+  std::string out = Temp("fit_" + name);
+  std::string common = " --template " + Source("templates/" + name + ".json") + " --shape " + mesh + shape_options;
+  CliRun r = Cli("retarget" + common + " --out " + out);
+  ASSERT_EQ(r.code, 0) << r.output;
+  EXPECT_NE(r.output.find("placements screened"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("fitted at"), std::string::npos) << r.output;
+  nlohmann::json d = ReadDesign(out);
+  EXPECT_TRUE(d["summary"]["containment_ok"].get<bool>());
+  if (d["summary"].contains("outside")) EXPECT_TRUE(d["summary"]["outside"]["ok"].get<bool>());
+  for (const auto& c : d["components"])
+    if (c["parameters"].contains("teeth"))
+      EXPECT_NEAR(c["parameters"]["teeth"].get<double>(), std::round(c["parameters"]["teeth"].get<double>()), 1e-9) << c["id"];
+  CliRun sim = Cli("simulate" + common + " --design " + out + "/design.json --out " + out);
+  EXPECT_EQ(sim.code, 0) << sim.output;
+}
+
+TEST(Cli, WithNoDragsTheFitPlacesRotorsInThePickup) {
+  ExpectZeroDragFit("rotors", Source("assets/pickup.obj"), "");
+}
+
+TEST(Cli, WithNoDragsTheFitLiftsTheDrivetrainIntoTheCow) {
+  std::string mesh = COGFORM_SHARED_MESHES "/spot_cow.obj";
+  if (!std::filesystem::exists(mesh)) GTEST_SKIP() << "shared meshes are not here";
+  ExpectZeroDragFit("drivetrain", mesh, " --shape-size 200 --shape-up y");
+}
+
 TEST(Cli, ContinuesFromItsOwnDesignAndRefusesAnotherPlacement) {
   std::string first = Temp("gear_first"), second = Temp("gear_second");
   std::string base = "retarget --template " + Source("templates/gear_train.json") + " --shape " + Source("assets/gearbox.obj");

@@ -113,3 +113,27 @@ TEST(Session, OpenMeshIsAnErrorNotACrash) {
 
 }  // namespace
 }  // namespace cogform
+
+namespace cogform {
+namespace {
+
+// equal_linear_speed without "speed" (a documented form) compares each wheel with the first;
+// both trains start at the same pinion, and Ceres aborted on that shared block before.
+TEST(Session, EqualLinearSpeedWithoutATargetSpeedSolvesWithSharedGears) {
+  std::ifstream in(std::string(COGFORM_SOURCE_DIR) + "/templates/drivetrain.json");
+  nlohmann::json j = nlohmann::json::parse(in);
+  for (auto& f : j["functional"])
+    if (f["type"] == "equal_linear_speed") f.erase("speed");
+  auto t = ParseTemplate(j.dump(), "drivetrain_no_speed.json");
+  ASSERT_TRUE(t.ok()) << t.error().message;
+  auto s = Session::Open(std::move(*t), std::string(COGFORM_SOURCE_DIR) + "/assets/car.obj", SessionOptions{});
+  ASSERT_TRUE(s.ok()) << s.error().message;
+  ASSERT_TRUE((*s)->Apply({Edit::Kind::kSolve}).ok());
+  EXPECT_LE((*s)->solver().MaxHardResidual(), 1e-6);
+  auto speeds = (*s)->WheelSpeeds();
+  ASSERT_EQ(speeds.size(), 2u);
+  EXPECT_NEAR(speeds[0].second, speeds[1].second, 1e-6);
+}
+
+}  // namespace
+}  // namespace cogform
