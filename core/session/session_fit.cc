@@ -104,17 +104,19 @@ FitReport Session::Fit(const FitOptions& options) {
   //    exact shape and the template are only read), best screened first, until options.solved
   //    of them could be projected onto the constraints: one that cannot (grown wheels that
   //    overlap, a train that cannot close) costs a projection only, and the next one is taken.
-  //    At most four times options.solved are tried; past the budget only while none has projected.
+  //    At most four times options.solved are tried. The work is bounded by counts, not by the
+  //    clock, so that the same shape always gets the same fit: the threads take placements in
+  //    screened order, and only the first options.solved that projected count (a thread may have
+  //    solved one more past them; it is dropped).
   const int quota = std::max(1, options.solved);
   std::vector<Design> solved(ranked.size());
-  std::vector<char> tried(ranked.size(), 0);
+  std::vector<char> tried(ranked.size(), 0), could_project(ranked.size(), 0);
   std::atomic<size_t> next{0};
   std::atomic<int> projected_ok{0};
   std::mutex report_mutex;
   auto work = [&]() {
     for (size_t k; (k = next++) < ranked.size();) {
       if (cancelled || projected_ok >= quota || static_cast<int>(k) >= 4 * quota) return;
-      if (projected_ok > 0 && Now() - start > options.budget_seconds) return;
       FitAttempt& a = ranked[k];
       tried[k] = 1;
       double t0 = Now();
@@ -128,13 +130,14 @@ FitReport Session::Fit(const FitOptions& options) {
           a.note = "the constraints cannot be met from this placement";
         } else {
           ++projected_ok;
+          could_project[k] = 1;
           // One full solve stops after its descent steps; from a placement far from its fit
           // a second or third one still gains (penguin: containment energy 25000 -> 2400).
           double e = 1e300;
           for (int round = 0; round < options.max_solves_per_placement; ++round) {
             (*solver)->SolveFully();
             double now = (*solver)->ContainmentEnergy();
-            if (now <= 1e-12 || now > 0.9 * e || Now() - start > options.budget_seconds) break;
+            if (now <= 1e-12 || now > 0.9 * e) break;
             e = now;
           }
           a.valid = (*solver)->MaxHardResidual() <= (*solver)->options().hard_tolerance_mm;
@@ -162,11 +165,14 @@ FitReport Session::Fit(const FitOptions& options) {
   std::thread helper(work);
   work();
   helper.join();
-  {  // only what was tried is reported
+  {  // what was tried, up to the quota-th placement that projected, in screened order
     std::vector<FitAttempt> kept;
     std::vector<Design> kept_designs;
-    for (size_t k = 0; k < ranked.size(); ++k)
-      if (tried[k]) kept.push_back(ranked[k]), kept_designs.push_back(solved[k]);
+    int counted = 0;
+    for (size_t k = 0; k < ranked.size() && tried[k] && counted < quota; ++k) {
+      kept.push_back(ranked[k]), kept_designs.push_back(solved[k]);
+      counted += could_project[k];
+    }
     ranked.swap(kept);
     solved.swap(kept_designs);
   }
