@@ -10,6 +10,13 @@ list(APPEND CMAKE_MODULE_PATH /usr/lib/x86_64-linux-gnu/cmake/OpenVDB)
 
 option(COGFORM_BUILD_TESTS "Build the tests" ON)
 option(COGFORM_BUILD_GUI "Build cogform-gui when Dear ImGui and GLFW are present" ON)
+# AddressSanitizer and UndefinedBehaviorSanitizer on everything built here (CI's second build):
+# any undefined behaviour ends the test that met it.
+option(COGFORM_SANITIZE "Build with -fsanitize=address,undefined" OFF)
+if(COGFORM_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=address,undefined)
+endif()
 
 find_package(Ceres REQUIRED)
 find_package(Eigen3 REQUIRED NO_MODULE)

@@ -186,7 +186,7 @@ int Retarget(int argc, char** argv) {
   const bool fit = !a.values.count("edits") && !a.values.count("design") && !a.values.count("no-fit");
   if (a.values.count("edits")) {
     auto applied = s.ApplyAll(edits);
-    if (!applied) return Fail(kBadInput, applied.error().message);
+    if (!applied) return Fail(kBadInput, a.values.at("edits") + ": " + applied.error().message);
   } else if (fit) {
     FitOptions fo;
     fo.whole_teeth = !a.values.count("fractional-teeth");

@@ -36,6 +36,12 @@ Result<Mesh> ApplyShapeEdit(const Mesh& mesh, const ShapeEdit& edit) {
     if (s.amount_mm <= -0.9 * extent)
       return MakeError(where + ": shortening by " + Mm(-s.amount_mm) + " would fold the shape; the part beyond the cut is only " +
                        Mm(extent) + " long");
+    // The same limit as the scale: a stretch to ten times the shape's size along the axis, not
+    // to a kilometre (the distance grid would follow it).
+    double size = box.max[s.axis] - box.min[s.axis];
+    if (s.amount_mm > 9 * size)
+      return MakeError(where + ": lengthening by " + Mm(s.amount_mm) + " would make the shape more than ten times its " +
+                       Mm(size) + " along " + AxisName(s.axis));
     double factor = (extent + s.amount_mm) / extent;
     for (auto& v : out.vertices)
       if (v[s.axis] > s.cut_mm) v[s.axis] = s.cut_mm + (v[s.axis] - s.cut_mm) * factor;

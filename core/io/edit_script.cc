@@ -45,13 +45,24 @@ Result<std::vector<Edit>> ParseEditScript(const std::string& text, const std::st
       }
       if (e.contains("steps")) {
         // Subdivide the polyline from the first target into this many equal steps per segment.
-        if (!e["steps"].is_number_integer() || e["steps"].get<int>() < 1)
-          return r.Fail(path + ".steps", "expected a positive integer");
-        int steps = e["steps"].get<int>();
+        // Read as a number first: a count past 2^31 must not wrap into a small one.
+        constexpr double kMaxSteps = 10000;
+        if (!e["steps"].is_number_integer() || e["steps"].get<double>() < 1 || e["steps"].get<double>() > kMaxSteps)
+          return r.Fail(path + ".steps", "expected a whole number of steps from 1 to 10000");
+        int steps = static_cast<int>(e["steps"].get<double>());
+        // Counted before anything is allocated.
+        if ((edit.path.size() - 1) * static_cast<double>(steps) + 1 > 100000)
+          return r.Fail(path, "the drag would have " + std::to_string((edit.path.size() - 1) * steps + 1) +
+                                  " targets; at most 100000 (fewer steps or fewer points)");
         std::vector<Eigen::Vector3d> dense{edit.path.front()};
         for (size_t k = 1; k < edit.path.size(); ++k)
           for (int s = 1; s <= steps; ++s) dense.push_back(edit.path[k - 1] + (edit.path[k] - edit.path[k - 1]) * (double(s) / steps));
         edit.path = dense;
+      }
+      constexpr size_t kMaxTargets = 100000;
+      if (edit.path.size() > kMaxTargets) {
+        return r.Fail(path, "the drag has " + std::to_string(edit.path.size()) +
+                                " targets; at most 100000 (fewer steps or fewer points)");
       }
       if (e.contains("release")) {
         if (!e["release"].is_boolean()) return r.Fail(path + ".release", "expected true or false");

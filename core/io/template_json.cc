@@ -181,6 +181,10 @@ Result<MechanismTemplate> ParseTemplate(const std::string& text, const std::stri
 
   const json& comps = root.value("components", json());
   if (!comps.is_array() || comps.empty()) return r.Fail("components", "expected a non-empty array of components");
+  // Every unconnected pair gets a collision term: 500 parts are 125000 pairs, 10000 would be 50M.
+  constexpr size_t kMaxComponents = 500;
+  if (comps.size() > kMaxComponents)
+    return r.Fail("components", "has " + std::to_string(comps.size()) + " components; a template may have at most 500");
   for (size_t i = 0; i < comps.size(); ++i) {
     std::string path = "components[" + std::to_string(i) + "]";
     auto c = ParseComponent(r, comps[i], path);

@@ -257,10 +257,19 @@ Status Session::Apply(const Edit& edit) {
       Record("remove user constraint " + id, solver_->SolveFully());
       return Ok{};
     }
-    case Edit::Kind::kSet:
-      Record("set " + id + "." + KindInfo(template_->components[edit.component].kind).scalars[edit.slot],
-             solver_->SetScalar(edit.component, edit.slot, edit.value, edit.keep_fixed));
+    case Edit::Kind::kSet: {
+      // A refused set is an error, not a quiet line in the log: the state stays as it was.
+      const std::string what = id + "." + KindInfo(template_->components[edit.component].kind).scalars[edit.slot];
+      StepReport r = solver_->SetScalar(edit.component, edit.slot, edit.value, edit.keep_fixed);
+      Record("set " + what, r);
+      if (!r.is_accepted) {
+        char value[32];
+        std::snprintf(value, sizeof value, "%g", edit.value);
+        return MakeError((edit.json_path.empty() ? "" : edit.json_path + ": ") + what + " cannot be set to " + value +
+                         ": " + r.message);
+      }
       return Ok{};
+    }
     case Edit::Kind::kRoundTeeth:
       RoundTeeth();
       return Ok{};

@@ -786,7 +786,9 @@ StepReport MechanismSolver::SetScalar(int component, int slot, double value, boo
   }
   const auto& c = template_->components[component];
   if (!std::isfinite(value) || value < c.bounds[slot].lo || value > c.bounds[slot].hi) {
-    r.message = "value outside the parameter's bounds";
+    char buf[200];
+    std::snprintf(buf, sizeof buf, "outside its bounds [%g, %g] (%s)", c.bounds[slot].lo, c.bounds[slot].hi, c.json_path.c_str());
+    r.message = buf;
     return Finish(r, start);
   }
   ReleaseScalar(component, slot);
@@ -795,7 +797,9 @@ StepReport MechanismSolver::SetScalar(int component, int slot, double value, boo
   // follows the manifold instead of jumping.
   work_.parts = valid_.parts;
   double from = work_.parts[component].s[slot];
-  int steps = std::max(1, static_cast<int>(std::ceil(4 * std::abs(value - from))));
+  // At most 400 projections: a change of 100000 teeth (no bounds given) takes larger steps
+  // rather than 400000 of them.
+  int steps = static_cast<int>(std::clamp(std::ceil(4 * std::abs(value - from)), 1.0, 400.0));
   double* s = work_.parts[component].s;
   HoldScalars(component, slot);
   for (int k = 1; k <= steps; ++k) {

@@ -161,6 +161,24 @@ TEST_F(CliBadInput, OpenEmptyAndTruncatedMeshes) {
   EXPECT_NE(cut.output.find("cut short"), std::string::npos) << cut.output;
 }
 
+// A set the solver refuses (teeth below the bounds, a parameter the template fixes) is an error
+// naming the script, the edit and why, and nothing is written over the earlier result.
+TEST_F(CliBadInput, ARefusedSetIsAnErrorAndWritesNothing) {
+  std::string out = Temp("refused_set");
+  std::filesystem::remove_all(out);
+  for (const auto& [edit, why] : {std::pair{R"({"component": "gear_mid", "param": "teeth", "value": 3})", "outside its bounds"},
+                                  std::pair{R"({"component": "motor", "param": "radius", "value": 7})", "fixed by the template"}}) {
+    std::string script = Temp("refused_set.json");
+    std::ofstream(script) << "{\"edits\": [{\"set\": " << edit << "}]}\n";
+    CliRun r = Cli("retarget --template " + Source("templates/gear_train.json") + " --shape " + Source("assets/gearbox.obj") +
+                   " --edits " + script + " --out " + out);
+    EXPECT_EQ(r.code, 1) << r.output;
+    EXPECT_NE(r.output.find("refused_set.json: edits[0]: "), std::string::npos) << r.output;
+    EXPECT_NE(r.output.find(why), std::string::npos) << r.output;
+    EXPECT_FALSE(std::filesystem::exists(out + "/design.json"));
+  }
+}
+
 TEST_F(CliBadInput, UsageErrors) {
   EXPECT_EQ(Cli("retarget --template x").code, 2);
   EXPECT_EQ(Cli("retarget --frobnicate 1").code, 2);

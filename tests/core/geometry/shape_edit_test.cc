@@ -57,6 +57,13 @@ TEST(ShapeEdit, RefusesEditsThatCannotBeApplied) {
   out = ApplyShapeEdit(box, e);
   ASSERT_FALSE(out.ok());
   EXPECT_NE(out.error().message.find("fold"), std::string::npos) << out.error().message;
+  // A stretch of 1e9 mm would make the distance grid follow it: refused past ten times the size.
+  e.slabs[0] = {0, 0, 1e9};
+  out = ApplyShapeEdit(box, e);
+  ASSERT_FALSE(out.ok());
+  EXPECT_NE(out.error().message.find("more than ten times its 20.0 mm along x"), std::string::npos) << out.error().message;
+  e.slabs[0] = {0, 0, 150};  // 20 mm long, stretched by 150 to 170: allowed
+  EXPECT_TRUE(ApplyShapeEdit(box, e).ok());
 }
 
 }  // namespace

@@ -44,5 +44,28 @@ TEST(EditScript, ErrorsNameThePath) {
   EXPECT_NE(bad.error().message.find("edits[0].to[0]: expected 3 numbers"), std::string::npos) << bad.error().message;
 }
 
+// Counts from the input are bounded before anything is allocated: 2^31 steps (which used to wrap
+// into a small count) and a subdivision into 2e6 targets are refused with their path.
+TEST(EditScript, StepCountsAreBoundedBeforeAllocating) {
+  auto t = Drivetrain();
+  for (const char* steps : {"2147483648", "4294967297", "0", "-3", "2.5", "10001"}) {
+    auto e = ParseEditScript(std::string(R"({"edits": [{"drag": "wheel_rr", "to": [[0, 0, 0], [6, 0, 0]], "steps": )") + steps + "}]}",
+                             "e.json", t);
+    ASSERT_FALSE(e.ok()) << steps;
+    EXPECT_NE(e.error().message.find("edits[0].steps: expected a whole number of steps from 1 to 10000"), std::string::npos)
+        << steps << ": " << e.error().message;
+  }
+  std::string many = R"({"edits": [{"drag": "wheel_rr", "to": [)";
+  for (int i = 0; i < 200; ++i) many += std::string(i ? ", " : "") + "[" + std::to_string(i) + ", 0, 0]";
+  many += R"(], "steps": 10000}]})";
+  auto e = ParseEditScript(many, "e.json", t);
+  ASSERT_FALSE(e.ok());
+  EXPECT_NE(e.error().message.find("edits[0]: the drag would have 1990001 targets; at most 100000"), std::string::npos)
+      << e.error().message;
+  auto fine = ParseEditScript(R"({"edits": [{"drag": "wheel_rr", "to": [[0, 0, 0], [6, 0, 0]], "steps": 10000}]})", "e.json", t);
+  ASSERT_TRUE(fine.ok()) << fine.error().message;
+  EXPECT_EQ((*fine)[0].path.size(), 10001u);
+}
+
 }  // namespace
 }  // namespace cogform

@@ -214,3 +214,21 @@ TEST(TemplateJson, BoundsGivenAsSharesOfTheShapeAreSizedByTheShape) {
 
 }  // namespace
 }  // namespace cogform
+
+namespace cogform {
+namespace {
+
+// Every unconnected pair gets a collision term: a template of 10000 parts (50M pairs) is refused
+// at once instead of filling the memory.
+TEST(TemplateJson, TooManyComponentsAreRefusedWithTheCount) {
+  std::string text = R"({"name": "MANY", "components": [)";
+  for (int i = 0; i < 501; ++i)
+    text += std::string(i ? ", " : "") + R"({"id": "a)" + std::to_string(i) +
+            R"(", "type": "axle", "position": [0, 0, 0], "axis": [0, 0, 1], "radius": 1, "length": 5})";
+  text += R"(], "connections": [], "functional": [], "drivers": []})";
+  std::string e = ErrorOf(text);
+  EXPECT_NE(e.find("components: has 501 components; a template may have at most 500"), std::string::npos) << e;
+}
+
+}  // namespace
+}  // namespace cogform
