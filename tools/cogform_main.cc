@@ -203,9 +203,9 @@ int Retarget(int argc, char** argv) {
         std::snprintf(buf, sizeof buf, "margin %+.3f mm at %s", t.margin_mm, t.worst.c_str());
         margin = buf;
       }
-      std::printf("  %s %-56s %s, %s, %s%s%s\n", static_cast<int>(k) == report.chosen ? "*" : " ",
-                  t.placement.Describe().c_str(), t.valid ? "valid" : "not valid", t.contained ? "contained" : "not contained",
-                  margin.c_str(), t.note.empty() ? "" : ": ", t.note.c_str());
+      std::printf("  %s %-56s %4.1f s  %s, %s, %s%s%s\n", static_cast<int>(k) == report.chosen ? "*" : " ",
+                  t.placement.Describe().c_str(), t.seconds, t.valid ? "valid" : "not valid",
+                  t.contained ? "contained" : "not contained", margin.c_str(), t.note.empty() ? "" : ": ", t.note.c_str());
     }
     std::printf("%s\n", report.message.c_str());
   } else {

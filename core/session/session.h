@@ -43,9 +43,10 @@ Result<Eigen::Vector3d> ParseOffset(const std::string& text);
 // The automatic fit (issue 12): placements screened, the best few solved, one kept.
 struct FitOptions {
   bool whole_teeth = true;  // round every gear train to whole teeth as part of the fit
-  int solved = 8;           // placements that get the full local solve (4 times as many may be
+  int solved = 10;          // placements that get the full local solve (4 times as many may be
                             // tried when the constraints cannot be met from them)
-  int max_solves_per_placement = 3;  // full solves in a row while each still gains
+  int max_solves_per_placement = 4;  // full solves in a row while each still gains, for the
+  int polished = 4;                  // this many valid ones with the least containment energy
   // Called with what the fit does and the share done; returning false cancels (the best result
   // so far is kept).
   std::function<bool(const std::string& stage, double fraction)> progress;

@@ -8,6 +8,7 @@
 #include <cmath>
 #include <cstdio>
 #include <map>
+#include <memory>
 #include <mutex>
 #include <thread>
 #include <tuple>
@@ -110,10 +111,29 @@ FitReport Session::Fit(const FitOptions& options) {
   //    solved one more past them; it is dropped).
   const int quota = std::max(1, options.solved);
   std::vector<Design> solved(ranked.size());
+  std::vector<std::unique_ptr<MechanismSolver>> solvers(ranked.size());
   std::vector<char> tried(ranked.size(), 0), could_project(ranked.size(), 0);
   std::atomic<size_t> next{0};
   std::atomic<int> projected_ok{0};
   std::mutex report_mutex;
+  // What an attempt's solver holds now: validity, containment, outside parts, the score.
+  auto evaluate = [&](size_t k) {
+    FitAttempt& a = ranked[k];
+    MechanismSolver& solver = *solvers[k];
+    a.valid = solver.MaxHardResidual() <= solver.options().hard_tolerance_mm;
+    solved[k] = solver.design();
+    a.containment_energy = solver.ContainmentEnergy();
+    ContainmentCheck check = CheckContainment(t, *shape_, solved[k]);
+    ContainmentCheck out = CheckOutside(t, *shape_, solved[k]);
+    if (out.min_margin_mm < check.min_margin_mm) check.min_margin_mm = out.min_margin_mm, check.worst_component = out.worst_component;
+    a.contained = a.valid && check.is_ok && out.is_ok;
+    a.margin_mm = check.min_margin_mm;
+    a.worst = check.worst_component;
+    // Contained attempts rank by margin (up to 2 mm counts) and by a scale near the template's
+    // own: 2 mm per unit of |ln scale|.
+    a.score = std::min(a.margin_mm, 2.0) - 2 * std::abs(std::log(a.placement.scale));
+    a.note = a.valid ? "" : "the local solve ended off the constraints";
+  };
   auto work = [&]() {
     for (size_t k; (k = next++) < ranked.size();) {
       if (cancelled || projected_ok >= quota || static_cast<int>(k) >= 4 * quota) return;
@@ -124,42 +144,20 @@ FitReport Session::Fit(const FitOptions& options) {
       auto solver = MechanismSolver::Create(t, placed, shape_->grid.get(), solver_->options(), segmentation());
       if (!solver) {
         a.note = solver.error().message;
+      } else if (!(*solver)->Project().is_accepted) {
+        a.note = "the constraints cannot be met from this placement";
       } else {
-        StepReport projected = (*solver)->Project();
-        if (!projected.is_accepted) {
-          a.note = "the constraints cannot be met from this placement";
-        } else {
-          ++projected_ok;
-          could_project[k] = 1;
-          // One full solve stops after its descent steps; from a placement far from its fit
-          // a second or third one still gains (penguin: containment energy 25000 -> 2400).
-          double e = 1e300;
-          for (int round = 0; round < options.max_solves_per_placement; ++round) {
-            (*solver)->SolveFully();
-            double now = (*solver)->ContainmentEnergy();
-            if (now <= 1e-12 || now > 0.9 * e) break;
-            e = now;
-          }
-          a.valid = (*solver)->MaxHardResidual() <= (*solver)->options().hard_tolerance_mm;
-          solved[k] = (*solver)->design();
-          a.containment_energy = (*solver)->ContainmentEnergy();
-          ContainmentCheck check = CheckContainment(t, *shape_, solved[k]);
-          ContainmentCheck out = CheckOutside(t, *shape_, solved[k]);
-          if (out.min_margin_mm < check.min_margin_mm) check.min_margin_mm = out.min_margin_mm, check.worst_component = out.worst_component;
-          a.contained = a.valid && check.is_ok && out.is_ok;
-          a.margin_mm = check.min_margin_mm;
-          a.worst = check.worst_component;
-          // Contained attempts rank by margin (up to 2 mm counts) and by a scale near the
-          // template's own: 2 mm per unit of |ln scale|.
-          a.score = std::min(a.margin_mm, 2.0) - 2 * std::abs(std::log(a.placement.scale));
-          if (!a.valid) a.note = "the local solve ended off the constraints";
-        }
+        ++projected_ok;
+        could_project[k] = 1;
+        solvers[k] = std::move(*solver);
+        solvers[k]->SolveFully();
+        evaluate(k);
       }
       a.seconds = Now() - t0;
       std::lock_guard<std::mutex> lock(report_mutex);
       progress("solving placement " + std::to_string(projected_ok.load()) + " of " + std::to_string(quota) + " (" +
                    a.placement.Describe() + ")",
-               0.1 + 0.7 * std::min(1.0, static_cast<double>(projected_ok) / quota));
+               0.1 + 0.5 * std::min(1.0, static_cast<double>(projected_ok) / quota));
     }
   };
   std::thread helper(work);
@@ -168,14 +166,47 @@ FitReport Session::Fit(const FitOptions& options) {
   {  // what was tried, up to the quota-th placement that projected, in screened order
     std::vector<FitAttempt> kept;
     std::vector<Design> kept_designs;
+    std::vector<std::unique_ptr<MechanismSolver>> kept_solvers;
     int counted = 0;
     for (size_t k = 0; k < ranked.size() && tried[k] && counted < quota; ++k) {
-      kept.push_back(ranked[k]), kept_designs.push_back(solved[k]);
+      kept.push_back(ranked[k]), kept_designs.push_back(solved[k]), kept_solvers.push_back(std::move(solvers[k]));
       counted += could_project[k];
     }
     ranked.swap(kept);
     solved.swap(kept_designs);
+    solvers.swap(kept_solvers);
   }
+  // 2b. One full solve stops after its descent steps; from a placement far from its fit more of
+  //     them still gain (penguin: containment energy 25000 -> 2400). The few valid attempts with
+  //     the lowest containment energy that still have some get more, while each gains 10 %.
+  std::vector<size_t> polish;
+  for (size_t k = 0; k < ranked.size(); ++k)
+    if (solvers[k] && ranked[k].valid && ranked[k].containment_energy > 1e-12) polish.push_back(k);
+  std::stable_sort(polish.begin(), polish.end(),
+                   [&](size_t x, size_t y) { return ranked[x].containment_energy < ranked[y].containment_energy; });
+  if (polish.size() > static_cast<size_t>(std::max(0, options.polished))) polish.resize(std::max(0, options.polished));
+  std::atomic<size_t> next_polish{0};
+  auto polish_work = [&]() {
+    for (size_t i; (i = next_polish++) < polish.size();) {
+      if (cancelled) return;
+      size_t k = polish[i];
+      double t0 = Now(), e = ranked[k].containment_energy;
+      for (int round = 1; round < options.max_solves_per_placement; ++round) {
+        solvers[k]->SolveFully();
+        double now = solvers[k]->ContainmentEnergy();
+        if (now <= 1e-12 || now > 0.9 * e) break;
+        e = now;
+      }
+      evaluate(k);
+      ranked[k].seconds += Now() - t0;
+      std::lock_guard<std::mutex> lock(report_mutex);
+      progress("solving on from " + ranked[k].placement.Describe(), 0.6 + 0.2 * (i + 1) / polish.size());
+    }
+  };
+  std::thread polish_helper(polish_work);
+  polish_work();
+  polish_helper.join();
+  solvers.clear();
 
   // 3. Rank: valid and contained first (by score), then valid ones by containment energy.
   std::vector<size_t> order(ranked.size());
