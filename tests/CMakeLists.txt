@@ -45,3 +45,23 @@ if(COGFORM_HAVE_GUI)
   # The window tests share one display server each and the two cores: run them one at a time.
   gtest_discover_tests(gui_test DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600 RUN_SERIAL TRUE)
 endif()
+
+# The fuzz targets' entry points (tests/fuzz, issue 13), replayed over their seed corpus: the
+# repository's own templates, edit scripts and meshes plus tests/fuzz/seeds/TARGET, and every
+# input a fuzzing run found (tests/fuzz/regressions/TARGET). tools/fuzz.sh fuzzes them with clang.
+set(fuzz_seeds_template ${PROJECT_SOURCE_DIR}/templates/*.json ${PROJECT_SOURCE_DIR}/tests/data/*.json)
+set(fuzz_seeds_edit_script ${PROJECT_SOURCE_DIR}/templates/edits/*.json)
+set(fuzz_seeds_design ${PROJECT_SOURCE_DIR}/templates/edits/*.json)
+set(fuzz_seeds_mesh_obj ${PROJECT_SOURCE_DIR}/assets/*.obj ${PROJECT_SOURCE_DIR}/tests/data/*.obj)
+set(fuzz_seeds_mesh_stl)
+set(fuzz_seeds_mesh_ply)
+set(fuzz_seeds_mesh_off)
+foreach(target template edit_script design mesh_obj mesh_stl mesh_ply mesh_off)
+  file(GLOB inputs ${fuzz_seeds_${target}} ${CMAKE_CURRENT_SOURCE_DIR}/fuzz/seeds/${target}/*
+       ${CMAKE_CURRENT_SOURCE_DIR}/fuzz/regressions/${target}/*)
+  add_executable(fuzz_replay_${target} fuzz/fuzz_target.cc fuzz/replay_main.cc)
+  target_link_libraries(fuzz_replay_${target} PRIVATE cogform_core)
+  target_compile_definitions(fuzz_replay_${target} PRIVATE COGFORM_FUZZ_TARGET="${target}"
+                             COGFORM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+  add_test(NAME FuzzReplay.${target} COMMAND fuzz_replay_${target} ${inputs})
+endforeach()

@@ -36,7 +36,7 @@ const char* kUsage =
     "usage:\n"
     "  cogform retarget --template T --shape MESH [--shape-size MM] [--shape-up x|y|z] [--shape-yaw DEG]\n"
     "                   [--offset X,Y,Z] [--design DESIGN.json] [--edits EDITS.json] [--method fast|paper]\n"
-    "                   [--segmentation SEG.json] [--fractional-teeth] [--no-fit] --out DIR\n"
+    "                   [--segmentation SEG.json] [--fractional-teeth] [--no-fit] [--fit-seconds S] --out DIR\n"
     "  cogform profile  --template T --shape MESH [shape options] --edits EDITS.json\n"
     "                   [--method fast|paper|both] [--segmentation SEG.json] [--json FILE]\n"
     "  cogform simulate --template T --shape MESH [shape options] [--design DESIGN.json] [--samples N]\n"
@@ -171,7 +171,8 @@ class ProgressLine {
 };
 
 int Retarget(int argc, char** argv) {
-  Args a = ParseArgs(argc, argv, {"template", "shape", "shape-size", "shape-up", "shape-yaw", "offset", "design", "edits", "out", "method", "segmentation"},
+  Args a = ParseArgs(argc, argv, {"template", "shape", "shape-size", "shape-up", "shape-yaw", "offset", "design", "edits", "out", "method", "segmentation",
+                                  "fit-seconds"},
                      {"fractional-teeth", "no-fit"});
   if (!a.error.empty()) return Fail(kBadUsage, a.error + "\n" + kUsage);
   if (!a.values.count("out")) return Fail(kBadUsage, std::string("--out is required\n") + kUsage);
@@ -182,14 +183,23 @@ int Retarget(int argc, char** argv) {
   if (!session) return Fail(kBadInput, session.error().message);
   Session& s = **session;
   PrintWarnings(s);
-  // With neither drags nor a design to continue, the template is placed by the automatic fit.
-  const bool fit = !a.values.count("edits") && !a.values.count("design") && !a.values.count("no-fit");
+  // With neither drags, a design to continue nor an offset of the user's, the template is placed
+  // by the automatic fit.
+  const bool fit = !a.values.count("edits") && !a.values.count("design") && !a.values.count("offset") &&
+                   !a.values.count("no-fit");
   if (a.values.count("edits")) {
     auto applied = s.ApplyAll(edits);
     if (!applied) return Fail(kBadInput, a.values.at("edits") + ": " + applied.error().message);
   } else if (fit) {
     FitOptions fo;
     fo.whole_teeth = !a.values.count("fractional-teeth");
+    if (a.values.count("fit-seconds")) {
+      char* end = nullptr;
+      const std::string& v = a.values.at("fit-seconds");
+      fo.seconds = std::strtod(v.c_str(), &end);
+      if (end == v.c_str() || *end || !(fo.seconds > 0))
+        return Fail(kBadUsage, "--fit-seconds takes a positive number of seconds, or inf, not '" + v + "'");
+    }
     ProgressLine line;
     std::signal(SIGINT, OnInterrupt);
     fo.progress = [&line](const std::string& stage, double fraction) { return line("fit: " + stage, fraction); };

@@ -47,6 +47,10 @@ struct FitOptions {
                             // tried when the constraints cannot be met from them)
   int max_solves_per_placement = 4;  // full solves in a row while each still gains, for the
   int polished = 4;                  // this many valid ones with the least containment energy
+  // Wall-clock budget of the search, s: no new placement is solved after 60 % of it (once two
+  // have been) and no more polishing after 85 %; rounding and the motion check come on top.
+  // Infinity: only the counts above bound the work, so the same input always gets the same fit.
+  double seconds = 8;
   // Called with what the fit does and the share done; returning false cancels (the best result
   // so far is kept).
   std::function<bool(const std::string& stage, double fraction)> progress;

@@ -105,10 +105,10 @@ FitReport Session::Fit(const FitOptions& options) {
   //    exact shape and the template are only read), best screened first, until options.solved
   //    of them could be projected onto the constraints: one that cannot (grown wheels that
   //    overlap, a train that cannot close) costs a projection only, and the next one is taken.
-  //    At most four times options.solved are tried. The work is bounded by counts, not by the
-  //    clock, so that the same shape always gets the same fit: the threads take placements in
-  //    screened order, and only the first options.solved that projected count (a thread may have
-  //    solved one more past them; it is dropped).
+  //    At most four times options.solved are tried, and none is started past 60 % of the time
+  //    budget. Without a budget the work is bounded by counts alone and the same shape always
+  //    gets the same fit: the threads take placements in screened order, and only the first
+  //    options.solved that projected count (a thread may have solved one more; it is dropped).
   const int quota = std::max(1, options.solved);
   std::vector<Design> solved(ranked.size());
   std::vector<std::unique_ptr<MechanismSolver>> solvers(ranked.size());
@@ -137,6 +137,7 @@ FitReport Session::Fit(const FitOptions& options) {
   auto work = [&]() {
     for (size_t k; (k = next++) < ranked.size();) {
       if (cancelled || projected_ok >= quota || static_cast<int>(k) >= 4 * quota) return;
+      if (projected_ok >= 2 && Now() - start > 0.6 * options.seconds) return;
       FitAttempt& a = ranked[k];
       tried[k] = 1;
       double t0 = Now();
@@ -192,6 +193,7 @@ FitReport Session::Fit(const FitOptions& options) {
       size_t k = polish[i];
       double t0 = Now(), e = ranked[k].containment_energy;
       for (int round = 1; round < options.max_solves_per_placement; ++round) {
+        if (Now() - start > 0.85 * options.seconds) break;
         solvers[k]->SolveFully();
         double now = solvers[k]->ContainmentEnergy();
         if (now <= 1e-12 || now > 0.9 * e) break;

@@ -75,7 +75,8 @@ TEST(Cli, RetargetsDrivetrainIntoTheSportsCar) {
 void ExpectZeroDragFit(const std::string& name, const std::string& mesh, const std::string& shape_options) {
   std::string out = Temp("fit_" + name);
   std::string common = " --template " + Source("templates/" + name + ".json") + " --shape " + mesh + shape_options;
-  CliRun r = Cli("retarget" + common + " --out " + out);
+  // No time budget: the same fit however loaded the machine is.
+  CliRun r = Cli("retarget" + common + " --fit-seconds inf --out " + out);
   ASSERT_EQ(r.code, 0) << r.output;
   EXPECT_NE(r.output.find("placements screened"), std::string::npos) << r.output;
   EXPECT_NE(r.output.find("fitted at"), std::string::npos) << r.output;

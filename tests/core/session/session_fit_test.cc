@@ -3,6 +3,7 @@
 
 #include <cmath>
 #include <filesystem>
+#include <limits>
 
 #include "io/mesh_io.h"
 #include "io/template_json.h"
@@ -45,6 +46,7 @@ TEST(SessionFit, LiftsTheDrivetrainIntoABodyAboveTheGroundThatOneSolveMisses) {
   Session& session = **s;
   std::vector<std::string> stages;
   FitOptions fo;
+  fo.seconds = std::numeric_limits<double>::infinity();  // counts alone bound it: the same fit every run
   fo.progress = [&](const std::string& stage, double fraction) {
     EXPECT_GE(fraction, 0);
     EXPECT_LE(fraction, 1);
@@ -105,6 +107,7 @@ TEST(SessionFit, WhenNothingFitsTheReportNamesThePartAndWhatHoldsIt) {
   ASSERT_TRUE(s.ok()) << s.error().message;
   FitOptions fo;
   fo.solved = 3;
+  fo.seconds = std::numeric_limits<double>::infinity();
   FitReport r = (*s)->Fit(fo);
   EXPECT_FALSE(r.contained);
   EXPECT_NE(r.message.find("no placement fits inside the shape"), std::string::npos) << r.message;

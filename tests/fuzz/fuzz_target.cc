@@ -1,0 +1,79 @@
+// One libFuzzer entry point per loader (issue 13): the input is a file's bytes, the loader must
+// return a value or an error and never crash, hang or throw. COGFORM_FUZZ_TARGET picks the loader:
+//   template     ParseTemplate (a mechanical template, JSON)
+//   edit_script  ParseEditScript against DRIVETRAIN
+//   design       ParseDesign (a design.json) against DRIVETRAIN
+//   mesh_obj, mesh_stl, mesh_ply, mesh_off   ReadMesh of a file with that extension
+// Built with clang's -fsanitize=fuzzer,address,undefined by tools/fuzz.sh, and with the project's
+// compiler as a replay of the seed corpus in ctest (replay_main.cc).
+#include <cstddef>
+#include <cstdint>
+#include <cstdio>
+#include <exception>
+#include <fstream>
+#include <string>
+#include <unistd.h>
+
+#include "io/design_reader.h"
+#include "io/edit_script.h"
+#include "io/mesh_io.h"
+#include "io/template_json.h"
+
+#ifndef COGFORM_FUZZ_TARGET
+#error "define COGFORM_FUZZ_TARGET"
+#endif
+#ifndef COGFORM_SOURCE_DIR
+#error "define COGFORM_SOURCE_DIR"
+#endif
+
+namespace {
+
+using namespace cogform;
+
+const MechanismTemplate& Drivetrain() {
+  static const MechanismTemplate t = [] {
+    auto loaded = LoadTemplate(std::string(COGFORM_SOURCE_DIR) + "/templates/drivetrain.json");
+    if (!loaded) {
+      std::fprintf(stderr, "fuzz: %s\n", loaded.error().message.c_str());
+      std::abort();
+    }
+    return *loaded;
+  }();
+  return t;
+}
+
+// The mesh readers read files: the input goes to one in memory-backed /dev/shm when there is one.
+std::string MeshFile(const std::string& extension) {
+  static const std::string dir = access("/dev/shm", W_OK) == 0 ? "/dev/shm" : "/tmp";
+  return dir + "/cogform_fuzz_" + std::to_string(getpid()) + extension;
+}
+
+void Run(const std::string& target, const uint8_t* data, size_t size) {
+  const std::string text(reinterpret_cast<const char*>(data), size);
+  if (target == "template") {
+    (void)ParseTemplate(text, "fuzz.json");
+  } else if (target == "edit_script") {
+    (void)ParseEditScript(text, "fuzz.json", Drivetrain());
+  } else if (target == "design") {
+    (void)ParseDesign(text, "fuzz.json", Drivetrain());
+  } else if (target.rfind("mesh_", 0) == 0) {
+    std::string path = MeshFile("." + target.substr(5));
+    {
+      std::ofstream out(path, std::ios::binary);
+      out.write(reinterpret_cast<const char*>(data), static_cast<std::streamsize>(size));
+    }
+    (void)ReadMesh(path);
+    std::remove(path.c_str());
+  } else {
+    std::fprintf(stderr, "fuzz: unknown target '%s'\n", target.c_str());
+    std::abort();
+  }
+}
+
+}  // namespace
+
+extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
+  // An exception escaping a loader is a finding like a crash: let it terminate the run.
+  Run(COGFORM_FUZZ_TARGET, data, size);
+  return 0;
+}
