@@ -305,6 +305,25 @@ Result<Mesh> ReadPly(const std::string& path, const std::string& bytes) {
     else { double v; std::memcpy(&v, b, 8); *out = v; }
     return true;
   };
+  // Every count is bounded by what the rest of the file can hold before anything is read: each
+  // item takes at least a byte per property (a digit in ASCII, the type's size in binary), and an
+  // element without properties would loop over its count reading nothing (a fuzzed header asked
+  // for 999999999995 of them).
+  const double remaining = static_cast<double>(bytes.size() - offset);
+  for (const auto& e : elements) {
+    if (e.count < 0) return MakeError(path + ": PLY element '" + e.name + "' has a negative count");
+    if (e.count == 0) continue;
+    if (e.props.empty())
+      return MakeError(path + ": PLY element '" + e.name + "' announces " + std::to_string(e.count) +
+                       " items but has no properties");
+    double least = 0;
+    for (const auto& p : e.props)
+      least += format == kAscii ? 1 : std::max(1, type_size(p.count_type.empty() ? p.type : p.count_type));
+    if (static_cast<double>(e.count) * least > remaining)
+      return MakeError(path + ": PLY element '" + e.name + "' announces " + std::to_string(e.count) + " items, more than the " +
+                       std::to_string(static_cast<long long>(remaining)) +
+                       " bytes after the header can hold (the file is cut short, or the count is wrong)");
+  }
   Mesh mesh;
   std::istringstream body(format == kAscii ? bytes.substr(offset) : std::string());
   auto read_ascii = [&](double* out) -> bool { return static_cast<bool>(body >> *out); };

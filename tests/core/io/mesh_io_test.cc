@@ -98,6 +98,28 @@ TEST(MeshIo, CountsFromTheFileSizeNothingAndAHeaderAtTheEndIsNotRead) {
   }
 }
 
+// Found by tools/fuzz.sh mesh_ply (tests/fuzz/regressions/mesh_ply): an element without
+// properties announcing 999999999995 items looped over them reading nothing, for minutes and
+// gigabytes. Counts are now checked against the bytes left before any is read.
+TEST(MeshIo, APlyCountTheFileCannotHoldIsRefusedBeforeReading) {
+  WriteText(Temp("no_props.ply"), "ply\nformat ascii 1.0\nelement vertex 999999999995\nend_header\n0 0 0\n");
+  auto none = ReadMesh(Temp("no_props.ply"));
+  ASSERT_FALSE(none.ok());
+  EXPECT_NE(none.error().message.find("element 'vertex' announces 999999999995 items but has no properties"), std::string::npos)
+      << none.error().message;
+  WriteText(Temp("too_many.ply"), "ply\nformat binary_little_endian 1.0\nelement vertex 1000000\nproperty float x\n"
+                                  "property float y\nproperty float z\nend_header\n" + std::string(120, '\0'));
+  auto many = ReadMesh(Temp("too_many.ply"));
+  ASSERT_FALSE(many.ok());
+  EXPECT_NE(many.error().message.find("announces 1000000 items, more than the 120 bytes after the header can hold"),
+            std::string::npos)
+      << many.error().message;
+  WriteText(Temp("negative.ply"), "ply\nformat ascii 1.0\nelement vertex -4\nproperty float x\nend_header\n");
+  auto negative = ReadMesh(Temp("negative.ply"));
+  ASSERT_FALSE(negative.ok());
+  EXPECT_NE(negative.error().message.find("negative count"), std::string::npos) << negative.error().message;
+}
+
 TEST(MeshIo, BinaryPly) {
   std::string header =
       "ply\nformat binary_little_endian 1.0\nelement vertex 3\nproperty float x\nproperty float y\nproperty float z\n"
