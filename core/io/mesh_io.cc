@@ -339,9 +339,17 @@ Result<Mesh> ReadPly(const std::string& path, const std::string& bytes) {
         if (!prop.count_type.empty()) {
           double n;
           if (!read(prop.count_type, &n)) return MakeError(path + ": PLY data ends inside element '" + e.name + "' " + std::to_string(i) + ": the file is cut short");
+          // A float count or index (a fuzzed "list float int") may be NaN or past int: converting
+          // that is undefined, so it is an error first.
+          if (!std::isfinite(n) || n < 0 || n > remaining || n != std::floor(n))
+            return MakeError(path + ": PLY element '" + e.name + "' " + std::to_string(i) + ": a list length of " +
+                             std::to_string(n) + " is not a count the file can hold");
           for (int k = 0; k < static_cast<int>(n); ++k) {
             if (!read(prop.type, &v)) return MakeError(path + ": PLY data ends inside element '" + e.name + "' " + std::to_string(i) + ": the file is cut short");
-            if (e.name == "face") poly.push_back(static_cast<int>(v));
+            if (e.name != "face") continue;
+            if (!std::isfinite(v) || v != std::floor(v) || std::abs(v) > 2e9)
+              return MakeError(path + ": PLY face " + std::to_string(i) + ": the index " + std::to_string(v) + " is not a whole number");
+            poly.push_back(static_cast<int>(v));
           }
           continue;
         }

@@ -114,6 +114,21 @@ TEST(MeshIo, APlyCountTheFileCannotHoldIsRefusedBeforeReading) {
   EXPECT_NE(many.error().message.find("announces 1000000 items, more than the 120 bytes after the header can hold"),
             std::string::npos)
       << many.error().message;
+  // Found by the same fuzzer under UBSan: a list whose length or indices are floats (NaN there,
+  // a fraction here; converting NaN to int was undefined).
+  WriteText(Temp("nan_list.ply"), "ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\nproperty float y\n"
+                                  "property float z\nelement face 1\nproperty list float float vertex_indices\nend_header\n"
+                                  "0 0 0\n1 0 0\n0 1 0\n2.5 0 1 2\n");
+  auto nan_list = ReadMesh(Temp("nan_list.ply"));
+  ASSERT_FALSE(nan_list.ok());
+  EXPECT_NE(nan_list.error().message.find("is not a count the file can hold"), std::string::npos) << nan_list.error().message;
+  WriteText(Temp("nan_index.ply"), "ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\nproperty float y\n"
+                                   "property float z\nelement face 1\nproperty list uchar float vertex_indices\nend_header\n"
+                                   "0 0 0\n1 0 0\n0 1 0\n3 0 1.5 2\n");
+  auto nan_index = ReadMesh(Temp("nan_index.ply"));
+  ASSERT_FALSE(nan_index.ok());
+  EXPECT_NE(nan_index.error().message.find("the index 1.500000 is not a whole number"), std::string::npos)
+      << nan_index.error().message;
   WriteText(Temp("negative.ply"), "ply\nformat ascii 1.0\nelement vertex -4\nproperty float x\nend_header\n");
   auto negative = ReadMesh(Temp("negative.ply"));
   ASSERT_FALSE(negative.ok());
