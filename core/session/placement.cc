@@ -31,6 +31,16 @@ Box3 DesignBox(const MechanismTemplate& t, const Design& d, bool inside_only) {
   return box;
 }
 
+// The parts that TOUCH the ground plane (wheels): a lift grows them to keep touching it.
+std::vector<int> RestingOnGround(const MechanismTemplate& t) {
+  std::vector<int> out;
+  int ground = t.ground();
+  if (ground < 0) return out;
+  for (const auto& c : t.connections)
+    if (c.type == ConnectionType::kTouch && (c.a == ground || c.b == ground)) out.push_back(c.a == ground ? c.b : c.a);
+  return out;
+}
+
 }  // namespace
 
 std::string Placement::Describe() const {
@@ -68,8 +78,7 @@ Design PlaceDesign(const MechanismTemplate& t, const Design& d, const Eigen::Vec
   if (p.lift_mm != 0) {
     int ground = t.ground();
     std::vector<char> resting(t.components.size(), 0);
-    for (const auto& c : t.connections)
-      if (c.type == ConnectionType::kTouch && (c.a == ground || c.b == ground)) resting[c.a == ground ? c.b : c.a] = 1;
+    for (int i : RestingOnGround(t)) resting[i] = 1;
     for (size_t i = 0; i < t.components.size(); ++i) {
       if (static_cast<int>(i) == ground) continue;
       out.parts[i].x[2] += p.lift_mm;
@@ -105,10 +114,7 @@ std::vector<Placement> CandidatePlacements(const MechanismTemplate& t, const Des
       for (double fx : along) shifts.push_back(centre_shift + Eigen::Vector3d(fx * have.x(), fy * have.y(), fz * have.z()));
   // What rests on the ground grows by the lift: no lift past the least room any of them has
   // below its upper bound (a wheel clamped at its bound would no longer touch the ground).
-  std::vector<int> resting;
-  for (const auto& c : t.connections)
-    if (c.type == ConnectionType::kTouch && grounded && (c.a == t.ground() || c.b == t.ground()))
-      resting.push_back(c.a == t.ground() ? c.b : c.a);
+  const std::vector<int> resting = RestingOnGround(t);
   std::vector<Placement> out;
   for (double scale : {1.0, 0.9, 1.15, 0.75, 1.35, 0.6, 1.6, 1.9, 2.25, 2.7, 3.2}) {
     for (double yaw : yaws) {

@@ -51,6 +51,14 @@ std::string ScalarsAtBounds(const MechanismTemplate& t, const Design& d) {
   return out;
 }
 
+// Inside parts and outside parts as one verdict: ok when both are, the least margin of either.
+ContainmentCheck InsideAndOutside(const MechanismTemplate& t, const TargetShape& shape, const Design& d) {
+  ContainmentCheck check = CheckContainment(t, shape, d), out = CheckOutside(t, shape, d);
+  if (out.min_margin_mm < check.min_margin_mm) check.min_margin_mm = out.min_margin_mm, check.worst_component = out.worst_component;
+  check.is_ok = check.is_ok && out.is_ok;
+  return check;
+}
+
 bool HasWholeTeeth(const MechanismTemplate& t, const Design& d) {
   for (size_t i = 0; i < t.components.size(); ++i)
     if (IsGear(t.components[i].kind) && std::abs(d.parts[i].s[slot::kTeeth] - std::round(d.parts[i].s[slot::kTeeth])) > 1e-6)
@@ -123,10 +131,8 @@ FitReport Session::Fit(const FitOptions& options) {
     a.valid = solver.MaxHardResidual() <= solver.options().hard_tolerance_mm;
     solved[k] = solver.design();
     a.containment_energy = solver.ContainmentEnergy();
-    ContainmentCheck check = CheckContainment(t, *shape_, solved[k]);
-    ContainmentCheck out = CheckOutside(t, *shape_, solved[k]);
-    if (out.min_margin_mm < check.min_margin_mm) check.min_margin_mm = out.min_margin_mm, check.worst_component = out.worst_component;
-    a.contained = a.valid && check.is_ok && out.is_ok;
+    ContainmentCheck check = InsideAndOutside(t, *shape_, solved[k]);
+    a.contained = a.valid && check.is_ok;
     a.margin_mm = check.min_margin_mm;
     a.worst = check.worst_component;
     // Contained attempts rank by margin (up to 2 mm counts) and by a scale near the template's
@@ -246,9 +252,7 @@ FitReport Session::Fit(const FitOptions& options) {
     progress("rounding to whole teeth (" + a.placement.Describe() + ")", 0.8 + 0.05 * tries);
     RoundTeeth();
     bool whole = HasWholeTeeth(t, design());
-    ContainmentCheck check = VerifyContainment(), out = VerifyOutside();
-    if (out.min_margin_mm < check.min_margin_mm) check.min_margin_mm = out.min_margin_mm, check.worst_component = out.worst_component;
-    check.is_ok = check.is_ok && out.is_ok;
+    ContainmentCheck check = InsideAndOutside(t, *shape_, design());
     bool ok = whole && solver_->MaxHardResidual() <= solver_->options().hard_tolerance_mm && (check.is_ok || !a.contained);
     // The motion check simulate makes: a contained result whose drive or steering sweep brings
     // parts closer than d_gap, or locks up, gives way to the next one.
@@ -284,9 +288,9 @@ FitReport Session::Fit(const FitOptions& options) {
   if (chosen_index < 0 && fallback >= 0 && keep(fallback)) {
     RoundTeeth();
     chosen_index = fallback;
-    ContainmentCheck check = VerifyContainment(), out = VerifyOutside();
-    ranked[fallback].contained = check.is_ok && out.is_ok && HasWholeTeeth(t, design());
-    ranked[fallback].margin_mm = std::min(check.min_margin_mm, out.min_margin_mm);
+    ContainmentCheck check = InsideAndOutside(t, *shape_, design());
+    ranked[fallback].contained = check.is_ok && HasWholeTeeth(t, design());
+    ranked[fallback].margin_mm = check.min_margin_mm;
   }
   if (chosen_index < 0)
     for (size_t k : order)
