@@ -6,6 +6,8 @@
 #include <memory>
 #include <mutex>
 
+#include "io/json_util.h"
+
 namespace cogform {
 namespace {
 
@@ -72,10 +74,11 @@ Result<ShellGrids> BuildShell(const Mesh& mesh, double voxel_mm, double d_O, boo
     if (!path.empty()) {
       std::error_code ec;
       std::filesystem::create_directories(cache_dir, ec);
-      std::string tmp = path + ".tmp";
+      std::string tmp = TempSiblingPath(path);
       // A cache that cannot be written is only slower next time.
-      if (!ec && FabGrid::WriteVdb(tmp, {{"shape", &out.shape}, {"shell", &out.shell}}, {}, {{"key", key}}))
-        std::filesystem::rename(tmp, path, ec);
+      bool written = !ec && FabGrid::WriteVdb(tmp, {{"shape", &out.shape}, {"shell", &out.shell}}, {}, {{"key", key}});
+      if (written) std::filesystem::rename(tmp, path, ec);
+      if (!written || ec) std::filesystem::remove(tmp, ec);
     }
   }
   std::lock_guard<std::mutex> lock(CacheMutex());

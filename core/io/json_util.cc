@@ -1,6 +1,9 @@
 #include "io/json_util.h"
 
+#include <unistd.h>
+
 #include <Eigen/Core>
+#include <atomic>
 #include <cmath>
 #include <cstdio>
 #include <fstream>
@@ -68,8 +71,13 @@ Result<std::string> JsonReader::String(const nlohmann::json& j, const std::strin
   return j.get<std::string>();
 }
 
+std::string TempSiblingPath(const std::string& path) {
+  static std::atomic<unsigned> counter{0};
+  return path + ".tmp-" + std::to_string(getpid()) + "-" + std::to_string(counter++);
+}
+
 Status WriteFileAtomically(const std::string& path, const std::string& text) {
-  std::string tmp = path + ".tmp";
+  std::string tmp = TempSiblingPath(path);
   {
     std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
     if (!out) return MakeError(path + ": cannot write the file");

@@ -36,4 +36,9 @@ class JsonReader {
 // crash never leaves a half-written file.
 Status WriteFileAtomically(const std::string& path, const std::string& text);
 
+// The temporary file to write before renaming it onto path: in the same folder (so the rename
+// is atomic) and named for this process and call, so that two writers of one path (two exports
+// sharing a cache, two test processes) never write into each other's temporary file.
+std::string TempSiblingPath(const std::string& path);
+
 }  // namespace cogform

@@ -5,6 +5,8 @@
 #include <cstdio>
 #include <filesystem>
 
+#include "io/json_util.h"
+
 namespace cogform {
 namespace {
 
@@ -56,7 +58,7 @@ Status Write3mf(const std::vector<Named3mfObject>& objects, const std::string& p
   }
   Handle writer;
   if (lib3mf_model_querywriter(model.p, "3mf", &writer.p) != LIB3MF_OK) return MakeError(path + ": lib3mf has no 3MF writer");
-  std::string tmp = path + ".tmp";
+  std::string tmp = TempSiblingPath(path);
   if (lib3mf_writer_writetofileutf8(writer.p, tmp.c_str()) != LIB3MF_OK) {
     std::remove(tmp.c_str());
     return MakeError(LastError(writer.p, path + ": cannot write the 3MF file"));

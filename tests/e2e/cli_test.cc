@@ -10,11 +10,12 @@
 #include <nlohmann/json.hpp>
 
 #include "e2e/cli_run.h"
+#include "support/scratch.h"
 
 namespace {
 
 std::string Source(const std::string& p) { return std::string(COGFORM_SOURCE_DIR) + "/" + p; }
-std::string Temp(const std::string& p) { return ::testing::TempDir() + "/cogform_e2e_" + p; }
+std::string Temp(const std::string& p) { return cogform::testing::ScratchPath("e2e_" + p); }
 
 using cogform_e2e::Cli;
 using cogform_e2e::CliRun;

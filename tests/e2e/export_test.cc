@@ -18,15 +18,17 @@
 #include "e2e/cli_run.h"
 #include "io/mesh_3mf.h"
 #include "io/mesh_io.h"
+#include "support/scratch.h"
 
 namespace {
 
 namespace fs = std::filesystem;
 
 std::string Source(const std::string& p) { return std::string(COGFORM_SOURCE_DIR) + "/" + p; }
-std::string Temp(const std::string& p) { return ::testing::TempDir() + "/cogform_export_" + p; }
-// The shape grids and shells of the tests are kept here between them.
-std::string Cache() { return " --cache " + Temp("cache"); }
+std::string Temp(const std::string& p) { return cogform::testing::ScratchPath("export_" + p); }
+// The shape grids and shells are kept here between the tests, which run in processes of their
+// own: shared on purpose (entries are keyed by content and renamed into place whole).
+std::string Cache() { return " --cache " + ::testing::TempDir() + "/cogform_export_cache"; }
 
 using cogform_e2e::Cli;
 using cogform_e2e::CliRun;

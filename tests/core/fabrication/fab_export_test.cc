@@ -12,6 +12,7 @@
 #include "io/mesh_io.h"
 #include "session/session.h"
 #include "support/shapes.h"
+#include "support/scratch.h"
 
 namespace cogform {
 namespace {
@@ -56,7 +57,7 @@ TEST(FabExport, FilesReadBackWithTheirPartsGridsAndChecks) {
   ASSERT_TRUE(f.ok()) << f.error().message;
   FabChecks checks = CheckFabrication(*f, g.options, Progress());
   EXPECT_TRUE(checks.is_ok()) << (checks.failures.empty() ? "" : checks.failures[0]);
-  std::string dir = ::testing::TempDir() + "/cogform_export_roundtrip";
+  std::string dir = testing::ScratchPath("export_roundtrip");
   fs::remove_all(dir);
   ExportInfo info;
   info.template_name = "GEAR-TRAIN";
@@ -95,7 +96,7 @@ TEST(FabExport, FilesReadBackWithTheirPartsGridsAndChecks) {
 
 TEST(FabExport, ACancelledExportLeavesTheEarlierOneAndALaterOneItsOwnFiles) {
   GearboxExport g;
-  std::string dir = ::testing::TempDir() + "/cogform_export_replace";
+  std::string dir = testing::ScratchPath("export_replace");
   fs::remove_all(dir);
   g.options.split = SplitPlane{Eigen::Vector3d(0, 0, 30), Eigen::Vector3d::UnitZ(), true};
   auto split = g.Make();
@@ -123,7 +124,7 @@ TEST(FabExport, ACancelledExportLeavesTheEarlierOneAndALaterOneItsOwnFiles) {
 }
 
 TEST(FabExport, AFolderThatCannotBeWrittenIsSaid) {
-  std::string path = ::testing::TempDir() + "/cogform_not_a_folder";
+  std::string path = testing::ScratchPath("not_a_folder");
   { std::ofstream(path) << "x"; }
   Fabrication empty;
   auto st = WriteFabrication(empty, FabChecks(), FabOptions(), ExportInfo(), path, Progress());

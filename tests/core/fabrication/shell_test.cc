@@ -6,6 +6,7 @@
 
 #include "fabrication/fab_check.h"
 #include "support/shapes.h"
+#include "support/scratch.h"
 
 namespace cogform {
 namespace {
@@ -51,7 +52,7 @@ TEST(Shell, AnOpenShapeIsRefusedWithItsHoles) {
 }
 
 TEST(Shell, TheDiskCacheGivesTheSameShellBack) {
-  std::string dir = ::testing::TempDir() + "/cogform_shell_cache";
+  std::string dir = testing::ScratchPath("shell_cache");
   std::filesystem::remove_all(dir);
   Mesh box = testing::MakeBox({0, 0, 0}, {20, 20, 10.5});  // a shape no other test uses
   auto first = BuildShell(box, 0.5, 1.5, false, dir, Progress());

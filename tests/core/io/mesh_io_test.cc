@@ -8,11 +8,12 @@
 
 #include "geometry/mesh_check.h"
 #include "support/shapes.h"
+#include "support/scratch.h"
 
 namespace cogform {
 namespace {
 
-std::string Temp(const std::string& name) { return ::testing::TempDir() + "/cogform_" + name; }
+std::string Temp(const std::string& name) { return testing::ScratchPath(name); }
 void WriteText(const std::string& path, const std::string& text) { std::ofstream(path, std::ios::binary) << text; }
 
 TEST(MeshIo, ObjRoundTrip) {

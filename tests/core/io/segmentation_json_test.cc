@@ -8,11 +8,12 @@
 
 #include "io/template_json.h"
 #include "support/shapes.h"
+#include "support/scratch.h"
 
 namespace cogform {
 namespace {
 
-std::string Temp(const std::string& name) { return ::testing::TempDir() + "/cogform_seg_" + name; }
+std::string Temp(const std::string& name) { return testing::ScratchPath("seg_" + name); }
 
 void Write(const std::string& path, const std::string& text) { std::ofstream(path) << text; }
 
@@ -65,19 +66,19 @@ TEST_F(SegmentationJson, FaceLabelsFromAFileBesideIt) {
   size_t n = shape->mesh.triangles.size();
   for (size_t f = 0; f < n; ++f) labels += f < 5 ? "cap\n" : "body\n";
   Write(Temp("labels.txt"), labels);
-  auto s = Load(R"({"parts": [{"name": "cap", "handles": ["hand"]}], "face_labels": "cogform_seg_labels.txt"})");
+  auto s = Load(R"({"parts": [{"name": "cap", "handles": ["hand"]}], "face_labels": "seg_labels.txt"})");
   ASSERT_TRUE(s.ok()) << s.error().message;
   EXPECT_EQ(s->parts[0].faces, 5);
   EXPECT_EQ(s->face_part[4], 0);
   EXPECT_EQ(s->face_part[5], -1);
 
   Write(Temp("labels.txt"), "cap\nbody\n");
-  EXPECT_NE(ErrorOf(R"({"parts": [{"name": "cap", "handles": ["hand"]}], "face_labels": "cogform_seg_labels.txt"})")
+  EXPECT_NE(ErrorOf(R"({"parts": [{"name": "cap", "handles": ["hand"]}], "face_labels": "seg_labels.txt"})")
                 .find("2 labels for a shape of " + std::to_string(n) + " triangles"),
             std::string::npos);
   Write(Temp("labels.txt"), "cap\n\nbody\nleg\n");
-  EXPECT_NE(ErrorOf(R"({"parts": [{"name": "cap", "handles": ["hand"]}], "face_labels": "cogform_seg_labels.txt"})")
-                .find("cogform_seg_labels.txt:4: 'leg' is not a part of the segmentation"),
+  EXPECT_NE(ErrorOf(R"({"parts": [{"name": "cap", "handles": ["hand"]}], "face_labels": "seg_labels.txt"})")
+                .find("seg_labels.txt:4: 'leg' is not a part of the segmentation"),
             std::string::npos);
 }
 
@@ -92,7 +93,7 @@ TEST_F(SegmentationJson, LabelledPartsGetTheirBorderPlaneWhenItIsOne) {
       text += in_part(c) ? "cap\n" : "body\n";
     }
     Write(Temp("labels.txt"), text);
-    return Load(R"({"parts": [{"name": "cap", "handles": ["hand"]}], "face_labels": "cogform_seg_labels.txt"})");
+    return Load(R"({"parts": [{"name": "cap", "handles": ["hand"]}], "face_labels": "seg_labels.txt"})");
   };
   Box3 box = BoundingBox(shape->mesh);
   double top = box.max.z() - 0.2 * box.size().z(), bottom = box.min.z() + 0.2 * box.size().z();

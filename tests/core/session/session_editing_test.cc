@@ -10,6 +10,7 @@
 #include "io/json_util.h"
 #include "io/session_file.h"
 #include "session/session.h"
+#include "support/scratch.h"
 
 namespace cogform {
 namespace {
@@ -136,7 +137,7 @@ TEST(SessionFile, SaveThenOpenGivesTheSameSessionBitForBit) {
   f.shell_thickness = 1.0;
   ASSERT_TRUE(s->SetFabrication(f).ok());
 
-  std::string path = (std::filesystem::temp_directory_path() / "cogform_session_test.json").string();
+  std::string path = testing::ScratchPath("session_test.json");
   nlohmann::json view = {{"camera", {{"yaw", 0.25}, {"distance", 312.5}}}};
   ASSERT_TRUE(SaveSessionFile(path, *s, view).ok());
   nlohmann::json view_back;
@@ -154,7 +155,7 @@ TEST(SessionFile, SaveThenOpenGivesTheSameSessionBitForBit) {
 TEST(SessionFile, BrokenFilesGetErrorsThatNameWhereTheyAre) {
   auto s = OpenGearbox();
   ASSERT_TRUE(s);
-  std::string path = (std::filesystem::temp_directory_path() / "cogform_session_bad.json").string();
+  std::string path = testing::ScratchPath("session_bad.json");
   nlohmann::json good = SessionToJson(*s, nullptr);
   auto expect_error = [&](nlohmann::json j, const std::string& needle) {
     ASSERT_TRUE(WriteFileAtomically(path, j.dump()).ok());

@@ -10,6 +10,7 @@
 #include "session/placement.h"
 #include "session/session.h"
 #include "support/shapes.h"
+#include "support/scratch.h"
 
 namespace cogform {
 namespace {
@@ -20,7 +21,7 @@ std::string Source(const std::string& p) { return std::string(COGFORM_SOURCE_DIR
 // high, its underside 30 mm above the ground. The template's own start (wheels of radius 20)
 // leaves its gears below the body, and wheels capped at 32 mm could not lift them into it.
 std::string BodyOnLegs() {
-  std::string path = (std::filesystem::temp_directory_path() / "cogform_body_on_legs.obj").string();
+  std::string path = testing::ScratchPath("body_on_legs.obj");
   std::vector<Eigen::Vector2d> side = {{-100, 0}, {-92, 0}, {-92, 30}, {92, 30}, {92, 0}, {100, 0}, {100, 30},
                                        {100, 110}, {-100, 110}, {-100, 30}};
   Mesh m = testing::MakePrism(side, 45);
@@ -101,7 +102,7 @@ TEST(SessionFit, CancelledAtOnceItKeepsAValidStateAndSaysSo) {
 TEST(SessionFit, WhenNothingFitsTheReportNamesThePartAndWhatHoldsIt) {
   // The drivetrain cannot fit a 60 mm sphere: the report says which part is short and which
   // parameters sit at their bounds, in the template's terms.
-  std::string path = (std::filesystem::temp_directory_path() / "cogform_small_ball.obj").string();
+  std::string path = testing::ScratchPath("small_ball.obj");
   ASSERT_TRUE(WriteObj(testing::MakeSphere(30, 3), path).ok());
   auto s = Session::Open(Source("templates/drivetrain.json"), path, SessionOptions{});
   ASSERT_TRUE(s.ok()) << s.error().message;

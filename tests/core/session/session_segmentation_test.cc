@@ -11,6 +11,7 @@
 #include "kinematics/forward_simulation.h"
 #include "session/session.h"
 #include "support/shapes.h"
+#include "support/scratch.h"
 
 namespace cogform {
 namespace {
@@ -19,7 +20,7 @@ namespace fs = std::filesystem;
 
 struct SessionWithSegmentation : public ::testing::Test {
   void SetUp() override {
-    dir = fs::temp_directory_path() / "cogform_session_seg";
+    dir = fs::path(testing::ScratchPath("session_seg"));
     fs::create_directories(dir);
     ASSERT_TRUE(WriteObj(testing::MakeSphere(100, 3), (dir / "ball.obj").string()).ok());
     // Where the slider-crank's hand is placed in the ball: the arm is cut off 5 mm before it.

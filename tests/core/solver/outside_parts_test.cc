@@ -10,6 +10,7 @@
 #include "io/template_json.h"
 #include "session/session.h"
 #include "support/shapes.h"
+#include "support/scratch.h"
 
 namespace cogform {
 namespace {
@@ -36,13 +37,13 @@ std::string PropellerTemplate(const std::string& outside) {
 }
 
 std::string Write(const std::string& name, const std::string& text) {
-  std::string path = (std::filesystem::temp_directory_path() / name).string();
+  std::string path = testing::ScratchPath(name);
   std::ofstream(path) << text;
   return path;
 }
 
 std::string BoxShape() {
-  std::string path = (std::filesystem::temp_directory_path() / "cogform_outside_box.obj").string();
+  std::string path = testing::ScratchPath("outside_box.obj");
   EXPECT_TRUE(WriteObj(testing::MakeBox({-50, -50, 0}, {50, 50, 60}), path).ok());
   return path;
 }
