@@ -17,6 +17,7 @@ add_library(cogform_core STATIC
   fabrication/primitive.cc
   fabrication/render_parts.cc
   fabrication/shell.cc
+  fabrication/surface_mask.cc
   fabrication/progress.cc
   fabrication/swept_cutaway.cc
   geometry/component_mesh.cc

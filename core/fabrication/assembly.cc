@@ -701,8 +701,12 @@ Result<Fabrication> Fabricate(const FabInput& in, const Progress& progress) {
   }
   timer.Done("build the body");
 
-  // 10. The moving parts.
-  for (size_t p = 1; p < plan.parts.size(); ++p) {
+  // 10. The moving parts. Parts of the shape first, one after the other (their struts join the
+  // list of fixations in order); then the parts made of components, side by side.
+  std::vector<PrintedPart> moving(plan.parts.size());
+  std::vector<Status> built(plan.parts.size(), Ok{});
+  std::atomic<size_t> parts_done{0};
+  auto build_part = [&](size_t p) -> Status {
     const PlannedPart& part = plan.parts[p];
     PrintedPart pp;
     pp.name = part.name, pp.components = part.components, pp.shape_part = part.shape_part, pp.motion = part.motion;
@@ -759,9 +763,30 @@ Result<Fabrication> Fabricate(const FabInput& in, const Progress& progress) {
     if (!st) return st.error();
     grid.Normalize();
     pp.grid = std::move(grid);
-    f.parts.push_back(std::move(pp));
-    if (!progress.Update("parts", double(p) / plan.parts.size())) return Progress::CancelledError();
+    moving[p] = std::move(pp);
+    if (!progress.Update("parts", double(++parts_done) / plan.parts.size())) return Progress::CancelledError();
+    return Ok{};
+  };
+  for (size_t p = 1; p < plan.parts.size(); ++p)
+    if (plan.parts[p].shape_part >= 0) {
+      auto st = build_part(p);
+      if (!st) return st.error();
+    }
+  {
+    std::atomic<size_t> next{1};
+    std::vector<std::thread> pool;
+    for (unsigned k = 0; k < std::max(1u, std::min(2u, std::thread::hardware_concurrency())); ++k)
+      pool.emplace_back([&] {
+        for (size_t p; (p = next++) < plan.parts.size();)
+          if (plan.parts[p].shape_part < 0 && !progress.cancelled()) built[p] = build_part(p);
+      });
+    for (auto& th : pool) th.join();
   }
+  for (size_t p = 1; p < plan.parts.size(); ++p) {
+    if (!built[p]) return built[p].error();
+    f.parts.push_back(std::move(moving[p]));
+  }
+  if (progress.cancelled()) return Progress::CancelledError();
   timer.Done("build the moving parts");
 
   // A body split by a plane (FABRICATION.md 5.7), for printers that cannot print an assembly in
@@ -856,9 +881,15 @@ Result<Fabrication> Fabricate(const FabInput& in, const Progress& progress) {
   // 11. Meshes. Cutaways can leave crumbs of shell with nothing to hold them (between two wheel
   // arches, say): small pieces away from every fixation and component are dropped, and said so;
   // anything else apart from the main piece stays, for the check to report.
-  for (size_t p = 0; p < f.parts.size(); ++p) {
+  // The parts are meshed side by side (the body, the largest, first).
+  std::vector<Status> meshed(f.parts.size(), Ok{});
+  std::vector<std::string> crumb_notes(f.parts.size());
+  auto mesh_part = [&](size_t p) {
     auto m = f.parts[p].grid.ToMesh(o.adaptivity, progress, "mesh " + f.parts[p].name);
-    if (!m) return m.error();
+    if (!m) {
+      meshed[p] = m.error();
+      return;
+    }
     std::vector<Mesh> pieces = SplitPieces(*m);
     if (pieces.size() > 1) {
       std::vector<Box3> holds;
@@ -888,11 +919,24 @@ Result<Fabrication> Fabricate(const FabInput& in, const Progress& progress) {
         char buf[160];
         std::snprintf(buf, sizeof buf, "part '%s': %d loose crumbs of %.1f mm^3 in all, left by its cutaways, were dropped",
                       f.parts[p].name.c_str(), dropped, dropped_volume);
-        f.notes.push_back(buf);
+        crumb_notes[p] = buf;
       }
       *m = std::move(kept);
     }
     f.parts[p].mesh = std::move(*m);
+  };
+  {
+    std::atomic<size_t> next{0};
+    std::vector<std::thread> pool;
+    for (unsigned k = 0; k < std::max(1u, std::min(2u, std::thread::hardware_concurrency())); ++k)
+      pool.emplace_back([&] {
+        for (size_t p; (p = next++) < f.parts.size();) mesh_part(p);
+      });
+    for (auto& th : pool) th.join();
+  }
+  for (size_t p = 0; p < f.parts.size(); ++p) {
+    if (!meshed[p]) return meshed[p].error();
+    if (!crumb_notes[p].empty()) f.notes.push_back(crumb_notes[p]);
   }
   timer.Done("mesh the parts");
   return f;

@@ -12,6 +12,8 @@
 #include <thread>
 #include <unordered_map>
 
+#include "fabrication/surface_mask.h"
+
 namespace cogform {
 namespace {
 
@@ -216,6 +218,11 @@ FabChecks CheckFabrication(const Fabrication& f, const FabOptions& options, cons
   FabChecks out;
   size_t np = f.parts.size();
   std::vector<std::unique_ptr<MeshDistance>> dist(np);
+  // Distances of the motion check are not needed beyond reach past what is required; the masks
+  // answer the queries that cannot come that close without searching the mesh.
+  const double reach = 0.5;
+  const double cap = std::max(f.d_gap, 0.01) + reach;
+  std::vector<std::unique_ptr<SurfaceMask>> near(np);
   std::vector<Box3> boxes(np);
   out.parts.resize(np);
   // Per part: topology, pieces, self-intersections, the thinnest wall.
@@ -237,6 +244,7 @@ FabChecks CheckFabrication(const Fabrication& f, const FabOptions& options, cons
           r.pieces = CountPieces(m);
           r.self_intersections = CountSelfIntersections(m, &r.self_intersection_at);
           dist[p] = std::make_unique<MeshDistance>(m);
+          near[p] = std::make_unique<SurfaceMask>(m, cap);
           boxes[p] = r.box;
           // Wall thickness: from each vertex straight in to the far side.
           double skip = 0.25 * f.parts[p].voxel_mm;
@@ -293,7 +301,6 @@ FabChecks CheckFabrication(const Fabrication& f, const FabOptions& options, cons
     points[p] = f.parts[p].mesh.vertices;
     grids[p] = std::make_unique<PointGrid>(points[p], 4.0);
   }
-  double reach = 0.5;  // beyond what is required, distances are not needed
   std::vector<PairReport> pairs;
   for (size_t a = 0; a < np; ++a)
     for (size_t b = a + 1; b < np; ++b) {
@@ -322,14 +329,16 @@ FabChecks CheckFabrication(const Fabrication& f, const FabOptions& options, cons
     Eigen::Isometry3d Ti = T.inverse();
     // b's points near a (in b's frame), measured against a.
     grids[b]->InBox(overlap, [&](const Eigen::Vector3d& q) {
-      double d = dist[a]->Signed(Ti * q, worst);
+      Eigen::Vector3d x = Ti * q;
+      if (!near[a]->Near(x)) return;
+      double d = dist[a]->Signed(x, worst);
       if (d < worst) worst = d, *where = q;
     });
     // a's points that land in the overlap, measured against b.
     Box3 back = TransformedBox(overlap, Ti, 0);
     grids[a]->InBox(back, [&](const Eigen::Vector3d& q) {
       Eigen::Vector3d x = T * q;
-      if (!InBox(overlap, x)) return;
+      if (!InBox(overlap, x) || !near[b]->Near(x)) return;
       double d = dist[b]->Signed(x, worst);
       if (d < worst) worst = d, *where = x;
     });
