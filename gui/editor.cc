@@ -12,6 +12,7 @@
 #include <filesystem>
 
 #include "geometry/component_mesh.h"
+#include "gui/part_colors.h"
 #include "gui/script_player.h"
 #include "io/json_util.h"
 #include "io/simulation_json.h"
@@ -484,26 +485,6 @@ void Editor::HandleInput() {
   if (ImGui::IsMouseReleased(ImGuiMouseButton_Middle)) panning_ = false;
 }
 
-Eigen::Vector4f Editor::ColorOf(int i) const {
-  if (i == hovered_ || i == dragging_) return {0.9f, 0.12f, 0.1f, 1};
-  for (const auto& name : view_.rejected_by)
-    for (const auto& row : view_.terms)
-      if (row.name == name && std::find(row.components.begin(), row.components.end(), i) != row.components.end())
-        return {1.0f, 0.55f, 0.0f, 1};
-  if (view_.design.UserConstraintOf(i) >= 0) return {0.12f, 0.35f, 0.95f, 1};
-  if (i == selected_) return {0.95f, 0.8f, 0.1f, 1};
-  switch (view_.mechanism->components[i].kind) {
-    case ComponentKind::kSpurGear:
-    case ComponentKind::kBevelGear:
-    case ComponentKind::kEllipticGear: return {0.78f, 0.62f, 0.25f, 1};
-    case ComponentKind::kWheel: return {0.25f, 0.25f, 0.27f, 1};
-    case ComponentKind::kMotor: return {0.2f, 0.6f, 0.35f, 1};
-    case ComponentKind::kPropeller: return {0.85f, 0.35f, 0.55f, 1};
-    case ComponentKind::kSteering: return {0.55f, 0.4f, 0.3f, 1};
-    default: return {0.62f, 0.64f, 0.68f, 1};
-  }
-}
-
 void Editor::DrawScene() {
   renderer_.BeginFrame(width_, height_, {vp_x_, height_ - vp_y_ - vp_h_, vp_w_, vp_h_}, camera_.View(),
                        camera_.Projection(double(vp_w_) / vp_h_));
@@ -511,7 +492,7 @@ void Editor::DrawScene() {
   if (!view_.mechanism) return;
   for (size_t i = 0; i < component_meshes_.size(); ++i) {
     if (component_meshes_[i].triangles.empty()) continue;
-    renderer_.DrawOpaque(*gpu_components_[i], ColorOf(static_cast<int>(i)));
+    renderer_.DrawOpaque(*gpu_components_[i], PartColor(view_, static_cast<int>(i), {hovered_, dragging_, selected_}));
   }
   renderer_.DrawLines(gpu_markers_, {0.1f, 0.3f, 1.0f, 1});
   renderer_.DrawLines(gpu_paths_, {0.8f, 0.1f, 0.6f, 1});

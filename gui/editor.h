@@ -72,7 +72,6 @@ class Editor {
   int Pick(double px, double py, Eigen::Vector3d* hit) const;
   bool PixelOf(int component, Eigen::Vector2d* pixel) const;  // a pixel where picking finds it
   void RebuildComponentMeshes();
-  Eigen::Vector4f ColorOf(int component) const;
   // The tint a moving part of the segmented shape is drawn in (and named in, in the panel).
   static Eigen::Vector4f PartTint(int part);
   nlohmann::json WindowFigures() const;

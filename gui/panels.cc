@@ -325,8 +325,7 @@ void Editor::DrawStatusBar() {
                ImGuiWindowFlags_NoDecoration | ImGuiWindowFlags_NoMove | ImGuiWindowFlags_NoSavedSettings);
   std::string text = view_.message;
   if (!view_.rejected_by.empty()) {
-    text += " -- refused by: ";
-    for (size_t i = 0; i < view_.rejected_by.size() && i < 3; ++i) text += (i ? "; " : "") + view_.rejected_by[i];
+    text += " -- refused by: " + Describe(view_.rejected_by, 3);
   }
   if (view_.is_paused) text = "[paused] " + text;
   ImGui::TextColored(view_.message_is_error ? kRed : ImVec4(0.15f, 0.15f, 0.15f, 1), "%s", text.c_str());

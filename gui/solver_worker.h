@@ -66,7 +66,7 @@ struct WorkerView {
   StepReport last_report;
   std::string message;
   bool message_is_error = false;
-  std::vector<std::string> rejected_by;  // constraints that refused the last rejected step
+  std::vector<Violation> rejected_by;    // hard constraints that refused the last rejected step
   bool is_busy = false;                  // commands waiting or running
   bool is_paused = false;
   bool can_undo = false, can_redo = false;

@@ -13,6 +13,12 @@ using nlohmann::json;
 
 namespace {
 json Vec(const double* v) { return json::array({v[0], v[1], v[2]}); }
+
+json ViolationNames(const std::vector<Violation>& violated) {
+  json out = json::array();
+  for (const auto& v : violated) out.push_back(Describe(v));
+  return out;
+}
 double Median(std::vector<double> v) {
   if (v.empty()) return 0;
   std::sort(v.begin(), v.end());
@@ -117,7 +123,7 @@ json DesignToJson(Session& session) {
     steps.push_back({{"action", s.action}, {"accepted", s.report.is_accepted}, {"ms", s.report.milliseconds},
                      {"iterations", s.report.iterations}, {"halvings", s.report.halvings},
                      {"max_hard_residual", s.report.max_hard_residual}, {"message", s.report.message},
-                     {"violated", s.report.violated}});
+                     {"violated", ViolationNames(s.report.violated)}});
   const auto& mech_terms = session.solver().hard_terms();
   int mech = 0, func = 0;
   for (const auto& term : mech_terms) (term.category == ConstraintCategory::kMechanical ? mech : func)++;

@@ -131,7 +131,7 @@ Result<std::unique_ptr<Session>> OpenSessionFile(const std::string& path, json* 
     StepReport repaired = (*session)->solver().Project();
     if (!repaired.is_accepted)
       return MakeError(path + ": the saved design violates hard constraints that a projection cannot repair: " +
-                       (repaired.violated.empty() ? repaired.message : repaired.violated.front()));
+                       (repaired.violated.empty() ? repaired.message : Describe(repaired.violated.front())));
   }
   if (view) *view = root.value("view", json());
   return std::move(*session);

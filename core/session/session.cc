@@ -129,14 +129,13 @@ Result<std::unique_ptr<Session>> Session::Open(MechanismTemplate t, const std::s
   // The template's own state must satisfy the hard constraints; repair it by projection if not.
   // Named before the projection: what the template itself gets wrong (after a failed
   // projection everything is off).
-  std::vector<std::string> wrong;
+  std::vector<Violation> wrong;
   double before = s->solver_->MaxHardResidual(&wrong);
   if (before > options.solver.hard_tolerance_mm) {
     StepReport r = s->solver_->Project();
     s->Record("repair initial state", r);
     if (!r.is_accepted) {
-      std::string names;
-      for (size_t i = 0; i < wrong.size() && i < 5; ++i) names += (i ? "; " : "") + wrong[i];
+      std::string names = Describe(wrong, 5);
       return MakeError(mech.source + ": the template's initial state violates hard constraints that a projection "
                        "cannot repair: " + names);
     }
@@ -203,8 +202,7 @@ Status Session::SetFabrication(const FabricationParameters& f) {
   StepReport projected = (*solver)->Project();
   if (!projected.is_accepted) {
     template_->fabrication = before;
-    std::string names;
-    for (size_t i = 0; i < projected.violated.size() && i < 3; ++i) names += (i ? "; " : "") + projected.violated[i];
+    std::string names = Describe(projected.violated, 3);
     return MakeError("no valid mechanism with these fabrication parameters (" + names + "); kept the previous ones");
   }
   solver_ = std::move(*solver);

@@ -92,18 +92,27 @@ class StopWhenFeasible : public ceres::IterationCallback {
   std::function<bool()> is_valid_;
 };
 
-// "name (off by v)", worst first: how a report names the hard constraints a state breaks.
-void NameViolations(std::vector<std::pair<double, std::string>> bad, std::vector<std::string>* out) {
-  std::sort(bad.rbegin(), bad.rend());
-  out->clear();
-  for (auto& b : bad) {
-    char buf[64];
-    std::snprintf(buf, sizeof buf, " (off by %.3g)", b.first);
-    out->push_back(b.second + buf);
-  }
+// Worst first, and by name where two are off by as much.
+void SortViolations(std::vector<Violation> bad, std::vector<Violation>* out) {
+  std::sort(bad.begin(), bad.end(), [](const Violation& a, const Violation& b) {
+    return a.off_by != b.off_by ? a.off_by > b.off_by : a.term > b.term;
+  });
+  *out = std::move(bad);
 }
 
 }  // namespace
+
+std::string Describe(const Violation& v) {
+  char buf[64];
+  std::snprintf(buf, sizeof buf, " (off by %.3g)", v.off_by);
+  return v.term + buf;
+}
+
+std::string Describe(const std::vector<Violation>& v, size_t most) {
+  std::string out;
+  for (size_t i = 0; i < v.size() && i < most; ++i) out += (i ? "; " : "") + Describe(v[i]);
+  return out;
+}
 
 struct MechanismSolver::Problems {
   ceres::Problem::Options ProblemOptions() {
@@ -544,13 +553,13 @@ double MechanismSolver::CollisionResidual(size_t k, const Design& d) const {
   return worst;
 }
 
-double MechanismSolver::MaxHardResidual(const Design& d, std::vector<std::string>* violated) const {
-  std::vector<std::pair<double, std::string>> bad;
+double MechanismSolver::MaxHardResidual(const Design& d, std::vector<Violation>* violated) const {
+  std::vector<Violation> bad;
   double worst = 0;
   auto visit = [&](const ConstraintTerm& t) {
     double m = TermMaxAbs(t, d);
     worst = std::max(worst, m);
-    if (m > options_.hard_tolerance_mm) bad.push_back({m, t.name});
+    if (m > options_.hard_tolerance_mm) bad.push_back({t.name, t.components, m});
   };
   for (const auto& t : hard_) visit(t);
   // Pairs outside the near set are farther apart (bounding spheres) than d_gap plus the
@@ -561,14 +570,14 @@ double MechanismSolver::MaxHardResidual(const Design& d, std::vector<std::string
     if (!collision_near_[k] && &d == &work_) continue;
     double m = is_near_set_state ? collision_worst_[k] : CollisionResidual(k, d);
     worst = std::max(worst, m);
-    if (m > options_.hard_tolerance_mm) bad.push_back({m, collisions_[k].name});
+    if (m > options_.hard_tolerance_mm) bad.push_back({collisions_[k].name, collisions_[k].components, m});
   }
   for (const auto& f : problems_->fixed) {
     double off = std::abs(d.parts[f.component].s[f.slot] - f.value);
     worst = std::max(worst, off);
-    if (off > options_.hard_tolerance_mm) bad.push_back({off, template_->components[f.component].id + ": fixed parameter"});
+    if (off > options_.hard_tolerance_mm) bad.push_back({template_->components[f.component].id + ": fixed parameter", {f.component}, off});
   }
-  if (violated) NameViolations(std::move(bad), violated);
+  if (violated) SortViolations(std::move(bad), violated);
   return worst;
 }
 
@@ -685,7 +694,7 @@ StepReport MechanismSolver::Drag(int component, const Eigen::Vector3d& target) {
   Design best;
   double best_energy = 1e300;
   bool found = false;
-  std::vector<std::string> violated;
+  std::vector<Violation> violated;
   // Containment energy before the step: a step that makes it worse is the oscillation the
   // paper's halving of Delta is there to damp; one that does not is taken at once.
   double before = ContainmentEnergy(valid_);
@@ -908,15 +917,15 @@ void MechanismSolver::SetUserTarget(int component, const Eigen::Vector3d& target
   RebuildSoftTerms();
 }
 
-double MechanismSolver::MaxHardResidual(std::vector<std::string>* violated) const {
+double MechanismSolver::MaxHardResidual(std::vector<Violation>* violated) const {
   double worst = 0;
-  std::vector<std::pair<double, std::string>> bad;
+  std::vector<Violation> bad;
   for (const auto& v : Evaluate()) {
     if (!v.term->is_hard) continue;
     worst = std::max(worst, v.max_abs_residual);
-    if (v.max_abs_residual > options_.hard_tolerance_mm) bad.push_back({v.max_abs_residual, v.term->name});
+    if (v.max_abs_residual > options_.hard_tolerance_mm) bad.push_back({v.term->name, v.term->components, v.max_abs_residual});
   }
-  if (violated) NameViolations(std::move(bad), violated);
+  if (violated) SortViolations(std::move(bad), violated);
   return worst;
 }
 

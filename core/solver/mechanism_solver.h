@@ -17,10 +17,22 @@
 
 namespace cogform {
 
+// A hard constraint that a state breaks: which term, between which components, by how much. Kept
+// as a value so that the editor can tint the components and the CLI word it, each its own way.
+struct Violation {
+  std::string term;             // the term's name: "TOUCH gear_a with pinion: gear_mesh"
+  std::vector<int> components;  // indices into the template's components
+  double off_by = 0;            // mm, or the term's own unit
+};
+// "name (off by v)": how reports, files and messages word a violation.
+std::string Describe(const Violation& v);
+// The first at most `most` of them, each described, joined by "; ".
+std::string Describe(const std::vector<Violation>& v, size_t most);
+
 struct StepReport {
   bool is_accepted = false;
   std::string message;                 // plain words, for the CLI and the GUI
-  std::vector<std::string> violated;   // hard constraints above the tolerance, worst first
+  std::vector<Violation> violated;     // hard constraints above the tolerance, worst first
   double max_hard_residual = 0;        // mm, of the state that is kept
   double energy = 0;                   // E of Eq. 6 (user + lambda * containment)
   double containment_energy = 0;       // its containment part, without lambda
@@ -83,7 +95,7 @@ class MechanismSolver {
   std::vector<TermValue> Evaluate() const;
   // The largest residual of a hard term at the valid state (what "solved" is judged by), mm;
   // violated, when given, gets the terms beyond the tolerance as "name (off by v)", worst first.
-  double MaxHardResidual(std::vector<std::string>* violated = nullptr) const;
+  double MaxHardResidual(std::vector<Violation>* violated = nullptr) const;
   const std::vector<ConstraintTerm>& hard_terms() const { return hard_; }
   int active_collision_pairs() const;  // in samples with residuals
   // E of Eq. 6 at the current valid state, and its containment part without lambda.
@@ -104,7 +116,7 @@ class MechanismSolver {
   int ProjectWithCeres();
   int ProjectWithBfgs();
   int SolveFullWork();
-  double MaxHardResidual(const Design& d, std::vector<std::string>* violated) const;
+  double MaxHardResidual(const Design& d, std::vector<Violation>* violated) const;
   // A collision pair's worst residual at d (its largest penetration past d_gap, 0 when clear);
   // leaves every sample's slack in slack_scratch_.
   double CollisionResidual(size_t k, const Design& d) const;

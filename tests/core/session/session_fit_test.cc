@@ -129,8 +129,8 @@ TEST(Placement, TurningAndShiftingKeepsEveryHardConstraintAndScalingKeepsWheelsO
   turn.shift = Eigen::Vector3d(12, -5, 0);
   auto rigid = MechanismSolver::Create(*t, PlaceDesign(*t, d, pivot, turn), nullptr, SolverOptions{});
   ASSERT_TRUE(rigid.ok()) << rigid.error().message;
-  std::vector<std::string> violated;
-  EXPECT_LE((*rigid)->MaxHardResidual(&violated), 1e-6) << (violated.empty() ? "" : violated[0]);
+  std::vector<Violation> violated;
+  EXPECT_LE((*rigid)->MaxHardResidual(&violated), 1e-6) << Describe(violated, 1);
 
   Placement grow;
   grow.scale = 1.5;

@@ -70,9 +70,12 @@ TEST_F(DrivetrainSolver, InfeasibleDragIsRejectedWithTheConstraintsThatRefused) 
   EXPECT_FALSE(r.is_accepted);
   ASSERT_FALSE(r.violated.empty());
   bool names_the_radius_or_ground = false;
-  for (const auto& v : r.violated)
-    names_the_radius_or_ground |= v.find("wheel") != std::string::npos;
-  EXPECT_TRUE(names_the_radius_or_ground) << r.violated.front();
+  for (const auto& v : r.violated) {
+    names_the_radius_or_ground |= v.term.find("wheel") != std::string::npos;
+    EXPECT_GT(v.off_by, 0);
+    EXPECT_FALSE(v.components.empty()) << v.term;
+  }
+  EXPECT_TRUE(names_the_radius_or_ground) << Describe(r.violated.front());
   for (size_t i = 0; i < before.parts.size(); ++i)
     for (int k = 0; k < 3; ++k) EXPECT_EQ(s->design().parts[i].x[k], before.parts[i].x[k]);
 }
