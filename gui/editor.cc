@@ -16,15 +16,10 @@
 #include "gui/script_player.h"
 #include "io/json_util.h"
 #include "io/simulation_json.h"
+#include "util/statistics.h"
 
 namespace cogform::gui {
 namespace {
-
-double Median(std::vector<double> v) {
-  if (v.empty()) return 0;
-  std::sort(v.begin(), v.end());
-  return v[v.size() / 2];
-}
 
 bool IntersectPlane(const Eigen::Vector3d& o, const Eigen::Vector3d& d, const Eigen::Vector3d& p, const Eigen::Vector3d& n,
                     Eigen::Vector3d* hit) {

@@ -6,8 +6,8 @@
 #include <algorithm>
 #include <cstdio>
 
-#include "fabrication/component_solid.h"
 #include "gui/editor.h"
+#include "util/statistics.h"
 
 namespace cogform::gui {
 namespace {
@@ -165,14 +165,11 @@ void Editor::DrawPanels() {
     const StepReport& r = view_.last_report;
     ImGui::Text("last: %s", view_.last_action.c_str());
     ImGui::Text("%.2f ms, %d iterations, %d halvings", r.milliseconds, r.iterations, r.halvings);
-    ImGui::TextColored(view_.max_hard_residual <= 1e-6 ? kGreen : kRed, "max hard residual %.2e mm", view_.max_hard_residual);
+    ImGui::TextColored(view_.max_hard_residual <= view_.hard_tolerance_mm ? kGreen : kRed, "max hard residual %.2e mm", view_.max_hard_residual);
     ImGui::TextColored(view_.containment_ok ? kGreen : kRed, "containment %s, margin %.3f mm (Embree)",
                        view_.containment_ok ? "ok" : "violated", view_.min_margin);
     std::vector<double> steps = worker_->step_milliseconds();
-    if (!steps.empty()) {
-      std::sort(steps.begin(), steps.end());
-      ImGui::Text("drag steps: %zu, median %.2f ms", steps.size(), steps[steps.size() / 2]);
-    }
+    if (!steps.empty()) ImGui::Text("drag steps: %zu, median %.2f ms", steps.size(), Median(steps));
     ImGui::Text("frame %.1f ms", frame_ms_.empty() ? 0.0 : frame_ms_.back());
     if (view_.is_busy) ImGui::TextColored(kBlue, "solving...");
   }
@@ -273,13 +270,7 @@ void Editor::DrawMotionPanel() {
 // Printable parts (paper Section 7) from the editor: cogform export on the worker thread, with its
 // progress, a cancel button, and the cutaways and fixations shown in the viewport.
 void Editor::PostExport(const std::string& folder) {
-  bool fractional = false;
-  if (view_.mechanism)
-    for (size_t i = 0; i < view_.mechanism->components.size(); ++i) {
-      double z = view_.design.parts[i].s[slot::kTeeth];
-      fractional = fractional || (IsGear(view_.mechanism->components[i].kind) && std::abs(z - std::round(z)) > kWholeTeethTolerance);
-    }
-  if (fractional) {
+  if (view_.mechanism && !HasWholeTeeth(*view_.mechanism, view_.design)) {
     Command round{Command::Kind::kEdit};
     round.edit.kind = Edit::Kind::kRoundTeeth;
     worker_->Post(round);

@@ -345,6 +345,7 @@ void SolverWorker::Publish(const std::string& action, const StepReport* report) 
   v.design = solver.design();
   if (list_terms) v.terms = std::move(rows);
   v.max_hard_residual = worst;
+  v.hard_tolerance_mm = solver.options().hard_tolerance_mm;
   if (!is_drag_step) {
     v.containment_margins = check.margins;
     v.containment_ok = check.is_ok;

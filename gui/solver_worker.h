@@ -49,6 +49,7 @@ struct WorkerView {
   Design design;                                       // the last valid state
   std::vector<TermRow> terms;
   double max_hard_residual = 0;
+  double hard_tolerance_mm = 0;  // the solver's: a state is valid below it
   std::vector<std::pair<std::string, double>> containment_margins;
   bool containment_ok = true;
   double min_margin = 0;

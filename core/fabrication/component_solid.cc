@@ -124,7 +124,7 @@ Result<std::vector<SolidPlan>> PlanSolids(const MechanismTemplate& t, const Desi
       case K::kSpurGear:
       case K::kBevelGear: {
         double z = s[slot::kTeeth];
-        if (std::abs(z - std::round(z)) > kWholeTeethTolerance)
+        if (!IsWholeTeeth(z))
           return MakeError("gear '" + c.id + "' has " + Fixed(z) +
                            " teeth: a printed gear needs whole teeth (cogform retarget rounds them unless told "
                            "--fractional-teeth, or add {\"round_teeth\": true} to the edit script)");

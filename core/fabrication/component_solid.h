@@ -53,7 +53,4 @@ Result<std::vector<Mesh>> BuildSolid(const MechanismTemplate& t, const Design& d
 std::vector<Primitive> SolidEnvelope(const MechanismTemplate& t, const Design& d, int i, const SolidPlan& plan,
                                      const std::vector<Mesh>& solid);
 
-// A gear with teeth less than whole by more than this is refused for printing.
-constexpr double kWholeTeethTolerance = 1e-6;
-
 }  // namespace cogform

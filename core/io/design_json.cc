@@ -3,6 +3,7 @@
 #include "constraints/expand_template.h"
 #include "geometry/part_containment.h"
 #include "io/shape_edit_json.h"
+#include "util/statistics.h"
 
 #include <algorithm>
 #include <set>
@@ -18,12 +19,6 @@ json ViolationNames(const std::vector<Violation>& violated) {
   json out = json::array();
   for (const auto& v : violated) out.push_back(Describe(v));
   return out;
-}
-double Median(std::vector<double> v) {
-  if (v.empty()) return 0;
-  std::sort(v.begin(), v.end());
-  size_t n = v.size();
-  return n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
 }
 }  // namespace
 

@@ -13,6 +13,12 @@ Design Design::FromTemplate(const MechanismTemplate& t) {
   return design;
 }
 
+bool HasWholeTeeth(const MechanismTemplate& t, const Design& d) {
+  for (size_t i = 0; i < t.components.size(); ++i)
+    if (IsGear(t.components[i].kind) && !IsWholeTeeth(d.parts[i].s[slot::kTeeth])) return false;
+  return true;
+}
+
 int Design::UserConstraintOf(int component) const {
   for (size_t i = 0; i < user.size(); ++i)
     if (user[i].component == component) return static_cast<int>(i);

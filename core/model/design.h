@@ -3,6 +3,7 @@
 #pragma once
 
 #include <Eigen/Core>
+#include <cmath>
 #include <string>
 #include <vector>
 
@@ -34,5 +35,11 @@ struct Design {
   }
   int UserConstraintOf(int component) const;  // index into user, -1 when none
 };
+
+// A gear with teeth less than whole by more than this is refused for printing.
+constexpr double kWholeTeethTolerance = 1e-6;
+inline bool IsWholeTeeth(double teeth) { return std::abs(teeth - std::round(teeth)) <= kWholeTeethTolerance; }
+// Every spur and bevel gear of the design has whole teeth (what printing needs).
+bool HasWholeTeeth(const MechanismTemplate& t, const Design& d);
 
 }  // namespace cogform

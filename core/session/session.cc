@@ -307,7 +307,7 @@ void Session::RoundTeeth() {
     const ComponentSpec& c = t.components[i];
     if (!IsGear(c.kind) || solver_->IsFixed(static_cast<int>(i), slot::kTeeth)) continue;
     double z = before.parts[i].s[slot::kTeeth];
-    if (std::abs(z - std::round(z)) <= 1e-9 || c.bounds[slot::kTeeth].is_fixed()) continue;
+    if (IsWholeTeeth(z) || c.bounds[slot::kTeeth].is_fixed()) continue;
     std::vector<double> options;
     double lo = std::max(c.bounds[slot::kTeeth].lo, t.fabrication.min_teeth), hi = c.bounds[slot::kTeeth].hi;
     for (double v : {std::floor(z), std::ceil(z), std::floor(z) - 1, std::ceil(z) + 1})

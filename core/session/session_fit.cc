@@ -59,13 +59,6 @@ ContainmentCheck InsideAndOutside(const MechanismTemplate& t, const TargetShape&
   return check;
 }
 
-bool HasWholeTeeth(const MechanismTemplate& t, const Design& d) {
-  for (size_t i = 0; i < t.components.size(); ++i)
-    if (IsGear(t.components[i].kind) && std::abs(d.parts[i].s[slot::kTeeth] - std::round(d.parts[i].s[slot::kTeeth])) > 1e-6)
-      return false;
-  return true;
-}
-
 }  // namespace
 
 FitReport Session::Fit(const FitOptions& options) {
