@@ -54,6 +54,7 @@ add_library(cogform_core STATIC
   session/placement.cc
   session/session.cc
   session/session_fit.cc
+  session/design_report.cc
   solver/mechanism_solver.cc
   solver/solver_options.cc
 )

@@ -168,6 +168,7 @@ void Editor::DrawPanels() {
     ImGui::TextColored(view_.max_hard_residual <= view_.hard_tolerance_mm ? kGreen : kRed, "max hard residual %.2e mm", view_.max_hard_residual);
     ImGui::TextColored(view_.containment_ok ? kGreen : kRed, "containment %s, margin %.3f mm (Embree)",
                        view_.containment_ok ? "ok" : "violated", view_.min_margin);
+    if (!view_.verdict_message.empty()) ImGui::TextColored(kRed, "%s", view_.verdict_message.c_str());
     std::vector<double> steps = worker_->step_milliseconds();
     if (!steps.empty()) ImGui::Text("drag steps: %zu, median %.2f ms", steps.size(), Median(steps));
     ImGui::Text("frame %.1f ms", frame_ms_.empty() ? 0.0 : frame_ms_.back());

@@ -12,6 +12,7 @@
 #include "io/design_json.h"
 #include "io/json_util.h"
 #include "io/session_file.h"
+#include "session/design_report.h"
 
 namespace cogform::gui {
 
@@ -329,27 +330,31 @@ void SolverWorker::Publish(const std::string& action, const StepReport* report) 
   bool list_terms = !(is_drag_step && more_waiting && report);
   std::vector<TermRow> rows;
   double worst = list_terms ? 0 : report->max_hard_residual;
-  if (list_terms)
-    for (const auto& v : solver.Evaluate()) {
-      TermRow row{v.term->name, v.term->components, v.term->is_hard, false, v.max_abs_residual};
-      row.is_violated = v.term->is_hard ? v.max_abs_residual > tol : v.max_abs_residual > 1e-9;
-      if (v.term->is_hard) worst = std::max(worst, v.max_abs_residual);
-      rows.push_back(std::move(row));
-    }
-  ContainmentCheck check;
-  if (!is_drag_step) check = session_->VerifyContainment();
+  auto add_row = [&](const std::string& name, const std::vector<int>& components, bool is_hard, double residual) {
+    rows.push_back({name, components, is_hard, is_hard ? residual > tol : residual > 1e-9, residual});
+    if (is_hard) worst = std::max(worst, residual);
+  };
+  // After whole edits, the same report and verdict as the CLI's (session/design_report.h).
+  std::optional<DesignReport> whole;
+  if (!is_drag_step) {
+    whole = MakeDesignReport(*session_);
+    for (const auto& t : whole->terms) add_row(t.name, t.components, t.is_hard, t.residual);
+  } else if (list_terms) {
+    for (const auto& v : solver.Evaluate()) add_row(v.term->name, v.term->components, v.term->is_hard, v.max_abs_residual);
+  }
 
   std::lock_guard<std::mutex> lock(mutex_);
   WorkerView& v = view_;
   v.has_session = true;
   v.design = solver.design();
-  if (list_terms) v.terms = std::move(rows);
+  if (list_terms || whole) v.terms = std::move(rows);
   v.max_hard_residual = worst;
   v.hard_tolerance_mm = solver.options().hard_tolerance_mm;
-  if (!is_drag_step) {
-    v.containment_margins = check.margins;
-    v.containment_ok = check.is_ok;
-    v.min_margin = check.min_margin_mm;
+  if (whole) {
+    v.containment_margins = whole->containment.margins;
+    v.containment_ok = whole->containment.is_ok;
+    v.min_margin = whole->containment.min_margin_mm;
+    v.verdict_message = whole->VerdictMessage();
   }
   if (published_shape_generation_ != shape_generation_) {
     v.shape_mesh = std::make_shared<Mesh>(session_->shape().mesh);

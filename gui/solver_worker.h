@@ -53,6 +53,7 @@ struct WorkerView {
   std::vector<std::pair<std::string, double>> containment_margins;
   bool containment_ok = true;
   double min_margin = 0;
+  std::string verdict_message;  // the design's verdict after whole edits, as the CLI words it ("" when valid)
   std::shared_ptr<const Mesh> shape_mesh;    // replaced when the shape changes
   std::shared_ptr<const Mesh> display_mesh;  // a lighter copy of it for drawing (the body when segmented)
   // The segmentation's moving parts, as lighter copies of their faces, and their names.

@@ -232,7 +232,8 @@ int Retarget(int argc, char** argv) {
   std::error_code ec;
   std::filesystem::create_directories(a.values.at("out"), ec);
   if (ec) return Fail(kBadInput, a.values.at("out") + ": cannot create the folder (" + ec.message() + ")");
-  nlohmann::json j = DesignToJson(s);
+  DesignReport report = MakeDesignReport(s);
+  nlohmann::json j = DesignToJson(s, report);
   if (const ShapeSegmentation* seg = s.segmentation())
     for (const auto& p : seg->parts)
       std::printf("part %s: %d faces, held by %zu handles\n", p.name.c_str(), p.faces, p.handles.size());
@@ -240,45 +241,24 @@ int Retarget(int argc, char** argv) {
   auto written = WriteFileAtomically(path, j.dump(2) + "\n");
   if (!written) return Fail(kBadInput, written.error().message);
 
-  const auto& sum = j["summary"];
-  int rejected = sum["drag_steps"]["rejected"].get<int>();
   // The paper's counts (Fig. 11): pairwise mechanical constraints, functional constraints and
   // components kept inside the shape; then the residual terms they expand to.
-  const auto& n = sum["counts"];
-  int connections = n["connections"].get<int>(), handles_on_pins = n["handles_on_pins"].get<int>();
+  const DesignCounts& n = report.counts;
   std::printf("%s in %s: %zu components; %d mechanical constraints (%d connections, %d handles held by the pin "
               "through their link end), %d functional, %d containment; %d mechanical and %d functional terms with "
               "the unary ones, %d collision pairs\n",
               s.mechanism().name.c_str(), s.shape().source.c_str(), s.mechanism().components.size(),
-              connections + handles_on_pins, connections, handles_on_pins, n["functional_specs"].get<int>(),
-              n["containment_components"].get<int>(), n["mechanical_terms"].get<int>(), n["functional_terms"].get<int>(),
-              n["collision_pairs"].get<int>());
-  std::printf("steps: %d drag steps (median %.2f ms, %d rejected), %d releases\n", sum["drag_steps"]["count"].get<int>(),
-              sum["drag_steps"]["median_ms"].get<double>(), rejected, sum["releases"]["count"].get<int>());
+              n.connections + n.handles_on_pins, n.connections, n.handles_on_pins, n.functional_specs,
+              n.containment_components, n.mechanical_terms, n.functional_terms, n.collision_pairs);
+  std::printf("steps: %d drag steps (median %.2f ms, %d rejected), %d releases\n", report.drag_steps.count,
+              report.drag_steps.median_ms, report.drag_steps.rejected, report.releases.count);
   std::printf("max hard residual %.3g mm, energy %.4g, containment %s by Embree (min margin %.3f mm at %s)\n",
-              sum["max_hard_residual"].get<double>(), sum["energy"].get<double>(),
-              sum["containment_ok"].get<bool>() ? "ok" : "VIOLATED", sum["min_containment_margin"].get<double>(),
-              sum["worst_contained_component"].get<std::string>().c_str());
-  for (auto& [id, v] : sum["wheel_speeds_mm_per_driver_rad"].items())
-    std::printf("  %s rolls %.4f mm per driver radian\n", id.c_str(), v.get<double>());
+              report.max_hard_residual, report.energy, report.containment.is_ok ? "ok" : "VIOLATED",
+              report.containment.min_margin_mm, report.containment.worst_component.c_str());
+  for (const auto& [id, v] : report.wheel_speeds) std::printf("  %s rolls %.4f mm per driver radian\n", id.c_str(), v);
   std::printf("wrote %s\n", path.c_str());
-  bool valid = sum["max_hard_residual"].get<double>() <= s.solver().options().hard_tolerance_mm;
-  if (!valid) return Fail(kInvalidResult, "the result violates hard constraints (see design.json)");
-  if (!sum["containment_ok"].get<bool>())
-    return Fail(kInvalidResult, "the mechanism does not fit inside the shape: " +
-                                    sum["worst_contained_component"].get<std::string>() + " is short of clearance");
-  if (sum.contains("outside") && !sum["outside"]["ok"].get<bool>()) {
-    char buf[64];
-    std::snprintf(buf, sizeof buf, "%.3f", -sum["outside"]["min_margin"].get<double>());
-    return Fail(kInvalidResult, sum["outside"]["worst"].get<std::string>() + " must stay outside the shape but its outer half is " +
-                                    buf + " mm short of d_gap outside it");
-  }
-  if (sum.contains("part_containment")) {
-    if (!sum["part_containment"]["ok"].get<bool>())
-      return Fail(kInvalidResult, "a part is not inside its part of the shape: " +
-                                      sum["part_containment"]["message"].get<std::string>());
-    std::printf("every component lies inside its part of the shape\n");
-  }
+  if (report.verdict() != DesignVerdict::kValid) return Fail(kInvalidResult, report.VerdictMessage());
+  if (report.parts) std::printf("every component lies inside its part of the shape\n");
   return 0;
 }
 
@@ -379,8 +359,8 @@ int Profile(int argc, char** argv) {
     s.solver().set_method(m);
     auto applied = s.ApplyAll(edits);
     if (!applied) return Fail(kBadInput, applied.error().message);
-    nlohmann::json drag = StepStatistics(s.log(), "drag");
-    nlohmann::json rel = StepStatistics(s.log(), "release");
+    nlohmann::json drag = StepStatisticsToJson(StatisticsOf(s.log(), "drag"));
+    nlohmann::json rel = StepStatisticsToJson(StatisticsOf(s.log(), "release"));
     double max_hard = s.solver().MaxHardResidual();
     ContainmentCheck check = s.VerifyContainment();
     std::printf("%-5s drag step: min %.2f  median %.2f  max %.2f ms over %d steps; %d iterations, %d halvings, %d rejected; "

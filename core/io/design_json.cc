@@ -1,12 +1,6 @@
 #include "io/design_json.h"
 
-#include "constraints/expand_template.h"
-#include "geometry/part_containment.h"
 #include "io/shape_edit_json.h"
-#include "util/statistics.h"
-
-#include <algorithm>
-#include <set>
 
 namespace cogform {
 
@@ -22,25 +16,9 @@ json ViolationNames(const std::vector<Violation>& violated) {
 }
 }  // namespace
 
-json StepStatistics(const std::vector<StepRecord>& log, const std::string& prefix) {
-  std::vector<double> ms;
-  int iterations = 0, halvings = 0, rejected = 0;
-  for (const auto& s : log) {
-    if (s.action.rfind(prefix, 0) != 0) continue;
-    ms.push_back(s.report.milliseconds);
-    iterations += s.report.iterations;
-    halvings += s.report.halvings;
-    rejected += !s.report.is_accepted;
-  }
-  json j;
-  j["count"] = ms.size();
-  j["median_ms"] = Median(ms);
-  j["min_ms"] = ms.empty() ? 0 : *std::min_element(ms.begin(), ms.end());
-  j["max_ms"] = ms.empty() ? 0 : *std::max_element(ms.begin(), ms.end());
-  j["iterations"] = iterations;
-  j["halvings"] = halvings;
-  j["rejected"] = rejected;
-  return j;
+json StepStatisticsToJson(const StepStatistics& s) {
+  return {{"count", s.count},         {"median_ms", s.median_ms}, {"min_ms", s.min_ms},  {"max_ms", s.max_ms},
+          {"iterations", s.iterations}, {"halvings", s.halvings},   {"rejected", s.rejected}};
 }
 
 json DesignStateToJson(const Session& session) {
@@ -86,78 +64,67 @@ json DesignStateToJson(const Session& session) {
   return root;
 }
 
-json DesignToJson(Session& session) {
+json DesignToJson(const Session& session, const DesignReport& report) {
   const MechanismTemplate& t = session.mechanism();
   json root = DesignStateToJson(session);
-
   json constraints = json::array();
-  double max_hard = 0;
-  int counts[5] = {0, 0, 0, 0, 0};
-  // Components the solver keeps inside the shape: the inside ones, and with a segmentation the
-  // handles held in their part's solid.
-  std::set<int> contained;
-  for (const auto& v : session.solver().Evaluate()) {
+  for (const auto& term : report.terms) {
     json ids = json::array();
-    for (int c : v.term->components) ids.push_back(t.components[c].id);
-    constraints.push_back({{"name", v.term->name}, {"kind", CategoryName(v.term->category)},
-                           {"functor", v.term->functor}, {"components", ids}, {"hard", v.term->is_hard},
-                           {"residual", v.max_abs_residual}});
-    if (v.term->is_hard) max_hard = std::max(max_hard, v.max_abs_residual);
-    counts[static_cast<int>(v.term->category)]++;
-    if (v.term->functor == "containment") contained.insert(v.term->components[0]);
+    for (int c : term.components) ids.push_back(t.components[c].id);
+    constraints.push_back({{"name", term.name}, {"kind", CategoryName(term.category)}, {"functor", term.functor},
+                           {"components", ids}, {"hard", term.is_hard}, {"residual", term.residual}});
   }
   root["constraints"] = constraints;
-
-  ContainmentCheck check = session.VerifyContainment();
+  const ContainmentCheck& check = report.containment;
   json margins = json::object();
   for (auto& [id, m] : check.margins) margins[id] = m;
   json speeds = json::object();
-  for (auto& [id, v] : session.WheelSpeeds()) speeds[id] = v;
+  for (auto& [id, v] : report.wheel_speeds) speeds[id] = v;
   json steps = json::array();
   for (const auto& s : session.log())
     steps.push_back({{"action", s.action}, {"accepted", s.report.is_accepted}, {"ms", s.report.milliseconds},
                      {"iterations", s.report.iterations}, {"halvings", s.report.halvings},
                      {"max_hard_residual", s.report.max_hard_residual}, {"message", s.report.message},
                      {"violated", ViolationNames(s.report.violated)}});
-  const auto& mech_terms = session.solver().hard_terms();
-  int mech = 0, func = 0;
-  for (const auto& term : mech_terms) (term.category == ConstraintCategory::kMechanical ? mech : func)++;
-  int connections = static_cast<int>(t.connections.size()), functionals = static_cast<int>(t.functionals.size());
+  const DesignCounts& n = report.counts;
   root["summary"] = {
-      {"max_hard_residual", max_hard},
-      {"energy", session.solver().Energy()},
-      {"containment_energy", session.solver().ContainmentEnergy()},
+      {"max_hard_residual", report.max_hard_residual},
+      {"energy", report.energy},
+      {"containment_energy", report.containment_energy},
       {"containment_ok", check.is_ok},
       {"min_containment_margin", check.min_margin_mm},
       {"worst_contained_component", check.worst_component},
       {"containment_margins", margins},
       {"containment_checked_by", "embree exact signed distance"},
       {"wheel_speeds_mm_per_driver_rad", speeds},
-      {"counts", {{"components", t.components.size()}, {"connections", connections},
-                  {"handles_on_pins", HandlesOnPins(t).size()}, {"functional_specs", functionals},
-                  {"containment_components", contained.size()}, {"mechanical_terms", mech}, {"functional_terms", func},
-                  {"collision_pairs", counts[static_cast<int>(ConstraintCategory::kCollision)]}}},
-      {"drag_steps", StepStatistics(session.log(), "drag")},
-      {"releases", StepStatistics(session.log(), "release")},
+      {"counts", {{"components", n.components}, {"connections", n.connections},
+                  {"handles_on_pins", n.handles_on_pins}, {"functional_specs", n.functional_specs},
+                  {"containment_components", n.containment_components}, {"mechanical_terms", n.mechanical_terms},
+                  {"functional_terms", n.functional_terms}, {"collision_pairs", n.collision_pairs}}},
+      {"drag_steps", StepStatisticsToJson(report.drag_steps)},
+      {"releases", StepStatisticsToJson(report.releases)},
       {"steps", steps}};
-  if (HasOutsideParts(t)) {
-    ContainmentCheck out = session.VerifyOutside();
+  if (report.outside) {
+    const ContainmentCheck& out = *report.outside;
     json list = json::object();
     for (auto& [id, m] : out.margins) list[id] = m;
     root["summary"]["outside"] = {{"ok", out.is_ok}, {"min_margin", out.min_margin_mm}, {"worst", out.worst_component},
                                   {"margins", list}};
   }
-  if (const ShapeSegmentation* seg = session.segmentation()) {
-    PartContainmentCheck parts = CheckPartContainment(t, session.shape(), *seg, session.design());
+  if (report.parts) {
+    const ShapeSegmentation& seg = *session.segmentation();
     json list = json::array();
-    for (const auto& c : parts.components)
+    for (const auto& c : report.parts->components)
       list.push_back({{"component", c.component}, {"part", c.part}, {"samples", c.samples}, {"outside_shape", c.outside_shape},
                       {"in_other_part", c.in_other_part}, {"other_part", c.other_part}});
     json names = json::array();
-    for (const auto& p : seg->parts) names.push_back({{"name", p.name}, {"faces", p.faces}, {"handles", p.handles.size()}});
-    root["summary"]["part_containment"] = {{"ok", parts.is_ok}, {"message", parts.message}, {"parts", names}, {"components", list}};
+    for (const auto& p : seg.parts) names.push_back({{"name", p.name}, {"faces", p.faces}, {"handles", p.handles.size()}});
+    root["summary"]["part_containment"] = {{"ok", report.parts->is_ok}, {"message", report.parts->message}, {"parts", names},
+                                           {"components", list}};
   }
   return root;
 }
+
+json DesignToJson(const Session& session) { return DesignToJson(session, MakeDesignReport(session)); }
 
 }  // namespace cogform

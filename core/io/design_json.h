@@ -4,14 +4,17 @@
 
 #include <nlohmann/json.hpp>
 
+#include "session/design_report.h"
 #include "session/session.h"
 
 namespace cogform {
 
-nlohmann::json DesignToJson(Session& session);
+// The report serialised with the state; the report is made once by whoever needs its verdict.
+nlohmann::json DesignToJson(const Session& session, const DesignReport& report);
+nlohmann::json DesignToJson(const Session& session);  // makes the report itself
 // The state part alone (template, shape placement, fabrication, components, user constraints,
 // fixed parameters): what ParseDesignJson reads back, without the residuals and the report.
 nlohmann::json DesignStateToJson(const Session& session);
-nlohmann::json StepStatistics(const std::vector<StepRecord>& log, const std::string& action_prefix);
+nlohmann::json StepStatisticsToJson(const StepStatistics& statistics);
 
 }  // namespace cogform

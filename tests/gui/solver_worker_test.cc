@@ -47,6 +47,7 @@ TEST_F(SolverWorkerTest, DragsEndAtTheLastTargetWithAValidState) {
   WorkerView v = worker.View();
   EXPECT_LT((v.design.position(part) - path.back()).norm(), 0.05);
   EXPECT_LE(v.max_hard_residual, 1e-6);
+  EXPECT_TRUE(v.verdict_message.empty()) << v.verdict_message;  // the CLI's verdict on the released state
   ASSERT_EQ(v.design.user.size(), 1u);
   EXPECT_EQ(v.design.user[0].component, part);
   EXPECT_TRUE(v.can_undo);
