@@ -224,7 +224,7 @@ void SolverWorker::Execute(const Command& c) {
     case K::kDragTo: {
       dragging_ = c.component;
       if (paused_) return;  // the window shows the placement; nothing is solved until resumed
-      StepReport r = session_->solver().Drag(c.component, c.target);
+      StepReport r = session_->DragStep(c.component, c.target);
       {
         std::lock_guard<std::mutex> lock(mutex_);
         step_ms_.push_back(r.milliseconds);
@@ -235,11 +235,11 @@ void SolverWorker::Execute(const Command& c) {
       dragging_ = -1;
       const std::string& id = session_->mechanism().components[c.component].id;
       if (paused_) {
-        session_->solver().SetUserTarget(c.component, c.target);
+        session_->PlaceWithoutSolving(c.component, c.target);
         PushHistory("place " + id);
         return Publish("placed " + id + " (optimisation paused)", nullptr);
       }
-      StepReport r = session_->solver().Release(c.component);
+      StepReport r = session_->Release(c.component);
       PushHistory("drag " + id);
       return Publish("release " + id, &r);
     }
@@ -269,7 +269,7 @@ void SolverWorker::Execute(const Command& c) {
       if (pause == paused_) return;
       paused_ = pause;
       if (pause) return Publish("optimisation paused: drags place user constraints without solving", nullptr);
-      StepReport r = session_->solver().SolveFully();
+      StepReport r = session_->SolveFully("solve after pause");
       PushHistory("solve after pause");
       return Publish("optimisation resumed", &r);
     }

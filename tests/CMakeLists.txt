@@ -35,6 +35,7 @@ add_dependencies(e2e_test cogform)
 if(COGFORM_HAVE_GUI)
   add_executable(gui_test gui/camera_test.cc gui/part_colors_test.cc gui/solver_worker_test.cc gui/gui_e2e_test.cc)
   target_link_libraries(gui_test PRIVATE cogform_gui GTest::gtest_main)
+  target_include_directories(gui_test PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
   file(MAKE_DIRECTORY ${CMAKE_BINARY_DIR}/gui_artefacts)
   target_compile_definitions(gui_test PRIVATE
     COGFORM_SOURCE_DIR="${PROJECT_SOURCE_DIR}"

@@ -238,6 +238,26 @@ Status Session::RestoreSnapshot(const SessionState& state) {
   return Ok{};
 }
 
+StepReport Session::DragStep(int component, const Eigen::Vector3d& target) {
+  StepReport r = solver_->Drag(component, target);
+  Record("drag " + template_->components[component].id, r);
+  return r;
+}
+
+StepReport Session::Release(int component) {
+  StepReport r = solver_->Release(component);
+  Record("release " + template_->components[component].id, r);
+  return r;
+}
+
+void Session::PlaceWithoutSolving(int component, const Eigen::Vector3d& target) { solver_->SetUserTarget(component, target); }
+
+StepReport Session::SolveFully(const std::string& action) {
+  StepReport r = solver_->SolveFully();
+  Record(action, r);
+  return r;
+}
+
 Status Session::Apply(const Edit& edit) {
   int n = static_cast<int>(template_->components.size());
   bool whole_design = edit.kind == Edit::Kind::kSolve || edit.kind == Edit::Kind::kRoundTeeth;
@@ -246,8 +266,8 @@ Status Session::Apply(const Edit& edit) {
   const std::string id = whole_design ? "" : template_->components[edit.component].id;
   switch (edit.kind) {
     case Edit::Kind::kDrag:
-      for (const auto& target : edit.path) Record("drag " + id, solver_->Drag(edit.component, target));
-      if (edit.release) Record("release " + id, solver_->Release(edit.component));
+      for (const auto& target : edit.path) DragStep(edit.component, target);
+      if (edit.release) Release(edit.component);
       return Ok{};
     case Edit::Kind::kRemoveUserConstraint: {
       auto s = solver_->RemoveUserConstraint(edit.component);
@@ -276,7 +296,7 @@ Status Session::Apply(const Edit& edit) {
       Record("priority " + id, solver_->SolveFully());
       return Ok{};
     case Edit::Kind::kSolve:
-      Record("solve", solver_->SolveFully());
+      SolveFully("solve");
       return Ok{};
   }
   return Ok{};

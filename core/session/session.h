@@ -95,6 +95,15 @@ class Session {
   const std::vector<StepRecord>& log() const { return log_; }
   const std::vector<std::string>& warnings() const { return warnings_; }
 
+  // One drag step towards target, and the release that keeps the user constraint: what an edit
+  // script's drag does, one target at a time, for the editor's mouse. Recorded in the log like it.
+  StepReport DragStep(int component, const Eigen::Vector3d& target);
+  StepReport Release(int component);
+  // The editor's paused mode: the user constraint is placed, nothing is solved (not logged).
+  void PlaceWithoutSolving(int component, const Eigen::Vector3d& target);
+  // A full solve, logged under action.
+  StepReport SolveFully(const std::string& action);
+
   // Applies one edit; a rejected drag step is recorded and the edit goes on with the next target.
   Status Apply(const Edit& edit);
   Status ApplyAll(const std::vector<Edit>& edits);

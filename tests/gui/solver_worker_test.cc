@@ -4,6 +4,11 @@
 
 #include <gtest/gtest.h>
 
+#include <fstream>
+#include <nlohmann/json.hpp>
+
+#include "support/scratch.h"
+
 namespace cogform::gui {
 namespace {
 
@@ -54,6 +59,15 @@ TEST_F(SolverWorkerTest, DragsEndAtTheLastTargetWithAValidState) {
   EXPECT_FALSE(v.is_busy);
   EXPECT_LE(worker.step_milliseconds().size(), path.size());  // coalesced targets are skipped
   EXPECT_GE(worker.step_milliseconds().size(), 1u);
+  // The editor's drags went through the session, as an edit script's do: its report counts them.
+  Command report{Command::Kind::kWriteReport};
+  report.path = testing::ScratchPath("editor_report.json");
+  worker.Post(report);
+  worker.WaitIdle();
+  std::ifstream in(report.path);
+  nlohmann::json j = nlohmann::json::parse(in);
+  EXPECT_EQ(j["summary"]["drag_steps"]["count"].get<size_t>(), worker.step_milliseconds().size());
+  EXPECT_EQ(j["summary"]["releases"]["count"].get<int>(), 1);
 }
 
 TEST_F(SolverWorkerTest, PausedDragsPlaceWithoutSolvingAndResumeSolves) {
