@@ -4,19 +4,14 @@
 
 #include <gtest/gtest.h>
 
+#include "gui/open_worker.h"
+
 namespace cogform::gui {
 namespace {
 
-std::string Source(const std::string& p) { return std::string(COGFORM_SOURCE_DIR) + "/" + p; }
-
 TEST(PartColors, TheComponentsOfTheConstraintsThatRefusedADragAreOrange) {
   SolverWorker worker;
-  Command open{Command::Kind::kOpen};
-  open.template_path = Source("templates/drivetrain.json");
-  open.shape_path = Source("assets/car.obj");
-  worker.Post(open);
-  worker.WaitIdle();
-  WorkerView v = worker.View();
+  WorkerView v = OpenAndWait(worker, "templates/drivetrain.json", "assets/car.obj");
   ASSERT_TRUE(v.has_session) << v.message;
   int wheel = v.mechanism->IndexOf("wheel_rr");
   ASSERT_GE(wheel, 0);

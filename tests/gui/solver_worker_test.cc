@@ -7,22 +7,17 @@
 #include <fstream>
 #include <nlohmann/json.hpp>
 
+#include "gui/open_worker.h"
 #include "support/scratch.h"
 
 namespace cogform::gui {
 namespace {
 
-std::string Source(const std::string& p) { return std::string(COGFORM_SOURCE_DIR) + "/" + p; }
 
 class SolverWorkerTest : public ::testing::Test {
  protected:
   void SetUp() override {
-    Command open{Command::Kind::kOpen};
-    open.template_path = Source("templates/gear_train.json");
-    open.shape_path = Source("assets/gearbox.obj");
-    worker.Post(open);
-    worker.WaitIdle();
-    WorkerView v = worker.View();
+    WorkerView v = OpenAndWait(worker, "templates/gear_train.json", "assets/gearbox.obj");
     ASSERT_TRUE(v.has_session) << v.message;
     part = v.mechanism->IndexOf("axle_out");
     start = v.design.position(part);

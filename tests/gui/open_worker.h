@@ -1,0 +1,23 @@
+// Opening a template and a shape in the editor's worker, for the tests that drive it without a
+// window: one place for what each of them would otherwise repeat.
+#pragma once
+
+#include <string>
+
+#include "gui/solver_worker.h"
+
+namespace cogform::gui {
+
+inline std::string SourcePath(const std::string& p) { return std::string(COGFORM_SOURCE_DIR) + "/" + p; }
+
+// Posts the open, waits for it, and returns the view (has_session false and a message on failure).
+inline WorkerView OpenAndWait(SolverWorker& worker, const std::string& template_file, const std::string& shape_file) {
+  Command open{Command::Kind::kOpen};
+  open.template_path = SourcePath(template_file);
+  open.shape_path = SourcePath(shape_file);
+  worker.Post(open);
+  worker.WaitIdle();
+  return worker.View();
+}
+
+}  // namespace cogform::gui
