@@ -13,7 +13,6 @@
 namespace cogform::gui {
 namespace {
 
-
 class SolverWorkerTest : public ::testing::Test {
  protected:
   void SetUp() override {
