@@ -126,13 +126,8 @@ Result<std::unique_ptr<Session>> OpenSessionFile(const std::string& path, json* 
   if (!restored) return MakeError(path + ": " + restored.error().message);
   // A hand-edited file may hold a state that breaks the mechanism: repair it or refuse it, never
   // show it as solved.
-  double worst = (*session)->solver().MaxHardResidual();
-  if (worst > (*session)->solver().options().hard_tolerance_mm) {
-    StepReport repaired = (*session)->solver().Project();
-    if (!repaired.is_accepted)
-      return MakeError(path + ": the saved design violates hard constraints that a projection cannot repair: " +
-                       (repaired.violated.empty() ? repaired.message : Describe(repaired.violated.front())));
-  }
+  auto repaired = (*session)->RepairOrRefuse("the saved design");
+  if (!repaired) return MakeError(path + ": " + repaired.error().message);
   if (view) *view = root.value("view", json());
   return std::move(*session);
 }

@@ -127,20 +127,11 @@ Result<std::unique_ptr<Session>> Session::Open(MechanismTemplate t, const std::s
                        "' cannot be held: " + r.message);
   }
   // The template's own state must satisfy the hard constraints; repair it by projection if not.
-  // Named before the projection: what the template itself gets wrong (after a failed
-  // projection everything is off).
-  std::vector<Violation> wrong;
-  double before = s->solver_->MaxHardResidual(&wrong);
-  if (before > options.solver.hard_tolerance_mm) {
-    StepReport r = s->solver_->Project();
-    s->Record("repair initial state", r);
-    if (!r.is_accepted) {
-      std::string names = Describe(wrong, 5);
-      return MakeError(mech.source + ": the template's initial state violates hard constraints that a projection "
-                       "cannot repair: " + names);
-    }
+  auto repaired = s->RepairOrRefuse("the template's initial state");
+  if (!repaired) return MakeError(mech.source + ": " + repaired.error().message);
+  if (*repaired > 0) {
     char buf[160];
-    std::snprintf(buf, sizeof buf, "the template's initial state violated hard constraints by up to %.3g; repaired by projection", before);
+    std::snprintf(buf, sizeof buf, "the template's initial state violated hard constraints by up to %.3g; repaired by projection", *repaired);
     s->warnings_.push_back(mech.source + ": " + buf);
   }
   s->initial_ = s->solver_->design();
@@ -251,6 +242,18 @@ StepReport Session::Release(int component) {
 }
 
 void Session::PlaceWithoutSolving(int component, const Eigen::Vector3d& target) { solver_->SetUserTarget(component, target); }
+
+Result<double> Session::RepairOrRefuse(const std::string& what) {
+  // Named before the projection: what the state itself gets wrong (after a failed projection
+  // everything is off).
+  std::vector<Violation> wrong;
+  double before = solver_->MaxHardResidual(&wrong);
+  if (before <= solver_->options().hard_tolerance_mm) return 0.0;
+  StepReport r = solver_->Project();
+  Record("repair " + what, r);
+  if (!r.is_accepted) return MakeError(what + " violates hard constraints that a projection cannot repair: " + Describe(wrong, 5));
+  return before;
+}
 
 StepReport Session::SolveFully(const std::string& action) {
   StepReport r = solver_->SolveFully();

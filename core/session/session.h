@@ -103,6 +103,11 @@ class Session {
   void PlaceWithoutSolving(int component, const Eigen::Vector3d& target);
   // A full solve, logged under action.
   StepReport SolveFully(const std::string& action);
+  // A state that breaks hard constraints is repaired by projection or refused, never shown as
+  // solved: what names it in the log and the error ("the template's initial state", "the saved
+  // design"), which lists what it broke before the projection. Gives the worst residual there
+  // was to repair (0: none).
+  Result<double> RepairOrRefuse(const std::string& what);
 
   // Applies one edit; a rejected drag step is recorded and the edit goes on with the next target.
   Status Apply(const Edit& edit);
