@@ -12,6 +12,7 @@
 #include "fabrication/fab_check.h"
 #include "fabrication/polygon2d.h"
 #include "fabrication/swept_cutaway.h"
+#include "util/parallel_for.h"
 
 namespace cogform {
 namespace {
@@ -223,17 +224,11 @@ Result<Fabrication> Fabricate(const FabInput& in, const Progress& progress) {
   std::vector<std::vector<Primitive>> envelopes(n);
   {
     std::vector<std::string> errors(n);
-    std::atomic<int> next{0};
-    std::vector<std::thread> pool;
-    for (unsigned k = 0; k < std::max(1u, std::min(2u, std::thread::hardware_concurrency())); ++k)
-      pool.emplace_back([&] {
-        for (int i; (i = next++) < n;) {
-          auto m = BuildSolid(t, d, i, solids[i], o);
-          if (!m) errors[i] = m.error().message;
-          else meshes[i] = std::move(*m);
-        }
-      });
-    for (auto& th : pool) th.join();
+    ParallelFor(n, [&](size_t i) {
+      auto m = BuildSolid(t, d, static_cast<int>(i), solids[i], o);
+      if (!m) errors[i] = m.error().message;
+      else meshes[i] = std::move(*m);
+    });
     for (const auto& e : errors)
       if (!e.empty()) return MakeError(e);
     for (int i = 0; i < n; ++i) envelopes[i] = SolidEnvelope(t, d, i, solids[i], meshes[i]);
@@ -772,16 +767,9 @@ Result<Fabrication> Fabricate(const FabInput& in, const Progress& progress) {
       auto st = build_part(p);
       if (!st) return st.error();
     }
-  {
-    std::atomic<size_t> next{1};
-    std::vector<std::thread> pool;
-    for (unsigned k = 0; k < std::max(1u, std::min(2u, std::thread::hardware_concurrency())); ++k)
-      pool.emplace_back([&] {
-        for (size_t p; (p = next++) < plan.parts.size();)
-          if (plan.parts[p].shape_part < 0 && !progress.cancelled()) built[p] = build_part(p);
-      });
-    for (auto& th : pool) th.join();
-  }
+  ParallelFor(plan.parts.size(), [&](size_t p) {
+    if (p > 0 && plan.parts[p].shape_part < 0 && !progress.cancelled()) built[p] = build_part(p);
+  });
   for (size_t p = 1; p < plan.parts.size(); ++p) {
     if (!built[p]) return built[p].error();
     f.parts.push_back(std::move(moving[p]));
@@ -925,15 +913,7 @@ Result<Fabrication> Fabricate(const FabInput& in, const Progress& progress) {
     }
     f.parts[p].mesh = std::move(*m);
   };
-  {
-    std::atomic<size_t> next{0};
-    std::vector<std::thread> pool;
-    for (unsigned k = 0; k < std::max(1u, std::min(2u, std::thread::hardware_concurrency())); ++k)
-      pool.emplace_back([&] {
-        for (size_t p; (p = next++) < f.parts.size();) mesh_part(p);
-      });
-    for (auto& th : pool) th.join();
-  }
+  ParallelFor(f.parts.size(), mesh_part);
   for (size_t p = 0; p < f.parts.size(); ++p) {
     if (!meshed[p]) return meshed[p].error();
     if (!crumb_notes[p].empty()) f.notes.push_back(crumb_notes[p]);

@@ -13,6 +13,7 @@
 #include <unordered_map>
 
 #include "fabrication/surface_mask.h"
+#include "util/parallel_for.h"
 
 namespace cogform {
 namespace {
@@ -227,59 +228,53 @@ FabChecks CheckFabrication(const Fabrication& f, const FabOptions& options, cons
   out.parts.resize(np);
   // Per part: topology, pieces, self-intersections, the thinnest wall.
   {
-    std::atomic<size_t> next{0};
-    std::vector<std::thread> pool;
-    for (unsigned k = 0; k < std::max(1u, std::min(2u, std::thread::hardware_concurrency())); ++k)
-      pool.emplace_back([&] {
-        for (size_t p; (p = next++) < np;) {
-          const Mesh& m = f.parts[p].mesh;
-          PartReport& r = out.parts[p];
-          r.name = f.parts[p].name;
-          r.triangles = static_cast<int>(m.triangles.size()), r.vertices = static_cast<int>(m.vertices.size());
-          r.topology = CheckMesh(m);
-          r.volume_mm3 = r.topology.signed_volume;
-          for (const auto& t : m.triangles)
-            r.area_mm2 += 0.5 * (m.vertices[t[1]] - m.vertices[t[0]]).cross(m.vertices[t[2]] - m.vertices[t[0]]).norm();
-          r.box = BoundingBox(m);
-          r.pieces = CountPieces(m);
-          r.self_intersections = CountSelfIntersections(m, &r.self_intersection_at);
-          dist[p] = std::make_unique<MeshDistance>(m);
-          near[p] = std::make_unique<SurfaceMask>(m, cap);
-          boxes[p] = r.box;
-          // Wall thickness: from each vertex straight in to the far side.
-          double skip = 0.25 * f.parts[p].voxel_mm;
-          r.thinnest_wall_mm = 1e300;
-          // Only where the surface is smooth around the vertex: at a sharp edge (a tooth's tip) the
-          // ray straight in meets the other face at once, which is no wall.
-          std::vector<Eigen::Vector3d> normals(m.vertices.size(), Eigen::Vector3d::Zero());
-          std::vector<Eigen::Vector3d> face(m.triangles.size());
-          for (size_t fi = 0; fi < m.triangles.size(); ++fi) {
-            const auto& t = m.triangles[fi];
-            face[fi] = (m.vertices[t[1]] - m.vertices[t[0]]).cross(m.vertices[t[2]] - m.vertices[t[0]]);
-            for (int k = 0; k < 3; ++k) normals[t[k]] += face[fi];
-          }
-          std::vector<double> flatness(m.vertices.size(), 1);
-          for (size_t fi = 0; fi < m.triangles.size(); ++fi) {
-            if (face[fi].norm() == 0) continue;
-            Eigen::Vector3d nf = face[fi].normalized();
-            for (int k = 0; k < 3; ++k) {
-              int v = m.triangles[fi][k];
-              if (normals[v].norm() > 0) flatness[v] = std::min(flatness[v], nf.dot(normals[v].normalized()));
-            }
-          }
-          size_t stride = std::max<size_t>(1, m.vertices.size() / 100000);
-          for (size_t v = 0; v < m.vertices.size(); v += stride) {
-            if (normals[v].norm() == 0 || flatness[v] < std::cos(M_PI / 6)) continue;
-            Eigen::Vector3d in = -normals[v].normalized();
-            double hit = dist[p]->Ray(m.vertices[v] + skip * in, in);
-            if (hit < 0) continue;
-            double wall = hit + skip;
-            if (wall < r.thinnest_wall_mm) r.thinnest_wall_mm = wall, r.thinnest_wall_at = m.vertices[v];
-          }
-          if (r.thinnest_wall_mm == 1e300) r.thinnest_wall_mm = 0;
+    ParallelFor(np, [&](size_t p) {
+      const Mesh& m = f.parts[p].mesh;
+      PartReport& r = out.parts[p];
+      r.name = f.parts[p].name;
+      r.triangles = static_cast<int>(m.triangles.size()), r.vertices = static_cast<int>(m.vertices.size());
+      r.topology = CheckMesh(m);
+      r.volume_mm3 = r.topology.signed_volume;
+      for (const auto& t : m.triangles)
+        r.area_mm2 += 0.5 * (m.vertices[t[1]] - m.vertices[t[0]]).cross(m.vertices[t[2]] - m.vertices[t[0]]).norm();
+      r.box = BoundingBox(m);
+      r.pieces = CountPieces(m);
+      r.self_intersections = CountSelfIntersections(m, &r.self_intersection_at);
+      dist[p] = std::make_unique<MeshDistance>(m);
+      near[p] = std::make_unique<SurfaceMask>(m, cap);
+      boxes[p] = r.box;
+      // Wall thickness: from each vertex straight in to the far side.
+      double skip = 0.25 * f.parts[p].voxel_mm;
+      r.thinnest_wall_mm = 1e300;
+      // Only where the surface is smooth around the vertex: at a sharp edge (a tooth's tip) the
+      // ray straight in meets the other face at once, which is no wall.
+      std::vector<Eigen::Vector3d> normals(m.vertices.size(), Eigen::Vector3d::Zero());
+      std::vector<Eigen::Vector3d> face(m.triangles.size());
+      for (size_t fi = 0; fi < m.triangles.size(); ++fi) {
+        const auto& t = m.triangles[fi];
+        face[fi] = (m.vertices[t[1]] - m.vertices[t[0]]).cross(m.vertices[t[2]] - m.vertices[t[0]]);
+        for (int k = 0; k < 3; ++k) normals[t[k]] += face[fi];
+      }
+      std::vector<double> flatness(m.vertices.size(), 1);
+      for (size_t fi = 0; fi < m.triangles.size(); ++fi) {
+        if (face[fi].norm() == 0) continue;
+        Eigen::Vector3d nf = face[fi].normalized();
+        for (int k = 0; k < 3; ++k) {
+          int v = m.triangles[fi][k];
+          if (normals[v].norm() > 0) flatness[v] = std::min(flatness[v], nf.dot(normals[v].normalized()));
         }
-      });
-    for (auto& th : pool) th.join();
+      }
+      size_t stride = std::max<size_t>(1, m.vertices.size() / 100000);
+      for (size_t v = 0; v < m.vertices.size(); v += stride) {
+        if (normals[v].norm() == 0 || flatness[v] < std::cos(M_PI / 6)) continue;
+        Eigen::Vector3d in = -normals[v].normalized();
+        double hit = dist[p]->Ray(m.vertices[v] + skip * in, in);
+        if (hit < 0) continue;
+        double wall = hit + skip;
+        if (wall < r.thinnest_wall_mm) r.thinnest_wall_mm = wall, r.thinnest_wall_at = m.vertices[v];
+      }
+      if (r.thinnest_wall_mm == 1e300) r.thinnest_wall_mm = 0;
+    });
   }
   for (const auto& r : out.parts) {
     if (!r.topology.is_valid_solid() || r.topology.degenerate_triangles > 0)
@@ -344,49 +339,44 @@ FabChecks CheckFabrication(const Fabrication& f, const FabOptions& options, cons
     });
     return worst;
   };
-  std::atomic<size_t> next{0}, done{0};
-  std::vector<std::thread> pool;
-  for (unsigned k = 0; k < std::max(1u, std::min(2u, std::thread::hardware_concurrency())); ++k)
-    pool.emplace_back([&] {
-      for (size_t i; (i = next++) < pairs.size();) {
-        if (progress.cancelled()) return;
-        PairReport& pr = pairs[i];
-        if (pr.kind == "pressed") continue;
-        size_t a = pr.a, b = pr.b;
-        double limit = std::max(pr.required_mm, 0.0) + reach;
-        Eigen::Vector3d where;
-        // The design pose (both parts in their frames).
-        double d0 = measure(a, b, Eigen::Isometry3d::Identity(), limit, &where);
-        if (d0 < pr.worst_mm) pr.worst_mm = d0, pr.run = -1, pr.sample = -1, pr.at = where;
-        // The motion: b's frame from a's at each pose; skipped while the parts cannot have come
-        // close since the last measure (conservative advancement).
-        Eigen::Vector3d centre = boxes[a].center();
-        double radius = 0.5 * boxes[a].size().norm();
-        const MotionTrack &ta = f.parts[a].check_motion, &tb = f.parts[b].check_motion;
-        for (size_t r = 0; r < runs && r < ta.poses.size() && r < tb.poses.size(); ++r) {
-          double lower = -1e300;  // a bound below the distance since the last measure
-          Eigen::Isometry3d last = Eigen::Isometry3d::Identity();
-          bool moved = false;
-          for (size_t s = 0; s < ta.poses[r].size() && s < tb.poses[r].size(); ++s) {
-            Eigen::Isometry3d T = tb.poses[r][s].inverse() * ta.poses[r][s];
-            double step = PoseStep(last, T, centre, radius);
-            if (s == 0) step = PoseStep(Eigen::Isometry3d::Identity(), T, centre, radius);
-            if (step < 1e-9 && s > 0) continue;
-            moved = moved || step > 1e-9;
-            if (!moved) continue;
-            lower -= step;
-            last = T;
-            if (lower > pr.required_mm) continue;
-            double dd = measure(a, b, T, limit, &where);
-            lower = dd;
-            if (dd < pr.worst_mm) pr.worst_mm = dd, pr.run = static_cast<int>(r), pr.sample = static_cast<int>(s), pr.at = tb.poses[r][s] * where;
-          }
-        }
-        size_t n = ++done;
-        if (n % 16 == 0) progress.Update("check the clearances", double(n) / pairs.size());
+  std::atomic<size_t> done{0};
+  ParallelFor(pairs.size(), [&](size_t i) {
+    if (progress.cancelled()) return;
+    PairReport& pr = pairs[i];
+    if (pr.kind == "pressed") return;
+    size_t a = pr.a, b = pr.b;
+    double limit = std::max(pr.required_mm, 0.0) + reach;
+    Eigen::Vector3d where;
+    // The design pose (both parts in their frames).
+    double d0 = measure(a, b, Eigen::Isometry3d::Identity(), limit, &where);
+    if (d0 < pr.worst_mm) pr.worst_mm = d0, pr.run = -1, pr.sample = -1, pr.at = where;
+    // The motion: b's frame from a's at each pose; skipped while the parts cannot have come
+    // close since the last measure (conservative advancement).
+    Eigen::Vector3d centre = boxes[a].center();
+    double radius = 0.5 * boxes[a].size().norm();
+    const MotionTrack &ta = f.parts[a].check_motion, &tb = f.parts[b].check_motion;
+    for (size_t r = 0; r < runs && r < ta.poses.size() && r < tb.poses.size(); ++r) {
+      double lower = -1e300;  // a bound below the distance since the last measure
+      Eigen::Isometry3d last = Eigen::Isometry3d::Identity();
+      bool moved = false;
+      for (size_t s = 0; s < ta.poses[r].size() && s < tb.poses[r].size(); ++s) {
+        Eigen::Isometry3d T = tb.poses[r][s].inverse() * ta.poses[r][s];
+        double step = PoseStep(last, T, centre, radius);
+        if (s == 0) step = PoseStep(Eigen::Isometry3d::Identity(), T, centre, radius);
+        if (step < 1e-9 && s > 0) continue;
+        moved = moved || step > 1e-9;
+        if (!moved) continue;
+        lower -= step;
+        last = T;
+        if (lower > pr.required_mm) continue;
+        double dd = measure(a, b, T, limit, &where);
+        lower = dd;
+        if (dd < pr.worst_mm) pr.worst_mm = dd, pr.run = static_cast<int>(r), pr.sample = static_cast<int>(s), pr.at = tb.poses[r][s] * where;
       }
-    });
-  for (auto& th : pool) th.join();
+    }
+    size_t n = ++done;
+    if (n % 16 == 0) progress.Update("check the clearances", double(n) / pairs.size());
+  });
   for (auto& pr : pairs) {
     if (pr.kind != "pressed" && pr.worst_mm >= std::max(pr.required_mm, 0.0) + reach) continue;  // never within reach
     const std::string &na = f.parts[pr.a].name, &nb = f.parts[pr.b].name;
