@@ -36,6 +36,7 @@ add_library(cogform_core STATIC
   io/component_ref.cc
   kinematics/forward_simulation.cc
   io/design_reader.cc
+  io/file_cache.cc
   io/edit_script.cc
   io/json_util.cc
   io/mesh_3mf.cc

@@ -30,6 +30,7 @@ struct EditorOptions {
   bool exit_after_script = false;  // --exit: quit when the script is done (or once opened)
   bool simulate_at_end = false;    // --simulate: run the forward simulation before quitting
   std::string export_path;         // --export: cogform export into this folder before quitting
+  std::string cache_dir;           // --cache: the export's shell kept here ("": in memory only)
   float shape_opacity = 0.3f;      // of the target shape drawn over the mechanism
   int width = 1280, height = 800;
 };

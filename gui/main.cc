@@ -6,6 +6,7 @@
 
 #include "geometry/target_shape.h"
 #include "gui/editor.h"
+#include "io/file_cache.h"
 
 #ifndef COGFORM_SOURCE_DIR
 #define COGFORM_SOURCE_DIR "."
@@ -19,6 +20,8 @@ const char* kUsage =
     "                   [--script EDITS.json] [--screenshot OUT.png] [--report OUT.json] [--exit]\n"
     "                   [--probe FILE] [--artefacts DIR] [--size WxH] [--shape-opacity 0..1] [--simulate]\n"
     "                   [--export DIR]   (export the printable parts before quitting, shown in the last frame)\n"
+    "                   [--cache DIR|none]   (where the shape's distance field and shell are kept; default\n"
+    "                   $XDG_CACHE_HOME/cogform or ~/.cache/cogform)\n"
     "With no template and shape it opens DRIVETRAIN in the project's car (assets/car.obj).\n";
 
 }  // namespace
@@ -28,6 +31,7 @@ int main(int argc, char** argv) {
   gui::EditorOptions o;
   o.template_path = std::string(COGFORM_SOURCE_DIR) + "/templates/drivetrain.json";
   o.shape_path = std::string(COGFORM_SOURCE_DIR) + "/assets/car.obj";
+  o.cache_dir = DefaultCacheDir();
   for (int i = 1; i < argc; ++i) {
     std::string k = argv[i];
     if (k == "--exit") {
@@ -65,6 +69,7 @@ int main(int argc, char** argv) {
       }
     }
     else if (k == "--segmentation") o.session.segmentation_path = v;
+    else if (k == "--cache") o.cache_dir = v == "none" ? "" : v;
     else if (k == "--shape-yaw") {
       char* end = nullptr;
       o.session.shape.yaw_deg = std::strtod(v.c_str(), &end);
@@ -105,6 +110,7 @@ int main(int argc, char** argv) {
       return 2;
     }
   }
+  if (!o.cache_dir.empty()) o.session.shape.grid.store = std::make_shared<FileSdfStore>(o.cache_dir);
   gui::Editor editor(o);
   return editor.Run();
 }

@@ -280,6 +280,7 @@ void Editor::PostExport(const std::string& folder) {
   c.path = folder;
   c.fab.voxel_mm = std::max(0.0f, export_voxel_);
   c.fab.solid = export_solid_;
+  c.fab.cache_dir = options_.cache_dir;
   worker_->Post(c);
 }
 

@@ -19,6 +19,7 @@
 #include "fabrication/component_solid.h"
 #include "fabrication/fab_check.h"
 #include "fabrication/fab_export.h"
+#include "io/file_cache.h"
 #include "io/design_json.h"
 #include "io/json_util.h"
 #include "io/simulation_json.h"
@@ -44,7 +45,10 @@ const char* kUsage =
     "  cogform export   --template T --shape MESH [shape options] --design DESIGN.json --out DIR\n"
     "                   [--segmentation SEG.json] [--voxel MM] [--solid] [--split-plane X,Y,Z[:NX,NY,NZ]]\n"
     "                   [--assembly print-in-place|separate] [--chord MM] [--backlash MM] [--adaptivity A]\n"
-    "                   [--cache DIR|none]\n";
+    "                   [--cache DIR|none]\n"
+    "shape options: [--shape-size MM] [--shape-up x|y|z] [--shape-yaw DEG] [--offset X,Y,Z] [--cache DIR|none]\n"
+    "  --cache: where the shape's distance field (and the export's shell) are kept between runs;\n"
+    "  default $XDG_CACHE_HOME/cogform or ~/.cache/cogform, at most 2 GiB\n";
 
 struct Args {
   std::map<std::string, std::string> values;
@@ -81,8 +85,16 @@ int Fail(int code, const std::string& message) {
   return code;
 }
 
+// --cache DIR, none for no cache, or the default folder.
+std::string CacheDirFrom(const Args& a) {
+  auto it = a.values.find("cache");
+  if (it == a.values.end()) return DefaultCacheDir();
+  return it->second == "none" ? "" : it->second;
+}
+
 Result<SessionOptions> SessionOptionsFrom(const Args& a) {
   SessionOptions o;
+  if (std::string dir = CacheDirFrom(a); !dir.empty()) o.shape.grid.store = std::make_shared<FileSdfStore>(dir);
   auto number = [&](const std::string& key, double* out) -> Status {
     auto it = a.values.find(key);
     if (it == a.values.end()) return Ok{};
@@ -172,7 +184,7 @@ class ProgressLine {
 
 int Retarget(int argc, char** argv) {
   Args a = ParseArgs(argc, argv, {"template", "shape", "shape-size", "shape-up", "shape-yaw", "offset", "design", "edits", "out", "method", "segmentation",
-                                  "fit-seconds"},
+                                  "fit-seconds", "cache"},
                      {"fractional-teeth", "no-fit"});
   if (!a.error.empty()) return Fail(kBadUsage, a.error + "\n" + kUsage);
   if (!a.values.count("out")) return Fail(kBadUsage, std::string("--out is required\n") + kUsage);
@@ -265,7 +277,8 @@ int Retarget(int argc, char** argv) {
 // Forward simulation of a design (the template's own state, or --design): writes
 // DIR/simulation.json and exits 3 when the motion collides or carries a part out of the shape.
 int Simulate(int argc, char** argv) {
-  Args a = ParseArgs(argc, argv, {"template", "shape", "shape-size", "shape-up", "shape-yaw", "offset", "design", "samples", "out", "segmentation"});
+  Args a = ParseArgs(argc, argv, {"template", "shape", "shape-size", "shape-up", "shape-yaw", "offset", "design", "samples", "out", "segmentation",
+                                  "cache"});
   if (!a.error.empty()) return Fail(kBadUsage, a.error + "\n" + kUsage);
   if (!a.values.count("out")) return Fail(kBadUsage, std::string("--out is required\n") + kUsage);
   auto options = SessionOptionsFrom(a);
@@ -336,7 +349,7 @@ int Simulate(int argc, char** argv) {
 
 int Profile(int argc, char** argv) {
   Args a = ParseArgs(argc, argv, {"template", "shape", "shape-size", "shape-up", "shape-yaw", "offset", "design", "edits",
-                                  "method", "segmentation", "json"});
+                                  "method", "segmentation", "json", "cache"});
   if (!a.error.empty()) return Fail(kBadUsage, a.error + "\n" + kUsage);
   if (!a.values.count("edits")) return Fail(kBadUsage, std::string("--edits is required\n") + kUsage);
   auto options = SessionOptionsFrom(a);
@@ -387,12 +400,6 @@ int Profile(int argc, char** argv) {
 
 
 
-std::string DefaultCacheDir() {
-  if (const char* x = std::getenv("XDG_CACHE_HOME"); x && *x) return std::string(x) + "/cogform";
-  if (const char* h = std::getenv("HOME"); h && *h) return std::string(h) + "/.cache/cogform";
-  return "";
-}
-
 // Printable parts of a design (paper Section 7): writes DIR/*.stl, parts.3mf, fabrication.vdb,
 // fabrication.json and preview.png, and exits 3 when a check of the exported meshes fails.
 int Export(int argc, char** argv) {
@@ -435,7 +442,7 @@ int Export(int argc, char** argv) {
     else if (m == "separate") fab.assembly = AssemblyMode::kSeparate;
     else return Fail(kBadUsage, "--assembly takes print-in-place or separate, not '" + m + "'");
   }
-  fab.cache_dir = a.values.count("cache") ? (a.values.at("cache") == "none" ? "" : a.values.at("cache")) : DefaultCacheDir();
+  fab.cache_dir = CacheDirFrom(a);
   const std::string out = a.values.at("out");
   // The folder is tried before the work: a folder that cannot be written says so at once.
   {

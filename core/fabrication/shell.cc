@@ -6,6 +6,7 @@
 #include <memory>
 #include <mutex>
 
+#include "io/file_cache.h"
 #include "io/json_util.h"
 
 namespace cogform {
@@ -25,22 +26,14 @@ CachedShell& MemoryCache() {
   return c;
 }
 
-void Hash(uint64_t* h, const void* data, size_t n) {
-  const unsigned char* p = static_cast<const unsigned char*>(data);
-  for (size_t i = 0; i < n; ++i) *h = (*h ^ p[i]) * 1099511628211ull;
-}
-
 }  // namespace
 
 std::string ShellCacheKey(const Mesh& mesh, double voxel_mm, double d_O, bool solid) {
-  uint64_t h = 1469598103934665603ull;
-  for (const auto& v : mesh.vertices) Hash(&h, v.data(), 3 * sizeof(double));
-  for (const auto& t : mesh.triangles) Hash(&h, t.data(), 3 * sizeof(int));
+  Fingerprint f;
+  AddToFingerprint(mesh, &f);
   double params[3] = {voxel_mm, solid ? -1.0 : d_O, 1.0};  // the last: the cache's format
-  Hash(&h, params, sizeof params);
-  char buf[32];
-  std::snprintf(buf, sizeof buf, "%016llx", static_cast<unsigned long long>(h));
-  return buf;
+  f.Add(params, sizeof params);
+  return f.Hex();
 }
 
 Result<ShellGrids> BuildShell(const Mesh& mesh, double voxel_mm, double d_O, bool solid, const std::string& cache_dir,
@@ -60,6 +53,8 @@ Result<ShellGrids> BuildShell(const Mesh& mesh, double voxel_mm, double d_O, boo
       out.shape = std::move((*grids)[0].second);
       out.shell = std::move((*grids)[1].second);
       out.from_cache = loaded = true;
+      std::error_code ec;  // a use counts as recent for TrimCache
+      std::filesystem::last_write_time(path, std::filesystem::file_time_type::clock::now(), ec);
     }
   }
   if (!loaded) {
@@ -79,6 +74,7 @@ Result<ShellGrids> BuildShell(const Mesh& mesh, double voxel_mm, double d_O, boo
       bool written = !ec && FabGrid::WriteVdb(tmp, {{"shape", &out.shape}, {"shell", &out.shell}}, {}, {{"key", key}});
       if (written) std::filesystem::rename(tmp, path, ec);
       if (!written || ec) std::filesystem::remove(tmp, ec);
+      else TrimCache(cache_dir);
     }
   }
   std::lock_guard<std::mutex> lock(CacheMutex());

@@ -36,6 +36,11 @@ bool RayCrossesTriangle(const Eigen::Vector3d& origin, const Eigen::Vector3d& di
   return *t > 0;
 }
 
+void AddToFingerprint(const Mesh& mesh, Fingerprint* f) {
+  for (const auto& v : mesh.vertices) f->Add(v.data(), 3 * sizeof(double));
+  for (const auto& t : mesh.triangles) f->Add(t.data(), 3 * sizeof(int));
+}
+
 double SignedVolume(const Mesh& mesh) {
   double volume = 0;
   for (const auto& t : mesh.triangles) {

@@ -7,6 +7,8 @@
 #include <string>
 #include <vector>
 
+#include "util/fingerprint.h"
+
 namespace cogform {
 
 struct Mesh {
@@ -35,6 +37,9 @@ Box3 TransformedBox(const Box3& box, const Eigen::Isometry3d& pose, double pad =
 // of its origin (Moller-Trumbore): true and t when it does, false when it misses or t <= 0.
 bool RayCrossesTriangle(const Eigen::Vector3d& origin, const Eigen::Vector3d& direction, const Eigen::Vector3d& a,
                         const Eigen::Vector3d& b, const Eigen::Vector3d& c, double* t);
+
+// Adds the mesh's vertex and triangle bytes: equal meshes, equal fingerprints.
+void AddToFingerprint(const Mesh& mesh, Fingerprint* f);
 
 // Signed volume (mm^3): positive when the faces are oriented outwards.
 double SignedVolume(const Mesh& mesh);

@@ -4,16 +4,76 @@
 #include <openvdb/tools/MeshToVolume.h>
 
 #include <algorithm>
+#include <cmath>
+#include <cstring>
 #include <limits>
 
 #include "geometry/mesh_check.h"
 
 namespace cogform {
 
+namespace {
+
+constexpr char kBytesMagic[8] = {'c', 'o', 'g', 's', 'd', 'f', '0', '1'};
+constexpr size_t kHeaderBytes = sizeof kBytesMagic + 4 * sizeof(double) + 3 * sizeof(int32_t);
+
+}  // namespace
+
+std::string SdfGrid::StoreKey(const Mesh& mesh, const SdfGridOptions& options) {
+  Fingerprint f;
+  AddToFingerprint(mesh, &f);
+  f.Add(options.voxel_size_mm);
+  f.Add(static_cast<double>(options.max_voxels_per_side));
+  f.Add(options.exterior_margin_mm);
+  f.Add(kBytesMagic, sizeof kBytesMagic);
+  return "sdf-" + f.Hex();
+}
+
+std::string SdfGrid::ToBytes() const {
+  std::string out(kHeaderBytes + data_.size() * sizeof(float), '\0');
+  char* p = out.data();
+  auto put = [&p](const void* v, size_t n) { std::memcpy(p, v, n), p += n; };
+  put(kBytesMagic, sizeof kBytesMagic);
+  double numbers[4] = {voxel_, origin_.x(), origin_.y(), origin_.z()};
+  put(numbers, sizeof numbers);
+  int32_t dims[3] = {dims_[0], dims_[1], dims_[2]};
+  put(dims, sizeof dims);
+  put(data_.data(), data_.size() * sizeof(float));
+  return out;
+}
+
+Result<SdfGrid> SdfGrid::FromBytes(const std::string& bytes) {
+  if (bytes.size() < kHeaderBytes || std::memcmp(bytes.data(), kBytesMagic, sizeof kBytesMagic) != 0)
+    return MakeError("not a stored distance field");
+  const char* p = bytes.data() + sizeof kBytesMagic;
+  double numbers[4];
+  std::memcpy(numbers, p, sizeof numbers), p += sizeof numbers;
+  int32_t dims[3];
+  std::memcpy(dims, p, sizeof dims), p += sizeof dims;
+  SdfGrid g;
+  if (!(numbers[0] > 0) || !std::isfinite(numbers[0])) return MakeError("a stored distance field with a bad voxel");
+  size_t count = 1;
+  for (int k = 0; k < 3; ++k) {
+    if (dims[k] < 2 || dims[k] > (1 << 16)) return MakeError("a stored distance field with bad dimensions");
+    g.dims_[k] = dims[k], count *= static_cast<size_t>(dims[k]);
+  }
+  if (bytes.size() != kHeaderBytes + count * sizeof(float)) return MakeError("a stored distance field of the wrong size");
+  g.voxel_ = numbers[0];
+  g.origin_ = Eigen::Vector3d(numbers[1], numbers[2], numbers[3]);
+  g.data_.resize(count);
+  std::memcpy(g.data_.data(), p, count * sizeof(float));
+  return g;
+}
+
 Result<SdfGrid> SdfGrid::Build(const Mesh& mesh, const SdfGridOptions& options) {
   MeshCheck check = CheckMesh(mesh);
   if (!check.is_closed())
     return MakeError("cannot build a distance field: " + check.Describe());
+  std::string key;
+  if (options.store) {
+    key = StoreKey(mesh, options);
+    if (auto kept = options.store->Find(key)) return std::move(*kept);
+  }
   Box3 box = BoundingBox(mesh);
   double voxel = options.voxel_size_mm > 0
                      ? options.voxel_size_mm
@@ -62,6 +122,7 @@ Result<SdfGrid> SdfGrid::Build(const Mesh& mesh, const SdfGridOptions& options) 
   } catch (const std::exception& e) {
     return MakeError(std::string("OpenVDB failed to build the distance field: ") + e.what());
   }
+  if (options.store) options.store->Keep(key, grid);
   return grid;
 }
 

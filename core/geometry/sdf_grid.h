@@ -3,6 +3,9 @@
 // plain narrow band, the interior holds true distances all the way to the medial axis.
 #pragma once
 
+#include <memory>
+#include <optional>
+#include <string>
 #include <vector>
 
 #include "geometry/mesh.h"
@@ -11,16 +14,28 @@
 
 namespace cogform {
 
+class SdfGridStore;
+
 struct SdfGridOptions {
   double voxel_size_mm = 0;         // 0: longest side of the bounding box / max_voxels_per_side
   int max_voxels_per_side = 256;
   double exterior_margin_mm = 12;   // true distances are kept this far outside (at most 32 voxels)
+  // Where fields built before are kept (io/file_cache.h keeps them in files); none: always built.
+  std::shared_ptr<const SdfGridStore> store;
 };
 
 class SdfGrid {
  public:
   // The mesh must be closed (see CheckMesh); an open mesh is refused with an error.
+  // With a store, a field built before for the same mesh and options is taken from it (the same
+  // values), and one built here is handed to it.
   static Result<SdfGrid> Build(const Mesh& mesh, const SdfGridOptions& options = {});
+
+  // What the store files a field by: the mesh's bytes and the options that shape the field.
+  static std::string StoreKey(const Mesh& mesh, const SdfGridOptions& options);
+  // The field as bytes and back; FromBytes refuses anything ToBytes did not write.
+  std::string ToBytes() const;
+  static Result<SdfGrid> FromBytes(const std::string& bytes);
 
   double voxel_size() const { return voxel_; }
   const Eigen::Vector3d& origin() const { return origin_; }
@@ -56,6 +71,15 @@ class SdfGrid {
   Eigen::Vector3d origin_ = Eigen::Vector3d::Zero();  // world position of voxel (0,0,0)
   int dims_[3] = {0, 0, 0};
   std::vector<float> data_;
+};
+
+// Keeps built distance fields between runs: Build asks it by key first and hands it what it built.
+// Find returns nothing for a key it does not hold or cannot read (the field is then built again).
+class SdfGridStore {
+ public:
+  virtual ~SdfGridStore() = default;
+  virtual std::optional<SdfGrid> Find(const std::string& key) const = 0;
+  virtual void Keep(const std::string& key, const SdfGrid& grid) const = 0;
 };
 
 }  // namespace cogform

@@ -83,7 +83,11 @@ Status WriteFileAtomically(const std::string& path, const std::string& text) {
     if (!out) return MakeError(path + ": cannot write the file");
     out << text;
     out.flush();
-    if (!out) return MakeError(path + ": write failed (disk full?)");
+    if (!out) {
+      out.close();
+      std::remove(tmp.c_str());
+      return MakeError(path + ": write failed (disk full?)");
+    }
   }
   if (std::rename(tmp.c_str(), path.c_str()) != 0) {
     std::remove(tmp.c_str());

@@ -118,6 +118,36 @@ TEST(Cli, ContinuesFromItsOwnDesignAndRefusesAnotherPlacement) {
   EXPECT_NE(c.output.find("placed differently"), std::string::npos) << c.output;
 }
 
+// The second run of a shape reads its distance field from the cache folder instead of building it,
+// and ends exactly where the first did; --cache none keeps nothing.
+TEST(Cli, TheShapesDistanceFieldIsKeptInTheCacheAndGivesTheSameDesign) {
+  namespace fs = std::filesystem;
+  std::string cache = Temp("sdf_cache"), first = Temp("cached_first"), second = Temp("cached_second"), bare = Temp("uncached");
+  std::string base = "retarget --template " + Source("templates/gear_train.json") + " --shape " + Source("assets/gearbox.obj") +
+                     " --edits " + Source("templates/edits/gear_train_gearbox.json");
+  CliRun a = Cli(base + " --cache " + cache + " --out " + first);
+  ASSERT_EQ(a.code, 0) << a.output;
+  int fields = 0;
+  for (const auto& e : fs::directory_iterator(cache)) fields += e.path().extension() == ".bin";
+  EXPECT_EQ(fields, 1) << "one distance field for one shape";
+  CliRun b = Cli(base + " --cache " + cache + " --out " + second);
+  ASSERT_EQ(b.code, 0) << b.output;
+  nlohmann::json d1 = ReadDesign(first), d2 = ReadDesign(second);
+  ASSERT_EQ(d1["components"].size(), d2["components"].size());
+  for (size_t i = 0; i < d1["components"].size(); ++i)
+    EXPECT_EQ(d1["components"][i]["position"], d2["components"][i]["position"]) << d1["components"][i]["id"];
+  EXPECT_EQ(d1["summary"]["min_containment_margin"], d2["summary"]["min_containment_margin"]);
+  std::string none = Temp("sdf_cache_none");
+  const char* old = std::getenv("XDG_CACHE_HOME");
+  std::string kept = old ? old : "";
+  setenv("XDG_CACHE_HOME", none.c_str(), 1);  // where the default cache would go
+  CliRun c = Cli(base + " --cache none --out " + bare);
+  if (old) setenv("XDG_CACHE_HOME", kept.c_str(), 1);
+  else unsetenv("XDG_CACHE_HOME");
+  ASSERT_EQ(c.code, 0) << c.output;
+  EXPECT_FALSE(fs::exists(none)) << "--cache none writes no cache";
+}
+
 TEST(Cli, ProfileComparesBothMethodsOnTheSameSteps) {
   std::string json = Temp("profile.json");
   CliRun r = Cli("profile --template " + Source("templates/gear_train.json") + " --shape " + Source("assets/gearbox.obj") +
