@@ -18,6 +18,7 @@ add_library(cogform_core STATIC
   fabrication/render_parts.cc
   fabrication/shell.cc
   fabrication/surface_mask.cc
+  fabrication/turn_clearance.cc
   fabrication/progress.cc
   fabrication/swept_cutaway.cc
   geometry/component_mesh.cc

@@ -13,6 +13,7 @@
 #include <unordered_map>
 
 #include "fabrication/surface_mask.h"
+#include "fabrication/turn_clearance.h"
 #include "util/parallel_for.h"
 
 namespace cogform {
@@ -215,6 +216,15 @@ double MeshDistance::Ray(const Eigen::Vector3d& o, const Eigen::Vector3d& dir) c
   return rh.hit.geomID == RTC_INVALID_GEOMETRY_ID ? -1 : rh.ray.tfar;
 }
 
+namespace {
+
+// How far the simulated poses of a turn may stray from one exact axis (mm), the resolution of the
+// clearance over a turn, and the work it may take before the samples are measured instead.
+constexpr double kTurnTolerance = 1e-4, kTurnResolution = 0.05;
+constexpr size_t kTurnMaxCells = size_t{1} << 28;
+
+}  // namespace
+
 FabChecks CheckFabrication(const Fabrication& f, const FabOptions& options, const Progress& progress) {
   FabChecks out;
   size_t np = f.parts.size();
@@ -350,11 +360,37 @@ FabChecks CheckFabrication(const Fabrication& f, const FabOptions& options, cons
     // The design pose (both parts in their frames).
     double d0 = measure(a, b, Eigen::Isometry3d::Identity(), limit, &where);
     if (d0 < pr.worst_mm) pr.worst_mm = d0, pr.run = -1, pr.sample = -1, pr.at = where;
-    // The motion: b's frame from a's at each pose; skipped while the parts cannot have come
-    // close since the last measure (conservative advancement).
     Eigen::Vector3d centre = boxes[a].center();
     double radius = 0.5 * boxes[a].size().norm();
     const MotionTrack &ta = f.parts[a].check_motion, &tb = f.parts[b].check_motion;
+    // A part turning about one axis relative to the other (a wheel in its arch, on its axle): the
+    // clearance over every angle of the turn at once (turn_clearance.h). The design pose above
+    // says whether one is inside the other; the turn cannot change that while the surfaces stay
+    // apart. A pass there passes every sample; anything less is measured at the samples below.
+    if (d0 >= pr.required_mm) {
+      std::vector<Eigen::Isometry3d> relative;
+      for (size_t r = 0; r < runs && r < ta.poses.size() && r < tb.poses.size(); ++r)
+        for (size_t s = 0; s < ta.poses[r].size() && s < tb.poses[r].size(); ++s)
+          relative.push_back(tb.poses[r][s].inverse() * ta.poses[r][s]);
+      Eigen::Vector3d pair_centre = 0.5 * (boxes[a].min.cwiseMin(boxes[b].min) + boxes[a].max.cwiseMax(boxes[b].max));
+      double pair_radius = 0.5 * (boxes[a].max.cwiseMax(boxes[b].max) - boxes[a].min.cwiseMin(boxes[b].min)).norm();
+      if (auto axis = CommonTurnAxis(relative, pair_centre, pair_radius, kTurnTolerance)) {
+        TurnClearance turn = ClearanceOverATurn(f.parts[a].mesh, f.parts[b].mesh, *axis, limit, pr.required_mm + kTurnTolerance,
+                                                kTurnResolution, kTurnMaxCells);
+        double lower = turn.within_reach ? turn.lower_mm - kTurnTolerance : limit;
+        if (turn.complete && lower >= pr.required_mm) {
+          if (lower < pr.worst_mm) {
+            pr.worst_mm = lower, pr.run = PairReport::kEveryAngle, pr.sample = -1, pr.at = turn.at;
+            pr.worst_at_most_mm = std::min(turn.upper_mm, d0);
+          }
+          size_t n = ++done;
+          if (n % 16 == 0) progress.Update("check the clearances", double(n) / pairs.size());
+          return;
+        }
+      }
+    }
+    // The motion: b's frame from a's at each pose; skipped while the parts cannot have come
+    // close since the last measure (conservative advancement).
     for (size_t r = 0; r < runs && r < ta.poses.size() && r < tb.poses.size(); ++r) {
       double lower = -1e300;  // a bound below the distance since the last measure
       Eigen::Isometry3d last = Eigen::Isometry3d::Identity();

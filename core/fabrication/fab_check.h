@@ -5,6 +5,7 @@
 // wall of every part with its place.
 #pragma once
 
+#include <limits>
 #include <string>
 #include <vector>
 
@@ -34,8 +35,10 @@ struct PairReport {
   int a = -1, b = -1;           // parts
   std::string kind;             // "clearance", "meshing", "pressed"
   double required_mm = 0;       // what the worst distance must reach
-  double worst_mm = 1e300;      // the smallest distance found (negative: overlapping)
-  int run = -1, sample = -1;    // where (run -1: at the design pose)
+  double worst_mm = 1e300;      // the smallest distance found (negative: overlapping); over a turn, a bound below it
+  double worst_at_most_mm = std::numeric_limits<double>::quiet_NaN();  // over a turn: a bound above it
+  static constexpr int kEveryAngle = -2;  // run: over every angle of a turn about one axis
+  int run = -1, sample = -1;    // where (run -1: at the design pose; kEveryAngle: anywhere in the turn)
   Eigen::Vector3d at = Eigen::Vector3d::Zero();  // world point of the worst distance at that pose
   bool is_ok() const { return kind == "pressed" || worst_mm >= required_mm; }
 };

@@ -1,5 +1,6 @@
 #include "fabrication/fab_export.h"
 
+#include <cmath>
 #include <nlohmann/json.hpp>
 
 #include <algorithm>
@@ -153,12 +154,16 @@ Status WriteFabrication(const Fabrication& f, const FabChecks& checks, const Fab
   for (const auto& jc : f.joints) joints.push_back({{"what", jc.why}, {"bore_clearance_mm", jc.clearance}});
   j["joints"] = joints;
   json pairs = json::array();
-  for (const auto& pr : checks.pairs)
+  for (const auto& pr : checks.pairs) {
     pairs.push_back({{"a", f.parts[pr.a].name}, {"b", f.parts[pr.b].name}, {"kind", pr.kind},
                      {"worst_mm", pr.kind == "pressed" ? json(nullptr) : json(Round(pr.worst_mm))},
                      {"required_mm", Round(pr.required_mm)}, {"ok", pr.is_ok()},
-                     {"run", pr.run < 0 ? json("design pose") : json(pr.run < static_cast<int>(f.run_names.size()) ? f.run_names[pr.run] : "")},
+                     {"run", pr.run == PairReport::kEveryAngle ? json("every angle of the turn")
+                             : pr.run < 0 ? json("design pose")
+                             : json(pr.run < static_cast<int>(f.run_names.size()) ? f.run_names[pr.run] : "")},
                      {"sample", pr.sample}, {"at", Vec(pr.at)}});
+    if (std::isfinite(pr.worst_at_most_mm)) pairs.back()["worst_at_most_mm"] = Round(pr.worst_at_most_mm);
+  }
   j["checks"] = {{"ok", checks.is_ok()}, {"failures", checks.failures}, {"thin_walls", checks.thin_walls},
                  {"tolerance_mm", checks.tolerance_mm}, {"poses", checks.poses}, {"pairs", pairs}};
   j["notes"] = f.notes;
