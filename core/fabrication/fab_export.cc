@@ -1,20 +1,22 @@
 #include "fabrication/fab_export.h"
 
-#include <cmath>
-#include <nlohmann/json.hpp>
+#include <unistd.h>
 
 #include <algorithm>
+#include <atomic>
+#include <cmath>
 #include <cstdio>
 #include <filesystem>
-#include <set>
-#include <thread>
-#include <unistd.h>
+#include <functional>
+#include <nlohmann/json.hpp>
+#include <numeric>
 
 #include "fabrication/render_parts.h"
 #include "io/json_util.h"
 #include "io/mesh_3mf.h"
 #include "io/mesh_io.h"
 #include "io/png_image.h"
+#include "util/parallel_for.h"
 
 namespace cogform {
 namespace {
@@ -70,24 +72,11 @@ Status WriteFabrication(const Fabrication& f, const FabChecks& checks, const Fab
   };
   std::vector<std::string> files;
 
-  // Meshes.
-  for (size_t p = 0; p < f.parts.size(); ++p) {
-    std::string name = PartFileName(f.parts[p].name);
-    auto st = WriteBinaryStl(f.parts[p].mesh, (stage / name).string());
-    if (!st) return fail(st.error());
-    files.push_back(name);
-    if (!progress.Update("write the meshes", double(p + 1) / f.parts.size())) return fail(Progress::CancelledError());
-  }
-  // The 3MF and the grids take about as long as each other and touch nothing in common: they are
-  // written side by side, the picture after the 3MF.
+  // The files, and lib3mf's opinion of each part, as tasks taken by whichever core is free, the
+  // longest first: the grids, the 3MF, the body's opinion, the picture, then the rest.
   std::vector<Named3mfObject> objects;
   for (const auto& p : f.parts) objects.push_back({p.name, &p.mesh});
-  std::vector<bool> manifold;
-  Status mesh_files = Ok{};
-  std::thread meshes([&] {
-    mesh_files = Write3mf(objects, (stage / "parts.3mf").string(), &manifold);
-    if (mesh_files && progress.Update("write parts.3mf", 1)) mesh_files = WritePng(Preview(f), (stage / "preview.png").string());
-  });
+  std::vector<char> manifold_flags(f.parts.size(), 0);
   std::vector<std::pair<std::string, const FabGrid*>> grids = {{"shape", &f.shell.shape}, {"shell", &f.shell.shell}};
   if (f.fixation_grid.active_voxels() > 0) grids.push_back({"fixations", &f.fixation_grid});
   for (const auto& c : f.cutaways) grids.push_back({"cut/" + c.owner + (c.cuts == "body" ? "" : "@" + c.cuts), &c.grid});
@@ -96,11 +85,35 @@ Status WriteFabrication(const Fabrication& f, const FabChecks& checks, const Fab
                                         {"chord_tolerance_mm", options.chord_tolerance_mm}, {"backlash_mm", options.backlash_mm}};
   std::map<std::string, std::string> text = {{"generator", "cogform export"}, {"template", info.template_name},
                                              {"shape", info.shape_file}};
-  Status grid_file = FabGrid::WriteVdb((stage / "fabrication.vdb").string(), grids, meta, text);
-  meshes.join();
-  if (!mesh_files) return fail(mesh_files.error());
-  if (!grid_file) return fail(grid_file.error());
+  std::vector<std::function<Status()>> tasks;
+  tasks.push_back([&] { return FabGrid::WriteVdb((stage / "fabrication.vdb").string(), grids, meta, text); });
+  tasks.push_back([&] { return Write3mf(objects, (stage / "parts.3mf").string()); });
+  std::vector<size_t> by_size(f.parts.size());
+  std::iota(by_size.begin(), by_size.end(), 0);
+  std::stable_sort(by_size.begin(), by_size.end(),
+                   [&](size_t a, size_t b) { return f.parts[a].mesh.triangles.size() > f.parts[b].mesh.triangles.size(); });
+  for (size_t k = 0; k < by_size.size(); ++k) {
+    size_t p = by_size[k];
+    tasks.push_back([&, p] {
+      manifold_flags[p] = Lib3mfSaysManifold(f.parts[p].mesh);
+      return Status(Ok{});
+    });
+    if (k == 0) tasks.push_back([&] { return WritePng(Preview(f), (stage / "preview.png").string()); });
+  }
+  for (size_t p = 0; p < f.parts.size(); ++p)
+    tasks.push_back([&, p] { return WriteBinaryStl(f.parts[p].mesh, (stage / PartFileName(f.parts[p].name)).string()); });
+  std::vector<Status> done(tasks.size(), Ok{});
+  std::atomic<size_t> finished{0};
+  ParallelFor(tasks.size(), [&](size_t i) {
+    if (progress.cancelled()) return;
+    done[i] = tasks[i]();
+    progress.Update("write the files", double(++finished) / tasks.size());
+  });
+  for (const auto& st : done)
+    if (!st) return fail(st.error());
   if (progress.cancelled()) return fail(Progress::CancelledError());
+  std::vector<bool> manifold(manifold_flags.begin(), manifold_flags.end());
+  for (const auto& p : f.parts) files.push_back(PartFileName(p.name));
   files.push_back("parts.3mf");
   files.push_back("fabrication.vdb");
   files.push_back("preview.png");

@@ -29,29 +29,34 @@ std::string LastError(PLib3MFBase* instance, const std::string& what) {
 
 }  // namespace
 
-Status Write3mf(const std::vector<Named3mfObject>& objects, const std::string& path, std::vector<bool>* is_manifold) {
+namespace {
+
+// A mesh object of the model with the mesh's geometry; "" or what went wrong.
+std::string AddMeshObject(PLib3MFModel* model, const std::string& name, const Mesh& m, Handle* object) {
+  if (lib3mf_model_addmeshobject(model, &object->p) != LIB3MF_OK) return LastError(model, "cannot add an object");
+  lib3mf_object_setnameutf8(object->p, name.c_str());
+  std::vector<MODELMESHVERTEX> vertices(m.vertices.size());
+  for (size_t i = 0; i < vertices.size(); ++i)
+    for (int k = 0; k < 3; ++k) vertices[i].m_fPosition[k] = static_cast<FLOAT>(m.vertices[i][k]);
+  std::vector<MODELMESHTRIANGLE> triangles(m.triangles.size());
+  for (size_t i = 0; i < triangles.size(); ++i)
+    for (int k = 0; k < 3; ++k) triangles[i].m_nIndices[k] = static_cast<DWORD>(m.triangles[i][k]);
+  if (lib3mf_meshobject_setgeometry(object->p, vertices.data(), static_cast<DWORD>(vertices.size()), triangles.data(),
+                                    static_cast<DWORD>(triangles.size())) != LIB3MF_OK)
+    return LastError(object->p, "cannot set the mesh of '" + name + "'");
+  return "";
+}
+
+}  // namespace
+
+Status Write3mf(const std::vector<Named3mfObject>& objects, const std::string& path) {
   Handle model;
   if (lib3mf_createmodel(&model.p) != LIB3MF_OK) return MakeError(path + ": lib3mf could not create a model");
   lib3mf_model_setunit(model.p, MODELUNIT_MILLIMETER);
-  if (is_manifold) is_manifold->clear();
   for (const auto& o : objects) {
     Handle mesh;
-    if (lib3mf_model_addmeshobject(model.p, &mesh.p) != LIB3MF_OK) return MakeError(LastError(model.p, path + ": cannot add an object"));
-    lib3mf_object_setnameutf8(mesh.p, o.name.c_str());
-    std::vector<MODELMESHVERTEX> vertices(o.mesh->vertices.size());
-    for (size_t i = 0; i < vertices.size(); ++i)
-      for (int k = 0; k < 3; ++k) vertices[i].m_fPosition[k] = static_cast<FLOAT>(o.mesh->vertices[i][k]);
-    std::vector<MODELMESHTRIANGLE> triangles(o.mesh->triangles.size());
-    for (size_t i = 0; i < triangles.size(); ++i)
-      for (int k = 0; k < 3; ++k) triangles[i].m_nIndices[k] = static_cast<DWORD>(o.mesh->triangles[i][k]);
-    if (lib3mf_meshobject_setgeometry(mesh.p, vertices.data(), static_cast<DWORD>(vertices.size()), triangles.data(),
-                                      static_cast<DWORD>(triangles.size())) != LIB3MF_OK)
-      return MakeError(LastError(mesh.p, path + ": cannot set the mesh of '" + o.name + "'"));
-    if (is_manifold) {
-      BOOL ok = false;
-      lib3mf_meshobject_ismanifoldandoriented(mesh.p, &ok);
-      is_manifold->push_back(ok);
-    }
+    std::string error = AddMeshObject(model.p, o.name, *o.mesh, &mesh);
+    if (!error.empty()) return MakeError(path + ": " + error);
     Handle item;
     if (lib3mf_model_addbuilditem(model.p, mesh.p, nullptr, &item.p) != LIB3MF_OK)
       return MakeError(LastError(model.p, path + ": cannot add the build item of '" + o.name + "'"));
@@ -67,6 +72,15 @@ Status Write3mf(const std::vector<Named3mfObject>& objects, const std::string& p
   std::filesystem::rename(tmp, path, ec);
   if (ec) return MakeError(path + ": cannot move the 3MF file into place (" + ec.message() + ")");
   return Ok{};
+}
+
+bool Lib3mfSaysManifold(const Mesh& mesh) {
+  Handle model, object;
+  if (lib3mf_createmodel(&model.p) != LIB3MF_OK) return false;
+  if (!AddMeshObject(model.p, "mesh", mesh, &object).empty()) return false;
+  BOOL ok = false;
+  lib3mf_meshobject_ismanifoldandoriented(object.p, &ok);
+  return ok;
 }
 
 Result<std::vector<Read3mfObject>> Read3mf(const std::string& path) {

@@ -17,9 +17,12 @@ struct Named3mfObject {
   const Mesh* mesh = nullptr;
 };
 
-// Written through a temporary file and a rename; is_manifold gets lib3mf's own opinion of each
-// object (manifold and oriented), a second one beside CheckMesh.
-Status Write3mf(const std::vector<Named3mfObject>& objects, const std::string& path, std::vector<bool>* is_manifold = nullptr);
+// Written through a temporary file and a rename.
+Status Write3mf(const std::vector<Named3mfObject>& objects, const std::string& path);
+
+// lib3mf's own opinion of a mesh (manifold and oriented), a second one beside CheckMesh. A model
+// of its own, so that several meshes can be asked on several threads.
+bool Lib3mfSaysManifold(const Mesh& mesh);
 
 struct Read3mfObject {
   std::string name;
