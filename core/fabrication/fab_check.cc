@@ -377,7 +377,7 @@ FabChecks CheckFabrication(const Fabrication& f, const FabOptions& options, cons
       if (auto axis = CommonTurnAxis(relative, pair_centre, pair_radius, kTurnTolerance)) {
         TurnClearance turn = ClearanceOverATurn(f.parts[a].mesh, f.parts[b].mesh, *axis, limit, pr.required_mm + kTurnTolerance,
                                                 kTurnResolution, kTurnMaxCells);
-        double lower = turn.within_reach ? turn.lower_mm - kTurnTolerance : limit;
+        double lower = turn.within_reach ? turn.lower_mm - 2 * kTurnTolerance : limit;  // a point and a tilt both off by the tolerance
         if (turn.complete && lower >= pr.required_mm) {
           if (lower < pr.worst_mm) {
             pr.worst_mm = lower, pr.run = PairReport::kEveryAngle, pr.sample = -1, pr.at = turn.at;
