@@ -99,6 +99,7 @@ int Editor::Run() {
   if (!options_.session_path.empty()) {
     Command c{Command::Kind::kOpenSession};
     c.path = options_.session_path;
+    c.options = options_.session;
     worker_->Post(c);
   } else {
     Command c{Command::Kind::kOpen};

@@ -39,6 +39,7 @@ void Editor::DrawPanels() {
     if (ImGui::Button("Load session")) {
       Command c{Command::Kind::kOpenSession};
       c.path = session_buf_;
+      c.options = options_.session;  // for its distance-field cache
       worker_->Post(c);
     }
   }

@@ -187,7 +187,7 @@ void SolverWorker::Execute(const Command& c) {
   if (c.kind == K::kOpen || c.kind == K::kOpenSession) {
     nlohmann::json view;
     auto opened = c.kind == K::kOpen ? Session::Open(c.template_path, c.shape_path, c.options)
-                                     : OpenSessionFile(c.path, &view);
+                                     : OpenSessionFile(c.path, &view, c.options.shape.grid.store);
     if (!opened) return Fail(opened.error().message);
     session_ = std::move(*opened);
     history_.Reset(session_->Snapshot());

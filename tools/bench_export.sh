@@ -4,11 +4,14 @@
 # filled (warm), run one after the other on this machine. Prints the median seconds of every
 # step, the median total and peak memory of each kind, and their ratio to the budget (10 s warm,
 # 20 s cold, 4 GiB). Needs a Release build (tools/build.sh) and ../shared/meshes/car_sports.obj
-# or a shape given as SHAPE=path. Usage: tools/bench_export.sh [RUNS]   (default 3)
+# or a shape given as SHAPE=path; CLI=path benchmarks another build of cogform (an older version,
+# side by side). "total" is the export's own steps; "wall" is the whole command, the opening of
+# the session (the shape's distance field, cached after the first run) included.
+# Usage: tools/bench_export.sh [RUNS]   (default 3)
 set -euo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)
 runs=${1:-3}
-cli=$root/build/tools/cogform
+cli=${CLI:-$root/build/tools/cogform}
 shape=${SHAPE:-$root/../shared/meshes/car_sports.obj}
 [[ -x $cli ]] || { echo "bench_export: build first (tools/build.sh): $cli is missing" >&2; exit 2; }
 [[ -f $shape ]] || { echo "bench_export: the shape $shape is missing (set SHAPE=...)" >&2; exit 2; }
@@ -22,7 +25,7 @@ shape_options=(--shape "$shape" --shape-size 200 --shape-up y)
 one() {  # kind index
   local cache=$work/cache-$1-$2
   [[ $1 == warm ]] && cache=$work/cache-warm
-  /usr/bin/time -f "peak_kib %M" -o "$work/$1-$2.mem" \
+  /usr/bin/time -f "peak_kib %M wall_s %e" -o "$work/$1-$2.mem" \
     "$cli" export --template "$root/templates/drivetrain.json" "${shape_options[@]}" \
     --design "$work/design/design.json" --out "$work/out-$1-$2" --cache "$cache" > "$work/$1-$2.log" 2>/dev/null
 }
@@ -49,6 +52,7 @@ for kind in ("cold", "warm"):
             steps.setdefault((kind, name), []).append(float(m.group(2)))
         mem = open(f"{work}/{kind}-{i}.mem").read()
         steps.setdefault((kind, "peak memory"), []).append(float(re.search(r"peak_kib (\d+)", mem).group(1)))
+        steps.setdefault((kind, "wall"), []).append(float(re.search(r"wall_s ([\d.]+)", mem).group(1)))
 print(f"cogform export, DRIVETRAIN car_sports, 0.25 mm voxels: medians of {runs} runs (seconds)")
 print(f"  {'step':40s} {'cold':>8s} {'warm':>8s}")
 for name in order:
@@ -56,8 +60,10 @@ for name in order:
     print(f"  {name:40s} {c:8.2f} {w:8.2f}")
 for kind in ("cold", "warm"):
     total = statistics.median(steps[(kind, "total")])
+    wall = statistics.median(steps[(kind, "wall")])
     peak = statistics.median(steps[(kind, "peak memory")])
     t_budget, m_budget = budget[kind]
-    print(f"  {kind}: total {total:.2f} s = {total / t_budget:.2f} x the {t_budget:.0f} s budget; "
+    print(f"  {kind}: total {total:.2f} s = {total / t_budget:.2f} x the {t_budget:.0f} s budget, "
+          f"wall {wall:.2f} s = {wall / t_budget:.2f} x; "
           f"peak {peak / 1024 / 1024:.2f} GiB = {peak / m_budget:.2f} x the 4 GiB budget")
 EOF

@@ -55,7 +55,8 @@ Status SaveSessionFile(const std::string& path, const Session& session, const js
   return WriteFileAtomically(path, SessionToJson(session, view).dump(2) + "\n");
 }
 
-Result<std::unique_ptr<Session>> OpenSessionFile(const std::string& path, json* view) {
+Result<std::unique_ptr<Session>> OpenSessionFile(const std::string& path, json* view,
+                                                 std::shared_ptr<const SdfGridStore> store) {
   auto parsed = ReadJsonFile(path);
   if (!parsed) return parsed.error();
   const json& root = *parsed;
@@ -73,6 +74,7 @@ Result<std::unique_ptr<Session>> OpenSessionFile(const std::string& path, json* 
   if (!shape_ref) return shape_ref.error();
 
   SessionOptions options;
+  options.shape.grid.store = std::move(store);
   const json& so = root.value("shape_options", json::object());
   if (!so.is_object()) return r.Fail("shape_options", "expected an object");
   if (so.contains("size_mm")) {

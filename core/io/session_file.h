@@ -17,6 +17,8 @@ Status SaveSessionFile(const std::string& path, const Session& session, const nl
 
 // Opens the template and the shape the file names and restores the saved state exactly; view
 // receives the "view" object (null when absent). Errors name the file and the JSON path.
-Result<std::unique_ptr<Session>> OpenSessionFile(const std::string& path, nlohmann::json* view);
+// store: where the shape's distance field is kept between runs (none: built every time).
+Result<std::unique_ptr<Session>> OpenSessionFile(const std::string& path, nlohmann::json* view,
+                                                 std::shared_ptr<const SdfGridStore> store = nullptr);
 
 }  // namespace cogform
