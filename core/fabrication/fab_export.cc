@@ -73,7 +73,8 @@ Status WriteFabrication(const Fabrication& f, const FabChecks& checks, const Fab
   std::vector<std::string> files;
 
   // The files, and lib3mf's opinion of each part, as tasks taken by whichever core is free, the
-  // longest first: the grids, the 3MF, the body's opinion, the picture, then the rest.
+  // longest first: the grids, the 3MF, the body's opinion, the picture, then the rest (lib3mf's
+  // tasks take turns with each other, beside the rest).
   std::vector<Named3mfObject> objects;
   for (const auto& p : f.parts) objects.push_back({p.name, &p.mesh});
   std::vector<char> manifold_flags(f.parts.size(), 0);

@@ -4,6 +4,7 @@
 
 #include <cstdio>
 #include <filesystem>
+#include <mutex>
 
 #include "io/json_util.h"
 
@@ -19,6 +20,13 @@ struct Handle {
     if (p) lib3mf_release(p);
   }
 };
+
+// lib3mf 1.8 does not say it may be called from two threads at once: its calls take turns (the
+// export runs them beside the grids and pictures, which do not need it).
+std::mutex& Lib3mfMutex() {
+  static std::mutex m;
+  return m;
+}
 
 std::string LastError(PLib3MFBase* instance, const std::string& what) {
   DWORD code = 0;
@@ -50,6 +58,7 @@ std::string AddMeshObject(PLib3MFModel* model, const std::string& name, const Me
 }  // namespace
 
 Status Write3mf(const std::vector<Named3mfObject>& objects, const std::string& path) {
+  std::lock_guard<std::mutex> lock(Lib3mfMutex());
   Handle model;
   if (lib3mf_createmodel(&model.p) != LIB3MF_OK) return MakeError(path + ": lib3mf could not create a model");
   lib3mf_model_setunit(model.p, MODELUNIT_MILLIMETER);
@@ -75,6 +84,7 @@ Status Write3mf(const std::vector<Named3mfObject>& objects, const std::string& p
 }
 
 bool Lib3mfSaysManifold(const Mesh& mesh) {
+  std::lock_guard<std::mutex> lock(Lib3mfMutex());
   Handle model, object;
   if (lib3mf_createmodel(&model.p) != LIB3MF_OK) return false;
   if (!AddMeshObject(model.p, "mesh", mesh, &object).empty()) return false;
@@ -84,6 +94,7 @@ bool Lib3mfSaysManifold(const Mesh& mesh) {
 }
 
 Result<std::vector<Read3mfObject>> Read3mf(const std::string& path) {
+  std::lock_guard<std::mutex> lock(Lib3mfMutex());
   Handle model;
   if (lib3mf_createmodel(&model.p) != LIB3MF_OK) return MakeError(path + ": lib3mf could not create a model");
   Handle reader;

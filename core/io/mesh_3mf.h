@@ -20,8 +20,8 @@ struct Named3mfObject {
 // Written through a temporary file and a rename.
 Status Write3mf(const std::vector<Named3mfObject>& objects, const std::string& path);
 
-// lib3mf's own opinion of a mesh (manifold and oriented), a second one beside CheckMesh. A model
-// of its own, so that several meshes can be asked on several threads.
+// lib3mf's own opinion of a mesh (manifold and oriented), a second one beside CheckMesh, in a model
+// of its own. lib3mf's calls take turns across threads.
 bool Lib3mfSaysManifold(const Mesh& mesh);
 
 struct Read3mfObject {
