@@ -53,8 +53,7 @@ Result<ShellGrids> BuildShell(const Mesh& mesh, double voxel_mm, double d_O, boo
       out.shape = std::move((*grids)[0].second);
       out.shell = std::move((*grids)[1].second);
       out.from_cache = loaded = true;
-      std::error_code ec;  // a use counts as recent for TrimCache
-      std::filesystem::last_write_time(path, std::filesystem::file_time_type::clock::now(), ec);
+      MarkCacheEntryUsed(path);
     }
   }
   if (!loaded) {

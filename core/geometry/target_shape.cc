@@ -78,7 +78,11 @@ Result<std::unique_ptr<TargetShape>> ReshapeTarget(const TargetShape& placed, Me
   shape->translation = placed.translation;
   shape->mesh = std::move(edited);
   shape->check = CheckMesh(shape->mesh);
-  auto queries = BuildShapeQueries(shape.get(), grid_options);
+  // An edited shape is not kept in the store: an editor's slider makes a new mesh every step,
+  // each of which would write a field of megabytes that nothing reads again.
+  SdfGridOptions options = grid_options;
+  options.store = nullptr;
+  auto queries = BuildShapeQueries(shape.get(), options);
   if (!queries) return queries.error();
   return shape;
 }

@@ -3,8 +3,6 @@
 #include <algorithm>
 #include <cstdlib>
 #include <filesystem>
-#include <fstream>
-#include <sstream>
 #include <vector>
 
 #include "io/json_util.h"
@@ -17,6 +15,11 @@ std::string DefaultCacheDir() {
   if (const char* x = std::getenv("XDG_CACHE_HOME"); x && *x) return std::string(x) + "/cogform";
   if (const char* h = std::getenv("HOME"); h && *h) return std::string(h) + "/.cache/cogform";
   return "";
+}
+
+void MarkCacheEntryUsed(const std::string& path) {
+  std::error_code ec;  // an entry that cannot be touched is only dropped sooner
+  fs::last_write_time(path, fs::file_time_type::clock::now(), ec);
 }
 
 void TrimCache(const std::string& dir, uintmax_t max_bytes) {
@@ -45,16 +48,12 @@ void TrimCache(const std::string& dir, uintmax_t max_bytes) {
 
 std::optional<SdfGrid> FileSdfStore::Find(const std::string& key) const {
   if (dir_.empty()) return std::nullopt;
-  fs::path path = fs::path(dir_) / (key + ".bin");
-  std::ifstream in(path, std::ios::binary);
-  if (!in) return std::nullopt;
-  std::ostringstream bytes;
-  bytes << in.rdbuf();
-  auto grid = SdfGrid::FromBytes(bytes.str());
+  std::string path = (fs::path(dir_) / (key + ".bin")).string();
+  auto bytes = ReadTextFile(path);
+  if (!bytes) return std::nullopt;
+  auto grid = SdfGrid::FromBytes(*bytes);
   if (!grid) return std::nullopt;
-  // A use counts as recent for TrimCache.
-  std::error_code ec;
-  fs::last_write_time(path, fs::file_time_type::clock::now(), ec);
+  MarkCacheEntryUsed(path);
   return std::move(*grid);
 }
 

@@ -16,6 +16,9 @@ std::string DefaultCacheDir();
 
 constexpr uintmax_t kCacheBytes = uintmax_t{2} << 30;  // 2 GiB
 
+// Marks an entry as just used, so that TrimCache keeps it longer.
+void MarkCacheEntryUsed(const std::string& path);
+
 // Removes the files of dir read or written longest ago until the rest fit in max_bytes.
 void TrimCache(const std::string& dir, uintmax_t max_bytes = kCacheBytes);
 
