@@ -367,7 +367,8 @@ FabChecks CheckFabrication(const Fabrication& f, const FabOptions& options, cons
     // clearance over every angle of the turn at once (turn_clearance.h). The design pose above
     // says whether one is inside the other; the turn cannot change that while the surfaces stay
     // apart. A pass there passes every sample; anything less is measured at the samples below.
-    if (d0 >= pr.required_mm) {
+    auto cleared_over_the_turn = [&] {
+      if (d0 < pr.required_mm) return false;
       std::vector<Eigen::Isometry3d> relative;
       for (size_t r = 0; r < runs && r < ta.poses.size() && r < tb.poses.size(); ++r)
         for (size_t s = 0; s < ta.poses[r].size() && s < tb.poses[r].size(); ++s)
@@ -383,15 +384,15 @@ FabChecks CheckFabrication(const Fabrication& f, const FabOptions& options, cons
             pr.worst_mm = lower, pr.run = PairReport::kEveryAngle, pr.sample = -1, pr.at = turn.at;
             pr.worst_at_most_mm = std::min(turn.upper_mm, d0);
           }
-          size_t n = ++done;
-          if (n % 16 == 0) progress.Update("check the clearances", double(n) / pairs.size());
-          return;
+          return true;
         }
       }
-    }
+      return false;
+    };
     // The motion: b's frame from a's at each pose; skipped while the parts cannot have come
     // close since the last measure (conservative advancement).
-    for (size_t r = 0; r < runs && r < ta.poses.size() && r < tb.poses.size(); ++r) {
+    const bool cleared = cleared_over_the_turn();
+    for (size_t r = 0; !cleared && r < runs && r < ta.poses.size() && r < tb.poses.size(); ++r) {
       double lower = -1e300;  // a bound below the distance since the last measure
       Eigen::Isometry3d last = Eigen::Isometry3d::Identity();
       bool moved = false;

@@ -77,7 +77,7 @@ Status WriteFabrication(const Fabrication& f, const FabChecks& checks, const Fab
   // tasks take turns with each other, beside the rest).
   std::vector<Named3mfObject> objects;
   for (const auto& p : f.parts) objects.push_back({p.name, &p.mesh});
-  std::vector<char> manifold_flags(f.parts.size(), 0);
+  std::vector<char> manifold(f.parts.size(), 0);  // lib3mf's opinion, per part (written from two threads)
   std::vector<std::pair<std::string, const FabGrid*>> grids = {{"shape", &f.shell.shape}, {"shell", &f.shell.shell}};
   if (f.fixation_grid.active_voxels() > 0) grids.push_back({"fixations", &f.fixation_grid});
   for (const auto& c : f.cutaways) grids.push_back({"cut/" + c.owner + (c.cuts == "body" ? "" : "@" + c.cuts), &c.grid});
@@ -96,7 +96,7 @@ Status WriteFabrication(const Fabrication& f, const FabChecks& checks, const Fab
   for (size_t k = 0; k < by_size.size(); ++k) {
     size_t p = by_size[k];
     tasks.push_back([&, p] {
-      manifold_flags[p] = Lib3mfSaysManifold(f.parts[p].mesh);
+      manifold[p] = Lib3mfSaysManifold(f.parts[p].mesh);
       return Status(Ok{});
     });
     if (k == 0) tasks.push_back([&] { return WritePng(Preview(f), (stage / "preview.png").string()); });
@@ -113,7 +113,6 @@ Status WriteFabrication(const Fabrication& f, const FabChecks& checks, const Fab
   for (const auto& st : done)
     if (!st) return fail(st.error());
   if (progress.cancelled()) return fail(Progress::CancelledError());
-  std::vector<bool> manifold(manifold_flags.begin(), manifold_flags.end());
   for (const auto& p : f.parts) files.push_back(PartFileName(p.name));
   files.push_back("parts.3mf");
   files.push_back("fabrication.vdb");
@@ -146,7 +145,7 @@ Status WriteFabrication(const Fabrication& f, const FabChecks& checks, const Fab
                {"boundary_edges", r.topology.boundary_edges}, {"non_manifold_edges", r.topology.non_manifold_edges},
                {"degenerate_triangles", r.topology.degenerate_triangles}, {"pieces", r.pieces},
                {"self_intersections", r.self_intersections},
-               {"manifold_by_lib3mf", p < manifold.size() ? json(bool(manifold[p])) : json(nullptr)},
+               {"manifold_by_lib3mf", bool(manifold[p])},
                {"thinnest_wall_mm", Round(r.thinnest_wall_mm)}, {"thinnest_wall_at", Vec(r.thinnest_wall_at)}};
     pj["components"] = part.component_ids;
     parts.push_back(pj);
