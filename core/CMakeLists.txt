@@ -47,6 +47,7 @@ add_library(cogform_core STATIC
   model/component_kind.cc
   model/connection_rules.cc
   model/design.cc
+  model/gear_module_series.cc
   model/mechanism_template.cc
   io/session_file.cc
   io/shape_edit_json.cc
@@ -56,6 +57,7 @@ add_library(cogform_core STATIC
   session/placement.cc
   session/session.cc
   session/session_fit.cc
+  session/session_teeth.cc
   session/design_report.cc
   solver/mechanism_solver.cc
   solver/solver_options.cc

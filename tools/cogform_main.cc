@@ -271,6 +271,11 @@ int Retarget(int argc, char** argv) {
   std::printf("wrote %s\n", path.c_str());
   if (report.verdict() != DesignVerdict::kValid) return Fail(kInvalidResult, report.VerdictMessage());
   if (report.parts) std::printf("every component lies inside its part of the shape\n");
+  // Whole teeth were asked for (the default) and the search found no valid combination: the
+  // design is written, but export refuses it.
+  if (!a.values.count("fractional-teeth") && !HasWholeTeeth(s.mechanism(), s.design()))
+    return Fail(kInvalidResult, "no whole numbers of teeth keep this mechanism valid, so the design is written "
+                                "but cannot be printed; --fractional-teeth keeps the teeth as solved");
   return 0;
 }
 

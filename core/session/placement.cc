@@ -10,7 +10,8 @@
 namespace cogform {
 namespace {
 
-// Scalars that are lengths (mm) and so follow the scale; teeth follow it too (fixed module).
+// Scalars that are lengths (mm) and so follow the scale; teeth follow it too when the module is
+// fixed.
 bool IsScaledScalar(const char* name) {
   for (const char* n : {"radius", "length", "thickness", "width", "pitch_radius", "semi_major", "crank_radius", "teeth"})
     if (std::strcmp(name, n) == 0) return true;
@@ -69,10 +70,19 @@ Design PlaceDesign(const MechanismTemplate& t, const Design& d, const Eigen::Vec
     Eigen::Vector3d axis = turn * d.axis(static_cast<int>(i));
     for (int k = 0; k < 3; ++k) out.parts[i].d[k] = axis[k];
     const auto& info = KindInfo(c.kind);
+    // A gear whose module is free keeps its teeth (and so every ratio) and scales its module.
+    const bool module_scales = IsGear(c.kind) && !c.bounds[slot::kModule].is_fixed();
     for (size_t s = 0; s < info.scalars.size(); ++s) {
       double& v = out.parts[i].s[s];
-      if (IsScaledScalar(info.scalars[s])) v *= p.scale;
+      const int k = static_cast<int>(s);
+      bool scaled = IsScaledScalar(info.scalars[s]);
+      if (module_scales) scaled = k == slot::kModule || (scaled && k != slot::kTeeth);
+      if (scaled) v *= p.scale;
       v = std::clamp(v, c.bounds[s].lo, c.bounds[s].hi);
+    }
+    if (module_scales) {  // a module clamped at its bound: the teeth that keep the pitch radius
+      double* s = out.parts[i].s;
+      s[slot::kTeeth] = std::clamp(2 * s[slot::kRadius] / s[slot::kModule], c.bounds[slot::kTeeth].lo, c.bounds[slot::kTeeth].hi);
     }
   }
   if (p.lift_mm != 0) {

@@ -120,11 +120,16 @@ Result<std::unique_ptr<Session>> Session::Open(MechanismTemplate t, const std::s
   auto solver = MechanismSolver::Create(mech, design, s->shape_->grid.get(), options.solver, s->segmentation());
   if (!solver) return solver.error();
   s->solver_ = std::move(*solver);
-  for (const auto& f : fixed) {
-    StepReport r = s->solver_->SetScalar(f.component, f.slot, f.value, true);
-    if (!r.is_accepted)
-      return MakeError(options.design_path + ": fixed parameter of '" + mech.components[f.component].id +
-                       "' cannot be held: " + r.message);
+  // All together: scalars a constraint ties (the modules of meshing gears) cannot move one at a time.
+  if (!fixed.empty()) {
+    StepReport r = s->solver_->SetScalars(fixed, true);
+    if (!r.is_accepted) {
+      std::string which;
+      for (const auto& f : fixed)
+        which += (which.empty() ? "" : ", ") + mech.components[f.component].id + "'s " + KindInfo(mech.components[f.component].kind).scalars[f.slot];
+      return MakeError(options.design_path + ": the fixed parameters (" + which + ") cannot be held: " + r.message +
+                       (r.violated.empty() ? "" : " (" + Describe(r.violated, 2) + ")"));
+    }
   }
   // The template's own state must satisfy the hard constraints; repair it by projection if not.
   auto repaired = s->RepairOrRefuse("the template's initial state");
@@ -311,135 +316,6 @@ Status Session::ApplyAll(const std::vector<Edit>& edits) {
     if (!s) return s;
   }
   return Ok{};
-}
-
-// Gears are printed with whole teeth. A discrete search over the teeth of every gear whose count
-// is free and not whole: each takes one of the two whole numbers around its count or the next ones
-// out, every combination is ranked by how far it moves the train (each count's change, each mesh's
-// centre distance, each driven wheel's ratio), and the best few re-solve with all their counts held
-// (Eq. 7); the one that fits inside the shape first, and has the lower energy then, is kept. A
-// combination the functional specs cannot follow (a wheel radius past its bounds) fails to solve
-// and loses. Rounding gears one at a time instead fixes the first gear's choice before the others
-// are seen.
-void Session::RoundTeeth() {
-  const MechanismTemplate& t = *template_;
-  const Design before = design();
-  std::vector<int> gears;
-  std::vector<std::vector<double>> choices;
-  for (size_t i = 0; i < t.components.size(); ++i) {
-    const ComponentSpec& c = t.components[i];
-    if (!IsGear(c.kind) || solver_->IsFixed(static_cast<int>(i), slot::kTeeth)) continue;
-    double z = before.parts[i].s[slot::kTeeth];
-    if (IsWholeTeeth(z) || c.bounds[slot::kTeeth].is_fixed()) continue;
-    std::vector<double> options;
-    double lo = std::max(c.bounds[slot::kTeeth].lo, t.fabrication.min_teeth), hi = c.bounds[slot::kTeeth].hi;
-    for (double v : {std::floor(z), std::ceil(z), std::floor(z) - 1, std::ceil(z) + 1})
-      if (v >= lo - 1e-9 && v <= hi + 1e-9) options.push_back(v);
-    if (options.empty()) {
-      StepReport r;
-      r.message = "no whole number of teeth within its bounds for " + c.id;
-      Record("round teeth " + c.id, r);
-      continue;
-    }
-    gears.push_back(static_cast<int>(i));
-    choices.push_back(options);
-  }
-  if (gears.empty()) return;
-  // Beyond a few thousand combinations only the two nearest counts are tried.
-  double combos = 1;
-  for (const auto& c : choices) combos *= c.size();
-  if (combos > 20000)
-    for (auto& c : choices) c.resize(std::min<size_t>(c.size(), 2));
-  // The cost of a combination before solving: counts, centre distances and wheel ratios moved.
-  std::vector<std::pair<int, int>> meshes;
-  for (const auto& c : t.connections)
-    if (c.type == ConnectionType::kTouch && IsGear(t.components[c.a].kind) && IsGear(t.components[c.b].kind))
-      meshes.push_back({c.a, c.b});
-  std::vector<std::vector<std::pair<int, int>>> trains;
-  for (const auto& f : t.functionals)
-    if (f.type == FunctionalType::kEqualLinearSpeed)
-      for (int w : f.parts) {
-        auto train = FindGearTrain(t, f.driver, w);
-        if (train) trains.push_back(*train);
-      }
-  auto teeth_of = [&](const std::vector<double>& pick, int g) {
-    for (size_t k = 0; k < gears.size(); ++k)
-      if (gears[k] == g) return pick[k];
-    return before.parts[g].s[slot::kTeeth];
-  };
-  struct Candidate {
-    std::vector<double> teeth;
-    double cost;
-  };
-  std::vector<Candidate> ranked;
-  std::vector<size_t> index(gears.size(), 0);
-  for (bool more = true; more;) {
-    std::vector<double> pick(gears.size());
-    for (size_t k = 0; k < gears.size(); ++k) pick[k] = choices[k][index[k]];
-    double cost = 0;
-    for (size_t k = 0; k < gears.size(); ++k) cost += std::pow(pick[k] - before.parts[gears[k]].s[slot::kTeeth], 2);
-    for (auto [a, b] : meshes) {
-      double m = before.parts[a].s[slot::kModule];
-      double now = teeth_of(pick, a) + teeth_of(pick, b), was = before.parts[a].s[slot::kTeeth] + before.parts[b].s[slot::kTeeth];
-      cost += 4 * std::pow(0.5 * m * (now - was), 2);
-    }
-    for (const auto& train : trains) {
-      double ratio = 0;
-      for (auto [g1, g2] : train)
-        ratio += std::log(teeth_of(pick, g1) / teeth_of(pick, g2)) -
-                 std::log(before.parts[g1].s[slot::kTeeth] / before.parts[g2].s[slot::kTeeth]);
-      cost += 100 * ratio * ratio;
-    }
-    ranked.push_back({pick, cost});
-    more = false;
-    for (size_t k = 0; k < gears.size(); ++k) {
-      if (++index[k] < choices[k].size()) {
-        more = true;
-        break;
-      }
-      index[k] = 0;
-    }
-  }
-  std::sort(ranked.begin(), ranked.end(), [](const Candidate& x, const Candidate& y) { return x.cost < y.cost; });
-  constexpr size_t kSolved = 6;  // candidates re-solved, best ranked first
-  Design best;
-  double best_score = 1e300;
-  const Candidate* chosen = nullptr;
-  size_t tried = 0;
-  for (const auto& cand : ranked) {
-    if (tried >= kSolved) break;
-    ++tried;
-    solver_->Restore(before);
-    bool ok = true;
-    for (size_t k = 0; k < gears.size() && ok; ++k)
-      ok = solver_->SetScalar(gears[k], slot::kTeeth, cand.teeth[k], true).is_accepted;
-    if (ok) {
-      StepReport solved = solver_->SolveFully();
-      ok = solved.is_accepted || solver_->MaxHardResidual() <= solver_->options().hard_tolerance_mm;
-      // Fitting inside the shape comes first, the user's placements second.
-      double score = solved.energy + 1e6 * solved.containment_energy;
-      if (ok && score < best_score) best_score = score, best = design(), chosen = &cand;
-    }
-    for (int g : gears) solver_->ReleaseScalar(g, slot::kTeeth);
-  }
-  solver_->Restore(before);
-  std::string names;
-  if (!chosen) {
-    StepReport r;
-    r.message = "no combination of whole teeth gives a valid mechanism (tried " + std::to_string(tried) + " of " +
-                std::to_string(ranked.size()) + "); the teeth stay fractional and the design cannot be exported";
-    Record("round teeth", r);
-    return;
-  }
-  solver_->Restore(best);
-  for (size_t k = 0; k < gears.size(); ++k) {
-    solver_->HoldScalar(gears[k], slot::kTeeth);
-    names += (k ? ", " : "") + t.components[gears[k]].id + " " + std::to_string(static_cast<int>(chosen->teeth[k]));
-  }
-  StepReport r = solver_->SolveFully();
-  r.message = "whole teeth: " + names + " (" + std::to_string(tried) + " of " + std::to_string(ranked.size()) +
-              " combinations solved)";
-  Record("round teeth", r);
 }
 
 ContainmentCheck Session::VerifyContainment() const { return CheckContainment(*template_, *shape_, design()); }

@@ -786,46 +786,64 @@ StepReport MechanismSolver::SolveFully() {
 }
 
 StepReport MechanismSolver::SetScalar(int component, int slot, double value, bool keep_fixed) {
+  return SetScalars({{component, slot, value}}, keep_fixed);
+}
+
+StepReport MechanismSolver::SetScalars(const std::vector<FixedScalar>& values, bool keep_fixed) {
   double start = NowSeconds();
   StepReport r;
-  if (component < 0 || component >= static_cast<int>(work_.parts.size()) || slot < 0 || slot >= kScalarCount ||
-      !IsScalarFree(template_->components[component], slot)) {
-    r.message = "this parameter is fixed by the template";
-    return Finish(r, start);
+  for (const auto& v : values) {
+    if (v.component < 0 || v.component >= static_cast<int>(work_.parts.size()) || v.slot < 0 || v.slot >= kScalarCount ||
+        !IsScalarFree(template_->components[v.component], v.slot)) {
+      r.message = "this parameter is fixed by the template";
+      return Finish(r, start);
+    }
+    const auto& c = template_->components[v.component];
+    if (!std::isfinite(v.value) || v.value < c.bounds[v.slot].lo || v.value > c.bounds[v.slot].hi) {
+      char buf[200];
+      std::snprintf(buf, sizeof buf, "outside its bounds [%g, %g] (%s)", c.bounds[v.slot].lo, c.bounds[v.slot].hi,
+                    c.json_path.c_str());
+      r.message = buf;
+      return Finish(r, start);
+    }
   }
-  const auto& c = template_->components[component];
-  if (!std::isfinite(value) || value < c.bounds[slot].lo || value > c.bounds[slot].hi) {
-    char buf[200];
-    std::snprintf(buf, sizeof buf, "outside its bounds [%g, %g] (%s)", c.bounds[slot].lo, c.bounds[slot].hi, c.json_path.c_str());
-    r.message = buf;
-    return Finish(r, start);
-  }
-  ReleaseScalar(component, slot);
-  // Continuation: walk the value there in steps of at most a quarter unit (tooth, millimetre),
-  // projecting after each with the value held exactly (a subset manifold), so that a large change
-  // follows the manifold instead of jumping.
+  for (const auto& v : values) ReleaseScalar(v.component, v.slot);
+  // Continuation: walk the values there together in steps of at most a quarter unit (tooth,
+  // millimetre), projecting after each with the values held exactly (a subset manifold), so that
+  // a large change follows the manifold instead of jumping. Scalars that a constraint ties (the
+  // modules of meshing gears) are set together: one at a time, the first could not move alone.
   work_.parts = valid_.parts;
-  double from = work_.parts[component].s[slot];
-  // At most 400 projections: a change of 100000 teeth (no bounds given) takes larger steps
-  // rather than 400000 of them.
-  int steps = static_cast<int>(std::clamp(std::ceil(4 * std::abs(value - from)), 1.0, 400.0));
-  double* s = work_.parts[component].s;
-  HoldScalars(component, slot);
+  std::vector<double> from;
+  int steps = 1;
+  for (const auto& v : values) {
+    from.push_back(work_.parts[v.component].s[v.slot]);
+    // At most 400 projections: a change of 100000 teeth (no bounds given) takes larger steps
+    // rather than 400000 of them.
+    steps = std::max(steps, static_cast<int>(std::clamp(std::ceil(4 * std::abs(v.value - from.back())), 1.0, 400.0)));
+  }
+  auto& fixed = problems_->fixed;
+  const size_t first = fixed.size();
+  for (const auto& v : values) fixed.push_back(v);
+  for (const auto& v : values) HoldScalars(v.component, -1);
   for (int k = 1; k <= steps; ++k) {
-    s[slot] = from + (value - from) * k / steps;
+    for (size_t i = 0; i < values.size(); ++i) {  // k == steps lands on the value exactly
+      double at = k == steps ? values[i].value : from[i] + (values[i].value - from[i]) * k / steps;
+      work_.parts[values[i].component].s[values[i].slot] = fixed[first + i].value = at;
+    }
     r.iterations += ProjectWork();
     if (last_projection_worst_ > options_.hard_tolerance_mm) break;
   }
   double worst = MaxHardResidual(work_, &r.violated);
-  r.is_accepted = worst <= options_.hard_tolerance_mm && s[slot] == value;
+  r.is_accepted = worst <= options_.hard_tolerance_mm;
+  for (const auto& v : values) r.is_accepted = r.is_accepted && work_.parts[v.component].s[v.slot] == v.value;
   if (r.is_accepted) {
     valid_.parts = work_.parts;
     r.message = keep_fixed ? "fixed; the mechanism re-solved around it" : "set; the mechanism re-solved around it";
-    if (keep_fixed) problems_->fixed.push_back({component, slot, value});
   } else {
     r.message = "rejected: no valid mechanism with that value";
   }
-  HoldScalars(component, -1);
+  if (!r.is_accepted || !keep_fixed) fixed.erase(fixed.begin() + first, fixed.end());
+  for (const auto& v : values) HoldScalars(v.component, -1);
   return Finish(r, start);
 }
 

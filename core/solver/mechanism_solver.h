@@ -78,6 +78,9 @@ class MechanismSolver {
   // infeasible. With keep_fixed the value is held in every later solve (integer teeth for
   // printing) until ReleaseScalar.
   StepReport SetScalar(int component, int slot, double value, bool keep_fixed = false);
+  // Several scalars set together, in one walk (scalars a constraint ties, such as the modules
+  // of meshing gears, cannot move one at a time).
+  StepReport SetScalars(const std::vector<FixedScalar>& values, bool keep_fixed = false);
   bool ReleaseScalar(int component, int slot);  // false when it was not fixed
   // Holds a scalar at its current value without solving (restoring a saved or undone state).
   void HoldScalar(int component, int slot);

@@ -17,13 +17,13 @@ namespace {
 
 std::string Source(const std::string& p) { return std::string(COGFORM_SOURCE_DIR) + "/" + p; }
 
-// A body on two thin legs, like a table or a cow seen from the side: 200 mm long, 90 wide, 110
-// high, its underside 30 mm above the ground. The template's own start (wheels of radius 20)
+// A body on two thin legs, like a table or a cow seen from the side: 200 mm long, 90 wide, 130
+// high, its underside 42 mm above the ground. The template's own start (wheels of radius 20)
 // leaves its gears below the body, and wheels capped at 32 mm could not lift them into it.
 std::string BodyOnLegs() {
   std::string path = testing::ScratchPath("body_on_legs.obj");
-  std::vector<Eigen::Vector2d> side = {{-100, 0}, {-92, 0}, {-92, 30}, {92, 30}, {92, 0}, {100, 0}, {100, 30},
-                                       {100, 110}, {-100, 110}, {-100, 30}};
+  std::vector<Eigen::Vector2d> side = {{-100, 0}, {-92, 0}, {-92, 42}, {92, 42}, {92, 0}, {100, 0}, {100, 42},
+                                       {100, 130}, {-100, 130}, {-100, 42}};
   Mesh m = testing::MakePrism(side, 45);
   EXPECT_GT(SignedVolume(m), 0);
   EXPECT_TRUE(WriteObj(m, path).ok());
@@ -68,7 +68,7 @@ TEST(SessionFit, LiftsTheDrivetrainIntoABodyAboveTheGroundThatOneSolveMisses) {
   EXPECT_NE(r.message.find("fitted at"), std::string::npos) << r.message;
   EXPECT_FALSE(stages.empty());
   // The session holds what the report says: valid, contained, whole teeth, and wheels grown past
-  // the template's 32 mm floor of the cap (45% of the 110 mm height) to reach the body.
+  // the template's 32 mm floor of the cap (45% of the 130 mm height) to reach the body.
   EXPECT_LE(WorstHard(session), session.solver().options().hard_tolerance_mm);
   ContainmentCheck check = session.VerifyContainment();
   EXPECT_TRUE(check.is_ok) << check.worst_component << " " << check.min_margin_mm;
@@ -80,7 +80,7 @@ TEST(SessionFit, LiftsTheDrivetrainIntoABodyAboveTheGroundThatOneSolveMisses) {
     }
     if (t.components[i].kind == ComponentKind::kWheel) {
       EXPECT_GT(session.design().parts[i].s[slot::kRadius], 32) << t.components[i].id;
-      EXPECT_LE(session.design().parts[i].s[slot::kRadius], 49.5 + 1e-9) << t.components[i].id;
+      EXPECT_LE(session.design().parts[i].s[slot::kRadius], 58.5 + 1e-9) << t.components[i].id;
     }
   }
   // Attempts are listed best first: the chosen one is contained, the ones after it rank lower.
@@ -142,8 +142,22 @@ TEST(Placement, TurningAndShiftingKeepsEveryHardConstraintAndScalingKeepsWheelsO
       EXPECT_LE(big.parts[i].s[k], c.bounds[k].hi) << c.id;
     }
     if (c.kind == ComponentKind::kWheel) EXPECT_NEAR(big.parts[i].x[2], big.parts[i].s[slot::kRadius], 1e-9) << c.id;
-    if (IsGear(c.kind))  // module kept: pitch radius and teeth scaled together
+    if (IsGear(c.kind)) {  // the module scaled within its bounds, the teeth (and ratios) kept
       EXPECT_NEAR(big.parts[i].s[slot::kRadius], big.parts[i].s[slot::kModule] * big.parts[i].s[slot::kTeeth] / 2, 1e-9) << c.id;
+      EXPECT_FALSE(c.bounds[slot::kModule].is_fixed()) << c.id;
+      EXPECT_NEAR(big.parts[i].s[slot::kModule], 1.5, 1e-9) << c.id;
+      EXPECT_NEAR(big.parts[i].s[slot::kTeeth], d.parts[i].s[slot::kTeeth], 1e-9) << c.id;
+    }
+  }
+  // Past the module's bound (1.5 mm), the teeth make up the rest of the pitch radius.
+  grow.scale = 2;
+  Design bigger = PlaceDesign(*t, d, pivot, grow);
+  for (size_t i = 0; i < t->components.size(); ++i) {
+    if (!IsGear(t->components[i].kind)) continue;
+    const double* s = bigger.parts[i].s;
+    EXPECT_NEAR(s[slot::kModule], 1.5, 1e-9) << t->components[i].id;
+    EXPECT_NEAR(s[slot::kRadius], 2 * d.parts[i].s[slot::kRadius], 1e-9) << t->components[i].id;
+    EXPECT_NEAR(s[slot::kTeeth], 2 * s[slot::kRadius] / 1.5, 1e-9) << t->components[i].id;
   }
 }
 

@@ -7,11 +7,14 @@
 
 #include "io/design_json.h"
 #include "io/template_json.h"
+#include "support/scratch.h"
 
 namespace cogform {
 namespace {
 
 std::string Source(const std::string& p) { return std::string(COGFORM_SOURCE_DIR) + "/" + p; }
+
+std::string GearTrainTextWithFreeModules();
 
 TEST(Session, GearTrainInTheGearboxStaysInsideByEmbree) {
   auto s = Session::Open(Source("templates/gear_train.json"), Source("assets/gearbox.obj"), SessionOptions{});
@@ -51,6 +54,41 @@ TEST(Session, RoundTeethLeavesWholeTeethAndAValidMechanism) {
   EXPECT_TRUE(session.VerifyContainment().is_ok);
 }
 
+TEST(Session, RoundTeethGivesEveryTrainOfMeshingGearsAPreferredModule) {
+  // The gear train with free modules; the first train is moved to a module of 0.87 mm.
+  std::string text = GearTrainTextWithFreeModules();
+  std::string path = testing::ScratchPath("gear_train_free_modules.json");
+  std::ofstream(path) << text;
+  auto s = Session::Open(path, Source("assets/gearbox.obj"), SessionOptions{});
+  ASSERT_TRUE(s.ok()) << s.error().message;
+  Session& session = **s;
+  const MechanismTemplate& t = session.mechanism();
+  const int pinion = t.IndexOf("pinion"), mid = t.IndexOf("gear_mid"), small = t.IndexOf("gear_small"), out = t.IndexOf("gear_out");
+  ASSERT_TRUE(session.Apply({Edit::Kind::kSet, mid, {}, true, false, slot::kModule, 0.87}).ok());
+  ASSERT_NEAR(session.design().parts[pinion].s[slot::kModule], 0.87, 1e-6);  // the mesh ties the modules
+  const double ratio = session.design().parts[mid].s[slot::kTeeth] / session.design().parts[pinion].s[slot::kTeeth];
+  ASSERT_TRUE(session.Apply({Edit::Kind::kRoundTeeth}).ok());
+  const Design& d = session.design();
+  const double m = d.parts[pinion].s[slot::kModule];
+  EXPECT_TRUE(m == 0.8 || m == 0.9) << m;
+  EXPECT_EQ(d.parts[mid].s[slot::kModule], m);
+  EXPECT_TRUE(session.solver().IsFixed(pinion, slot::kModule));
+  EXPECT_TRUE(session.solver().IsFixed(mid, slot::kModule));
+  // The other train was at a preferred module already: it stays there.
+  EXPECT_NEAR(d.parts[small].s[slot::kModule], 1.0, 1e-9);
+  EXPECT_NEAR(d.parts[out].s[slot::kModule], 1.0, 1e-9);
+  for (int g : {pinion, mid, small, out}) {
+    EXPECT_TRUE(IsWholeTeeth(d.parts[g].s[slot::kTeeth])) << t.components[g].id;
+    EXPECT_NEAR(d.parts[g].s[slot::kRadius], 0.5 * d.parts[g].s[slot::kModule] * d.parts[g].s[slot::kTeeth], 1e-6);
+  }
+  // The train's ratio moves by at most a tooth's worth.
+  EXPECT_NEAR(d.parts[mid].s[slot::kTeeth] / d.parts[pinion].s[slot::kTeeth], ratio, 0.2);
+  EXPECT_LE(session.solver().MaxHardResidual(), session.solver().options().hard_tolerance_mm);
+  EXPECT_TRUE(session.VerifyContainment().is_ok);
+  const std::string said = session.log().back().report.message;
+  EXPECT_NE(said.find("module " + std::string(m == 0.8 ? "0.8" : "0.9") + " mm for pinion, gear_mid"), std::string::npos) << said;
+}
+
 TEST(Session, ShapeTooSmallGetsAPlainWarning) {
   SessionOptions o;
   o.shape.size_mm = 20;  // the gearbox shrunk to 20 mm cannot hold an 80 mm gear train
@@ -65,6 +103,15 @@ std::string GearTrainText() {
   std::stringstream ss;
   ss << in.rdbuf();
   return ss.str();
+}
+
+// The gear train with every module free in [0.6, 1.5] mm (and pitch radii down to 3 mm).
+std::string GearTrainTextWithFreeModules() {
+  std::string text = GearTrainText();
+  for (auto [from, to] : {std::pair<std::string, std::string>{"\"module\": [1, 1]", "\"module\": [0.6, 1.5]"},
+                          {"\"pitch_radius\": [4, 20]", "\"pitch_radius\": [3, 20]"}})
+    for (size_t at; (at = text.find(from)) != std::string::npos;) text.replace(at, from.size(), to);
+  return text;
 }
 
 TEST(Session, InitialStateOffTheManifoldIsRepairedAndReported) {
