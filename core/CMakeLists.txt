@@ -36,6 +36,7 @@ add_library(cogform_core STATIC
   io/design_json.cc
   io/component_ref.cc
   kinematics/forward_simulation.cc
+  kinematics/motion_verdict.cc
   io/design_reader.cc
   io/file_cache.cc
   io/edit_script.cc
@@ -58,6 +59,7 @@ add_library(cogform_core STATIC
   session/session.cc
   session/session_fit.cc
   session/session_teeth.cc
+  session/session_motion.cc
   session/design_report.cc
   solver/mechanism_solver.cc
   solver/solver_options.cc

@@ -12,6 +12,7 @@
 #include "io/design_json.h"
 #include "io/json_util.h"
 #include "io/session_file.h"
+#include "kinematics/motion_verdict.h"
 #include "session/design_report.h"
 
 namespace cogform::gui {
@@ -291,10 +292,10 @@ void SolverWorker::Execute(const Command& c) {
       if (!result) return Fail(result.error().message);
       std::string summary = "simulated: worst clearance " + std::to_string(result->worst_clearance_mm).substr(0, 6) +
                             " mm (d_gap " + std::to_string(result->d_gap).substr(0, 4) + ")";
-      bool bad = !result->is_collision_free() || result->has_lockup();
-      for (const auto& run : result->runs)
-        for (const auto& e : run.lockups) summary += "; " + run.component + " locks up at sample " + std::to_string(e.sample);
-      if (!result->is_collision_free()) summary += "; parts collide during the motion";
+      // The verdict `cogform simulate` gives: a tear, a lock-up, a collision or a part carried out.
+      const MotionVerdict verdict = JudgeMotion(*result);
+      const bool bad = !verdict.clear();
+      if (bad) summary += "; " + verdict.message;
       {
         std::lock_guard<std::mutex> lock(mutex_);
         view_.simulation = std::make_shared<SimulationResult>(std::move(*result));

@@ -24,6 +24,7 @@
 #include "io/json_util.h"
 #include "io/simulation_json.h"
 #include "kinematics/forward_simulation.h"
+#include "kinematics/motion_verdict.h"
 #include "io/template_json.h"
 #include "session/session.h"
 
@@ -241,6 +242,12 @@ int Retarget(int argc, char** argv) {
     for (size_t k = before; k < s.log().size(); ++k)
       if (s.log()[k].action.rfind("round teeth", 0) == 0) std::printf("%s\n", s.log()[k].report.message.c_str());
   }
+  // The motion check `simulate` makes: a pair only the motion brings closer than d_gap is held
+  // apart at rest and the design solved again (the fit has done so for its pick already).
+  MotionCheck motion = s.KeepMotionClear();
+  for (auto [pa, pb] : motion.held_apart)
+    std::printf("held %s and %s farther apart at rest, so that their motion clears d_gap\n",
+                s.mechanism().components[pa].id.c_str(), s.mechanism().components[pb].id.c_str());
   std::error_code ec;
   std::filesystem::create_directories(a.values.at("out"), ec);
   if (ec) return Fail(kBadInput, a.values.at("out") + ": cannot create the folder (" + ec.message() + ")");
@@ -273,6 +280,8 @@ int Retarget(int argc, char** argv) {
   if (report.parts) std::printf("every component lies inside its part of the shape\n");
   // Whole teeth were asked for (the default) and the search found no valid combination: the
   // design is written, but export refuses it.
+  if (motion.simulation && !motion.clear()) return Fail(kInvalidResult, motion.verdict().message + " (cogform simulate shows it)");
+  if (!motion.simulation) std::printf("the motion could not be checked: %s\n", motion.error.c_str());
   if (!a.values.count("fractional-teeth") && !HasWholeTeeth(s.mechanism(), s.design()))
     return Fail(kInvalidResult, "no whole numbers of teeth keep this mechanism valid, so the design is written "
                                 "but cannot be printed; --fractional-teeth keeps the teeth as solved");
@@ -309,10 +318,6 @@ int Simulate(int argc, char** argv) {
   std::string path = a.values.at("out") + "/simulation.json";
   auto written = WriteFileAtomically(path, SimulationToJson(*result).dump(1) + "\n");
   if (!written) return Fail(kBadInput, written.error().message);
-  bool contained = true;
-  std::string torn;
-  // A rigid part's handles agree to a micrometre (the linkage closes to 1e-4 mm).
-  constexpr double kPartSpreadMm = 1e-3;
   for (const auto& run : result->runs) {
     int closed = 0;
     for (const auto& t : run.trajectories) closed += t.is_closed;
@@ -328,7 +333,6 @@ int Simulate(int argc, char** argv) {
     if (run.worst_containment_sample >= 0) {
       std::printf("; moved inside parts keep %.3f mm (worst %s at sample %d)", run.worst_containment_margin_mm,
                   run.worst_contained.c_str(), run.worst_containment_sample);
-      contained = contained && run.worst_containment_margin_mm >= 0;
     }
     std::printf("\n");
     for (const auto& m : run.parts) {
@@ -339,16 +343,11 @@ int Simulate(int argc, char** argv) {
       }
       std::printf("  part %s (carried by %s): turns up to %.1f degrees, moves up to %.2f mm; its handles stay within %.2g mm\n",
                   m.part.c_str(), m.carried_by.c_str(), turn, travel, m.handle_spread_mm);
-      if (m.handle_spread_mm > kPartSpreadMm) torn = m.part + "'s handles move apart by " + std::to_string(m.handle_spread_mm) +
-                                                     " mm (" + m.spread_handle + ", sample " + std::to_string(m.spread_sample) + ")";
     }
   }
   std::printf("wrote %s\n", path.c_str());
-  if (!torn.empty()) return Fail(kInvalidResult, "a part of the shape would tear: " + torn);
-  if (result->has_lockup()) return Fail(kInvalidResult, "the mechanism locks up during its cycle (see simulation.json)");
-  if (!result->is_collision_free())
-    return Fail(kInvalidResult, "the motion brings unconnected parts closer than d_gap (see simulation.json)");
-  if (!contained) return Fail(kInvalidResult, "the motion carries a part out of the shape (see simulation.json)");
+  MotionVerdict verdict = JudgeMotion(*result);
+  if (!verdict.clear()) return Fail(kInvalidResult, verdict.message + " (see simulation.json)");
   return 0;
 }
 
@@ -539,6 +538,12 @@ int main(int argc, char** argv) {
     return argc < 2 ? kBadUsage : 0;
   }
   std::string command = argv[1];
+  // `cogform retarget --help`: the usage, as `cogform --help` gives it.
+  for (int i = 2; i < argc; ++i)
+    if (!std::strcmp(argv[i], "--help") || !std::strcmp(argv[i], "-h")) {
+      std::fputs(kUsage, stdout);
+      return 0;
+    }
   // The readers report bad input by its JSON path; what one of them still lets through must end
   // in a message and an exit code, never in an abort.
   try {

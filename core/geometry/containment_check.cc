@@ -57,4 +57,11 @@ ContainmentCheck CheckOutside(const MechanismTemplate& t, const TargetShape& sha
   return check;
 }
 
+ContainmentCheck CheckInsideAndOutside(const MechanismTemplate& t, const TargetShape& shape, const Design& d) {
+  ContainmentCheck check = CheckContainment(t, shape, d), out = CheckOutside(t, shape, d);
+  if (out.min_margin_mm < check.min_margin_mm) check.min_margin_mm = out.min_margin_mm, check.worst_component = out.worst_component;
+  check.is_ok = check.is_ok && out.is_ok;
+  return check;
+}
+
 }  // namespace cogform

@@ -26,5 +26,7 @@ ContainmentCheck CheckContainment(const MechanismTemplate& t, const TargetShape&
 // each is the least distance of its outer half's samples outside the surface, less d_gap.
 ContainmentCheck CheckOutside(const MechanismTemplate& t, const TargetShape& shape, const Design& design);
 bool HasOutsideParts(const MechanismTemplate& t);
+// Inside parts and outside parts as one verdict: ok when both are, with the least margin of either.
+ContainmentCheck CheckInsideAndOutside(const MechanismTemplate& t, const TargetShape& shape, const Design& design);
 
 }  // namespace cogform

@@ -13,6 +13,8 @@
 #include "geometry/target_shape.h"
 #include "io/design_reader.h"
 #include "io/edit_script.h"
+#include "kinematics/forward_simulation.h"
+#include "kinematics/motion_verdict.h"
 #include "model/design.h"
 #include "session/placement.h"
 #include "session/session_state.h"
@@ -80,6 +82,16 @@ struct FitReport {
   double seconds = 0;
 };
 
+// What Session::KeepMotionClear did: the last simulation of the design's drivers, and the
+// pairs it held apart for their motion.
+struct MotionCheck {
+  std::optional<SimulationResult> simulation;   // empty when the drivers could not be simulated
+  std::string error;                            // why not
+  std::vector<std::pair<int, int>> held_apart;  // pairs kept farther apart at rest for their motion
+  MotionVerdict verdict() const { return simulation ? JudgeMotion(*simulation) : MotionVerdict{}; }
+  bool clear() const { return simulation && verdict().clear(); }
+};
+
 class Session {
  public:
   static Result<std::unique_ptr<Session>> Open(const std::string& template_path, const std::string& shape_path,
@@ -118,6 +130,11 @@ class Session {
   // to the template's). With options.whole_teeth the kept one is rounded to whole teeth (the
   // next-best is tried when rounding fails). The session then holds the result.
   FitReport Fit(const FitOptions& options = {});
+  // Simulates every driver as `cogform simulate` does. A pair of parts that only its motion
+  // brings closer than d_gap (a wheel steered into a motor) is held apart at rest by what it
+  // lacked and the design solved again, at most twice, while it stays valid and contained; when
+  // a repair would break either, it is taken back. The session then holds the result.
+  MotionCheck KeepMotionClear();
   // A fresh solver on the same template and shape, started from design (for replays).
   Status Reset(const Design& design);
   // The moving parts of the shape (SessionOptions::segmentation_path), null without one.

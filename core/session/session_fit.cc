@@ -51,14 +51,6 @@ std::string ScalarsAtBounds(const MechanismTemplate& t, const Design& d) {
   return out;
 }
 
-// Inside parts and outside parts as one verdict: ok when both are, the least margin of either.
-ContainmentCheck InsideAndOutside(const MechanismTemplate& t, const TargetShape& shape, const Design& d) {
-  ContainmentCheck check = CheckContainment(t, shape, d), out = CheckOutside(t, shape, d);
-  if (out.min_margin_mm < check.min_margin_mm) check.min_margin_mm = out.min_margin_mm, check.worst_component = out.worst_component;
-  check.is_ok = check.is_ok && out.is_ok;
-  return check;
-}
-
 }  // namespace
 
 FitReport Session::Fit(const FitOptions& options) {
@@ -124,7 +116,7 @@ FitReport Session::Fit(const FitOptions& options) {
     a.valid = solver.MaxHardResidual() <= solver.options().hard_tolerance_mm;
     solved[k] = solver.design();
     a.containment_energy = solver.ContainmentEnergy();
-    ContainmentCheck check = InsideAndOutside(t, *shape_, solved[k]);
+    ContainmentCheck check = CheckInsideAndOutside(t, *shape_, solved[k]);
     a.contained = a.valid && check.is_ok;
     a.margin_mm = check.min_margin_mm;
     a.worst = check.worst_component;
@@ -245,23 +237,21 @@ FitReport Session::Fit(const FitOptions& options) {
     progress("rounding to whole teeth (" + a.placement.Describe() + ")", 0.8 + 0.05 * tries);
     RoundTeeth();
     bool whole = HasWholeTeeth(t, design());
-    ContainmentCheck check = InsideAndOutside(t, *shape_, design());
+    ContainmentCheck check = CheckInsideAndOutside(t, *shape_, design());
     bool ok = whole && solver_->MaxHardResidual() <= solver_->options().hard_tolerance_mm && (check.is_ok || !a.contained);
     // The motion check simulate makes: a contained result whose drive or steering sweep brings
     // parts closer than d_gap, or locks up, gives way to the next one.
     if (ok && check.is_ok) {
-      SimulationOptions so;
-      so.segmentation = segmentation();
-      auto sim = SimulateMechanism(t, design(), shape_.get(), so);
-      if (sim) {
+      MotionCheck motion = KeepMotionClear();
+      if (motion.simulation) {
         a.motion_checked = true;
-        a.motion_clear = sim->is_collision_free() && !sim->has_lockup();
+        a.motion_clear = motion.clear();
+        check = CheckInsideAndOutside(t, *shape_, design());
+        for (auto [pa, pb] : motion.held_apart)
+          a.note += (a.note.empty() ? "" : "; ") + t.components[pa].id + " and " + t.components[pb].id +
+                    " held farther apart at rest for their motion";
         if (!a.motion_clear) {
-          const DriverRun& run = sim->runs[std::max(0, sim->worst_run)];
-          a.note = sim->has_lockup() ? "its mechanism locks up during its cycle"
-                                     : "its motion brings " + run.worst_a + " and " + run.worst_b +
-                                           Format(" to %.3f mm (d_gap %.2f)", run.worst_clearance_mm, sim->d_gap) +
-                                           " during " + run.component + "'s " + run.role;
+          a.note = motion.verdict().message;
           if (fallback < 0) fallback = static_cast<int>(k);
           continue;
         }
@@ -269,7 +259,7 @@ FitReport Session::Fit(const FitOptions& options) {
     }
     if (ok) {
       chosen_index = static_cast<int>(k);
-      a.note = "kept; its margin is the one with whole teeth";
+      a.note = "kept; its margin is the one with whole teeth" + (a.note.empty() ? "" : "; " + a.note);
       a.margin_mm = check.min_margin_mm;
       a.worst = check.worst_component;
       a.contained = check.is_ok;
@@ -281,7 +271,7 @@ FitReport Session::Fit(const FitOptions& options) {
   if (chosen_index < 0 && fallback >= 0 && keep(fallback)) {
     RoundTeeth();
     chosen_index = fallback;
-    ContainmentCheck check = InsideAndOutside(t, *shape_, design());
+    ContainmentCheck check = CheckInsideAndOutside(t, *shape_, design());
     ranked[fallback].contained = check.is_ok && HasWholeTeeth(t, design());
     ranked[fallback].margin_mm = check.min_margin_mm;
   }

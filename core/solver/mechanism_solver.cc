@@ -340,6 +340,31 @@ void MechanismSolver::UpdateCollisionSet() {
   }
 }
 
+bool MechanismSolver::SetExtraCollisionGap(int a, int b, double extra_mm) {
+  const int n = static_cast<int>(template_->components.size());
+  if (a < 0 || b < 0 || a >= n || b >= n || !(extra_mm >= 0) || !std::isfinite(extra_mm)) return false;
+  const int k = pair_index_[a * n + b];
+  if (k < 0) return false;
+  ConstraintTerm& term = collisions_[k];
+  CollisionPair wider = static_cast<const SampleHingeCost<CollisionPair>&>(*term.check).functor();
+  wider.gap = template_->fabrication.min_gap + extra_mm;
+  term.check.reset(CollisionPair::Create(std::move(wider)));
+  // The near set and the last projection were found with the old gap: both are found again
+  // (no sample list equals {-1}, so the pair's residual block is rebuilt).
+  collision_samples_[k] = {-1};
+  near_set_parts_.clear();
+  last_projection_parts_.clear();
+  UpdateCollisionSet();
+  return true;
+}
+
+double MechanismSolver::ExtraCollisionGap(int a, int b) const {
+  const int n = static_cast<int>(template_->components.size());
+  if (a < 0 || b < 0 || a >= n || b >= n || pair_index_[a * n + b] < 0) return 0;
+  const ConstraintTerm& term = collisions_[pair_index_[a * n + b]];
+  return static_cast<const SampleHingeCost<CollisionPair>&>(*term.check).functor().gap - template_->fabrication.min_gap;
+}
+
 int MechanismSolver::active_collision_pairs() const {
   int n = 0;
   for (const auto& samples : collision_samples_) n += static_cast<int>(samples.size());

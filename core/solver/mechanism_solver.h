@@ -84,6 +84,11 @@ class MechanismSolver {
   bool ReleaseScalar(int component, int slot);  // false when it was not fixed
   // Holds a scalar at its current value without solving (restoring a saved or undone state).
   void HoldScalar(int component, int slot);
+  // Keeps an unconnected pair d_gap + extra_mm apart from now on, in every solve and check of
+  // this solver (a pair whose motion, not its rest pose, comes too close); 0 goes back to d_gap.
+  // False when the two are connected (no collision term) or extra_mm is negative.
+  bool SetExtraCollisionGap(int a, int b, double extra_mm);
+  double ExtraCollisionGap(int a, int b) const;  // 0 for a pair at d_gap or without a collision term
   // Goes back to a state this solver accepted before (trials that are not kept).
   void Restore(const Design& valid_state);
   bool IsFixed(int component, int slot) const;

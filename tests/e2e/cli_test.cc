@@ -220,6 +220,14 @@ TEST_F(CliBadInput, UsageErrors) {
   EXPECT_NE(up.output.find("--shape-up takes x, y or z"), std::string::npos);
 }
 
+TEST_F(CliBadInput, HelpAfterACommandPrintsTheUsage) {
+  for (const char* command : {"retarget --help", "export -h", "simulate --template x --help"}) {
+    CliRun r = Cli(command);
+    EXPECT_EQ(r.code, 0) << command << ": " << r.output;
+    EXPECT_NE(r.output.find("cogform export   --template T"), std::string::npos) << command << ": " << r.output;
+  }
+}
+
 TEST_F(CliBadInput, AValueOfTheWrongTypeIsAnErrorNotAnAbort) {
   // What the readers do not yet check by JSON path must still end in a message and exit 1.
   std::ifstream in(Source("templates/gear_train.json"));

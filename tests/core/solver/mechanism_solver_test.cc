@@ -142,6 +142,26 @@ TEST_F(DrivetrainSolver, DraggingOnePartIntoAnotherKeepsThemTheGapApart) {
   EXPECT_GE(gap, 0.4 - 1e-6);
 }
 
+TEST_F(DrivetrainSolver, AnExtraGapForOnePairHoldsItFartherApartInEverySolveAndCheck) {
+  auto s = Make(Design::FromTemplate(template_));
+  ASSERT_TRUE(s->Project().is_accepted);
+  const int wheel = Index("wheel_rr"), gear = Index("gear_rear");
+  EXPECT_FALSE(s->SetExtraCollisionGap(gear, Index("axle_rear"), 1));  // connected: no collision term
+  EXPECT_FALSE(s->SetExtraCollisionGap(wheel, gear, -1));
+  ASSERT_TRUE(s->SetExtraCollisionGap(wheel, gear, 2));
+  for (double y = 33; y >= 5; y -= 2) s->Drag(wheel, Eigen::Vector3d(55, y, 20));
+  const auto& p = s->design();
+  double gap = std::abs(p.position(wheel).y() - p.position(gear).y()) - 5 - 2;
+  EXPECT_GE(gap, 2.4 - 1e-6);
+  EXPECT_LE(s->MaxHardResidual(), 1e-6);
+  // Back to d_gap: the wheel may come 2 mm nearer.
+  ASSERT_TRUE(s->SetExtraCollisionGap(wheel, gear, 0));
+  for (double y = 9; y >= 5; y -= 1) s->Drag(wheel, Eigen::Vector3d(55, y, 20));
+  gap = std::abs(s->design().position(wheel).y() - s->design().position(gear).y()) - 5 - 2;
+  EXPECT_NEAR(gap, 0.4, 0.05);
+  EXPECT_LE(s->MaxHardResidual(), 1e-6);
+}
+
 TEST(SolverOptions, ValidateThemselves) {
   SolverOptions o;
   EXPECT_TRUE(o.Validate().ok());

@@ -1,0 +1,59 @@
+// Session::KeepMotionClear: the solver's collision terms hold parts d_gap apart at rest, but a
+// steering sweep or a linkage cycle moves them; the forward simulation measures the motion, and
+// a pair it finds too close is held apart at rest by what it lacked, then solved again.
+#include <algorithm>
+
+#include "session/session.h"
+
+namespace cogform {
+namespace {
+
+// What a pair whose motion came too close is given beyond what it lacked (mm): the sweep's worst
+// pose moves a little when the pair is pushed apart.
+constexpr double kMotionMargin = 0.1;
+constexpr int kRounds = 2;
+
+}  // namespace
+
+MotionCheck Session::KeepMotionClear() {
+  const MechanismTemplate& t = *template_;
+  SimulationOptions so;
+  so.segmentation = segmentation();
+  MotionCheck out;
+  auto simulate = [&]() {
+    auto sim = SimulateMechanism(t, design(), shape_.get(), so);
+    if (sim) {
+      out.simulation = std::move(*sim);
+    } else {
+      out.simulation.reset();
+      out.error = sim.error().message;
+    }
+  };
+  simulate();
+  // Only a collision is mended so; a lock-up, a tear or a part carried out of the shape is not.
+  for (int round = 0; round < kRounds && out.simulation && out.verdict().kind == MotionVerdict::Kind::kCollides; ++round) {
+    const SimulationResult& sim = *out.simulation;
+    const DriverRun& run = sim.runs[std::max(0, sim.worst_run)];
+    const int a = t.IndexOf(run.worst_a), b = t.IndexOf(run.worst_b);
+    const double short_by = sim.d_gap - run.worst_clearance_mm;
+    if (!(short_by > 0)) break;
+    const Design before = design();
+    const double had = solver_->ExtraCollisionGap(a, b);  // a pair held apart before: more on top
+    if (!solver_->SetExtraCollisionGap(a, b, had + short_by + kMotionMargin)) break;
+    StepReport r = solver_->SolveFully();
+    const bool valid = solver_->MaxHardResidual() <= solver_->options().hard_tolerance_mm;
+    if (!valid || !CheckInsideAndOutside(t, *shape_, design()).is_ok) {
+      solver_->SetExtraCollisionGap(a, b, had);
+      solver_->Restore(before);
+      break;
+    }
+    r.message = t.components[a].id + " and " + t.components[b].id + " held apart for their motion: " + r.message;
+    Record("keep motion clear", r);
+    if (std::find(out.held_apart.begin(), out.held_apart.end(), std::make_pair(a, b)) == out.held_apart.end())
+      out.held_apart.push_back({a, b});
+    simulate();
+  }
+  return out;
+}
+
+}  // namespace cogform
