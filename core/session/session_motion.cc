@@ -40,7 +40,9 @@ MotionCheck Session::KeepMotionClear() {
     const Design before = design();
     const double had = solver_->ExtraCollisionGap(a, b);  // a pair held apart before: more on top
     if (!solver_->SetExtraCollisionGap(a, b, had + short_by + kMotionMargin)) break;
-    StepReport r = solver_->SolveFully();
+    // The state it had breaks the wider gap: projected onto it first, then solved.
+    StepReport r = solver_->Project();
+    if (r.is_accepted) r = solver_->SolveFully();
     const bool valid = solver_->MaxHardResidual() <= solver_->options().hard_tolerance_mm;
     if (!valid || !CheckInsideAndOutside(t, *shape_, design()).is_ok) {
       solver_->SetExtraCollisionGap(a, b, had);

@@ -155,6 +155,7 @@ Result<std::unique_ptr<MechanismSolver>> MechanismSolver::Create(const Mechanism
   s->hard_ = std::move(*hard);
   for (auto [a, b] : UnconnectedPairs(t)) s->collisions_.push_back(MakeCollisionTerm(t, initial, a, b));
   s->collision_near_.assign(s->collisions_.size(), 0);
+  s->collision_extra_.assign(s->collisions_.size(), 0);
   int n = static_cast<int>(t.components.size());
   s->pair_index_.assign(n * n, -1);
   for (size_t k = 0; k < s->collisions_.size(); ++k) {
@@ -271,7 +272,9 @@ void MechanismSolver::UpdateCollisionSet() {
   };
   // Sort and sweep along x: only pairs whose x-intervals overlap are looked at, so the work grows
   // with the number of close pairs, not with n^2.
+  // A pair held apart beyond d_gap is near that much farther out.
   const double reach = template_->fabrication.min_gap + margin;
+  const double most_extra = collision_extra_.empty() ? 0 : *std::max_element(collision_extra_.begin(), collision_extra_.end());
   const int n = static_cast<int>(comps.size());
   std::vector<Eigen::Vector3d> centre(n);
   std::vector<double> radius(n);
@@ -283,7 +286,7 @@ void MechanismSolver::UpdateCollisionSet() {
         int k = pair_index_[i * n + j];
         if (k < 0) continue;
         radius[j] = bounding(j, &centre[j]);
-        collision_near_[k] = (centre[j] - work_.position(i)).dot(work_.axis(i)) < radius[j] + reach;
+        collision_near_[k] = (centre[j] - work_.position(i)).dot(work_.axis(i)) < radius[j] + reach + collision_extra_[k];
       }
       continue;
     }
@@ -295,9 +298,9 @@ void MechanismSolver::UpdateCollisionSet() {
     int a = order[p];
     for (size_t q = p + 1; q < order.size(); ++q) {
       int b = order[q];
-      if (centre[b].x() - radius[b] > centre[a].x() + radius[a] + reach) break;
+      if (centre[b].x() - radius[b] > centre[a].x() + radius[a] + reach + most_extra) break;
       int k = pair_index_[a * n + b];
-      if (k >= 0) collision_near_[k] = (centre[a] - centre[b]).norm() < radius[a] + radius[b] + reach;
+      if (k >= 0) collision_near_[k] = (centre[a] - centre[b]).norm() < radius[a] + radius[b] + reach + collision_extra_[k];
     }
   }
   std::vector<int> wanted;
@@ -349,6 +352,7 @@ bool MechanismSolver::SetExtraCollisionGap(int a, int b, double extra_mm) {
   CollisionPair wider = static_cast<const SampleHingeCost<CollisionPair>&>(*term.check).functor();
   wider.gap = template_->fabrication.min_gap + extra_mm;
   term.check.reset(CollisionPair::Create(std::move(wider)));
+  collision_extra_[k] = extra_mm;
   // The near set and the last projection were found with the old gap: both are found again
   // (no sample list equals {-1}, so the pair's residual block is rebuilt).
   collision_samples_[k] = {-1};
@@ -361,8 +365,7 @@ bool MechanismSolver::SetExtraCollisionGap(int a, int b, double extra_mm) {
 double MechanismSolver::ExtraCollisionGap(int a, int b) const {
   const int n = static_cast<int>(template_->components.size());
   if (a < 0 || b < 0 || a >= n || b >= n || pair_index_[a * n + b] < 0) return 0;
-  const ConstraintTerm& term = collisions_[pair_index_[a * n + b]];
-  return static_cast<const SampleHingeCost<CollisionPair>&>(*term.check).functor().gap - template_->fabrication.min_gap;
+  return collision_extra_[pair_index_[a * n + b]];
 }
 
 int MechanismSolver::active_collision_pairs() const {

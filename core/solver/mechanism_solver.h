@@ -151,6 +151,7 @@ class MechanismSolver {
   std::vector<char> collision_near_;               // bounding spheres within reach
   std::vector<std::vector<int>> collision_samples_;  // samples with residuals, per pair
   std::vector<std::vector<char>> collision_held_;    // which of them are held at contact
+  std::vector<double> collision_extra_;              // per pair: its gap beyond d_gap (mm), 0 for most
   std::vector<double> collision_worst_;              // per near pair at near_set_parts_ (all samples)
   int pinned_ = -1;
   // The states the near set and the worst residual were last found for: both depend on the state

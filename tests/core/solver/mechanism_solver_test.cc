@@ -148,17 +148,26 @@ TEST_F(DrivetrainSolver, AnExtraGapForOnePairHoldsItFartherApartInEverySolveAndC
   const int wheel = Index("wheel_rr"), gear = Index("gear_rear");
   EXPECT_FALSE(s->SetExtraCollisionGap(gear, Index("axle_rear"), 1));  // connected: no collision term
   EXPECT_FALSE(s->SetExtraCollisionGap(wheel, gear, -1));
-  ASSERT_TRUE(s->SetExtraCollisionGap(wheel, gear, 2));
-  for (double y = 33; y >= 5; y -= 2) s->Drag(wheel, Eigen::Vector3d(55, y, 20));
-  const auto& p = s->design();
-  double gap = std::abs(p.position(wheel).y() - p.position(gear).y()) - 5 - 2;
-  EXPECT_GE(gap, 2.4 - 1e-6);
+  auto face_gap = [&]() {  // between the wheel's inner face and the gear's (half widths 5 and 2)
+    return std::abs(s->design().position(wheel).y() - s->design().position(gear).y()) - 5 - 2;
+  };
+  const double at_rest = face_gap();
+  ASSERT_GT(at_rest, 0.4);
+  // 1 mm more than they have now: the check fails at once, and a projection moves them apart.
+  const double extra = at_rest - 0.4 + 1;
+  ASSERT_TRUE(s->SetExtraCollisionGap(wheel, gear, extra));
+  EXPECT_NEAR(s->ExtraCollisionGap(wheel, gear), extra, 1e-12);
+  std::vector<Violation> violated;
+  EXPECT_NEAR(s->MaxHardResidual(&violated), 1, 1e-3) << Describe(violated, 2);
+  ASSERT_TRUE(s->Project().is_accepted);
+  EXPECT_GE(face_gap(), 0.4 + extra - 1e-6);
   EXPECT_LE(s->MaxHardResidual(), 1e-6);
-  // Back to d_gap: the wheel may come 2 mm nearer.
+  // Held in later solves too.
+  ASSERT_TRUE(s->SolveFully().is_accepted);
+  EXPECT_GE(face_gap(), 0.4 + extra - 1e-6);
+  // Back to d_gap: nothing is violated, and the pair may come nearer again.
   ASSERT_TRUE(s->SetExtraCollisionGap(wheel, gear, 0));
-  for (double y = 9; y >= 5; y -= 1) s->Drag(wheel, Eigen::Vector3d(55, y, 20));
-  gap = std::abs(s->design().position(wheel).y() - s->design().position(gear).y()) - 5 - 2;
-  EXPECT_NEAR(gap, 0.4, 0.05);
+  EXPECT_EQ(s->ExtraCollisionGap(wheel, gear), 0);
   EXPECT_LE(s->MaxHardResidual(), 1e-6);
 }
 

@@ -1,0 +1,74 @@
+#include <gtest/gtest.h>
+
+#include <fstream>
+#include <sstream>
+
+#include "geometry/mesh.h"
+#include "io/mesh_io.h"
+#include "kinematics/motion_verdict.h"
+#include "session/session.h"
+#include "support/scratch.h"
+#include "support/shapes.h"
+
+namespace cogform {
+namespace {
+
+std::string Source(const std::string& p) { return std::string(COGFORM_SOURCE_DIR) + "/" + p; }
+
+// DRIVETRAIN with one more motor standing free 1 mm in front of the right front wheel: at rest
+// every pair keeps d_gap, so the solver is content, but steering swings the wheel into it.
+std::string DrivetrainWithAMotorInTheSteeringSweep() {
+  std::ifstream in(Source("templates/drivetrain.json"));
+  std::stringstream ss;
+  ss << in.rdbuf();
+  std::string text = ss.str();
+  const std::string anchor = "\"components\": [";
+  text.insert(text.find(anchor) + anchor.size(),
+              "\n    {\"id\": \"motor_spare\", \"type\": \"motor\", \"position\": [-82, 35, 20], \"axis\": [0, 1, 0],"
+              " \"radius\": 6, \"length\": 10, \"bounds\": {\"radius\": [6, 6], \"length\": [10, 10]}},");
+  std::string path = testing::ScratchPath("drivetrain_spare_motor.json");
+  std::ofstream(path) << text;
+  return path;
+}
+
+TEST(KeepMotionClear, AMotorTheSteeringSweepHitsIsHeldApartUntilTheSweepClearsIt) {
+  std::string shape = testing::ScratchPath("roomy_box.obj");
+  ASSERT_TRUE(WriteObj(testing::MakeBox({-120, -70, 0}, {120, 70, 110}), shape).ok());
+  SessionOptions o;
+  o.shape.yaw_deg = 0;
+  auto s = Session::Open(DrivetrainWithAMotorInTheSteeringSweep(), shape, o);
+  ASSERT_TRUE(s.ok()) << s.error().message;
+  Session& session = **s;
+  const MechanismTemplate& t = session.mechanism();
+  const int spare = t.IndexOf("motor_spare"), wheel = t.IndexOf("wheel_fr");
+  ASSERT_TRUE(session.Apply({Edit::Kind::kSolve}).ok());
+  ASSERT_LE(session.solver().MaxHardResidual(), session.solver().options().hard_tolerance_mm);
+
+  // What the solver let through: valid at rest, but the steering sweep collides.
+  SimulationOptions so;
+  auto before = SimulateMechanism(t, session.design(), &session.shape(), so);
+  ASSERT_TRUE(before.ok()) << before.error().message;
+  MotionVerdict was = JudgeMotion(*before);
+  ASSERT_EQ(was.kind, MotionVerdict::Kind::kCollides) << was.message;
+  EXPECT_NE(was.message.find("motor_spare"), std::string::npos) << was.message;
+  EXPECT_NE(was.message.find("motor_steer's steer"), std::string::npos) << was.message;
+
+  MotionCheck motion = session.KeepMotionClear();
+  ASSERT_TRUE(motion.simulation) << motion.error;
+  EXPECT_TRUE(motion.clear()) << motion.verdict().message;
+  ASSERT_FALSE(motion.held_apart.empty());
+  auto [a, b] = motion.held_apart[0];
+  EXPECT_TRUE((a == spare && b == wheel) || (a == wheel && b == spare)) << t.components[a].id << ", " << t.components[b].id;
+  EXPECT_GT(session.solver().ExtraCollisionGap(spare, wheel), 0);
+  // The session holds the mended design: valid, and simulated again from scratch it clears d_gap.
+  EXPECT_LE(session.solver().MaxHardResidual(), session.solver().options().hard_tolerance_mm);
+  EXPECT_TRUE(session.VerifyContainment().is_ok);
+  auto after = SimulateMechanism(t, session.design(), &session.shape(), so);
+  ASSERT_TRUE(after.ok());
+  EXPECT_TRUE(JudgeMotion(*after).clear()) << JudgeMotion(*after).message;
+  EXPECT_GE(after->worst_clearance_mm, after->d_gap);
+  EXPECT_NE(session.log().back().report.message.find("held apart for their motion"), std::string::npos);
+}
+
+}  // namespace
+}  // namespace cogform
