@@ -5,14 +5,12 @@
 #include <cstdlib>
 #include <vector>
 
+#include "util/text_format.h"
+
 namespace cogform {
 namespace {
 
-std::string Mm(double v) {
-  char buf[32];
-  std::snprintf(buf, sizeof buf, "%.3g mm", v);
-  return buf;
-}
+std::string Mm(double v) { return Printf("%.3g mm", v); }
 
 bool InRange(double v, double lo, double hi) { return std::isfinite(v) && v >= lo && v <= hi; }
 

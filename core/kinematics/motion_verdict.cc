@@ -1,15 +1,11 @@
 #include "kinematics/motion_verdict.h"
 
-#include <cstdio>
+#include "util/text_format.h"
 
 namespace cogform {
 namespace {
 
-std::string Mm(double v) {
-  char buf[32];
-  std::snprintf(buf, sizeof buf, "%.3f mm", v);
-  return buf;
-}
+std::string Mm(double v) { return Printf("%.3f mm", v); }
 
 }  // namespace
 
@@ -27,10 +23,8 @@ MotionVerdict JudgeMotion(const SimulationResult& r) {
                                std::to_string(run.lockups[0].sample) + ": " + run.lockups[0].what};
   if (!r.is_collision_free() && r.worst_run >= 0) {
     const DriverRun& run = r.runs[r.worst_run];
-    char gap[32];
-    std::snprintf(gap, sizeof gap, "%.2f", r.d_gap);
     return {K::kCollides, "the motion brings " + run.worst_a + " and " + run.worst_b + " to " +
-                              Mm(run.worst_clearance_mm) + " (d_gap " + gap + ") during " + run.component + "'s " +
+                              Mm(run.worst_clearance_mm) + " (d_gap " + Printf("%.2f", r.d_gap) + ") during " + run.component + "'s " +
                               run.role + ", at sample " + std::to_string(run.worst_sample)};
   }
   for (const auto& run : r.runs)

@@ -13,22 +13,18 @@
 // others are seen.
 #include <algorithm>
 #include <cmath>
-#include <cstdio>
 #include <numeric>
 
 #include "constraints/constraint_term.h"
 #include "constraints/expand_template.h"
 #include "model/gear_module_series.h"
 #include "session/session.h"
+#include "util/text_format.h"
 
 namespace cogform {
 namespace {
 
-std::string Number(double v) {
-  char buf[32];
-  std::snprintf(buf, sizeof buf, "%g", v);
-  return buf;
-}
+std::string Number(double v) { return Printf("%g", v); }
 
 // Gears that mesh (TOUCH), directly or through others, share one module: each gear's train.
 std::vector<std::vector<int>> GearTrains(const MechanismTemplate& t) {
@@ -51,6 +47,16 @@ std::vector<std::vector<int>> GearTrains(const MechanismTemplate& t) {
     trains[train_of[r]].push_back(i);
   }
   return trains;
+}
+
+// Steps index through every combination of one choice per list, as an odometer does: false
+// when it has come round to the first again.
+bool NextCombination(std::vector<size_t>* index, const std::vector<std::vector<double>>& choices) {
+  for (size_t k = 0; k < index->size(); ++k) {
+    if (++(*index)[k] < choices[k].size()) return true;
+    (*index)[k] = 0;
+  }
+  return false;
 }
 
 }  // namespace
@@ -169,23 +175,9 @@ void Session::RoundTeeth() {
         cand.cost += 100 * ratio * ratio;
       }
       ranked.push_back(std::move(cand));
-      more = false;
-      for (size_t k = 0; k < gears.size(); ++k) {
-        if (++ti[k] < choices[k].size()) {
-          more = true;
-          break;
-        }
-        ti[k] = 0;
-      }
+      more = NextCombination(&ti, choices);
     }
-    more_modules = false;
-    for (size_t k = 0; k < trains.size(); ++k) {
-      if (++mi[k] < module_choices[k].size()) {
-        more_modules = true;
-        break;
-      }
-      mi[k] = 0;
-    }
+    more_modules = NextCombination(&mi, module_choices);
   }
   if (ranked.empty()) {
     StepReport r;
