@@ -200,6 +200,7 @@ int Retarget(int argc, char** argv) {
   // by the automatic fit.
   const bool fit = !a.values.count("edits") && !a.values.count("design") && !a.values.count("offset") &&
                    !a.values.count("no-fit");
+  FitReport fit_report;  // the fit's, when it ran
   if (a.values.count("edits")) {
     auto applied = s.ApplyAll(edits);
     if (!applied) return Fail(kBadInput, a.values.at("edits") + ": " + applied.error().message);
@@ -216,21 +217,21 @@ int Retarget(int argc, char** argv) {
     ProgressLine line;
     std::signal(SIGINT, OnInterrupt);
     fo.progress = [&line](const std::string& stage, double fraction) { return line("fit: " + stage, fraction); };
-    FitReport report = s.Fit(fo);
-    std::printf("fit: %d placements screened, %zu solved in %.1f s\n", report.screened, report.attempts.size(), report.seconds);
-    for (size_t k = 0; k < report.attempts.size(); ++k) {
-      const FitAttempt& t = report.attempts[k];
+    fit_report = s.Fit(fo);
+    std::printf("fit: %d placements screened, %zu solved in %.1f s\n", fit_report.screened, fit_report.attempts.size(), fit_report.seconds);
+    for (size_t k = 0; k < fit_report.attempts.size(); ++k) {
+      const FitAttempt& t = fit_report.attempts[k];
       std::string margin = "-";
       if (t.margin_mm > -1e299) {
         char buf[96];
         std::snprintf(buf, sizeof buf, "margin %+.3f mm at %s", t.margin_mm, t.worst.c_str());
         margin = buf;
       }
-      std::printf("  %s %-56s %4.1f s  %s, %s, %s%s%s\n", static_cast<int>(k) == report.chosen ? "*" : " ",
+      std::printf("  %s %-56s %4.1f s  %s, %s, %s%s%s\n", static_cast<int>(k) == fit_report.chosen ? "*" : " ",
                   t.placement.Describe().c_str(), t.seconds, t.valid ? "valid" : "not valid",
                   t.contained ? "contained" : "not contained", margin.c_str(), t.note.empty() ? "" : ": ", t.note.c_str());
     }
-    std::printf("%s\n", report.message.c_str());
+    std::printf("%s\n", fit_report.message.c_str());
   } else {
     s.Apply({Edit::Kind::kSolve});
   }
@@ -243,8 +244,9 @@ int Retarget(int argc, char** argv) {
       if (s.log()[k].action.rfind("round teeth", 0) == 0) std::printf("%s\n", s.log()[k].report.message.c_str());
   }
   // The motion check `simulate` makes: a pair only the motion brings closer than d_gap is held
-  // apart at rest and the design solved again (the fit has done so for its pick already).
-  MotionCheck motion = s.KeepMotionClear();
+  // apart at rest and the design solved again (the fit has done so for its pick already, unless
+  // it kept a fallback).
+  MotionCheck motion = fit_report.motion ? std::move(*fit_report.motion) : s.KeepMotionClear();
   for (auto [pa, pb] : motion.held_apart)
     std::printf("held %s and %s farther apart at rest, so that their motion clears d_gap\n",
                 s.mechanism().components[pa].id.c_str(), s.mechanism().components[pb].id.c_str());

@@ -72,16 +72,6 @@ struct FitAttempt {
   double seconds = 0;
 };
 
-struct FitReport {
-  int screened = 0;              // placements scored before solving
-  std::vector<FitAttempt> attempts;  // the ones solved, in the order they were ranked
-  int chosen = -1;               // index into attempts, -1 when none is valid
-  bool contained = false, whole_teeth = false, cancelled = false;
-  bool motion_clear = false;     // the kept one's drive and steering sweeps keep d_gap (as simulate checks)
-  std::string message;           // one paragraph in plain words: what was kept, or why nothing fits
-  double seconds = 0;
-};
-
 // What Session::KeepMotionClear did: the last simulation of the design's drivers, and the
 // pairs it held apart for their motion.
 struct MotionCheck {
@@ -90,6 +80,17 @@ struct MotionCheck {
   std::vector<std::pair<int, int>> held_apart;  // pairs kept farther apart at rest for their motion
   MotionVerdict verdict() const { return simulation ? JudgeMotion(*simulation) : MotionVerdict{}; }
   bool clear() const { return simulation && verdict().clear(); }
+};
+
+struct FitReport {
+  int screened = 0;              // placements scored before solving
+  std::vector<FitAttempt> attempts;  // the ones solved, in the order they were ranked
+  int chosen = -1;               // index into attempts, -1 when none is valid
+  bool contained = false, whole_teeth = false, cancelled = false;
+  bool motion_clear = false;     // the kept one's drive and steering sweeps keep d_gap (as simulate checks)
+  std::optional<MotionCheck> motion;  // that check, when it was made on the state the fit leaves
+  std::string message;           // one paragraph in plain words: what was kept, or why nothing fits
+  double seconds = 0;
 };
 
 class Session {

@@ -241,12 +241,14 @@ FitReport Session::Fit(const FitOptions& options) {
     bool ok = whole && solver_->MaxHardResidual() <= solver_->options().hard_tolerance_mm && (check.is_ok || !a.contained);
     // The motion check simulate makes: a contained result whose drive or steering sweep brings
     // parts closer than d_gap, or locks up, gives way to the next one.
+    std::optional<MotionCheck> checked;
     if (ok && check.is_ok) {
-      MotionCheck motion = KeepMotionClear();
+      checked = KeepMotionClear();
+      const MotionCheck& motion = *checked;
       if (motion.simulation) {
         a.motion_checked = true;
         a.motion_clear = motion.clear();
-        check = CheckInsideAndOutside(t, *shape_, design());
+        if (!motion.held_apart.empty()) check = CheckInsideAndOutside(t, *shape_, design());  // the repair moved it
         for (auto [pa, pb] : motion.held_apart)
           a.note += (a.note.empty() ? "" : "; ") + t.components[pa].id + " and " + t.components[pb].id +
                     " held farther apart at rest for their motion";
@@ -259,6 +261,7 @@ FitReport Session::Fit(const FitOptions& options) {
     }
     if (ok) {
       chosen_index = static_cast<int>(k);
+      report.motion = std::move(checked);
       a.note = "kept; its margin is the one with whole teeth" + (a.note.empty() ? "" : "; " + a.note);
       a.margin_mm = check.min_margin_mm;
       a.worst = check.worst_component;

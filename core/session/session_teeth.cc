@@ -216,7 +216,7 @@ void Session::RoundTeeth() {
       bool ok = solved.is_accepted || solver_->MaxHardResidual() <= solver_->options().hard_tolerance_mm;
       // Fitting inside the shape comes first, by the exact check and then by the grid's energy
       // (which can miss by a fraction of a voxel); the user's placements second.
-      const bool inside = ok && VerifyContainment().is_ok && VerifyOutside().is_ok;
+      const bool inside = ok && CheckInsideAndOutside(t, *shape_, design()).is_ok;
       double score = (inside ? 0 : 1e12) + solved.energy + 1e6 * solved.containment_energy;
       if (ok && score < best_score) best_score = score, best = design(), chosen = &cand;
     }
