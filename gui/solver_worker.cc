@@ -148,15 +148,15 @@ void SolverWorker::Export(const Command& c) {
     if (Progress::Cancelled(made.error())) return finish("export cancelled: " + c.path + " is as it was", false, nullptr);
     return finish("cannot export: " + made.error().message, true, nullptr);
   }
-  FabChecks checks = CheckFabrication(*made, c.fab, progress);
   ExportInfo info;
   info.template_file = session_->mechanism().source, info.template_name = session_->mechanism().name;
   info.shape_file = session_->shape().source, info.design_file = "(the editor's design)";
-  auto written = WriteFabrication(*made, checks, c.fab, info, c.path, progress);
-  if (!written) {
-    if (Progress::Cancelled(written.error())) return finish("export cancelled: " + c.path + " is as it was", false, nullptr);
-    return finish("cannot export: " + written.error().message, true, nullptr);
+  auto checked = CheckAndWriteFabrication(*made, c.fab, info, c.path, progress);
+  if (!checked) {
+    if (Progress::Cancelled(checked.error())) return finish("export cancelled: " + c.path + " is as it was", false, nullptr);
+    return finish("cannot export: " + checked.error().message, true, nullptr);
   }
+  const FabChecks& checks = *checked;
   auto result = std::make_shared<ExportResult>();
   result->folder = c.path, result->is_ok = checks.is_ok(), result->failures = checks.failures, result->notes = made->notes;
   for (const auto& p : made->parts) result->parts.push_back(p.name);

@@ -487,26 +487,19 @@ int Export(int argc, char** argv) {
     if (Progress::Cancelled(made.error()) || g_interrupted) return interrupted();
     return Fail(kInvalidResult, "the design cannot be fabricated: " + made.error().message);
   }
-  auto check_start = std::chrono::steady_clock::now();
-  FabChecks checks = CheckFabrication(*made, fab, progress);
-  made->stages.push_back({"check the meshes and the motion",
-                          std::chrono::duration<double>(std::chrono::steady_clock::now() - check_start).count()});
-  if (g_interrupted) {
-    line.End();
-    return interrupted();
-  }
   ExportInfo info;
   info.template_file = a.values.at("template"), info.template_name = t.name, info.shape_file = a.values.at("shape");
   info.design_file = a.values.at("design");
   if (a.values.count("segmentation")) info.segmentation_file = a.values.at("segmentation");
   for (const auto& [k, v] : a.values) info.options[k] = v;
   auto write_start = std::chrono::steady_clock::now();
-  auto written = WriteFabrication(*made, checks, fab, info, out, progress);
+  auto checked = CheckAndWriteFabrication(*made, fab, info, out, progress);
   line.End();
-  if (!written) {
-    if (Progress::Cancelled(written.error()) || g_interrupted) return interrupted();
-    return Fail(kBadInput, written.error().message);
+  if (!checked) {
+    if (Progress::Cancelled(checked.error()) || g_interrupted) return interrupted();
+    return Fail(kBadInput, checked.error().message);
   }
+  const FabChecks& checks = *checked;
   double total = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   double writing = std::chrono::duration<double>(std::chrono::steady_clock::now() - write_start).count();
   for (const auto& w : made->warnings) std::fprintf(stderr, "cogform: warning: %s\n", w.c_str());
@@ -519,7 +512,7 @@ int Export(int argc, char** argv) {
   }
   for (const auto& n : made->notes) std::printf("  note: %s\n", n.c_str());
   for (const auto& st : made->stages) std::printf("  %-40s %7.2f s\n", st.name.c_str(), st.seconds);
-  std::printf("  %-40s %7.2f s\n", "write the files", writing);
+  std::printf("  %-40s %7.2f s\n", "check the meshes and write the files", writing);
   std::printf("  %-40s %7.2f s\n", "total", total);
   for (const auto& w : checks.thin_walls) std::printf("  thin: %s\n", w.c_str());
   std::printf("wrote %s (fabrication.json, parts.3mf, fabrication.vdb, preview.png and one STL per part)\n", out.c_str());

@@ -81,10 +81,24 @@ double PartVoxel(const MechanismTemplate& t, const Design& d, const std::vector<
   return std::clamp(v, 0.05, h);
 }
 
-Result<FabGrid> SolidGrid(const std::vector<Mesh>& shells, double voxel, const Progress& progress, const std::string& stage) {
+// A component's solid as a grid: its solids of revolution from their exact distances, the other
+// shells from their triangles.
+Result<FabGrid> SolidGrid(const ComponentSolid& solid, double voxel, const Progress& progress, const std::string& stage) {
+  std::vector<FabGrid::Solid> exact;
+  std::vector<bool> is_exact(solid.shells.size(), false);
+  for (const RevolvedShell& r : solid.revolved) {
+    exact.push_back({[&r](const Eigen::Vector3d& x) { return r.Distance(x); }, r.Bounds()});
+    is_exact[r.shell] = true;
+  }
   FabGrid out = FabGrid::Empty(voxel);
-  for (const auto& m : shells) {
-    auto g = FabGrid::FromMesh(m, voxel, 0, progress, stage);
+  if (!exact.empty()) {
+    auto g = FabGrid::FromSolids(exact, voxel, progress, stage);
+    if (!g) return g.error();
+    out = std::move(*g);
+  }
+  for (size_t k = 0; k < solid.shells.size(); ++k) {
+    if (is_exact[k]) continue;
+    auto g = FabGrid::FromMesh(solid.shells[k], voxel, 0, progress, stage);
     if (!g) return g.error();
     out.Union(std::move(*g));
   }
@@ -220,7 +234,7 @@ Result<Fabrication> Fabricate(const FabInput& in, const Progress& progress) {
   for (const auto& j : plan.joints) f.notes.push_back(j.why);
 
   // 4. The solids, and the primitives that hold them.
-  std::vector<std::vector<Mesh>> meshes(n);
+  std::vector<ComponentSolid> meshes(n);
   std::vector<std::vector<Primitive>> envelopes(n);
   {
     std::vector<std::string> errors(n);
@@ -231,7 +245,7 @@ Result<Fabrication> Fabricate(const FabInput& in, const Progress& progress) {
     });
     for (const auto& e : errors)
       if (!e.empty()) return MakeError(e);
-    for (int i = 0; i < n; ++i) envelopes[i] = SolidEnvelope(t, d, i, solids[i], meshes[i]);
+    for (int i = 0; i < n; ++i) envelopes[i] = SolidEnvelope(t, d, i, solids[i], meshes[i].shells);
   }
   if (!progress.Update("component solids", 1)) return Progress::CancelledError();
   timer.Done("build the component solids");
@@ -496,10 +510,11 @@ Result<Fabrication> Fabricate(const FabInput& in, const Progress& progress) {
     if (extend[0] <= 0 && extend[1] <= 0) return Ok{};
     Eigen::Vector3d x = d.position(i), a = d.axis(i).normalized();
     double half = 0.5 * d.parts[i].s[slot::kLength], r = d.parts[i].s[slot::kRadius];
-    auto longer = ExtrudeOutline(CircleOutline(r, 0.01), FrameAlong(x, a), -half - extend[0], half + extend[1]);
-    if (!longer) return MakeError("'" + t.components[i].id + "': " + longer.error().message);
-    meshes[i] = {std::move(*longer)};
-    envelopes[i] = SolidEnvelope(t, d, i, solids[i], meshes[i]);
+    ComponentSolid longer;
+    Status made = longer.AddCylinder(FrameAlong(x, a), r, -half - extend[0], half + extend[1]);
+    if (!made) return MakeError("'" + t.components[i].id + "': " + made.error().message);
+    meshes[i] = std::move(longer);
+    envelopes[i] = SolidEnvelope(t, d, i, solids[i], meshes[i].shells);
     char buf[200];
     std::snprintf(buf, sizeof buf, "'%s' is printed %.1f mm longer at its - end and %.1f mm at its + end, to be held",
                   t.components[i].id.c_str(), extend[0], extend[1]);
@@ -873,7 +888,8 @@ Result<Fabrication> Fabricate(const FabInput& in, const Progress& progress) {
   std::vector<Status> meshed(f.parts.size(), Ok{});
   std::vector<std::string> crumb_notes(f.parts.size());
   auto mesh_part = [&](size_t p) {
-    auto m = f.parts[p].grid.ToMesh(o.adaptivity, progress, "mesh " + f.parts[p].name);
+    // (Dropping whole pieces below cannot make faces cross: a count of 0 stays true.)
+    auto m = f.parts[p].grid.ToMesh(o.adaptivity, progress, "mesh " + f.parts[p].name, &f.parts[p].self_intersections);
     if (!m) {
       meshed[p] = m.error();
       return;

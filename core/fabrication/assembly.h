@@ -36,6 +36,7 @@ struct PrintedPart {
   double voxel_mm = 0;
   FabGrid grid;
   Mesh mesh;
+  int self_intersections = -1;  // of mesh, counted when it was made (-1: not counted)
   MotionTrack motion;           // at the sweeps' poses
   MotionTrack check_motion;     // at the motion check's (denser) poses
 };

@@ -43,10 +43,6 @@ Polygon2 Rotated(const Polygon2& p, double angle) {
   return out;
 }
 
-Result<Mesh> CylinderMesh(const Eigen::Isometry3d& frame, double radius, double z0, double z1) {
-  return ExtrudeOutline(CircleOutline(radius, kRoundTolerance), frame, z0, z1);
-}
-
 Mesh BoxMesh(const Eigen::Isometry3d& frame, const Eigen::Vector3d& half) {
   Mesh m;
   for (int k = 0; k < 8; ++k)
@@ -265,10 +261,39 @@ Result<std::vector<SolidPlan>> PlanSolids(const MechanismTemplate& t, const Desi
   return plans;
 }
 
-Result<std::vector<Mesh>> BuildSolid(const MechanismTemplate& t, const Design& d, int i, const SolidPlan& plan,
-                                     const FabOptions& options) {
-  std::vector<Mesh> shells;
-  if (!plan.is_printed) return shells;
+double RevolvedShell::Distance(const Eigen::Vector3d& world) const {
+  Eigen::Vector3d q = frame.inverse() * world;
+  return RevolvedDistance(profile, std::hypot(q.x(), q.y()), q.z());
+}
+
+Box3 RevolvedShell::Bounds() const {
+  Box3 local;
+  for (const auto& p : profile) {
+    local.Extend(Eigen::Vector3d(-p.x(), -p.x(), p.y()));
+    local.Extend(Eigen::Vector3d(p.x(), p.x(), p.y()));
+  }
+  return TransformedBox(local, frame, 0);
+}
+
+Status ComponentSolid::AddRevolved(const Polygon2& profile, const Eigen::Isometry3d& frame) {
+  double reach = 0;
+  for (const auto& p : profile) reach = std::max(reach, p.x());
+  auto m = RevolveProfile(profile, frame, SidesFor(reach, kRoundTolerance));
+  if (!m) return m.error();
+  revolved.push_back({shells.size(), profile, frame});
+  shells.push_back(std::move(*m));
+  return Ok{};
+}
+
+Status ComponentSolid::AddCylinder(const Eigen::Isometry3d& frame, double r, double z0, double z1) {
+  return AddRevolved({{0, z0}, {r, z0}, {r, z1}, {0, z1}}, frame);
+}
+
+Result<ComponentSolid> BuildSolid(const MechanismTemplate& t, const Design& d, int i, const SolidPlan& plan,
+                                  const FabOptions& options) {
+  ComponentSolid solid;
+  std::vector<Mesh>& shells = solid.shells;
+  if (!plan.is_printed) return solid;
   const ComponentSpec& c = t.components[i];
   const double* s = d.parts[i].s;
   Eigen::Isometry3d frame = ComponentFrame(d, i);
@@ -277,6 +302,10 @@ Result<std::vector<Mesh>> BuildSolid(const MechanismTemplate& t, const Design& d
     shells.push_back(std::move(*m));
     return Ok{};
   };
+  auto named = [&](Status st) -> Status {
+    if (!st) return MakeError("component '" + c.id + "': " + st.error().message);
+    return st;
+  };
   Status st = Ok{};
   switch (c.kind) {
     case K::kAxle:
@@ -284,7 +313,7 @@ Result<std::vector<Mesh>> BuildSolid(const MechanismTemplate& t, const Design& d
     case K::kHandle:
     case K::kSplitBoard:
     case K::kDrivingDisk:
-      st = add(CylinderMesh(frame, s[slot::kRadius], -0.5 * s[slot::kLength], 0.5 * s[slot::kLength]));
+      st = named(solid.AddCylinder(frame, s[slot::kRadius], -0.5 * s[slot::kLength], 0.5 * s[slot::kLength]));
       break;
     case K::kSpurGear: {
       RackCutter cutter;
@@ -366,7 +395,7 @@ Result<std::vector<Mesh>> BuildSolid(const MechanismTemplate& t, const Design& d
                    {R - rim, -0.5 * w},  {R, -0.5 * w},       {R, 0.5 * w},         {R - rim, 0.5 * w},
                    {R - rim, 0.5 * web}, {hub, 0.5 * web},    {hub, 0.5 * w},       {0, 0.5 * w}};
       }
-      st = add(RevolveProfile(profile, frame, SidesFor(R, kRoundTolerance)));
+      st = named(solid.AddRevolved(profile, frame));
       break;
     }
     case K::kPropeller: {
@@ -374,7 +403,7 @@ Result<std::vector<Mesh>> BuildSolid(const MechanismTemplate& t, const Design& d
       int axle = MountAxle(t, i);
       double bore = axle >= 0 ? d.parts[axle].s[slot::kRadius] : 1.5;
       double hub = std::min(std::max(bore + options.wall_mm + 0.8, 0.15 * R), 0.5 * R);
-      st = add(CylinderMesh(frame, hub, -0.5 * h, 0.5 * h));
+      st = named(solid.AddCylinder(frame, hub, -0.5 * h, 0.5 * h));
       if (!st) return st.error();
       double chord = std::clamp(0.3 * R, 2.0, 12.0), thick = std::clamp(0.3 * h, 0.8, 2.0);
       // The pitch that keeps the blade within the hub's height: chord sin b + thick cos b <= 0.95 h.
@@ -432,12 +461,12 @@ Result<std::vector<Mesh>> BuildSolid(const MechanismTemplate& t, const Design& d
         }
         st = add(ExtrudeOutline(outline, plate, -0.5 * w, 0.5 * w));
       } else {
-        st = add(CylinderMesh(ComponentFrame(d, i), 0.5 * w, -0.5 * L, 0.5 * L));
+        st = named(solid.AddCylinder(ComponentFrame(d, i), 0.5 * w, -0.5 * L, 0.5 * L));
         for (int end = 0; end < 2 && st; ++end) {
           if (plan.eye_radius[end] <= 0) continue;
           Eigen::Isometry3d eye = plate;
           eye.translation() = d.position(i) + (end ? 0.5 : -0.5) * L * d.axis(i).normalized();
-          st = add(CylinderMesh(eye, plan.eye_radius[end], -0.5 * w, 0.5 * w));
+          st = named(solid.AddCylinder(eye, plan.eye_radius[end], -0.5 * w, 0.5 * w));
         }
       }
       break;
@@ -457,7 +486,7 @@ Result<std::vector<Mesh>> BuildSolid(const MechanismTemplate& t, const Design& d
       return MakeError("component '" + c.id + "' of type '" + KindInfo(c.kind).name + "' has no printable solid yet");
   }
   if (!st) return st.error();
-  return shells;
+  return solid;
 }
 
 std::vector<Primitive> SolidEnvelope(const MechanismTemplate& t, const Design& d, int i, const SolidPlan& plan,

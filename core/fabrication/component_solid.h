@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "fabrication/fab_options.h"
+#include "fabrication/polygon2d.h"
 #include "fabrication/primitive.h"
 #include "geometry/mesh.h"
 #include "model/design.h"
@@ -43,10 +44,33 @@ struct SolidPlan {
 Result<std::vector<SolidPlan>> PlanSolids(const MechanismTemplate& t, const Design& d, const FabOptions& options,
                                           double d_gap);
 
-// The solid of component i at its design pose: closed meshes in world mm (a propeller's hub and
-// blades are separate shells that overlap); empty when the component is not printed.
-Result<std::vector<Mesh>> BuildSolid(const MechanismTemplate& t, const Design& d, int i, const SolidPlan& plan,
-                                     const FabOptions& options);
+// A shell of a solid that is a solid of revolution, given exactly: the profile (r, z) about the
+// frame's z axis that RevolveProfile meshed. A part's grid takes its distances from it rather than
+// from the mesh's triangles: the true round surface, and several times faster than voxelising
+// the triangles of a wheel at a gear's fine voxel.
+struct RevolvedShell {
+  size_t shell = 0;  // index into ComponentSolid::shells
+  Polygon2 profile;
+  Eigen::Isometry3d frame = Eigen::Isometry3d::Identity();
+  double Distance(const Eigen::Vector3d& world) const;  // exact, negative inside
+  Box3 Bounds() const;                                  // world box
+};
+
+// The solid of a component: closed meshes in world mm (a propeller's hub and blades are separate
+// shells that overlap), and those of them that are solids of revolution exactly.
+struct ComponentSolid {
+  std::vector<Mesh> shells;
+  std::vector<RevolvedShell> revolved;
+  bool empty() const { return shells.empty(); }
+  // Adds a solid of revolution: its mesh (round to 0.01 mm) and its exact form.
+  Status AddRevolved(const Polygon2& profile, const Eigen::Isometry3d& frame);
+  // A cylinder of radius r about the frame's z axis from z0 to z1.
+  Status AddCylinder(const Eigen::Isometry3d& frame, double r, double z0, double z1);
+};
+
+// The solid of component i at its design pose; empty when the component is not printed.
+Result<ComponentSolid> BuildSolid(const MechanismTemplate& t, const Design& d, int i, const SolidPlan& plan,
+                                  const FabOptions& options);
 
 // Closed-form solids that hold the built solid (what its cutaways sweep): cylinders about the axis
 // for round parts, link plates, boxes.

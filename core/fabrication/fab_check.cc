@@ -55,17 +55,20 @@ class PointGrid {
   PointGrid(const std::vector<Eigen::Vector3d>& pts, double cell) : pts_(pts), cell_(cell) {
     for (size_t i = 0; i < pts.size(); ++i) cells_[Key(Cell(pts[i]))].push_back(static_cast<int>(i));
   }
-  template <typename F>
-  void InBox(const Box3& b, const F& visit) const {
+  // visit(point) for the points of the cells that meet the box and whose centre passes
+  // cell_wanted(centre): every point of a cell is within cell_radius() of its centre.
+  template <typename W, typename F>
+  void InBox(const Box3& b, const W& cell_wanted, const F& visit) const {
     Eigen::Vector3i lo = Cell(b.min), hi = Cell(b.max);
     for (int x = lo.x(); x <= hi.x(); ++x)
       for (int y = lo.y(); y <= hi.y(); ++y)
         for (int z = lo.z(); z <= hi.z(); ++z) {
           auto it = cells_.find(Key(Eigen::Vector3i(x, y, z)));
-          if (it == cells_.end()) continue;
+          if (it == cells_.end() || !cell_wanted(cell_ * (Eigen::Vector3d(x, y, z) + Eigen::Vector3d::Constant(0.5)))) continue;
           for (int i : it->second) visit(pts_[i]);
         }
   }
+  double cell_radius() const { return 0.5 * std::sqrt(3.0) * cell_; }
 
  private:
   Eigen::Vector3i Cell(const Eigen::Vector3d& p) const {
@@ -104,7 +107,7 @@ struct MeshDistance::Impl {
   RTCScene scene = nullptr;
   Mesh mesh;
   std::vector<Eigen::Vector3d> face_normal, vertex_normal;
-  std::unordered_map<uint64_t, Eigen::Vector3d> edge_normal;
+  std::vector<Eigen::Vector3d> edge_normal;  // per face corner: of the edge from corner k to k + 1
 };
 
 namespace {
@@ -164,10 +167,22 @@ MeshDistance::MeshDistance(const Mesh& mesh) : impl_(std::make_unique<Impl>()) {
       Eigen::Vector3d e1 = (*v[(k + 1) % 3] - *v[k]), e2 = (*v[(k + 2) % 3] - *v[k]);
       double angle = std::atan2(e1.cross(e2).norm(), e1.dot(e2));
       m.vertex_normal[t[k]] += angle * n;
-      // Eigen vectors are not zeroed by default construction.
-      auto it = m.edge_normal.emplace(EdgeKey(t[k], t[(k + 1) % 3]), Eigen::Vector3d::Zero()).first;
-      it->second += n;
     }
+  }
+  // An edge's normal is the sum of its two faces' normals: the face corners sorted by edge put
+  // the two sides of each edge next to each other.
+  std::vector<std::pair<uint64_t, uint32_t>> corners;
+  corners.reserve(3 * mesh.triangles.size());
+  for (size_t f = 0; f < mesh.triangles.size(); ++f)
+    for (int k = 0; k < 3; ++k)
+      corners.push_back({EdgeKey(mesh.triangles[f][k], mesh.triangles[f][(k + 1) % 3]), static_cast<uint32_t>(3 * f + k)});
+  std::sort(corners.begin(), corners.end());
+  m.edge_normal.assign(corners.size(), Eigen::Vector3d::Zero());
+  for (size_t i = 0; i < corners.size();) {
+    size_t j = i;
+    Eigen::Vector3d sum = Eigen::Vector3d::Zero();
+    for (; j < corners.size() && corners[j].first == corners[i].first; ++j) sum += m.face_normal[corners[j].second / 3];
+    for (; i < j; ++i) m.edge_normal[corners[i].second] = sum;
   }
 }
 
@@ -195,9 +210,7 @@ double MeshDistance::Signed(const Eigen::Vector3d& p, double limit) const {
     case 0: n = impl_->face_normal[q.face]; break;
     case 1: case 2: case 3: n = impl_->vertex_normal[t[q.region - 1]]; break;
     default: {
-      int k = q.region - 4;
-      auto it = impl_->edge_normal.find(EdgeKey(t[k], t[(k + 1) % 3]));
-      n = it != impl_->edge_normal.end() ? it->second : impl_->face_normal[q.face];
+      n = impl_->edge_normal[3 * q.face + (q.region - 4)];
     }
   }
   return (p - q.closest).dot(n) < 0 ? -q.best : q.best;
@@ -249,7 +262,8 @@ FabChecks CheckFabrication(const Fabrication& f, const FabOptions& options, cons
         r.area_mm2 += 0.5 * (m.vertices[t[1]] - m.vertices[t[0]]).cross(m.vertices[t[2]] - m.vertices[t[0]]).norm();
       r.box = BoundingBox(m);
       r.pieces = CountPieces(m);
-      r.self_intersections = CountSelfIntersections(m, &r.self_intersection_at);
+      // Counted when the mesh was made, if it was none (a count above 0 is counted again for where).
+      if (f.parts[p].self_intersections != 0) r.self_intersections = CountSelfIntersections(m, &r.self_intersection_at);
       dist[p] = std::make_unique<MeshDistance>(m);
       near[p] = std::make_unique<SurfaceMask>(m, cap);
       boxes[p] = r.box;
@@ -302,10 +316,15 @@ FabChecks CheckFabrication(const Fabrication& f, const FabOptions& options, cons
   // Clearance, at the design pose and along the motion.
   std::vector<std::vector<Eigen::Vector3d>> points(np);
   std::vector<std::unique_ptr<PointGrid>> grids(np);
-  for (size_t p = 0; p < np; ++p) {
+  // A coarse mask per part for whole cells of the other's points: a cell whose centre is not
+  // near it (within a cell's radius plus the cap) has no point within the cap.
+  std::vector<std::unique_ptr<SurfaceMask>> near_cells(np);
+  const double point_cell = 4.0;
+  ParallelFor(np, [&](size_t p) {
     points[p] = f.parts[p].mesh.vertices;
-    grids[p] = std::make_unique<PointGrid>(points[p], 4.0);
-  }
+    grids[p] = std::make_unique<PointGrid>(points[p], point_cell);
+    near_cells[p] = std::make_unique<SurfaceMask>(f.parts[p].mesh, grids[p]->cell_radius() + cap);
+  });
   std::vector<PairReport> pairs;
   for (size_t a = 0; a < np; ++a)
     for (size_t b = a + 1; b < np; ++b) {
@@ -333,7 +352,7 @@ FabChecks CheckFabrication(const Fabrication& f, const FabOptions& options, cons
     if (overlap.empty()) return worst;
     Eigen::Isometry3d Ti = T.inverse();
     // b's points near a (in b's frame), measured against a.
-    grids[b]->InBox(overlap, [&](const Eigen::Vector3d& q) {
+    grids[b]->InBox(overlap, [&](const Eigen::Vector3d& c) { return near_cells[a]->Near(Ti * c); }, [&](const Eigen::Vector3d& q) {
       Eigen::Vector3d x = Ti * q;
       if (!near[a]->Near(x)) return;
       double d = dist[a]->Signed(x, worst);
@@ -341,7 +360,7 @@ FabChecks CheckFabrication(const Fabrication& f, const FabOptions& options, cons
     });
     // a's points that land in the overlap, measured against b.
     Box3 back = TransformedBox(overlap, Ti, 0);
-    grids[a]->InBox(back, [&](const Eigen::Vector3d& q) {
+    grids[a]->InBox(back, [&](const Eigen::Vector3d& c) { return near_cells[b]->Near(T * c); }, [&](const Eigen::Vector3d& q) {
       Eigen::Vector3d x = T * q;
       if (!InBox(overlap, x) || !near[b]->Near(x)) return;
       double d = dist[b]->Signed(x, worst);

@@ -4,12 +4,15 @@
 
 #include <algorithm>
 #include <atomic>
+#include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <functional>
 #include <nlohmann/json.hpp>
+#include <mutex>
 #include <numeric>
+#include <thread>
 
 #include "fabrication/render_parts.h"
 #include "io/json_util.h"
@@ -54,8 +57,11 @@ std::string PartFileName(const std::string& part) {
   return s + ".stl";
 }
 
-Status WriteFabrication(const Fabrication& f, const FabChecks& checks, const FabOptions& options, const ExportInfo& info,
-                        const std::string& out_dir, const Progress& progress) {
+namespace {
+
+// A staging folder beside the output folder's content: files are written there and moved in at
+// the end, so a failed or cancelled export leaves what was there before.
+Result<fs::path> MakeStage(const std::string& out_dir) {
   if (out_dir.empty()) return MakeError("the output folder is empty: give --out a folder name");
   std::error_code ec;
   fs::create_directories(out_dir, ec);
@@ -65,19 +71,18 @@ Status WriteFabrication(const Fabrication& f, const FabChecks& checks, const Fab
   fs::remove_all(stage, ec);
   fs::create_directories(stage, ec);
   if (ec) return MakeError(out_dir + ": cannot write into the output folder (" + ec.message() + ")");
-  auto fail = [&](const Error& e) {
-    std::error_code ignore;
-    fs::remove_all(stage, ignore);
-    return e;
-  };
-  std::vector<std::string> files;
+  return stage;
+}
 
-  // The files, and lib3mf's opinion of each part, as tasks taken by whichever core is free, the
-  // longest first: the grids, the 3MF, the body's opinion, the picture, then the rest (lib3mf's
-  // tasks take turns with each other, beside the rest).
+// The files of the parts into the stage (all but fabrication.json), and lib3mf's opinion of each
+// part (manifold: one per part), as tasks taken by whichever core is free, the longest first: the
+// grids, the 3MF, the body's opinion, the picture, then the rest (lib3mf's tasks take turns with
+// each other, beside the rest).
+Status WritePartFiles(const Fabrication& f, const FabOptions& options, const ExportInfo& info, const fs::path& stage,
+                      std::vector<char>* manifold, const Progress& progress) {
   std::vector<Named3mfObject> objects;
   for (const auto& p : f.parts) objects.push_back({p.name, &p.mesh});
-  std::vector<char> manifold(f.parts.size(), 0);  // lib3mf's opinion, per part (written from two threads)
+  manifold->assign(f.parts.size(), 0);  // written from two threads, one element each
   std::vector<std::pair<std::string, const FabGrid*>> grids = {{"shape", &f.shell.shape}, {"shell", &f.shell.shell}};
   if (f.fixation_grid.active_voxels() > 0) grids.push_back({"fixations", &f.fixation_grid});
   for (const auto& c : f.cutaways) grids.push_back({"cut/" + c.owner + (c.cuts == "body" ? "" : "@" + c.cuts), &c.grid});
@@ -87,7 +92,9 @@ Status WriteFabrication(const Fabrication& f, const FabChecks& checks, const Fab
   std::map<std::string, std::string> text = {{"generator", "cogform export"}, {"template", info.template_name},
                                              {"shape", info.shape_file}};
   std::vector<std::function<Status()>> tasks;
-  tasks.push_back([&] { return FabGrid::WriteVdb((stage / "fabrication.vdb").string(), grids, meta, text); });
+  tasks.push_back([&] {
+    return FabGrid::WriteVdb((stage / "fabrication.vdb").string(), grids, meta, text, FabGrid::VdbValues::kHalf);
+  });
   tasks.push_back([&] { return Write3mf(objects, (stage / "parts.3mf").string()); });
   std::vector<size_t> by_size(f.parts.size());
   std::iota(by_size.begin(), by_size.end(), 0);
@@ -96,7 +103,7 @@ Status WriteFabrication(const Fabrication& f, const FabChecks& checks, const Fab
   for (size_t k = 0; k < by_size.size(); ++k) {
     size_t p = by_size[k];
     tasks.push_back([&, p] {
-      manifold[p] = Lib3mfSaysManifold(f.parts[p].mesh);
+      (*manifold)[p] = Lib3mfSaysManifold(f.parts[p].mesh);
       return Status(Ok{});
     });
     if (k == 0) tasks.push_back([&] { return WritePng(Preview(f), (stage / "preview.png").string()); });
@@ -111,13 +118,22 @@ Status WriteFabrication(const Fabrication& f, const FabChecks& checks, const Fab
     progress.Update("write the files", double(++finished) / tasks.size());
   });
   for (const auto& st : done)
-    if (!st) return fail(st.error());
-  if (progress.cancelled()) return fail(Progress::CancelledError());
+    if (!st) return st.error();
+  if (progress.cancelled()) return Progress::CancelledError();
+  return Ok{};
+}
+
+// fabrication.json into the stage, then everything moved into the output folder.
+Status FinishExport(const Fabrication& f, const FabChecks& checks, const FabOptions& options, const ExportInfo& info,
+                    const std::string& out_dir, const fs::path& stage, const std::vector<char>& manifold,
+                    const std::vector<FabStage>& more_stages, const Progress& progress) {
+  std::error_code ec;
+  std::vector<std::string> files;
   for (const auto& p : f.parts) files.push_back(PartFileName(p.name));
   files.push_back("parts.3mf");
   files.push_back("fabrication.vdb");
   files.push_back("preview.png");
-  if (!progress.Update("write fabrication.vdb", 1)) return fail(Progress::CancelledError());
+  if (!progress.Update("write fabrication.json", 1)) return Progress::CancelledError();
 
   // The report.
   json j;
@@ -183,12 +199,13 @@ Status WriteFabrication(const Fabrication& f, const FabChecks& checks, const Fab
   j["warnings"] = f.warnings;
   json stages = json::array();
   for (const auto& s : f.stages) stages.push_back({{"step", s.name}, {"seconds", Round(s.seconds, 0.001)}});
+  for (const auto& s : more_stages) stages.push_back({{"step", s.name}, {"seconds", Round(s.seconds, 0.001)}});
   j["stages"] = stages;
   files.push_back("fabrication.json");
   j["files"] = files;
   Status st = WriteFileAtomically((stage / "fabrication.json").string(), j.dump(2) + "\n");
-  if (!st) return fail(st.error());
-  if (progress.cancelled()) return fail(Progress::CancelledError());
+  if (!st) return st.error();
+  if (progress.cancelled()) return Progress::CancelledError();
 
   // Files of an earlier export that this one does not write go; then everything moves in.
   std::string old_report = (fs::path(out_dir) / "fabrication.json").string();
@@ -202,10 +219,63 @@ Status WriteFabrication(const Fabrication& f, const FabChecks& checks, const Fab
   }
   for (const auto& name : files) {
     fs::rename(stage / name, fs::path(out_dir) / name, ec);
-    if (ec) return fail(MakeError((fs::path(out_dir) / name).string() + ": cannot move into place (" + ec.message() + ")"));
+    if (ec) return MakeError((fs::path(out_dir) / name).string() + ": cannot move into place (" + ec.message() + ")");
   }
-  fs::remove_all(stage, ec);
   return Ok{};
+}
+
+// Runs f(stage) and removes the stage whatever happened.
+template <typename F>
+auto InStage(const std::string& out_dir, const F& f) -> decltype(f(fs::path())) {
+  auto stage = MakeStage(out_dir);
+  if (!stage) return stage.error();
+  auto result = f(*stage);
+  std::error_code ignore;
+  fs::remove_all(*stage, ignore);
+  return result;
+}
+
+}  // namespace
+
+Status WriteFabrication(const Fabrication& f, const FabChecks& checks, const FabOptions& options, const ExportInfo& info,
+                        const std::string& out_dir, const Progress& progress) {
+  return InStage(out_dir, [&](const fs::path& stage) -> Status {
+    std::vector<char> manifold;
+    Status st = WritePartFiles(f, options, info, stage, &manifold, progress);
+    if (!st) return st;
+    return FinishExport(f, checks, options, info, out_dir, stage, manifold, {}, progress);
+  });
+}
+
+Result<FabChecks> CheckAndWriteFabrication(const Fabrication& f, const FabOptions& options, const ExportInfo& info,
+                                           const std::string& out_dir, const Progress& progress) {
+  // One bar for both: the mean of the two fractions, under one name.
+  std::mutex mutex;
+  double fractions[2] = {0, 0};
+  auto part_of = [&](int k) {
+    return Progress([&, k](const std::string&, double fraction) {
+      std::lock_guard<std::mutex> lock(mutex);
+      fractions[k] = fraction;
+      return progress.Update("check the meshes and write the files", 0.5 * (fractions[0] + fractions[1]));
+    });
+  };
+  Progress checking = part_of(0), writing = part_of(1);
+  return InStage(out_dir, [&](const fs::path& stage) -> Result<FabChecks> {
+    auto start = std::chrono::steady_clock::now();
+    FabChecks checks;
+    std::thread checker([&] { checks = CheckFabrication(f, options, checking); });
+    std::vector<char> manifold;
+    Status written = WritePartFiles(f, options, info, stage, &manifold, writing);
+    if (!written) checking.Cancel();
+    checker.join();
+    if (!written) return written.error();
+    if (checking.cancelled() || progress.cancelled()) return Progress::CancelledError();
+    double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    Status st = FinishExport(f, checks, options, info, out_dir, stage, manifold,
+                             {{"check the meshes and write the files", seconds}}, progress);
+    if (!st) return st.error();
+    return checks;
+  });
 }
 
 }  // namespace cogform

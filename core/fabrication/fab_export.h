@@ -27,4 +27,11 @@ std::string PartFileName(const std::string& part);
 Status WriteFabrication(const Fabrication& f, const FabChecks& checks, const FabOptions& options, const ExportInfo& info,
                         const std::string& out_dir, const Progress& progress);
 
+// The end of every export (the CLI's and the editor's): the checks of the meshes
+// (CheckFabrication) and the writing of the files, side by side, since neither keeps both cores
+// busy for long; then fabrication.json with the checks, and everything moved in as above. The
+// progress sees one step, "check the meshes and write the files". A failed check still writes.
+Result<FabChecks> CheckAndWriteFabrication(const Fabrication& f, const FabOptions& options, const ExportInfo& info,
+                                           const std::string& out_dir, const Progress& progress);
+
 }  // namespace cogform

@@ -449,17 +449,27 @@ Mesh Polygonize(const FloatGrid& grid, double adaptivity, const openvdb::BoolTre
 
 }  // namespace
 
-Result<Mesh> FabGrid::ToMesh(double adaptivity, const Progress& progress, const std::string& stage) const {
+Result<Mesh> FabGrid::ToMesh(double adaptivity, const Progress& progress, const std::string& stage,
+                             int* self_intersections) const {
   if (progress.cancelled()) return Progress::CancelledError();
+  if (self_intersections) *self_intersections = -1;
   try {
     Mesh m = Polygonize(*impl_->grid, adaptivity, nullptr);
     // Adaptive meshing can fold a face through another where features are thin: mesh those
     // places again without adaptivity (a few tries, growing the region), then everywhere.
     openvdb::BoolTree mask(false);
     double h = impl_->voxel;
-    for (int attempt = 0; attempt < 3 && adaptivity > 0; ++attempt) {
+    for (int attempt = 0; attempt <= 3 && adaptivity > 0; ++attempt) {
       std::vector<Eigen::Vector3d> where;
-      if (CountSelfIntersections(m, nullptr, &where) == 0) break;
+      int count = CountSelfIntersections(m, nullptr, &where);
+      if (count == 0) {
+        if (self_intersections) *self_intersections = 0;
+        break;
+      }
+      if (attempt == 3) {
+        m = Polygonize(*impl_->grid, 0, nullptr);  // not counted: the checks will
+        break;
+      }
       int reach = 4 << attempt;
       for (const auto& p : where) {
         Coord c(static_cast<int>(std::lround(p.x() / h)), static_cast<int>(std::lround(p.y() / h)),
@@ -467,7 +477,6 @@ Result<Mesh> FabGrid::ToMesh(double adaptivity, const Progress& progress, const 
         mask.fill(openvdb::CoordBBox(c.offsetBy(-reach), c.offsetBy(reach)), true, true);
       }
       m = Polygonize(*impl_->grid, adaptivity, &mask);
-      if (attempt == 2 && CountSelfIntersections(m, nullptr) > 0) m = Polygonize(*impl_->grid, 0, nullptr);
     }
     progress.Update(stage, 1);
     return m;
@@ -477,7 +486,8 @@ Result<Mesh> FabGrid::ToMesh(double adaptivity, const Progress& progress, const 
 }
 
 Status FabGrid::WriteVdb(const std::string& path, const std::vector<std::pair<std::string, const FabGrid*>>& grids,
-                         const std::map<std::string, double>& metadata, const std::map<std::string, std::string>& text) {
+                         const std::map<std::string, double>& metadata, const std::map<std::string, std::string>& text,
+                         VdbValues values) {
   try {
     openvdb::initialize();
     openvdb::GridPtrVec out;
@@ -486,13 +496,15 @@ Status FabGrid::WriteVdb(const std::string& path, const std::vector<std::pair<st
       FloatGrid::Ptr copy = g->impl().grid->copy();
       copy->setName(name);
       copy->setGridClass(openvdb::GRID_LEVEL_SET);
+      copy->setSaveFloatAsHalf(values == VdbValues::kHalf);
       out.push_back(copy);
     }
     openvdb::MetaMap meta;
     for (const auto& [k, v] : metadata) meta.insertMeta(k, openvdb::DoubleMetadata(v));
     for (const auto& [k, v] : text) meta.insertMeta(k, openvdb::StringMetadata(v));
     openvdb::io::File file(path);
-    file.setCompression(openvdb::io::COMPRESS_BLOSC | openvdb::io::COMPRESS_ACTIVE_MASK);
+    file.setCompression(values == VdbValues::kHalf ? openvdb::io::COMPRESS_ACTIVE_MASK
+                                                   : openvdb::io::COMPRESS_BLOSC | openvdb::io::COMPRESS_ACTIVE_MASK);
     file.write(out, meta);
     file.close();
   } catch (const std::exception& e) {

@@ -74,11 +74,19 @@ class FabGrid {
   };
 
   // The zero surface as an outward-oriented triangle mesh.
-  Result<Mesh> ToMesh(double adaptivity, const Progress& progress, const std::string& stage) const;
+  // self_intersections, when given, gets the number of pairs of faces of the result that cross
+  // (CountSelfIntersections), or -1 where the result was not counted.
+  Result<Mesh> ToMesh(double adaptivity, const Progress& progress, const std::string& stage,
+                      int* self_intersections = nullptr) const;
 
-  // Named grids and numeric metadata into one .vdb file (blosc compressed when available).
+  // Named grids and numeric metadata into one .vdb file, inactive values left out. How the values
+  // are kept: exactly (32-bit floats, blosc compressed: the cache, read back into an export), or
+  // as 16-bit floats for looking at (a grid of the export: within 0.0005 mm of 0.75 mm, and
+  // uncompressed, since blosc barely shrinks distances and doubles the writing time).
+  enum class VdbValues { kExact, kHalf };
   static Status WriteVdb(const std::string& path, const std::vector<std::pair<std::string, const FabGrid*>>& grids,
-                         const std::map<std::string, double>& metadata, const std::map<std::string, std::string>& text);
+                         const std::map<std::string, double>& metadata, const std::map<std::string, std::string>& text,
+                         VdbValues values = VdbValues::kExact);
   // A .vdb this project wrote (the export's cache; never open files from elsewhere with OpenVDB 10);
   // metadata, when asked, gets the file's metadata as text.
   static Result<std::vector<std::pair<std::string, FabGrid>>> ReadVdb(const std::string& path,

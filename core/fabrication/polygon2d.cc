@@ -200,6 +200,22 @@ Result<Mesh> RevolveProfile(const Polygon2& profile, const Eigen::Isometry3d& fr
   return m;
 }
 
+double RevolvedDistance(const Polygon2& profile, double r, double z) {
+  double best = 1e300;
+  bool inside = false;
+  const Eigen::Vector2d q(r, z);
+  for (size_t i = 0, n = profile.size(); i < n; ++i) {
+    const Eigen::Vector2d &a = profile[i], &b = profile[(i + 1) % n];
+    if ((a.y() > z) != (b.y() > z) && r < a.x() + (z - a.y()) * (b.x() - a.x()) / (b.y() - a.y())) inside = !inside;
+    if (a.x() <= 1e-12 && b.x() <= 1e-12) continue;
+    Eigen::Vector2d e = b - a;
+    double t = e.squaredNorm() > 0 ? std::clamp((q - a).dot(e) / e.squaredNorm(), 0.0, 1.0) : 0.0;
+    best = std::min(best, (q - a - t * e).squaredNorm());
+  }
+  best = std::sqrt(best);
+  return inside ? -best : best;
+}
+
 void AppendMesh(const Mesh& add, Mesh* into) {
   int base = static_cast<int>(into->vertices.size());
   into->vertices.insert(into->vertices.end(), add.vertices.begin(), add.vertices.end());

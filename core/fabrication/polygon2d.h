@@ -35,6 +35,10 @@ Result<Mesh> LoftOutline(const Polygon2& outline,
 // A closed solid of revolution about the frame's z axis: profile is a simple counter-clockwise
 // polygon in the (r, z) half-plane (r >= 0); points with r = 0 lie on the axis and become one vertex.
 Result<Mesh> RevolveProfile(const Polygon2& profile, const Eigen::Isometry3d& frame, int segments);
+// The exact signed distance (mm, negative inside) from a point at radius r >= 0 and height z to
+// that solid of revolution (the round one, not its mesh): the distance in the (r, z) half-plane
+// to the profile's edges, leaving out the edges on the axis (they are no surface).
+double RevolvedDistance(const Polygon2& profile, double r, double z);
 // Concatenates meshes that do not overlap (one closed mesh each) into one mesh.
 void AppendMesh(const Mesh& add, Mesh* into);
 

@@ -31,14 +31,24 @@ TEST(ComponentSolid, EveryComponentOfEveryTemplateIsAClosedSolidInsideItsEnvelop
         continue;
       }
       ASSERT_FALSE(solid->empty()) << t.components[i].id;
-      std::vector<Primitive> env = SolidEnvelope(t, d, static_cast<int>(i), (*plans)[i], *solid);
-      for (const auto& shell : *solid) {
+      std::vector<Primitive> env = SolidEnvelope(t, d, static_cast<int>(i), (*plans)[i], solid->shells);
+      for (const auto& shell : solid->shells) {
         MeshCheck c = CheckMesh(shell);
         EXPECT_TRUE(c.is_valid_solid()) << path << " " << t.components[i].id << ": " << c.Describe();
         for (const auto& v : shell.vertices) {
           double inside = 1e9;
           for (const auto& e : env) inside = std::min(inside, e.Distance(v));
           ASSERT_LE(inside, 1e-6) << t.components[i].id << " pokes out of its envelope";
+        }
+      }
+      // A shell given exactly as a solid of revolution is the mesh made round: every vertex on
+      // its surface, inside its box.
+      for (const RevolvedShell& r : solid->revolved) {
+        ASSERT_LT(r.shell, solid->shells.size());
+        Box3 box = r.Bounds();
+        for (const auto& v : solid->shells[r.shell].vertices) {
+          ASSERT_NEAR(r.Distance(v), 0, 1e-6) << t.components[i].id;
+          ASSERT_TRUE(((v.array() >= box.min.array() - 1e-9) && (v.array() <= box.max.array() + 1e-9)).all()) << t.components[i].id;
         }
       }
     }

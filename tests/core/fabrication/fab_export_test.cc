@@ -6,6 +6,7 @@
 #include <fstream>
 #include <sstream>
 
+#include "fabrication/mesh_topology.h"
 #include "io/edit_script.h"
 #include "io/json_util.h"
 #include "io/mesh_3mf.h"
@@ -55,13 +56,30 @@ TEST(FabExport, FilesReadBackWithTheirPartsGridsAndChecks) {
   GearboxExport g;
   auto f = g.Make();
   ASSERT_TRUE(f.ok()) << f.error().message;
-  FabChecks checks = CheckFabrication(*f, g.options, Progress());
-  EXPECT_TRUE(checks.is_ok()) << (checks.failures.empty() ? "" : checks.failures[0]);
   std::string dir = testing::ScratchPath("export_roundtrip");
   fs::remove_all(dir);
   ExportInfo info;
   info.template_name = "GEAR-TRAIN";
-  ASSERT_TRUE(WriteFabrication(*f, checks, g.options, info, dir, Progress()).ok());
+  // The checks and the files side by side, as the CLI and the editor run them: the same checks
+  // as on their own, and one bar for both.
+  std::set<std::string> stages;
+  Progress seen([&](const std::string& stage, double) {
+    stages.insert(stage);
+    return true;
+  });
+  auto checked = CheckAndWriteFabrication(*f, g.options, info, dir, seen);
+  ASSERT_TRUE(checked.ok()) << checked.error().message;
+  const FabChecks& checks = *checked;
+  EXPECT_TRUE(checks.is_ok()) << (checks.failures.empty() ? "" : checks.failures[0]);
+  FabChecks alone = CheckFabrication(*f, g.options, Progress());
+  ASSERT_EQ(alone.pairs.size(), checks.pairs.size());
+  for (size_t k = 0; k < alone.pairs.size(); ++k) EXPECT_EQ(alone.pairs[k].worst_mm, checks.pairs[k].worst_mm);
+  EXPECT_TRUE(stages.count("check the meshes and write the files"));
+  // The meshes were counted free of crossing faces when they were made; the check agrees.
+  for (const auto& part : f->parts) {
+    EXPECT_EQ(part.self_intersections, 0) << part.name;
+    EXPECT_EQ(CountSelfIntersections(part.mesh, nullptr), 0) << part.name;
+  }
   // One STL per part, with the part's triangles.
   for (const auto& part : f->parts) {
     auto m = ReadMesh(dir + "/" + PartFileName(part.name));
@@ -111,7 +129,7 @@ TEST(FabExport, ACancelledExportLeavesTheEarlierOneAndALaterOneItsOwnFiles) {
   auto whole = g.Make();
   ASSERT_TRUE(whole.ok());
   FabChecks whole_checks = CheckFabrication(*whole, g.options, Progress());
-  auto cancelled = WriteFabrication(*whole, whole_checks, g.options, ExportInfo(), dir, stop);
+  auto cancelled = CheckAndWriteFabrication(*whole, g.options, ExportInfo(), dir, stop);
   ASSERT_FALSE(cancelled.ok());
   EXPECT_TRUE(Progress::Cancelled(cancelled.error()));
   EXPECT_EQ(Slurp(dir + "/fabrication.json"), before);

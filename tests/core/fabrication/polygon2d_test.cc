@@ -44,6 +44,27 @@ TEST(Polygon2d, ARevolvedProfileTouchingTheAxisIsClosed) {
   EXPECT_NEAR(c.signed_volume / exact, 1, 0.01);
 }
 
+TEST(Polygon2d, TheRevolvedDistanceIsTheRoundSolidsOwn) {
+  // A cylinder r 3, z in [-2, 2]: closed-form distances outside, inside, past an edge, on the axis.
+  Polygon2 cylinder = {{0, -2}, {3, -2}, {3, 2}, {0, 2}};
+  EXPECT_NEAR(RevolvedDistance(cylinder, 5, 0), 2, 1e-12);
+  EXPECT_NEAR(RevolvedDistance(cylinder, 2.5, 1), -0.5, 1e-12);
+  EXPECT_NEAR(RevolvedDistance(cylinder, 6, 6), 5, 1e-12);  // (3, 4) from the rim's corner
+  // On the axis the nearest surface is a cap or the mantle, never the axis itself.
+  EXPECT_NEAR(RevolvedDistance(cylinder, 0, 0), -2, 1e-12);
+  EXPECT_NEAR(RevolvedDistance(cylinder, 0, 1.5), -0.5, 1e-12);
+  EXPECT_NEAR(RevolvedDistance(cylinder, 0, 3), 1, 1e-12);
+  // The wheel above: in the recess between hub and rim is outside, 1 mm above the web.
+  Polygon2 wheel = {{0, -5}, {4, -5}, {4, -1}, {15, -1}, {15, -5}, {18, -5}, {18, 5}, {15, 5}, {15, 1}, {4, 1}, {4, 5}, {0, 5}};
+  EXPECT_NEAR(RevolvedDistance(wheel, 10, 2), 1, 1e-12);
+  EXPECT_NEAR(RevolvedDistance(wheel, 10, 0.5), -0.5, 1e-12);
+  EXPECT_NEAR(RevolvedDistance(wheel, 16.5, 4), -1, 1e-12);
+  // Every vertex of the revolved mesh lies on the round solid's surface (within the chord).
+  auto mesh = RevolveProfile(wheel, Eigen::Isometry3d::Identity(), 64);
+  ASSERT_TRUE(mesh.ok());
+  for (const auto& v : mesh->vertices) EXPECT_NEAR(RevolvedDistance(wheel, std::hypot(v.x(), v.y()), v.z()), 0, 1e-9);
+}
+
 TEST(Polygon2d, SimplifyKeepsEveryPointWithinTheTolerance) {
   Polygon2 circle = CircleOutline(10, 1e-4);
   Polygon2 coarse = Simplify(circle, 0.01);
