@@ -13,21 +13,23 @@ cli=$root/build/tools/cogform
 templates=("$@")
 [[ ${#templates[@]} -gt 0 ]] || templates=(drivetrain rotors windup tapping)
 
-# file, then the shape options that put it upright at a model's size (SOURCES.md gives the axes).
+# file, then the shape options that put it upright at a model's size (SOURCES.md gives the axes);
+# for the four whose upright pose no car or rotor mechanism fits (a plane, a standing man, an
+# octopus, a sitting monkey), the axis is left to `--shape-up auto`, as a user would.
 shapes=(
   "$root/assets/car.obj|"
   "$root/assets/pickup.obj|"
   "$root/../shared/meshes/car_sports.obj|--shape-size 200 --shape-up y"
-  "$root/../shared/meshes/airplane.obj|--shape-size 200 --shape-up z"
+  "$root/../shared/meshes/airplane.obj|--shape-size 200 --shape-up auto"
   "$root/../shared/meshes/hand.obj|--shape-size 220 --shape-up z"
-  "$root/../shared/meshes/human_man.obj|--shape-size 200 --shape-up y"
-  "$root/../shared/meshes/octopus.obj|--shape-size 200 --shape-up y"
+  "$root/../shared/meshes/human_man.obj|--shape-size 200 --shape-up auto"
+  "$root/../shared/meshes/octopus.obj|--shape-size 200 --shape-up auto"
   "$root/../shared/meshes/penguin.obj|--shape-size 250 --shape-up y"
   "$root/../shared/meshes/spot_cow.obj|--shape-size 200 --shape-up y"
   "$root/../shared/meshes/koala.obj|--shape-size 200 --shape-up y"
   "$root/../shared/meshes/blub_fish.obj|--shape-size 200 --shape-up y"
   "$root/../shared/meshes/scorpion.obj|--shape-size 200 --shape-up y"
-  "$root/../shared/meshes/monkey.obj|--shape-size 200 --shape-up z"
+  "$root/../shared/meshes/monkey.obj|--shape-size 200 --shape-up auto"
 )
 work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT

@@ -36,7 +36,7 @@ constexpr int kBadInput = 1, kBadUsage = 2, kInvalidResult = 3;
 
 const char* kUsage =
     "usage:\n"
-    "  cogform retarget --template T --shape MESH [--shape-size MM] [--shape-up x|y|z] [--shape-yaw DEG]\n"
+    "  cogform retarget --template T --shape MESH [--shape-size MM] [--shape-up x|y|z|auto] [--shape-yaw DEG]\n"
     "                   [--offset X,Y,Z] [--design DESIGN.json] [--edits EDITS.json] [--method fast|paper]\n"
     "                   [--segmentation SEG.json] [--fractional-teeth] [--no-fit] [--fit-seconds S] --out DIR\n"
     "  cogform profile  --template T --shape MESH [shape options] --edits EDITS.json\n"
@@ -47,7 +47,7 @@ const char* kUsage =
     "                   [--segmentation SEG.json] [--voxel MM] [--solid] [--split-plane X,Y,Z[:NX,NY,NZ]]\n"
     "                   [--assembly print-in-place|separate] [--chord MM] [--backlash MM] [--adaptivity A]\n"
     "                   [--cache DIR|none]\n"
-    "shape options: [--shape-size MM] [--shape-up x|y|z] [--shape-yaw DEG] [--offset X,Y,Z] [--cache DIR|none]\n"
+    "shape options: [--shape-size MM] [--shape-up x|y|z|auto] [--shape-yaw DEG] [--offset X,Y,Z] [--cache DIR|none]\n"
     "  --cache: where the shape's distance field (and the export's shell) are kept between runs;\n"
     "  default $XDG_CACHE_HOME/cogform or ~/.cache/cogform, at most 2 GiB\n";
 
@@ -149,6 +149,7 @@ Result<std::unique_ptr<Session>> OpenSession(const Args& a, const SessionOptions
 
 void PrintWarnings(const Session& s) {
   for (const auto& w : s.warnings()) std::fprintf(stderr, "cogform: warning: %s\n", w.c_str());
+  if (!s.shape().up_why.empty()) std::printf("shape: %s\n", s.shape().up_why.c_str());
 }
 
 // Ctrl+C asks a fit or an export to stop; an export it then removes what it had staged and leaves the folder as it was.
@@ -194,15 +195,14 @@ int Retarget(int argc, char** argv) {
   std::vector<Edit> edits;
   auto session = OpenSession(a, *options, &edits);
   if (!session) return Fail(kBadInput, session.error().message);
-  Session& s = **session;
-  PrintWarnings(s);
+  PrintWarnings(**session);
   // With neither drags, a design to continue nor an offset of the user's, the template is placed
   // by the automatic fit.
   const bool fit = !a.values.count("edits") && !a.values.count("design") && !a.values.count("offset") &&
                    !a.values.count("no-fit");
   FitReport fit_report;  // the fit's, when it ran
   if (a.values.count("edits")) {
-    auto applied = s.ApplyAll(edits);
+    auto applied = (*session)->ApplyAll(edits);
     if (!applied) return Fail(kBadInput, a.values.at("edits") + ": " + applied.error().message);
   } else if (fit) {
     FitOptions fo;
@@ -217,7 +217,28 @@ int Retarget(int argc, char** argv) {
     ProgressLine line;
     std::signal(SIGINT, OnInterrupt);
     fo.progress = [&line](const std::string& stage, double fraction) { return line("fit: " + stage, fraction); };
-    fit_report = s.Fit(fo);
+    fit_report = (*session)->Fit(fo);
+    // --shape-up auto: when the axis with the most room gives no fit, the next ones are tried.
+    const std::vector<char> ranking = (*session)->shape().up_ranking;
+    auto fits = [](const FitReport& r) {
+      return r.chosen >= 0 && r.attempts[r.chosen].valid && r.attempts[r.chosen].contained && r.motion_clear;
+    };
+    FitReport last = fit_report;
+    char last_up = (*session)->shape().up;
+    for (size_t k = 1; k < ranking.size() && !fits(fit_report) && !g_interrupted; ++k) {
+      line.End();
+      std::printf("fit with the file's %c axis up: %s\n", last_up, last.message.c_str());
+      SessionOptions next = *options;
+      next.shape.up = ranking[k];
+      auto other = OpenSession(a, next, &edits);
+      if (!other) return Fail(kBadInput, other.error().message);
+      std::printf("shape: trying the file's %c axis up\n", ranking[k]);
+      last = (*other)->Fit(fo), last_up = ranking[k];
+      if (fits(last)) session = std::move(other), fit_report = last;
+    }
+    if (!fits(fit_report) && ranking.size() > 1)
+      std::printf("fit with the file's %c axis up: %s\nno up axis fits: kept the file's %c axis up\n", last_up,
+                  last.message.c_str(), (*session)->shape().up);
     std::printf("fit: %d placements screened, %zu solved in %.1f s\n", fit_report.screened, fit_report.attempts.size(), fit_report.seconds);
     for (size_t k = 0; k < fit_report.attempts.size(); ++k) {
       const FitAttempt& t = fit_report.attempts[k];
@@ -233,8 +254,9 @@ int Retarget(int argc, char** argv) {
     }
     std::printf("%s\n", fit_report.message.c_str());
   } else {
-    s.Apply({Edit::Kind::kSolve});
+    (*session)->Apply({Edit::Kind::kSolve});
   }
+  Session& s = **session;
   // Printed gears have whole teeth: a discrete search over the trains, then a re-solve (the fit
   // has rounded already).
   if (!a.values.count("fractional-teeth") && !fit) {

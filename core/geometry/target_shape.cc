@@ -1,9 +1,11 @@
 #include "geometry/target_shape.h"
 
 #include <Eigen/Geometry>
+#include <algorithm>
 #include <cmath>
 
 #include "io/mesh_io.h"
+#include "util/text_format.h"
 
 namespace cogform {
 
@@ -23,12 +25,39 @@ Status BuildShapeQueries(TargetShape* shape, const SdfGridOptions& options) {
 
 Result<char> ParseUpAxis(const std::string& text) {
   if (text == "x" || text == "y" || text == "z") return text[0];
-  return MakeError("--shape-up takes x, y or z, not '" + text + "'");
+  if (text == "auto") return 'a';
+  return MakeError("--shape-up takes x, y, z or auto, not '" + text + "'");
 }
+
+std::string UpAxisName(char up) { return up == 'a' ? "auto" : std::string(1, up); }
+
+namespace {
+
+// The file's axis `up` turned to cogform's +Z.
+Eigen::Matrix3d UpRotation(char up) {
+  Eigen::Matrix3d r;
+  if (up == 'y') r << 1, 0, 0, 0, 0, -1, 0, 1, 0;        // +Y -> +Z
+  else if (up == 'x') r << 0, 0, -1, 0, 1, 0, 1, 0, 0;   // +X -> +Z
+  else r.setIdentity();
+  return r;
+}
+
+// How large the mechanism's box may grow inside the shape's box with `up` up: the least ratio of
+// the shape's side to the mechanism's, long side of the footprint against long side.
+double RoomWithUp(const Mesh& mesh, char up, const Eigen::Vector3d& extent) {
+  Mesh oriented = mesh;
+  TransformMesh(UpRotation(up), 1, Eigen::Vector3d::Zero(), &oriented);
+  Eigen::Vector3d box = BoundingBox(oriented).size();
+  double shape_long = std::max(box.x(), box.y()), shape_short = std::min(box.x(), box.y());
+  double mech_long = std::max({extent.x(), extent.y(), 1e-9}), mech_short = std::max(std::min(extent.x(), extent.y()), 1e-9);
+  return std::min({box.z() / std::max(extent.z(), 1e-9), shape_long / mech_long, shape_short / mech_short});
+}
+
+}  // namespace
 
 Result<std::unique_ptr<TargetShape>> PrepareTargetShape(const Mesh& input, const std::string& source,
                                                         const ShapeOptions& options,
-                                                        const Eigen::Vector2d& footprint) {
+                                                        const Eigen::Vector3d& extent) {
   auto shape = std::make_unique<TargetShape>();
   shape->source = source;
   shape->mesh = input;
@@ -38,10 +67,28 @@ Result<std::unique_ptr<TargetShape>> PrepareTargetShape(const Mesh& input, const
   shape->check = CheckMesh(shape->mesh);
   if (!shape->check.is_consistently_oriented()) return MakeError(source + ": " + shape->check.Describe());
 
-  Eigen::Matrix3d up;
-  if (options.up == 'y') up << 1, 0, 0, 0, 0, -1, 0, 1, 0;        // +Y -> +Z
-  else if (options.up == 'x') up << 0, 0, -1, 0, 1, 0, 1, 0, 0;   // +X -> +Z
-  else up.setIdentity();
+  shape->up = options.up;
+  if (options.up == 'a') {
+    double best = -1;
+    std::string tried;
+    // (The sizes scale alike whichever axis is up: the figures are given at the final size.)
+    double to_mm = options.size_mm > 0 ? options.size_mm / BoundingBox(shape->mesh).size().maxCoeff() : 1;
+    std::vector<std::pair<double, char>> rooms;
+    for (char axis : {'z', 'y', 'x'}) {
+      double room = RoomWithUp(shape->mesh, axis, extent);
+      tried += std::string(tried.empty() ? "" : ", ") + axis + " " + Printf("%.2f", room * to_mm);
+      if (room > best * (1 + 1e-6)) best = room, shape->up = axis;
+      rooms.push_back({room, axis});
+    }
+    shape->up_ranking = {shape->up};
+    std::stable_sort(rooms.begin(), rooms.end(), [](const auto& a, const auto& b) { return a.first > b.first; });
+    for (const auto& [room, axis] : rooms)
+      if (axis != shape->up) shape->up_ranking.push_back(axis);
+    shape->up_why = std::string("the file's ") + shape->up + " axis is put up: with it the mechanism's box can grow the most inside " +
+                    "the shape's (times its own size, per axis up: " + tried + ")";
+  }
+  Eigen::Matrix3d up = UpRotation(shape->up);
+  const Eigen::Vector2d footprint = extent.head<2>();
   Mesh oriented = shape->mesh;
   TransformMesh(up, 1, Eigen::Vector3d::Zero(), &oriented);
   Box3 box = BoundingBox(oriented);
@@ -74,6 +121,7 @@ Result<std::unique_ptr<TargetShape>> ReshapeTarget(const TargetShape& placed, Me
   shape->source = placed.source;
   shape->repairs = placed.repairs;
   shape->rotation = placed.rotation;
+  shape->up = placed.up, shape->up_why = placed.up_why, shape->up_ranking = placed.up_ranking;
   shape->scale = placed.scale;
   shape->translation = placed.translation;
   shape->mesh = std::move(edited);
@@ -88,10 +136,10 @@ Result<std::unique_ptr<TargetShape>> ReshapeTarget(const TargetShape& placed, Me
 }
 
 Result<std::unique_ptr<TargetShape>> LoadTargetShape(const std::string& path, const ShapeOptions& options,
-                                                     const Eigen::Vector2d& footprint) {
+                                                     const Eigen::Vector3d& extent) {
   auto mesh = ReadMesh(path);
   if (!mesh) return mesh.error();
-  return PrepareTargetShape(*mesh, path, options, footprint);
+  return PrepareTargetShape(*mesh, path, options, extent);
 }
 
 }  // namespace cogform

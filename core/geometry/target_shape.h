@@ -16,12 +16,14 @@ namespace cogform {
 
 struct ShapeOptions {
   double size_mm = 0;    // > 0: scale uniformly so the longest bounding-box side is this long
-  char up = 'z';         // the file's up axis: 'x', 'y' or 'z'; cogform's +Z is up
+  char up = 'z';         // the file's up axis: 'x', 'y' or 'z'; cogform's +Z is up; 'a': chosen (below)
   double yaw_deg = std::numeric_limits<double>::quiet_NaN();  // NaN: align lengths automatically
   SdfGridOptions grid;
 };
 
+// "x", "y", "z" or "auto" ('a'), and back.
 Result<char> ParseUpAxis(const std::string& text);
+std::string UpAxisName(char up);
 
 struct TargetShape {
   std::string source;
@@ -29,22 +31,27 @@ struct TargetShape {
   MeshCheck check;
   std::string repairs;  // what was repaired on load, empty when nothing
   Eigen::Matrix3d rotation = Eigen::Matrix3d::Identity();  // file -> cogform frame
+  char up = 'z';         // the file's axis that was put up (the chosen one for 'a')
+  std::string up_why;    // for 'a': why that axis, in plain words
+  std::vector<char> up_ranking;  // for 'a': the three axes, most room first
   double scale = 1;
   Eigen::Vector3d translation = Eigen::Vector3d::Zero();
   std::unique_ptr<SdfGrid> grid;
   std::unique_ptr<ExactShape> exact;
 };
 
-// footprint: the mechanism's horizontal extent (x, y) used to pick the yaw that aligns the
-// shape's long side with the mechanism's; ignored when options.yaw_deg is set.
+// extent: the mechanism's box (x, y along the ground, z up). Its footprint picks the yaw that
+// aligns the shape's long side with the mechanism's (unless options.yaw_deg is set); with up 'a'
+// the whole box picks the up axis: the one of x, y, z that lets the mechanism's box grow largest
+// inside the shape's box (long side along long side), ties going to z, then y.
 Result<std::unique_ptr<TargetShape>> PrepareTargetShape(const Mesh& mesh, const std::string& source,
                                                         const ShapeOptions& options,
-                                                        const Eigen::Vector2d& footprint);
+                                                        const Eigen::Vector3d& extent);
 // The same placed shape with an edited mesh (already in cogform's frame): placement and source
 // are kept, the grid and the exact queries are rebuilt.
 Result<std::unique_ptr<TargetShape>> ReshapeTarget(const TargetShape& placed, Mesh edited,
                                                    const SdfGridOptions& grid_options);
 Result<std::unique_ptr<TargetShape>> LoadTargetShape(const std::string& path, const ShapeOptions& options,
-                                                     const Eigen::Vector2d& footprint);
+                                                     const Eigen::Vector3d& extent);
 
 }  // namespace cogform

@@ -36,7 +36,8 @@ std::string Resolve(const std::string& reference, const std::string& session_pat
 
 json SessionToJson(const Session& session, const json& view) {
   const SessionOptions& o = session.options();
-  json shape_options = {{"size_mm", o.shape.size_mm}, {"up", std::string(1, o.shape.up)}};
+  // The axis the shape stands on (what "auto" chose), so the design reopens in the same frame.
+  json shape_options = {{"size_mm", o.shape.size_mm}, {"up", UpAxisName(session.shape().up)}};
   shape_options["yaw_deg"] = std::isnan(o.shape.yaw_deg) ? json() : json(o.shape.yaw_deg);
   shape_options["offset"] = o.has_offset ? json::array({o.offset.x(), o.offset.y(), o.offset.z()}) : json();
   json root = {{"format", kFormat},
@@ -86,7 +87,7 @@ Result<std::unique_ptr<Session>> OpenSessionFile(const std::string& path, json* 
     auto up = r.String(so["up"], "shape_options.up");
     if (!up) return up.error();
     auto axis = ParseUpAxis(*up);
-    if (!axis) return r.Fail("shape_options.up", "must be \"x\", \"y\" or \"z\"");
+    if (!axis) return r.Fail("shape_options.up", "must be \"x\", \"y\", \"z\" or \"auto\"");
     options.shape.up = *axis;
   }
   if (so.contains("yaw_deg") && !so["yaw_deg"].is_null()) {

@@ -55,10 +55,7 @@ Status CheckShapePlacement(const std::string& design_path, const LoadedDesign& d
   return Ok{};
 }
 
-Eigen::Vector2d MechanismFootprint(const MechanismTemplate& t) {
-  Box3 box = InsideBox(t, false);
-  return box.size().head<2>();
-}
+Eigen::Vector3d MechanismExtent(const MechanismTemplate& t) { return InsideBox(t, false).size(); }
 
 Result<std::unique_ptr<Session>> Session::Open(const std::string& template_path, const std::string& shape_path,
                                                const SessionOptions& options) {
@@ -73,8 +70,19 @@ Result<std::unique_ptr<Session>> Session::Open(MechanismTemplate t, const std::s
   s->options_ = options;
   s->template_ = std::make_unique<MechanismTemplate>(std::move(t));
   MechanismTemplate& mech = *s->template_;
-  auto shape = LoadTargetShape(shape_path, options.shape, MechanismFootprint(mech));
+  // An automatic up axis with a design to continue: the axis the design was made with (the one
+  // its placement turns to +Z), whichever the shape's proportions would pick.
+  ShapeOptions shape_options = options.shape;
+  std::string design_up;
+  if (shape_options.up == 'a' && !options.design_path.empty()) {
+    auto loaded = LoadDesign(options.design_path, mech);
+    if (loaded && loaded->has_placement)
+      for (int k = 0; k < 3; ++k)
+        if (loaded->rotation(2, k) > 0.5) shape_options.up = "xyz"[k], design_up = std::string(1, "xyz"[k]);
+  }
+  auto shape = LoadTargetShape(shape_path, shape_options, MechanismExtent(mech));
   if (!shape) return shape.error();
+  if (!design_up.empty()) (*shape)->up_why = "the file's " + design_up + " axis is put up, as in " + options.design_path;
   s->shape_ = std::move(*shape);
   s->loaded_mesh_ = s->shape_->mesh;
   if (!s->shape_->repairs.empty()) s->warnings_.push_back(shape_path + ": repaired: " + s->shape_->repairs);

@@ -186,7 +186,7 @@ class Session {
 // design (read from source) was made with the shape placed differently.
 Status CheckShapePlacement(const std::string& source, const LoadedDesign& design, const TargetShape& shape);
 
-// The mechanism's horizontal extent (x, y sizes) over its non-ground parts, mm.
-Eigen::Vector2d MechanismFootprint(const MechanismTemplate& t);
+// The size of the mechanism's box (x, y along the ground, z up) over its non-ground parts, mm.
+Eigen::Vector3d MechanismExtent(const MechanismTemplate& t);
 
 }  // namespace cogform

@@ -116,6 +116,10 @@ TEST(Cli, ContinuesFromItsOwnDesignAndRefusesAnotherPlacement) {
   CliRun c = Cli(base + " --shape-size 100 --design " + first + "/design.json --out " + second);
   EXPECT_EQ(c.code, 1);
   EXPECT_NE(c.output.find("placed differently"), std::string::npos) << c.output;
+  // An automatic up axis continues with the axis the design was made with.
+  CliRun d = Cli(base + " --shape-up auto --design " + first + "/design.json --out " + second);
+  EXPECT_EQ(d.code, 0) << d.output;
+  EXPECT_NE(d.output.find("shape: the file's z axis is put up, as in"), std::string::npos) << d.output;
 }
 
 // The second run of a shape reads its distance field from the cache folder instead of building it,

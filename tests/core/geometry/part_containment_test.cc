@@ -21,7 +21,7 @@ class PartContainmentTest : public ::testing::Test {
     t.components[guide].is_inside = true;  // the only body part checked
     ShapeOptions o;
     o.yaw_deg = 0;
-    auto s = PrepareTargetShape(testing::MakeSphere(50, 4), "sphere", o, {1, 1});
+    auto s = PrepareTargetShape(testing::MakeSphere(50, 4), "sphere", o, {1, 1, 1});
     ASSERT_TRUE(s.ok()) << s.error().message;
     shape = std::move(*s);
     ShapePart cap;

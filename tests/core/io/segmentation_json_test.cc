@@ -25,7 +25,7 @@ class SegmentationJson : public ::testing::Test {
     t = *loaded;
     ShapeOptions o;
     o.yaw_deg = 0;
-    auto s = PrepareTargetShape(testing::MakeSphere(50, 3), "sphere", o, {1, 1});
+    auto s = PrepareTargetShape(testing::MakeSphere(50, 3), "sphere", o, {1, 1, 1});
     ASSERT_TRUE(s.ok()) << s.error().message;
     shape = std::move(*s);
   }
