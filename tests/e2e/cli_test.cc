@@ -221,7 +221,7 @@ TEST_F(CliBadInput, UsageErrors) {
   EXPECT_EQ(Cli("launch").code, 2);
   CliRun up = Retarget(Source("templates/gear_train.json"), Source("assets/gearbox.obj"), "--shape-up w");
   EXPECT_EQ(up.code, 2);
-  EXPECT_NE(up.output.find("--shape-up takes x, y or z"), std::string::npos);
+  EXPECT_NE(up.output.find("--shape-up takes x, y, z or auto"), std::string::npos);
 }
 
 TEST_F(CliBadInput, HelpAfterACommandPrintsTheUsage) {
