@@ -234,18 +234,18 @@ Result<Fabrication> Fabricate(const FabInput& in, const Progress& progress) {
   for (const auto& j : plan.joints) f.notes.push_back(j.why);
 
   // 4. The solids, and the primitives that hold them.
-  std::vector<ComponentSolid> meshes(n);
+  std::vector<ComponentSolid> component_solids(n);
   std::vector<std::vector<Primitive>> envelopes(n);
   {
     std::vector<std::string> errors(n);
     ParallelFor(n, [&](size_t i) {
       auto m = BuildSolid(t, d, static_cast<int>(i), solids[i], o);
       if (!m) errors[i] = m.error().message;
-      else meshes[i] = std::move(*m);
+      else component_solids[i] = std::move(*m);
     });
     for (const auto& e : errors)
       if (!e.empty()) return MakeError(e);
-    for (int i = 0; i < n; ++i) envelopes[i] = SolidEnvelope(t, d, i, solids[i], meshes[i].shells);
+    for (int i = 0; i < n; ++i) envelopes[i] = SolidEnvelope(t, d, i, solids[i], component_solids[i].shells);
   }
   if (!progress.Update("component solids", 1)) return Progress::CancelledError();
   timer.Done("build the component solids");
@@ -513,8 +513,8 @@ Result<Fabrication> Fabricate(const FabInput& in, const Progress& progress) {
     ComponentSolid longer;
     Status made = longer.AddCylinder(FrameAlong(x, a), r, -half - extend[0], half + extend[1]);
     if (!made) return MakeError("'" + t.components[i].id + "': " + made.error().message);
-    meshes[i] = std::move(longer);
-    envelopes[i] = SolidEnvelope(t, d, i, solids[i], meshes[i].shells);
+    component_solids[i] = std::move(longer);
+    envelopes[i] = SolidEnvelope(t, d, i, solids[i], component_solids[i].shells);
     char buf[200];
     std::snprintf(buf, sizeof buf, "'%s' is printed %.1f mm longer at its - end and %.1f mm at its + end, to be held",
                   t.components[i].id.c_str(), extend[0], extend[1]);
@@ -698,7 +698,7 @@ Result<Fabrication> Fabricate(const FabInput& in, const Progress& progress) {
     bp.name = "body", bp.is_body = true, bp.voxel_mm = h, bp.motion = plan.parts[0].motion;
     bp.components = plan.parts[0].components;
     for (int i : plan.parts[0].components) {
-      auto g = SolidGrid(meshes[i], h, progress, t.components[i].id);
+      auto g = SolidGrid(component_solids[i], h, progress, t.components[i].id);
       if (!g) return g.error();
       body.Union(std::move(*g));
     }
@@ -765,7 +765,7 @@ Result<Fabrication> Fabricate(const FabInput& in, const Progress& progress) {
       grid.Union(std::move(limb));
     }
     for (int i : part.components) {
-      auto g = SolidGrid(meshes[i], voxel, progress, t.components[i].id);
+      auto g = SolidGrid(component_solids[i], voxel, progress, t.components[i].id);
       if (!g) return g.error();
       grid.Union(std::move(*g));
     }

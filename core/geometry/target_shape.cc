@@ -44,10 +44,9 @@ Eigen::Matrix3d UpRotation(char up) {
 
 // How large the mechanism's box may grow inside the shape's box with `up` up: the least ratio of
 // the shape's side to the mechanism's, long side of the footprint against long side.
-double RoomWithUp(const Mesh& mesh, char up, const Eigen::Vector3d& extent) {
-  Mesh oriented = mesh;
-  TransformMesh(UpRotation(up), 1, Eigen::Vector3d::Zero(), &oriented);
-  Eigen::Vector3d box = BoundingBox(oriented).size();
+double RoomWithUp(const Eigen::Vector3d& file_box, char up, const Eigen::Vector3d& extent) {
+  // UpRotation only permutes and flips axes, so the turned box is the file's box with its sides permuted.
+  Eigen::Vector3d box = (UpRotation(up).cwiseAbs() * file_box).eval();
   double shape_long = std::max(box.x(), box.y()), shape_short = std::min(box.x(), box.y());
   double mech_long = std::max({extent.x(), extent.y(), 1e-9}), mech_short = std::max(std::min(extent.x(), extent.y()), 1e-9);
   return std::min({box.z() / std::max(extent.z(), 1e-9), shape_long / mech_long, shape_short / mech_short});
@@ -74,8 +73,9 @@ Result<std::unique_ptr<TargetShape>> PrepareTargetShape(const Mesh& input, const
     // (The sizes scale alike whichever axis is up: the figures are given at the final size.)
     double to_mm = options.size_mm > 0 ? options.size_mm / BoundingBox(shape->mesh).size().maxCoeff() : 1;
     std::vector<std::pair<double, char>> rooms;
+    const Eigen::Vector3d file_box = BoundingBox(shape->mesh).size();
     for (char axis : {'z', 'y', 'x'}) {
-      double room = RoomWithUp(shape->mesh, axis, extent);
+      double room = RoomWithUp(file_box, axis, extent);
       tried += std::string(tried.empty() ? "" : ", ") + axis + " " + Printf("%.2f", room * to_mm);
       if (room > best * (1 + 1e-6)) best = room, shape->up = axis;
       rooms.push_back({room, axis});

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <optional>
 
 #include "constraints/expand_template.h"
 #include "geometry/surface_samples.h"
@@ -72,14 +73,19 @@ Result<std::unique_ptr<Session>> Session::Open(MechanismTemplate t, const std::s
   MechanismTemplate& mech = *s->template_;
   // An automatic up axis with a design to continue: the axis the design was made with (the one
   // its placement turns to +Z), whichever the shape's proportions would pick.
+  // (A design names every value of every component, so reading it before the template is placed
+  // gives the same design as after.)
+  std::optional<LoadedDesign> loaded;
+  if (!options.design_path.empty()) {
+    auto read = LoadDesign(options.design_path, mech);
+    if (!read) return read.error();
+    loaded = std::move(*read);
+  }
   ShapeOptions shape_options = options.shape;
   std::string design_up;
-  if (shape_options.up == 'a' && !options.design_path.empty()) {
-    auto loaded = LoadDesign(options.design_path, mech);
-    if (loaded && loaded->has_placement)
-      for (int k = 0; k < 3; ++k)
-        if (loaded->rotation(2, k) > 0.5) shape_options.up = "xyz"[k], design_up = std::string(1, "xyz"[k]);
-  }
+  if (shape_options.up == 'a' && loaded && loaded->has_placement)
+    for (int k = 0; k < 3; ++k)
+      if (loaded->rotation(2, k) > 0.5) shape_options.up = "xyz"[k], design_up = std::string(1, "xyz"[k]);
   auto shape = LoadTargetShape(shape_path, shape_options, MechanismExtent(mech));
   if (!shape) return shape.error();
   if (!design_up.empty()) (*shape)->up_why = "the file's " + design_up + " axis is put up, as in " + options.design_path;
@@ -112,9 +118,7 @@ Result<std::unique_ptr<Session>> Session::Open(MechanismTemplate t, const std::s
 
   Design design = Design::FromTemplate(mech);
   std::vector<FixedScalar> fixed;
-  if (!options.design_path.empty()) {
-    auto loaded = LoadDesign(options.design_path, mech);
-    if (!loaded) return loaded.error();
+  if (loaded) {
     auto same = CheckShapePlacement(options.design_path, *loaded, *s->shape_);
     if (!same) return same.error();
     design = loaded->design;
