@@ -366,16 +366,20 @@ std::vector<std::pair<int, int>> UnconnectedPairs(const MechanismTemplate& t) {
   return pairs;
 }
 
-ConstraintTerm MakeCollisionTerm(const MechanismTemplate& t, const Design& design, int a, int b) {
-  // The ground has no samples of its own, so keep it second: a's samples face its half-space.
-  if (t.components[a].kind == K::kGroundPlane) std::swap(a, b);
+CollisionPair MakeCollisionPair(const MechanismTemplate& t, const Design& design, int a, int b) {
   auto samples = [&](int i) {
     const auto& s = design.parts[i].s;
     double r, h;
     ProxyDimensions(t.components[i].kind, s, &r, &h);
     return MakeSamples(t.components[i].kind, 2 * h, r);
   };
-  CollisionPair pair{t.components[a].kind, t.components[b].kind, samples(a), samples(b), t.fabrication.min_gap, {}};
+  return CollisionPair{t.components[a].kind, t.components[b].kind, samples(a), samples(b), t.fabrication.min_gap, {}};
+}
+
+ConstraintTerm MakeCollisionTerm(const MechanismTemplate& t, const Design& design, int a, int b) {
+  // The ground has no samples of its own, so keep it second: a's samples face its half-space.
+  if (t.components[a].kind == K::kGroundPlane) std::swap(a, b);
+  CollisionPair pair = MakeCollisionPair(t, design, a, b);
   return HingeTerm("COLLISION " + t.components[a].id + " / " + t.components[b].id, "collision_pair",
                    ConstraintCategory::kCollision, {a, b},
                    [&](double sl) {

@@ -5,6 +5,7 @@
 
 #include <vector>
 
+#include "constraints/collision_pair.h"
 #include "constraints/constraint_term.h"
 #include "geometry/sdf_grid.h"
 #include "geometry/shape_segmentation.h"
@@ -23,6 +24,9 @@ std::vector<std::pair<int, int>> UnconnectedPairs(const MechanismTemplate& t);
 // it sits on, so the pin through that end holds it too (and they are not checked for collision).
 std::vector<std::pair<int, int>> HandlesOnPins(const MechanismTemplate& t);
 
+// The COLLISION measure of an unconnected pair, in the order given (blocks a, then b): the one
+// the solver holds and the motion check reads, so that a pose the solver keeps clear reads clear.
+CollisionPair MakeCollisionPair(const MechanismTemplate& t, const Design& design, int a, int b);
 ConstraintTerm MakeCollisionTerm(const MechanismTemplate& t, const Design& design, int a, int b);
 // clearance: d_O + d_gap + safety margin (mm); weight: lambda of Eq. 6.
 ConstraintTerm MakeContainmentTerm(const MechanismTemplate& t, const Design& design, int i,

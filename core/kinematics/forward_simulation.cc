@@ -489,13 +489,11 @@ Result<SimulationResult> SimulateMechanism(const MechanismTemplate& t, const Des
   std::vector<PairCheck> pairs;
   if (options.check_motion)
   for (auto [a, b] : UnconnectedPairs(t)) {
-    double ra, ha, rb, hb;
-    ProxyDimensions(t.components[a].kind, design.parts[a].s, &ra, &ha);
-    ProxyDimensions(t.components[b].kind, design.parts[b].s, &rb, &hb);
-    pairs.push_back({a, b,
-                     CollisionPair{t.components[a].kind, t.components[b].kind,
-                                   MakeSamples(t.components[a].kind, 2 * ha, ra, 2),
-                                   MakeSamples(t.components[b].kind, 2 * hb, rb, 2), 0.0, {}}});
+    // The solver's own measure, read without d_gap: the rest pose reads here what the solver
+    // holds, with no sampling gap between them (issue 12, item 3).
+    CollisionPair pair = MakeCollisionPair(t, design, a, b);
+    pair.gap = 0;
+    pairs.push_back({a, b, std::move(pair)});
   }
 
   for (size_t k = 0; k < t.drivers.size(); ++k) {
