@@ -87,6 +87,23 @@ int Fail(int code, const std::string& message) {
 }
 
 // --cache DIR, none for no cache, or the default folder.
+// The output folder, made and tried before any long work: a name that is empty, a file, or a
+// place that cannot be written says so at once, not after the whole solve or export.
+Status PrepareOutputFolder(const std::string& out) {
+  if (out.empty()) return MakeError("--out needs a folder name");
+  std::error_code ec;
+  if (std::filesystem::exists(out, ec) && !std::filesystem::is_directory(out, ec))
+    return MakeError(out + ": --out names a file, not a folder");
+  std::filesystem::create_directories(out, ec);
+  if (ec) return MakeError(out + ": cannot write into the output folder (" + ec.message() + ")");
+  const std::string probe = out + "/.cogform-write-test";
+  FILE* f = std::fopen(probe.c_str(), "w");
+  if (!f) return MakeError(out + ": cannot write into the output folder (" + std::strerror(errno) + ")");
+  std::fclose(f);
+  std::remove(probe.c_str());
+  return Ok{};
+}
+
 std::string CacheDirFrom(const Args& a) {
   auto it = a.values.find("cache");
   if (it == a.values.end()) return DefaultCacheDir();
@@ -193,6 +210,7 @@ int Retarget(int argc, char** argv) {
   auto options = SessionOptionsFrom(a);
   if (!options) return Fail(kBadUsage, options.error().message);
   std::vector<Edit> edits;
+  if (auto folder = PrepareOutputFolder(a.values.at("out")); !folder) return Fail(kBadInput, folder.error().message);
   auto session = OpenSession(a, *options, &edits);
   if (!session) return Fail(kBadInput, session.error().message);
   PrintWarnings(**session);
@@ -272,9 +290,6 @@ int Retarget(int argc, char** argv) {
   for (auto [pa, pb] : motion.held_apart)
     std::printf("held %s and %s farther apart at rest, so that their motion clears d_gap\n",
                 s.mechanism().components[pa].id.c_str(), s.mechanism().components[pb].id.c_str());
-  std::error_code ec;
-  std::filesystem::create_directories(a.values.at("out"), ec);
-  if (ec) return Fail(kBadInput, a.values.at("out") + ": cannot create the folder (" + ec.message() + ")");
   DesignReport report = MakeDesignReport(s);
   nlohmann::json j = DesignToJson(s, report);
   if (const ShapeSegmentation* seg = s.segmentation())
@@ -329,6 +344,7 @@ int Simulate(int argc, char** argv) {
     sim.samples = static_cast<int>(n);
   }
   std::vector<Edit> edits;
+  if (auto folder = PrepareOutputFolder(a.values.at("out")); !folder) return Fail(kBadInput, folder.error().message);
   auto session = OpenSession(a, *options, &edits);
   if (!session) return Fail(kBadInput, session.error().message);
   Session& s = **session;
@@ -336,9 +352,6 @@ int Simulate(int argc, char** argv) {
   sim.segmentation = s.segmentation();
   auto result = SimulateMechanism(s.mechanism(), s.design(), &s.shape(), sim);
   if (!result) return Fail(kBadInput, result.error().message);
-  std::error_code ec;
-  std::filesystem::create_directories(a.values.at("out"), ec);
-  if (ec) return Fail(kBadInput, a.values.at("out") + ": cannot create the folder (" + ec.message() + ")");
   std::string path = a.values.at("out") + "/simulation.json";
   auto written = WriteFileAtomically(path, SimulationToJson(*result).dump(1) + "\n");
   if (!written) return Fail(kBadInput, written.error().message);
@@ -472,17 +485,8 @@ int Export(int argc, char** argv) {
   }
   fab.cache_dir = CacheDirFrom(a);
   const std::string out = a.values.at("out");
-  // The folder is tried before the work: a folder that cannot be written says so at once.
-  {
-    std::error_code ec;
-    std::filesystem::create_directories(out, ec);
-    std::string probe = out + "/.cogform-write-test";
-    FILE* f = ec ? nullptr : std::fopen(probe.c_str(), "w");
-    if (!f) return Fail(kBadInput, out + ": cannot write into the output folder" + (ec ? " (" + ec.message() + ")" : ""));
-    std::fclose(f);
-    std::remove(probe.c_str());
-  }
   std::vector<Edit> edits;
+  if (auto folder = PrepareOutputFolder(a.values.at("out")); !folder) return Fail(kBadInput, folder.error().message);
   auto session = OpenSession(a, *options, &edits);
   if (!session) return Fail(kBadInput, session.error().message);
   Session& s = **session;

@@ -4,7 +4,10 @@
 
 #include <Eigen/Core>
 #include <atomic>
+#include <cerrno>
 #include <cmath>
+#include <cstring>
+#include <filesystem>
 #include <cstdio>
 #include <fstream>
 #include <sstream>
@@ -34,8 +37,13 @@ Result<nlohmann::json> ParseJsonText(const std::string& text, const std::string&
 }
 
 Result<std::string> ReadTextFile(const std::string& path, const std::string& what) {
+  // A folder opens as an empty stream on Linux: said for what it is, not read as an empty file.
+  std::error_code ec;
+  if (path.empty()) return MakeError("no file name given for " + what);
+  if (std::filesystem::is_directory(path, ec)) return MakeError(path + ": is a folder, not " + what);
+  if (!std::filesystem::exists(path, ec)) return MakeError(path + ": no such file (" + what + ")");
   std::ifstream in(path, std::ios::binary);
-  if (!in) return MakeError(path + ": cannot open " + what);
+  if (!in) return MakeError(path + ": cannot open " + what + " (" + std::strerror(errno) + ")");
   std::stringstream ss;
   ss << in.rdbuf();
   return ss.str();

@@ -224,6 +224,34 @@ TEST_F(CliBadInput, UsageErrors) {
   EXPECT_NE(up.output.find("--shape-up takes x, y, z or auto"), std::string::npos);
 }
 
+// Files and folders are checked before any work: a folder given as a file, a file that is not
+// there, an empty or blocked --out each say so in one line, exit 1, and nothing is solved first.
+TEST_F(CliBadInput, FilesAndFoldersAreCheckedBeforeTheWork) {
+  const std::string folder = Temp("a_folder"), blocker = Temp("in_the_way.txt");
+  std::filesystem::create_directories(folder);
+  { std::ofstream(blocker) << "in the way"; }
+  const std::string gear_train = Source("templates/gear_train.json"), gearbox = Source("assets/gearbox.obj");
+  struct Case {
+    std::string args, says;
+  } cases[] = {
+      {"--template " + folder + " --shape " + gearbox + " --out " + Temp("bad_out"), folder + ": is a folder, not"},
+      {"--template " + gear_train + " --shape " + folder + " --out " + Temp("bad_out"), folder + ": is a folder, not"},
+      {"--template " + gear_train + " --shape " + Temp("no_such.obj") + " --out " + Temp("bad_out"), "no_such.obj: no such file"},
+      {"--template " + gear_train + " --shape " + gearbox + " --out ''", "--out needs a folder name"},
+      {"--template " + gear_train + " --shape " + gearbox + " --out " + blocker, "names a file, not a folder"},
+      {"--template " + gear_train + " --shape " + gearbox + " --out " + blocker + "/sub", "cannot write into the output folder"},
+  };
+  for (const auto& c : cases)
+    for (const char* command : {"retarget ", "simulate "}) {
+      CliRun r = Cli(command + c.args);
+      EXPECT_EQ(r.code, 1) << command << c.args << ": " << r.output;
+      EXPECT_NE(r.output.find(c.says), std::string::npos) << command << c.args << ": " << r.output;
+      EXPECT_EQ(r.output.find("fit:"), std::string::npos) << "checked before the fit: " << r.output;
+    }
+  std::ifstream in(blocker);
+  EXPECT_EQ(std::string((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>()), "in the way");
+}
+
 TEST_F(CliBadInput, HelpAfterACommandPrintsTheUsage) {
   for (const char* command : {"retarget --help", "export -h", "simulate --template x --help"}) {
     CliRun r = Cli(command);
