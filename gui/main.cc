@@ -7,6 +7,7 @@
 #include "geometry/target_shape.h"
 #include "gui/editor.h"
 #include "io/file_cache.h"
+#include "io/json_util.h"
 
 #ifndef COGFORM_SOURCE_DIR
 #define COGFORM_SOURCE_DIR "."
@@ -110,6 +111,12 @@ int main(int argc, char** argv) {
       return 2;
     }
   }
+  // The export folder is tried before the editor opens, as the CLI does before its work.
+  if (!o.export_path.empty())
+    if (auto folder = PrepareOutputFolder(o.export_path); !folder) {
+      std::fprintf(stderr, "cogform-gui: %s\n", folder.error().message.c_str());
+      return 1;
+    }
   if (!o.cache_dir.empty()) o.session.shape.grid.store = std::make_shared<FileSdfStore>(o.cache_dir);
   gui::Editor editor(o);
   return editor.Run();

@@ -87,23 +87,6 @@ int Fail(int code, const std::string& message) {
 }
 
 // --cache DIR, none for no cache, or the default folder.
-// The output folder, made and tried before any long work: a name that is empty, a file, or a
-// place that cannot be written says so at once, not after the whole solve or export.
-Status PrepareOutputFolder(const std::string& out) {
-  if (out.empty()) return MakeError("--out needs a folder name");
-  std::error_code ec;
-  if (std::filesystem::exists(out, ec) && !std::filesystem::is_directory(out, ec))
-    return MakeError(out + ": --out names a file, not a folder");
-  std::filesystem::create_directories(out, ec);
-  if (ec) return MakeError(out + ": cannot write into the output folder (" + ec.message() + ")");
-  const std::string probe = out + "/.cogform-write-test";
-  FILE* f = std::fopen(probe.c_str(), "w");
-  if (!f) return MakeError(out + ": cannot write into the output folder (" + std::strerror(errno) + ")");
-  std::fclose(f);
-  std::remove(probe.c_str());
-  return Ok{};
-}
-
 std::string CacheDirFrom(const Args& a) {
   auto it = a.values.find("cache");
   if (it == a.values.end()) return DefaultCacheDir();
@@ -486,7 +469,7 @@ int Export(int argc, char** argv) {
   fab.cache_dir = CacheDirFrom(a);
   const std::string out = a.values.at("out");
   std::vector<Edit> edits;
-  if (auto folder = PrepareOutputFolder(a.values.at("out")); !folder) return Fail(kBadInput, folder.error().message);
+  if (auto folder = PrepareOutputFolder(out); !folder) return Fail(kBadInput, folder.error().message);
   auto session = OpenSession(a, *options, &edits);
   if (!session) return Fail(kBadInput, session.error().message);
   Session& s = **session;

@@ -62,11 +62,8 @@ namespace {
 // A staging folder beside the output folder's content: files are written there and moved in at
 // the end, so a failed or cancelled export leaves what was there before.
 Result<fs::path> MakeStage(const std::string& out_dir) {
-  if (out_dir.empty()) return MakeError("the output folder is empty: give --out a folder name");
+  if (auto folder = PrepareOutputFolder(out_dir); !folder) return folder.error();
   std::error_code ec;
-  fs::create_directories(out_dir, ec);
-  if (ec || !fs::is_directory(out_dir))
-    return MakeError(out_dir + ": cannot create the output folder" + (ec ? " (" + ec.message() + ")" : ": a file of that name is in the way"));
   fs::path stage = fs::path(out_dir) / (".cogform-export-" + std::to_string(getpid()));
   fs::remove_all(stage, ec);
   fs::create_directories(stage, ec);

@@ -71,9 +71,9 @@ Result<std::unique_ptr<TargetShape>> PrepareTargetShape(const Mesh& input, const
     double best = -1;
     std::string tried;
     // (The sizes scale alike whichever axis is up: the figures are given at the final size.)
-    double to_mm = options.size_mm > 0 ? options.size_mm / BoundingBox(shape->mesh).size().maxCoeff() : 1;
-    std::vector<std::pair<double, char>> rooms;
     const Eigen::Vector3d file_box = BoundingBox(shape->mesh).size();
+    double to_mm = options.size_mm > 0 ? options.size_mm / file_box.maxCoeff() : 1;
+    std::vector<std::pair<double, char>> rooms;
     for (char axis : {'z', 'y', 'x'}) {
       double room = RoomWithUp(file_box, axis, extent);
       tried += std::string(tried.empty() ? "" : ", ") + axis + " " + Printf("%.2f", room * to_mm);

@@ -49,6 +49,21 @@ Result<std::string> ReadTextFile(const std::string& path, const std::string& wha
   return ss.str();
 }
 
+Status PrepareOutputFolder(const std::string& dir) {
+  if (dir.empty()) return MakeError("the output folder has no name: --out needs a folder name");
+  std::error_code ec;
+  if (std::filesystem::exists(dir, ec) && !std::filesystem::is_directory(dir, ec))
+    return MakeError(dir + ": cannot create the output folder: it names a file, not a folder");
+  std::filesystem::create_directories(dir, ec);
+  if (ec) return MakeError(dir + ": cannot write into the output folder (" + ec.message() + ")");
+  const std::string probe = TempSiblingPath(dir + "/.cogform-write-test");
+  FILE* f = std::fopen(probe.c_str(), "w");
+  if (!f) return MakeError(dir + ": cannot write into the output folder (" + std::strerror(errno) + ")");
+  std::fclose(f);
+  std::remove(probe.c_str());
+  return Ok{};
+}
+
 Result<nlohmann::json> ReadJsonFile(const std::string& path) {
   auto text = ReadTextFile(path);
   if (!text) return text.error();

@@ -36,6 +36,10 @@ class JsonReader {
 // crash never leaves a half-written file.
 Status WriteFileAtomically(const std::string& path, const std::string& text);
 
+// The output folder, made and tried (a file written into it and removed) before any long work:
+// an empty name, a file of that name, or a place that cannot be written is an error that says so.
+Status PrepareOutputFolder(const std::string& dir);
+
 // The temporary file to write before renaming it onto path: in the same folder (so the rename
 // is atomic) and named for this process and call, so that two writers of one path (two exports
 // sharing a cache, two test processes) never write into each other's temporary file.

@@ -71,16 +71,16 @@ Result<std::unique_ptr<Session>> Session::Open(MechanismTemplate t, const std::s
   s->options_ = options;
   s->template_ = std::make_unique<MechanismTemplate>(std::move(t));
   MechanismTemplate& mech = *s->template_;
-  // An automatic up axis with a design to continue: the axis the design was made with (the one
-  // its placement turns to +Z), whichever the shape's proportions would pick.
-  // (A design names every value of every component, so reading it before the template is placed
-  // gives the same design as after.)
+  // The design to continue, read once (it names every value of every component, so reading it
+  // before the template is placed gives the same design as after).
   std::optional<LoadedDesign> loaded;
   if (!options.design_path.empty()) {
     auto read = LoadDesign(options.design_path, mech);
     if (!read) return read.error();
     loaded = std::move(*read);
   }
+  // An automatic up axis with a design to continue: the axis the design was made with (the one
+  // its placement turns to +Z), whichever the shape's proportions would pick.
   ShapeOptions shape_options = options.shape;
   std::string design_up;
   if (shape_options.up == 'a' && loaded && loaded->has_placement)
