@@ -11,7 +11,6 @@
 #include <functional>
 #include <nlohmann/json.hpp>
 #include <mutex>
-#include <numeric>
 #include <thread>
 
 #include "fabrication/render_parts.h"
@@ -71,15 +70,12 @@ Result<fs::path> MakeStage(const std::string& out_dir) {
   return stage;
 }
 
-// The files of the parts into the stage (all but fabrication.json), and lib3mf's opinion of each
-// part (manifold: one per part), as tasks taken by whichever core is free, the longest first: the
-// grids, the 3MF, the body's opinion, the picture, then the rest (lib3mf's tasks take turns with
-// each other, beside the rest).
+// The files of the parts into the stage (all but fabrication.json), as tasks taken by whichever
+// core is free, the longest first: the grids, the 3MF, the picture, then the STL files.
 Status WritePartFiles(const Fabrication& f, const FabOptions& options, const ExportInfo& info, const fs::path& stage,
-                      std::vector<char>* manifold, const Progress& progress) {
+                      const Progress& progress) {
   std::vector<Named3mfObject> objects;
   for (const auto& p : f.parts) objects.push_back({p.name, &p.mesh});
-  manifold->assign(f.parts.size(), 0);  // written from two threads, one element each
   std::vector<std::pair<std::string, const FabGrid*>> grids = {{"shape", &f.shell.shape}, {"shell", &f.shell.shell}};
   if (f.fixation_grid.active_voxels() > 0) grids.push_back({"fixations", &f.fixation_grid});
   for (const auto& c : f.cutaways) grids.push_back({"cut/" + c.owner + (c.cuts == "body" ? "" : "@" + c.cuts), &c.grid});
@@ -93,18 +89,7 @@ Status WritePartFiles(const Fabrication& f, const FabOptions& options, const Exp
     return FabGrid::WriteVdb((stage / "fabrication.vdb").string(), grids, meta, text, FabGrid::VdbValues::kHalf);
   });
   tasks.push_back([&] { return Write3mf(objects, (stage / "parts.3mf").string()); });
-  std::vector<size_t> by_size(f.parts.size());
-  std::iota(by_size.begin(), by_size.end(), 0);
-  std::stable_sort(by_size.begin(), by_size.end(),
-                   [&](size_t a, size_t b) { return f.parts[a].mesh.triangles.size() > f.parts[b].mesh.triangles.size(); });
-  for (size_t k = 0; k < by_size.size(); ++k) {
-    size_t p = by_size[k];
-    tasks.push_back([&, p] {
-      (*manifold)[p] = Lib3mfSaysManifold(f.parts[p].mesh);
-      return Status(Ok{});
-    });
-    if (k == 0) tasks.push_back([&] { return WritePng(Preview(f), (stage / "preview.png").string()); });
-  }
+  tasks.push_back([&] { return WritePng(Preview(f), (stage / "preview.png").string()); });
   for (size_t p = 0; p < f.parts.size(); ++p)
     tasks.push_back([&, p] { return WriteBinaryStl(f.parts[p].mesh, (stage / PartFileName(f.parts[p].name)).string()); });
   std::vector<Status> done(tasks.size(), Ok{});
@@ -122,7 +107,7 @@ Status WritePartFiles(const Fabrication& f, const FabOptions& options, const Exp
 
 // fabrication.json into the stage, then everything moved into the output folder.
 Status FinishExport(const Fabrication& f, const FabChecks& checks, const FabOptions& options, const ExportInfo& info,
-                    const std::string& out_dir, const fs::path& stage, const std::vector<char>& manifold,
+                    const std::string& out_dir, const fs::path& stage,
                     const std::vector<FabStage>& more_stages, const Progress& progress) {
   std::error_code ec;
   std::vector<std::string> files;
@@ -158,7 +143,6 @@ Status FinishExport(const Fabrication& f, const FabChecks& checks, const FabOpti
                {"boundary_edges", r.topology.boundary_edges}, {"non_manifold_edges", r.topology.non_manifold_edges},
                {"degenerate_triangles", r.topology.degenerate_triangles}, {"pieces", r.pieces},
                {"self_intersections", r.self_intersections},
-               {"manifold_by_lib3mf", bool(manifold[p])},
                {"thinnest_wall_mm", Round(r.thinnest_wall_mm)}, {"thinnest_wall_at", Vec(r.thinnest_wall_at)}};
     pj["components"] = part.component_ids;
     parts.push_back(pj);
@@ -237,10 +221,9 @@ auto InStage(const std::string& out_dir, const F& f) -> decltype(f(fs::path())) 
 Status WriteFabrication(const Fabrication& f, const FabChecks& checks, const FabOptions& options, const ExportInfo& info,
                         const std::string& out_dir, const Progress& progress) {
   return InStage(out_dir, [&](const fs::path& stage) -> Status {
-    std::vector<char> manifold;
-    Status st = WritePartFiles(f, options, info, stage, &manifold, progress);
+    Status st = WritePartFiles(f, options, info, stage, progress);
     if (!st) return st;
-    return FinishExport(f, checks, options, info, out_dir, stage, manifold, {}, progress);
+    return FinishExport(f, checks, options, info, out_dir, stage, {}, progress);
   });
 }
 
@@ -261,14 +244,13 @@ Result<FabChecks> CheckAndWriteFabrication(const Fabrication& f, const FabOption
     auto start = std::chrono::steady_clock::now();
     FabChecks checks;
     std::thread checker([&] { checks = CheckFabrication(f, options, checking); });
-    std::vector<char> manifold;
-    Status written = WritePartFiles(f, options, info, stage, &manifold, writing);
+    Status written = WritePartFiles(f, options, info, stage, writing);
     if (!written) checking.Cancel();
     checker.join();
     if (!written) return written.error();
     if (checking.cancelled() || progress.cancelled()) return Progress::CancelledError();
     double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-    Status st = FinishExport(f, checks, options, info, out_dir, stage, manifold,
+    Status st = FinishExport(f, checks, options, info, out_dir, stage,
                              {{"check the meshes and write the files", seconds}}, progress);
     if (!st) return st.error();
     return checks;

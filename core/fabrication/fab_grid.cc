@@ -5,6 +5,7 @@
 #include <openvdb/tools/Composite.h>
 #include <openvdb/tools/Interpolation.h>
 #include <openvdb/tools/MeshToVolume.h>
+#include <openvdb/tools/Morphology.h>
 #include <openvdb/tools/Prune.h>
 #include <openvdb/tools/SignedFloodFill.h>
 #include <openvdb/tools/VolumeToMesh.h>
@@ -18,6 +19,7 @@
 
 #include "fabrication/mesh_topology.h"
 #include "geometry/mesh_check.h"
+#include "util/parallel_for.h"
 
 namespace cogform {
 
@@ -447,6 +449,35 @@ Mesh Polygonize(const FloatGrid& grid, double adaptivity, const openvdb::BoolTre
   return m;
 }
 
+// Where adaptive meshing is likely to fold a face through another: voxels by the surface where the
+// distance's gradient (central differences) is well below 1, which happens only where two sides of
+// the surface face each other within a few voxels (a thin wall, a narrow slot, a crease), grown by
+// two voxels. Found first, they spare a whole second meshing in the common case.
+openvdb::BoolTree ThinOrCreasedVoxels(const FloatGrid& grid, double h) {
+  std::vector<const openvdb::FloatTree::LeafNodeType*> leaves;
+  grid.tree().getNodes(leaves);
+  const size_t chunks = std::min<size_t>(64, leaves.size());
+  std::vector<openvdb::BoolTree> found(chunks, openvdb::BoolTree(false));
+  const float near = static_cast<float>(1.5 * h), low = static_cast<float>(0.5 * 2 * h);  // |gradient| < 0.5 over 2h
+  ParallelFor(chunks, [&](size_t c) {
+    auto acc = grid.getConstAccessor();
+    openvdb::tree::ValueAccessor<openvdb::BoolTree> out(found[c]);
+    for (size_t l = c; l < leaves.size(); l += chunks)
+      for (auto it = leaves[l]->cbeginValueOn(); it; ++it) {
+        if (std::abs(*it) > near) continue;
+        const Coord q = it.getCoord();
+        float gx = acc.getValue(q.offsetBy(1, 0, 0)) - acc.getValue(q.offsetBy(-1, 0, 0));
+        float gy = acc.getValue(q.offsetBy(0, 1, 0)) - acc.getValue(q.offsetBy(0, -1, 0));
+        float gz = acc.getValue(q.offsetBy(0, 0, 1)) - acc.getValue(q.offsetBy(0, 0, -1));
+        if (gx * gx + gy * gy + gz * gz < low * low) out.setValueOn(q, true);
+      }
+  });
+  openvdb::BoolTree mask(false);
+  for (auto& t : found) mask.topologyUnion(t);
+  if (!mask.empty()) openvdb::tools::dilateActiveValues(mask, 1, openvdb::tools::NN_FACE_EDGE_VERTEX, openvdb::tools::IGNORE_TILES);
+  return mask;
+}
+
 }  // namespace
 
 Result<Mesh> FabGrid::ToMesh(double adaptivity, const Progress& progress, const std::string& stage,
@@ -454,11 +485,12 @@ Result<Mesh> FabGrid::ToMesh(double adaptivity, const Progress& progress, const 
   if (progress.cancelled()) return Progress::CancelledError();
   if (self_intersections) *self_intersections = -1;
   try {
-    Mesh m = Polygonize(*impl_->grid, adaptivity, nullptr);
-    // Adaptive meshing can fold a face through another where features are thin: mesh those
-    // places again without adaptivity (a few tries, growing the region), then everywhere.
-    openvdb::BoolTree mask(false);
+    // Adaptive meshing can fold a face through another where features are thin: no adaptivity
+    // where that is foreseen, and where it happens all the same, those places meshed again
+    // without it (a few tries, growing the region), then everywhere.
     double h = impl_->voxel;
+    openvdb::BoolTree mask = adaptivity > 0 ? ThinOrCreasedVoxels(*impl_->grid, h) : openvdb::BoolTree(false);
+    Mesh m = Polygonize(*impl_->grid, adaptivity, mask.empty() ? nullptr : &mask);
     for (int attempt = 0; attempt <= 3 && adaptivity > 0; ++attempt) {
       std::vector<Eigen::Vector3d> where;
       int count = CountSelfIntersections(m, nullptr, &where);

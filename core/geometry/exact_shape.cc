@@ -67,7 +67,10 @@ Result<std::unique_ptr<ExactShape>> ExactShape::Build(const Mesh& mesh) {
   shape->impl_ = std::make_unique<Impl>();
   Impl& impl = *shape->impl_;
   impl.mesh = mesh;
-  impl.device = rtcNewDevice("threads=1");
+  // No "threads=N" here: with TBB, Embree turns that into a process-wide tbb::global_control, so a
+  // single shape held open capped every OpenVDB step of the export at one core (its shell took
+  // twice as long).
+  impl.device = rtcNewDevice(nullptr);
   if (!impl.device) return MakeError("Embree could not create a device");
   impl.scene = rtcNewScene(impl.device);
   RTCGeometry geom = rtcNewGeometry(impl.device, RTC_GEOMETRY_TYPE_TRIANGLE);

@@ -83,16 +83,6 @@ Status Write3mf(const std::vector<Named3mfObject>& objects, const std::string& p
   return Ok{};
 }
 
-bool Lib3mfSaysManifold(const Mesh& mesh) {
-  std::lock_guard<std::mutex> lock(Lib3mfMutex());
-  Handle model, object;
-  if (lib3mf_createmodel(&model.p) != LIB3MF_OK) return false;
-  if (!AddMeshObject(model.p, "mesh", mesh, &object).empty()) return false;
-  BOOL ok = false;
-  lib3mf_meshobject_ismanifoldandoriented(object.p, &ok);
-  return ok;
-}
-
 Result<std::vector<Read3mfObject>> Read3mf(const std::string& path) {
   std::lock_guard<std::mutex> lock(Lib3mfMutex());
   Handle model;
@@ -119,6 +109,9 @@ Result<std::vector<Read3mfObject>> Read3mf(const std::string& path) {
     lib3mf_meshobject_gettrianglecount(res.p, &t);
     lib3mf_meshobject_getvertexcount(res.p, &v);
     o.triangles = static_cast<int>(t), o.vertices = static_cast<int>(v);
+    BOOL manifold = false;
+    lib3mf_meshobject_ismanifoldandoriented(res.p, &manifold);
+    o.manifold_and_oriented = manifold;
     out.push_back(o);
   }
   return out;

@@ -20,14 +20,12 @@ struct Named3mfObject {
 // Written through a temporary file and a rename.
 Status Write3mf(const std::vector<Named3mfObject>& objects, const std::string& path);
 
-// lib3mf's own opinion of a mesh (manifold and oriented), a second one beside CheckMesh, in a model
-// of its own. lib3mf's calls take turns across threads.
-bool Lib3mfSaysManifold(const Mesh& mesh);
-
 struct Read3mfObject {
   std::string name;
   int triangles = 0, vertices = 0;
+  bool manifold_and_oriented = false;  // lib3mf's own opinion, a second one beside CheckMesh
 };
+// lib3mf's calls take turns across threads.
 Result<std::vector<Read3mfObject>> Read3mf(const std::string& path);
 
 }  // namespace cogform

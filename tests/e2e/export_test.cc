@@ -66,7 +66,8 @@ nlohmann::json RetargetAndExport(const std::string& name, const std::string& sha
   EXPECT_NE(r.output.find("every check passed"), std::string::npos) << r.output;
   nlohmann::json report = ReadJson(out + "/print/fabrication.json");
   EXPECT_TRUE(report["checks"]["ok"].get<bool>()) << report["checks"]["failures"].dump();
-  // Every part: one piece, closed and oriented, a file of its own and an object of the 3MF.
+  // Every part: one piece, closed and oriented, a file of its own and an object of the 3MF, which
+  // lib3mf too finds manifold and oriented.
   auto objects = cogform::Read3mf(out + "/print/parts.3mf");
   EXPECT_TRUE(objects.ok());
   size_t k = 0;
@@ -75,13 +76,13 @@ nlohmann::json RetargetAndExport(const std::string& name, const std::string& sha
     EXPECT_TRUE(p["closed"].get<bool>()) << p["name"];
     EXPECT_TRUE(p["oriented"].get<bool>()) << p["name"];
     EXPECT_EQ(p["self_intersections"].get<int>(), 0) << p["name"];
-    EXPECT_TRUE(p["manifold_by_lib3mf"].get<bool>()) << p["name"];
     auto stl = cogform::ReadMesh(out + "/print/" + p["file"].get<std::string>());
     EXPECT_TRUE(stl.ok()) << p["file"];
     if (stl.ok()) EXPECT_EQ(static_cast<int>(stl->triangles.size()), p["triangles"].get<int>()) << p["name"];
     if (objects.ok() && k < objects->size()) {
       EXPECT_EQ((*objects)[k].name, p["name"].get<std::string>());
       EXPECT_EQ((*objects)[k].triangles, p["triangles"].get<int>());
+      EXPECT_TRUE((*objects)[k].manifold_and_oriented) << p["name"] << ": lib3mf disagrees with the export's own check";
     }
     ++k;
   }
