@@ -108,7 +108,7 @@ class UnionWriter {
         grids[t] = NewLevelSet(h_);
         FloatGrid::Accessor acc = grids[t]->getAccessor();
         std::vector<std::pair<double, uint32_t>> near;
-        std::vector<uint32_t> active;
+        std::vector<std::pair<double, uint32_t>> active;
         for (size_t i; (i = next++) < tiles_.size();) {
           if (progress.cancelled()) return;
           WriteTile(tiles_[i], &acc, &near, &active);
@@ -158,7 +158,7 @@ class UnionWriter {
   }
 
   void WriteTile(const Tile& tile, FloatGrid::Accessor* acc, std::vector<std::pair<double, uint32_t>>* near,
-                 std::vector<uint32_t>* active) const {
+                 std::vector<std::pair<double, uint32_t>>* active) const {
     const Coord base(tile.at.x() * kTile, tile.at.y() * kTile, tile.at.z() * kTile);
     const Eigen::Vector3d tc = Centre(base, kTile);
     const double tile_r = std::sqrt(3.0) * 0.5 * (kTile - 1) * h_, block_r = std::sqrt(3.0) * 0.5 * (kBlock - 1) * h_;
@@ -188,9 +188,13 @@ class UnionWriter {
               inside = true;
               break;
             }
-            if (f <= block_r + bw_) active->push_back(i);
+            if (f <= block_r + bw_) active->push_back({f, i});
           }
           if (inside || active->empty()) continue;
+          // Nearest at the block's centre first: at a voxel, a solid whose centre distance less
+          // the block's radius is no nearer than the least found so far cannot lower it, nor can
+          // any after it (where many poses of a sweep overlap, most are never evaluated).
+          std::sort(active->begin(), active->end());
           bool any = false;
           int n = 0;
           for (int i = 0; i < kBlock; ++i)
@@ -198,7 +202,8 @@ class UnionWriter {
               for (int k = 0; k < kBlock; ++k, ++n) {
                 Eigen::Vector3d x((b0.x() + i) * h_, (b0.y() + j) * h_, (b0.z() + k) * h_);
                 double v = bw_;
-                for (uint32_t a : *active) {
+                for (const auto& [f_block, a] : *active) {
+                  if (f_block - block_r >= v) break;
                   v = std::min(v, items_[a].sdf(x));
                   if (v <= -bw_) break;
                 }
