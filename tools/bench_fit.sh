@@ -5,10 +5,16 @@
 # teeth, the simulated motion's worst clearance against d_gap, and the fit's time; then the share
 # of pairs that pass everything, per template. "outside": the template's parts kept outside the
 # shape are (n/a: it has none). Needs a Release build (tools/build.sh).
-# Usage: tools/bench_fit.sh [TEMPLATE ...]   (default: drivetrain rotors windup tapping)
+# The fit stops at its wall-clock budget (8 s), so a pair near it can pass or fail with the
+# machine's load: FIT_SECONDS=inf bounds the fit by its counts alone, the same work on every run
+# (for comparing two versions; the default is what a user gets). CLI=path runs another build.
+# Usage: [FIT_SECONDS=S|inf] [CLI=path] tools/bench_fit.sh [TEMPLATE ...]
+#        (default: drivetrain rotors windup tapping)
 set -euo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)
-cli=$root/build/tools/cogform
+cli=${CLI:-$root/build/tools/cogform}
+fit_options=()
+[[ -n ${FIT_SECONDS:-} ]] && fit_options=(--fit-seconds "$FIT_SECONDS")
 [[ -x $cli ]] || { echo "bench_fit: build first (tools/build.sh): $cli is missing" >&2; exit 2; }
 templates=("$@")
 [[ ${#templates[@]} -gt 0 ]] || templates=(drivetrain rotors windup tapping)
@@ -44,7 +50,7 @@ for t in "${templates[@]}"; do
     out=$work/$t-$name
     start=$(date +%s.%N)
     set +e
-    "$cli" retarget --template "$root/templates/$t.json" --shape "$mesh" "${options[@]}" --out "$out" > "$out.retarget" 2>&1
+    "$cli" retarget --template "$root/templates/$t.json" --shape "$mesh" "${options[@]}" "${fit_options[@]}" --out "$out" > "$out.retarget" 2>&1
     retarget=$?
     end=$(date +%s.%N)
     simulate=-
