@@ -249,81 +249,55 @@ FabChecks CheckFabrication(const Fabrication& f, const FabOptions& options, cons
   std::vector<std::unique_ptr<SurfaceMask>> near(np);
   std::vector<Box3> boxes(np);
   out.parts.resize(np);
-  // What the pairs' clearance needs of each part: its points in cells, and a coarse mask for whole
-  // cells of the other's points (a cell whose centre is not near it, within a cell's radius plus
-  // the cap, has no point within the cap).
-  std::vector<std::unique_ptr<PointGrid>> grids(np);
-  std::vector<std::unique_ptr<SurfaceMask>> near_cells(np);
-  const double point_cell = 4.0;
-  // Per part: topology, pieces, self-intersections, the thinnest wall, and what the clearance
-  // needs; as four tasks a part, the largest part's first, so that the body's work is shared by
-  // both cores rather than left to one.
+  // Per part: topology, pieces, self-intersections, the thinnest wall.
   {
-    std::vector<size_t> by_size(np);
-    std::iota(by_size.begin(), by_size.end(), 0);
-    std::stable_sort(by_size.begin(), by_size.end(),
-                     [&](size_t a, size_t b) { return f.parts[a].mesh.triangles.size() > f.parts[b].mesh.triangles.size(); });
-    constexpr size_t kTasks = 4;
-    ParallelFor(kTasks * np, [&](size_t task) {
-      const size_t p = by_size[task / kTasks];
+    ParallelFor(np, [&](size_t p) {
       const Mesh& m = f.parts[p].mesh;
       PartReport& r = out.parts[p];
-      switch (task % kTasks) {
-        case 0:
-          r.name = f.parts[p].name;
-          r.triangles = static_cast<int>(m.triangles.size()), r.vertices = static_cast<int>(m.vertices.size());
-          r.topology = CheckMesh(m);
-          r.volume_mm3 = r.topology.signed_volume;
-          for (const auto& t : m.triangles)
-            r.area_mm2 += 0.5 * (m.vertices[t[1]] - m.vertices[t[0]]).cross(m.vertices[t[2]] - m.vertices[t[0]]).norm();
-          r.box = BoundingBox(m);
-          boxes[p] = r.box;
-          r.pieces = CountPieces(m);
-          // Counted when the mesh was made, if it was none (a count above 0 is counted again for where).
-          if (f.parts[p].self_intersections != 0) r.self_intersections = CountSelfIntersections(m, &r.self_intersection_at);
-          break;
-        case 1: {
-          dist[p] = std::make_unique<MeshDistance>(m);
-          // Wall thickness: from each vertex straight in to the far side.
-          double skip = 0.25 * f.parts[p].voxel_mm;
-          r.thinnest_wall_mm = 1e300;
-          // Only where the surface is smooth around the vertex: at a sharp edge (a tooth's tip) the
-          // ray straight in meets the other face at once, which is no wall.
-          std::vector<Eigen::Vector3d> normals(m.vertices.size(), Eigen::Vector3d::Zero());
-          std::vector<Eigen::Vector3d> face(m.triangles.size());
-          for (size_t fi = 0; fi < m.triangles.size(); ++fi) {
-            const auto& t = m.triangles[fi];
-            face[fi] = (m.vertices[t[1]] - m.vertices[t[0]]).cross(m.vertices[t[2]] - m.vertices[t[0]]);
-            for (int k = 0; k < 3; ++k) normals[t[k]] += face[fi];
-          }
-          std::vector<double> flatness(m.vertices.size(), 1);
-          for (size_t fi = 0; fi < m.triangles.size(); ++fi) {
-            if (face[fi].norm() == 0) continue;
-            Eigen::Vector3d nf = face[fi].normalized();
-            for (int k = 0; k < 3; ++k) {
-              int v = m.triangles[fi][k];
-              if (normals[v].norm() > 0) flatness[v] = std::min(flatness[v], nf.dot(normals[v].normalized()));
-            }
-          }
-          size_t stride = std::max<size_t>(1, m.vertices.size() / 100000);
-          for (size_t v = 0; v < m.vertices.size(); v += stride) {
-            if (normals[v].norm() == 0 || flatness[v] < std::cos(M_PI / 6)) continue;
-            Eigen::Vector3d in = -normals[v].normalized();
-            double hit = dist[p]->Ray(m.vertices[v] + skip * in, in);
-            if (hit < 0) continue;
-            double wall = hit + skip;
-            if (wall < r.thinnest_wall_mm) r.thinnest_wall_mm = wall, r.thinnest_wall_at = m.vertices[v];
-          }
-          if (r.thinnest_wall_mm == 1e300) r.thinnest_wall_mm = 0;
-          break;
-        }
-        case 2:
-          near[p] = std::make_unique<SurfaceMask>(m, cap);
-          break;
-        default:
-          grids[p] = std::make_unique<PointGrid>(m.vertices, point_cell);
-          near_cells[p] = std::make_unique<SurfaceMask>(m, grids[p]->cell_radius() + cap);
+      r.name = f.parts[p].name;
+      r.triangles = static_cast<int>(m.triangles.size()), r.vertices = static_cast<int>(m.vertices.size());
+      r.topology = CheckMesh(m);
+      r.volume_mm3 = r.topology.signed_volume;
+      for (const auto& t : m.triangles)
+        r.area_mm2 += 0.5 * (m.vertices[t[1]] - m.vertices[t[0]]).cross(m.vertices[t[2]] - m.vertices[t[0]]).norm();
+      r.box = BoundingBox(m);
+      r.pieces = CountPieces(m);
+      // Counted when the mesh was made, if it was none (a count above 0 is counted again for where).
+      if (f.parts[p].self_intersections != 0) r.self_intersections = CountSelfIntersections(m, &r.self_intersection_at);
+      dist[p] = std::make_unique<MeshDistance>(m);
+      near[p] = std::make_unique<SurfaceMask>(m, cap);
+      boxes[p] = r.box;
+      // Wall thickness: from each vertex straight in to the far side.
+      double skip = 0.25 * f.parts[p].voxel_mm;
+      r.thinnest_wall_mm = 1e300;
+      // Only where the surface is smooth around the vertex: at a sharp edge (a tooth's tip) the
+      // ray straight in meets the other face at once, which is no wall.
+      std::vector<Eigen::Vector3d> normals(m.vertices.size(), Eigen::Vector3d::Zero());
+      std::vector<Eigen::Vector3d> face(m.triangles.size());
+      for (size_t fi = 0; fi < m.triangles.size(); ++fi) {
+        const auto& t = m.triangles[fi];
+        face[fi] = (m.vertices[t[1]] - m.vertices[t[0]]).cross(m.vertices[t[2]] - m.vertices[t[0]]);
+        for (int k = 0; k < 3; ++k) normals[t[k]] += face[fi];
       }
+      std::vector<double> flatness(m.vertices.size(), 1);
+      for (size_t fi = 0; fi < m.triangles.size(); ++fi) {
+        if (face[fi].norm() == 0) continue;
+        Eigen::Vector3d nf = face[fi].normalized();
+        for (int k = 0; k < 3; ++k) {
+          int v = m.triangles[fi][k];
+          if (normals[v].norm() > 0) flatness[v] = std::min(flatness[v], nf.dot(normals[v].normalized()));
+        }
+      }
+      size_t stride = std::max<size_t>(1, m.vertices.size() / 100000);
+      for (size_t v = 0; v < m.vertices.size(); v += stride) {
+        if (normals[v].norm() == 0 || flatness[v] < std::cos(M_PI / 6)) continue;
+        Eigen::Vector3d in = -normals[v].normalized();
+        double hit = dist[p]->Ray(m.vertices[v] + skip * in, in);
+        if (hit < 0) continue;
+        double wall = hit + skip;
+        if (wall < r.thinnest_wall_mm) r.thinnest_wall_mm = wall, r.thinnest_wall_at = m.vertices[v];
+      }
+      if (r.thinnest_wall_mm == 1e300) r.thinnest_wall_mm = 0;
     });
   }
   for (const auto& r : out.parts) {
@@ -340,6 +314,17 @@ FabChecks CheckFabrication(const Fabrication& f, const FabOptions& options, cons
   if (!progress.Update("check the meshes", 1)) return out;
 
   // Clearance, at the design pose and along the motion.
+  std::vector<std::vector<Eigen::Vector3d>> points(np);
+  std::vector<std::unique_ptr<PointGrid>> grids(np);
+  // A coarse mask per part for whole cells of the other's points: a cell whose centre is not
+  // near it (within a cell's radius plus the cap) has no point within the cap.
+  std::vector<std::unique_ptr<SurfaceMask>> near_cells(np);
+  const double point_cell = 4.0;
+  ParallelFor(np, [&](size_t p) {
+    points[p] = f.parts[p].mesh.vertices;
+    grids[p] = std::make_unique<PointGrid>(points[p], point_cell);
+    near_cells[p] = std::make_unique<SurfaceMask>(f.parts[p].mesh, grids[p]->cell_radius() + cap);
+  });
   std::vector<PairReport> pairs;
   for (size_t a = 0; a < np; ++a)
     for (size_t b = a + 1; b < np; ++b) {

@@ -457,13 +457,14 @@ Mesh Polygonize(const FloatGrid& grid, double adaptivity, const openvdb::BoolTre
 // Where adaptive meshing is likely to fold a face through another: voxels by the surface where the
 // distance's gradient (central differences) is well below 1, which happens only where two sides of
 // the surface face each other within a few voxels (a thin wall, a narrow slot, a crease), grown by
-// two voxels. Found first, they spare a whole second meshing in the common case.
+// one voxel. Found first, they spare a whole second meshing in the common case.
 openvdb::BoolTree ThinOrCreasedVoxels(const FloatGrid& grid, double h) {
   std::vector<const openvdb::FloatTree::LeafNodeType*> leaves;
   grid.tree().getNodes(leaves);
   const size_t chunks = std::min<size_t>(64, leaves.size());
   std::vector<openvdb::BoolTree> found(chunks, openvdb::BoolTree(false));
-  const float near = static_cast<float>(1.5 * h), low = static_cast<float>(0.5 * 2 * h);  // |gradient| < 0.5 over 2h
+  // By the surface: within 1.5 voxels. Low: a central difference (over 2 h) below half of 2 h.
+  const float near = static_cast<float>(1.5 * h), low = static_cast<float>(0.5 * 2 * h);
   ParallelFor(chunks, [&](size_t c) {
     auto acc = grid.getConstAccessor();
     openvdb::tree::ValueAccessor<openvdb::BoolTree> out(found[c]);

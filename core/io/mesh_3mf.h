@@ -17,6 +17,8 @@ struct Named3mfObject {
   const Mesh* mesh = nullptr;
 };
 
+// lib3mf's calls (writing and reading) take turns across threads.
+
 // Written through a temporary file and a rename.
 Status Write3mf(const std::vector<Named3mfObject>& objects, const std::string& path);
 
@@ -25,7 +27,6 @@ struct Read3mfObject {
   int triangles = 0, vertices = 0;
   bool manifold_and_oriented = false;  // lib3mf's own opinion, a second one beside CheckMesh
 };
-// lib3mf's calls take turns across threads.
 Result<std::vector<Read3mfObject>> Read3mf(const std::string& path);
 
 }  // namespace cogform
