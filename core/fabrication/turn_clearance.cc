@@ -42,30 +42,6 @@ class Profiler {
 
 Eigen::Vector3d Centroid(const Piece& s) { return (s.v[0] + s.v[1] + s.v[2]) / 3; }
 
-// The mesh's triangles as pieces of radius at most max_rho.
-void Subdivide(const Piece& piece, const Profiler& profile, double max_rho, std::vector<Piece>* out) {
-  std::vector<Piece> stack{piece};
-  while (!stack.empty()) {
-    Piece s = stack.back();
-    stack.pop_back();
-    if (s.rho <= max_rho) {
-      out->push_back(s);
-      continue;
-    }
-    Piece kids[4];
-    profile.Split(s, kids);
-    stack.insert(stack.end(), kids, kids + 4);
-  }
-}
-
-std::vector<Piece> Pieces(const Mesh& m, const Profiler& profile, double max_rho) {
-  std::vector<Piece> out;
-  out.reserve(m.triangles.size());
-  for (const auto& t : m.triangles)
-    Subdivide(profile.Make(m.vertices[t[0]], m.vertices[t[1]], m.vertices[t[2]]), profile, max_rho, &out);
-  return out;
-}
-
 struct Box2 {
   Eigen::Vector2d min = Eigen::Vector2d::Constant(1e300), max = Eigen::Vector2d::Constant(-1e300);
   void Extend(const Eigen::Vector2d& p, double r) {
@@ -81,6 +57,26 @@ Box2 ProfileBox(const std::vector<Piece>& pieces) {
   Box2 b;
   for (const auto& s : pieces) b.Extend(s.p, s.rho);
   return b;
+}
+
+Box2 ProfileBox(const Mesh& m, const Profiler& profile) {
+  Box2 b;
+  for (const auto& t : m.triangles) {
+    Piece s = profile.Make(m.vertices[t[0]], m.vertices[t[1]], m.vertices[t[2]]);
+    b.Extend(s.p, s.rho);
+  }
+  return b;
+}
+
+// The mesh's whole triangles whose profile disc comes within reach of the box. Made one at a
+// time and never split here: the levels below split only what they keep.
+std::vector<Piece> TrianglesReaching(const Mesh& m, const Profiler& profile, const Box2& other, double reach) {
+  std::vector<Piece> out;
+  for (const auto& t : m.triangles) {
+    Piece s = profile.Make(m.vertices[t[0]], m.vertices[t[1]], m.vertices[t[2]]);
+    if (other.Reaches(s.p, s.rho + reach)) out.push_back(s);
+  }
+  return out;
 }
 
 // Profile points of a surface, at most one per square cell, covering it: every point
@@ -226,18 +222,11 @@ TurnClearance ClearanceOverATurn(const Mesh& a, const Mesh& b, const TurnAxis& a
                                  double resolution_mm, size_t max_cells) {
   TurnClearance out;
   Profiler profile(axis);
-  // Coarse first: pieces of the triangles no larger than a coarse cell, and only those whose
-  // profile comes within reach of the other surface's coarse cover.
+  // The triangles whose profile comes within reach of the other surface's profile box; each
+  // level below splits them as its cells need.
   const double coarse = 0.25;
-  std::vector<Piece> ta = Pieces(a, profile, 1e300), tb = Pieces(b, profile, 1e300);  // whole triangles
-  Box2 box_a = ProfileBox(ta), box_b = ProfileBox(tb);
-  auto in_box = [&](const std::vector<Piece>& triangles, const Box2& other) {
-    std::vector<Piece> kept;
-    for (const Piece& t : triangles)
-      if (other.Reaches(t.p, t.rho + reach_mm)) Subdivide(t, profile, coarse, &kept);
-    return kept;
-  };
-  std::vector<Piece> pa = in_box(ta, box_b), pb = in_box(tb, box_a);
+  Box2 box_a = ProfileBox(a, profile), box_b = ProfileBox(b, profile);
+  std::vector<Piece> pa = TrianglesReaching(a, profile, box_b, reach_mm), pb = TrianglesReaching(b, profile, box_a, reach_mm);
   // Covers ever finer, each level keeping only the pieces that can still come nearer than the
   // nearest pair found so far; the last level's covers are the resolution. A level whose bound
   // already decides against need stops there.
@@ -274,12 +263,27 @@ TurnClearance ClearanceOverATurn(const Mesh& a, const Mesh& b, const TurnAxis& a
       return out;
     }
     if (out.lower_mm >= need_mm || level + 1 == levels.size()) break;
-    // The pieces that may hold a point nearer than best.
+    // The pieces that may hold a point nearer than best, split until they are no larger than a
+    // coarse cell, so that what is dropped is dropped at that size.
     auto keep_near = [&](std::vector<Piece>* pieces, const ProfileSamples& other) {
       Buckets buckets(other.p, std::max(0.25, best));
-      pieces->erase(std::remove_if(pieces->begin(), pieces->end(),
-                                   [&](const Piece& s) { return !buckets.Any(s.p, best + s.rho + other.cover); }),
-                    pieces->end());
+      std::vector<Piece> kept, stack;
+      for (const Piece& piece : *pieces) {
+        stack.assign(1, piece);
+        while (!stack.empty()) {
+          Piece s = stack.back();
+          stack.pop_back();
+          if (!buckets.Any(s.p, best + s.rho + other.cover)) continue;
+          if (s.rho <= coarse) {
+            kept.push_back(s);
+            continue;
+          }
+          Piece kids[4];
+          profile.Split(s, kids);
+          stack.insert(stack.end(), kids, kids + 4);
+        }
+      }
+      *pieces = std::move(kept);
     };
     keep_near(&pa, *sb);
     keep_near(&pb, *sa);
