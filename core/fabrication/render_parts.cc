@@ -31,13 +31,14 @@ struct Hit {
   Eigen::Vector3d normal = Eigen::Vector3d::Zero();
 };
 
-Hit Trace(RTCScene scene, const Eigen::Vector3d& o, const Eigen::Vector3d& dir, float tnear) {
+Hit Trace(RTCScene scene, const Eigen::Vector3d& o, const Eigen::Vector3d& dir, float tnear,
+          float tfar = std::numeric_limits<float>::infinity()) {
   RTCIntersectContext ctx;
   rtcInitIntersectContext(&ctx);
   RTCRayHit rh;
   rh.ray.org_x = float(o.x()), rh.ray.org_y = float(o.y()), rh.ray.org_z = float(o.z());
   rh.ray.dir_x = float(dir.x()), rh.ray.dir_y = float(dir.y()), rh.ray.dir_z = float(dir.z());
-  rh.ray.tnear = tnear, rh.ray.tfar = std::numeric_limits<float>::infinity();
+  rh.ray.tnear = tnear, rh.ray.tfar = tfar;
   rh.ray.mask = 0xFFFFFFFF, rh.ray.flags = 0, rh.ray.time = 0;
   rh.hit.geomID = RTC_INVALID_GEOMETRY_ID;
   rtcIntersect1(scene, &ctx, &rh);
@@ -95,19 +96,15 @@ RgbImage RenderParts(const std::vector<RenderedMesh>& meshes, const RenderView& 
         double w = (1 - 2.0 * (y + 0.5) / view.height) * scale;
         Eigen::Vector3d dir = (fwd + u * right + w * up).normalized();
         Hit a = Trace(solid, view.eye, dir, 0);
-        // The sectioned parts: skip what lies on the removed side of the plane.
+        // The sectioned parts, traced only over the stretch of the ray on the kept side of the
+        // plane ((p - section_point) . n <= 0): one trace, however many layers the cut removes.
         Hit b;
-        float tn = 0;
-        for (int guard = 0; guard < 64; ++guard) {
-          Hit c = Trace(cut, view.eye, dir, tn);
-          if (c.geom == RTC_INVALID_GEOMETRY_ID) break;
-          Eigen::Vector3d p = view.eye + double(c.t) * dir;
-          if ((p - view.section_point).dot(n_cut) <= 0) {
-            b = c;
-            break;
-          }
-          tn = c.t + 1e-3f;
-        }
+        double side = (view.eye - view.section_point).dot(n_cut), along = dir.dot(n_cut);
+        double t_plane = along != 0 ? -side / along : (side <= 0 ? -1 : std::numeric_limits<double>::infinity());
+        if (side <= 0 && along <= 0) b = Trace(cut, view.eye, dir, 0);                           // kept all along
+        else if (side <= 0) b = Trace(cut, view.eye, dir, 0, static_cast<float>(t_plane));       // leaves the kept side
+        else if (along < 0) b = Trace(cut, view.eye, dir, static_cast<float>(t_plane));          // enters it
+
         const Hit* h = a.t <= b.t ? &a : &b;
         if (h->geom == RTC_INVALID_GEOMETRY_ID) continue;
         int part = h == &a ? solid_ids[h->geom] : cut_ids[h->geom];
