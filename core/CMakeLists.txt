@@ -33,6 +33,7 @@ add_library(cogform_core STATIC
   geometry/shape_segmentation.cc
   geometry/surface_samples.cc
   geometry/target_shape.cc
+  geometry/up_axis.cc
   io/design_json.cc
   io/component_ref.cc
   kinematics/forward_simulation.cc
@@ -51,6 +52,7 @@ add_library(cogform_core STATIC
   model/gear_module_series.cc
   model/mechanism_template.cc
   io/session_file.cc
+  io/session_file_reader.cc
   io/shape_edit_json.cc
   io/segmentation_json.cc
   io/simulation_json.cc

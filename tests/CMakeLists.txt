@@ -57,7 +57,9 @@ set(fuzz_seeds_mesh_obj ${PROJECT_SOURCE_DIR}/assets/*.obj ${PROJECT_SOURCE_DIR}
 set(fuzz_seeds_mesh_stl)
 set(fuzz_seeds_mesh_ply)
 set(fuzz_seeds_mesh_off)
-foreach(target template edit_script design mesh_obj mesh_stl mesh_ply mesh_off)
+set(fuzz_seeds_segmentation ${PROJECT_SOURCE_DIR}/templates/segmentations/*.json)
+set(fuzz_seeds_session)
+foreach(target template edit_script design segmentation session mesh_obj mesh_stl mesh_ply mesh_off)
   file(GLOB inputs ${fuzz_seeds_${target}} ${CMAKE_CURRENT_SOURCE_DIR}/fuzz/seeds/${target}/*
        ${CMAKE_CURRENT_SOURCE_DIR}/fuzz/regressions/${target}/*)
   add_executable(fuzz_replay_${target} fuzz/fuzz_target.cc fuzz/replay_main.cc)

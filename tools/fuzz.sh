@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # Fuzzes one loader with libFuzzer (clang, -fsanitize=fuzzer,address,undefined) for SECONDS.
-# Targets: template edit_script design mesh_obj mesh_stl mesh_ply mesh_off (tests/fuzz/fuzz_target.cc).
-# Only the loaders and what they need are compiled, so a build takes seconds. The corpus starts
+# Targets: template edit_script design segmentation session mesh_obj mesh_stl mesh_ply mesh_off
+# (tests/fuzz/fuzz_target.cc).
+# Only the loaders and what they need are compiled, so a build takes a minute or two. The corpus starts
 # from the repository's own files (as the ctest replay FuzzReplay.TARGET does) and grows in
 # build-fuzz/corpus/TARGET; a crash, a leak or a timeout is written to build-fuzz/findings/TARGET/
 # (copy it into tests/fuzz/regressions/TARGET/ once fixed: ctest then replays it).
@@ -14,21 +15,24 @@ shift 2
 case $target in
   template) seeds=("$root"/templates/*.json "$root"/tests/data/*.json) ;;
   edit_script|design) seeds=("$root"/templates/edits/*.json) ;;
+  segmentation) seeds=("$root"/templates/segmentations/*.json) ;;
+  session) seeds=() ;;
   mesh_obj) seeds=("$root"/assets/*.obj "$root"/tests/data/*.obj) ;;
   mesh_stl|mesh_ply|mesh_off) seeds=() ;;
-  *) echo "fuzz: unknown target '$target' (template edit_script design mesh_obj mesh_stl mesh_ply mesh_off)" >&2; exit 2 ;;
+  *) echo "fuzz: unknown target '$target' (template edit_script design segmentation session mesh_obj mesh_stl mesh_ply mesh_off)" >&2; exit 2 ;;
 esac
 command -v clang++ > /dev/null || { echo "fuzz: needs clang++ (apt-get install clang libfuzzer-14-dev)" >&2; exit 2; }
 out=$root/build-fuzz
 mkdir -p "$out/corpus/$target" "$out/findings/$target"
 binary=$out/fuzz_$target
 sources=("$root"/core/io/{template_json,json_util,mesh_io,edit_script,design_reader,component_ref}.cc
-         "$root"/core/model/*.cc "$root"/core/geometry/{surface_samples,mesh}.cc "$root/tests/fuzz/fuzz_target.cc")
+         "$root"/core/io/{segmentation_json,session_file_reader,shape_edit_json}.cc "$root"/core/model/*.cc
+         "$root"/core/geometry/{surface_samples,mesh,shape_segmentation,exact_shape,up_axis}.cc "$root/tests/fuzz/fuzz_target.cc")
 if [[ ! -x $binary || -n $(find "${sources[@]}" "$root/core" -newer "$binary" -name '*.[ch]*' -print -quit) ]]; then
   echo "fuzz: building $binary" >&2
   clang++ -std=c++17 -O1 -g -fsanitize=fuzzer,address,undefined -fno-sanitize-recover=undefined \
     -I"$root/core" -I/usr/include/eigen3 -DCOGFORM_FUZZ_TARGET="\"$target\"" -DCOGFORM_SOURCE_DIR="\"$root\"" \
-    "${sources[@]}" -o "$binary"
+    "${sources[@]}" -lembree3 -o "$binary"
 fi
 for s in "${seeds[@]}" "$root"/tests/fuzz/seeds/"$target"/*; do
   [[ -f $s ]] && cp -n "$s" "$out/corpus/$target/" 2>/dev/null || true

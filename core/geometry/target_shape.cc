@@ -23,14 +23,6 @@ Status BuildShapeQueries(TargetShape* shape, const SdfGridOptions& options) {
 
 }  // namespace
 
-Result<char> ParseUpAxis(const std::string& text) {
-  if (text == "x" || text == "y" || text == "z") return text[0];
-  if (text == "auto") return 'a';
-  return MakeError("--shape-up takes x, y, z or auto, not '" + text + "'");
-}
-
-std::string UpAxisName(char up) { return up == 'a' ? "auto" : std::string(1, up); }
-
 namespace {
 
 // The file's axis `up` turned to cogform's +Z.

@@ -10,6 +10,7 @@
 #include "geometry/exact_shape.h"
 #include "geometry/mesh_check.h"
 #include "geometry/sdf_grid.h"
+#include "geometry/up_axis.h"
 #include "util/result.h"
 
 namespace cogform {
@@ -20,10 +21,6 @@ struct ShapeOptions {
   double yaw_deg = std::numeric_limits<double>::quiet_NaN();  // NaN: align lengths automatically
   SdfGridOptions grid;
 };
-
-// "x", "y", "z" or "auto" ('a'), and back.
-Result<char> ParseUpAxis(const std::string& text);
-std::string UpAxisName(char up);
 
 struct TargetShape {
   std::string source;

@@ -42,6 +42,9 @@ Result<std::string> ReadTextFile(const std::string& path, const std::string& wha
   if (path.empty()) return MakeError("no file name given for " + what);
   if (std::filesystem::is_directory(path, ec)) return MakeError(path + ": is a folder, not " + what);
   if (!std::filesystem::exists(path, ec)) return MakeError(path + ": no such file (" + what + ")");
+  // A device (/dev/zero, a terminal) would be read without end; a pipe ends and is read.
+  if (std::filesystem::is_character_file(path, ec) || std::filesystem::is_block_file(path, ec))
+    return MakeError(path + ": is a device, not " + what);
   std::ifstream in(path, std::ios::binary);
   if (!in) return MakeError(path + ": cannot open " + what + " (" + std::strerror(errno) + ")");
   std::stringstream ss;

@@ -42,7 +42,14 @@ Status ReadFaceLabels(const std::string& path, const ShapeSegmentation& seg, siz
 }  // namespace
 
 Result<ShapeSegmentation> LoadSegmentation(const std::string& path, const MechanismTemplate& t, const TargetShape& shape) {
-  auto j = ReadJsonFile(path);
+  auto text = ReadTextFile(path);
+  if (!text) return text.error();
+  return ParseSegmentation(*text, path, t, shape);
+}
+
+Result<ShapeSegmentation> ParseSegmentation(const std::string& text, const std::string& path, const MechanismTemplate& t,
+                                            const TargetShape& shape) {
+  auto j = ParseJsonText(text, path);
   if (!j) return j.error();
   JsonReader r(path);
   ShapeSegmentation seg;

@@ -17,5 +17,8 @@ namespace cogform {
 
 Result<ShapeSegmentation> LoadSegmentation(const std::string& path, const MechanismTemplate& t,
                                            const TargetShape& shape);
+// The same from the file's text (path names it in messages; a label file is found beside it).
+Result<ShapeSegmentation> ParseSegmentation(const std::string& text, const std::string& path, const MechanismTemplate& t,
+                                            const TargetShape& shape);
 
 }  // namespace cogform

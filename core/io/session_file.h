@@ -8,6 +8,7 @@
 #include <nlohmann/json.hpp>
 #include <string>
 
+#include "io/session_file_reader.h"
 #include "session/session.h"
 
 namespace cogform {

@@ -237,6 +237,8 @@ TEST_F(CliBadInput, FilesAndFoldersAreCheckedBeforeTheWork) {
       {"--template " + folder + " --shape " + gearbox + " --out " + Temp("bad_out"), folder + ": is a folder, not"},
       {"--template " + gear_train + " --shape " + folder + " --out " + Temp("bad_out"), folder + ": is a folder, not"},
       {"--template " + gear_train + " --shape " + Temp("no_such.obj") + " --out " + Temp("bad_out"), "no_such.obj: no such file"},
+      // A device would be read without end (the run hung on /dev/zero).
+      {"--template /dev/zero --shape " + gearbox + " --out " + Temp("bad_out"), "/dev/zero: is a device, not"},
       {"--template " + gear_train + " --shape " + gearbox + " --out ''", "--out needs a folder name"},
       {"--template " + gear_train + " --shape " + gearbox + " --out " + blocker, "names a file, not a folder"},
       {"--template " + gear_train + " --shape " + gearbox + " --out " + blocker + "/sub", "cannot write into the output folder"},

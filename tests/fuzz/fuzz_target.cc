@@ -3,6 +3,8 @@
 //   template     ParseTemplate (a mechanical template, JSON)
 //   edit_script  ParseEditScript against DRIVETRAIN
 //   design       ParseDesign (a design.json) against DRIVETRAIN
+//   segmentation ParseSegmentation against WIND-UP, in a box of a shape
+//   session      ParseSessionFile, then its design against DRIVETRAIN (no file it names is opened)
 //   mesh_obj, mesh_stl, mesh_ply, mesh_off   ReadMesh of a file with that extension
 // Built with clang's -fsanitize=fuzzer,address,undefined by tools/fuzz.sh, and with the project's
 // compiler as a replay of the seed corpus in ctest (replay_main.cc).
@@ -17,6 +19,8 @@
 #include "io/design_reader.h"
 #include "io/edit_script.h"
 #include "io/mesh_io.h"
+#include "io/segmentation_json.h"
+#include "io/session_file.h"
 #include "io/template_json.h"
 
 #ifndef COGFORM_FUZZ_TARGET
@@ -30,16 +34,37 @@ namespace {
 
 using namespace cogform;
 
+MechanismTemplate Load(const std::string& name) {
+  auto loaded = LoadTemplate(std::string(COGFORM_SOURCE_DIR) + "/templates/" + name);
+  if (!loaded) {
+    std::fprintf(stderr, "fuzz: %s\n", loaded.error().message.c_str());
+    std::abort();
+  }
+  return *loaded;
+}
+
 const MechanismTemplate& Drivetrain() {
-  static const MechanismTemplate t = [] {
-    auto loaded = LoadTemplate(std::string(COGFORM_SOURCE_DIR) + "/templates/drivetrain.json");
-    if (!loaded) {
-      std::fprintf(stderr, "fuzz: %s\n", loaded.error().message.c_str());
-      std::abort();
-    }
-    return *loaded;
-  }();
+  static const MechanismTemplate t = Load("drivetrain.json");
   return t;
+}
+
+const MechanismTemplate& Windup() {
+  static const MechanismTemplate t = Load("windup.json");
+  return t;
+}
+
+// A placed shape for segmentations to cut: a closed box 200 x 120 x 150 mm on the ground (only
+// its triangles are read).
+const TargetShape& BoxShape() {
+  static const TargetShape shape = [] {
+    TargetShape s;
+    for (int k = 0; k < 8; ++k) s.mesh.vertices.emplace_back(k & 1 ? 100 : -100, k & 2 ? 60 : -60, k & 4 ? 150 : 0);
+    const int faces[12][3] = {{0, 2, 1}, {1, 2, 3}, {4, 5, 6}, {5, 7, 6}, {0, 1, 4}, {1, 5, 4},
+                              {2, 6, 3}, {3, 6, 7}, {0, 4, 2}, {2, 4, 6}, {1, 3, 5}, {3, 7, 5}};
+    for (const auto& f : faces) s.mesh.triangles.push_back({f[0], f[1], f[2]});
+    return s;
+  }();
+  return shape;
 }
 
 // The mesh readers read files: the input goes to one in memory-backed /dev/shm when there is one.
@@ -56,6 +81,11 @@ void Run(const std::string& target, const uint8_t* data, size_t size) {
     (void)ParseEditScript(text, "fuzz.json", Drivetrain());
   } else if (target == "design") {
     (void)ParseDesign(text, "fuzz.json", Drivetrain());
+  } else if (target == "segmentation") {
+    (void)ParseSegmentation(text, "fuzz.json", Windup(), BoxShape());
+  } else if (target == "session") {
+    auto contents = ParseSessionFile(text, "fuzz.json");
+    if (contents) (void)ReadSessionState(*contents, "fuzz.json", Drivetrain());
   } else if (target.rfind("mesh_", 0) == 0) {
     std::string path = MeshFile("." + target.substr(5));
     {

@@ -9,6 +9,7 @@
 #include "io/design_json.h"
 #include "io/json_util.h"
 #include "io/session_file.h"
+#include "io/template_json.h"
 #include "session/session.h"
 #include "support/scratch.h"
 
@@ -197,6 +198,39 @@ TEST(SessionFile, BrokenFilesGetErrorsThatNameWhereTheyAre) {
   ASSERT_FALSE(r.ok());
   EXPECT_NE(r.error().message.find(path + ":3:"), std::string::npos) << r.error().message;
   std::remove(path.c_str());
+}
+
+
+// The parse step alone (what the fuzz target "session" runs): the references resolved against the
+// file's folder, the options and the design read, nothing the file names opened.
+TEST(SessionFile, ParsesWithoutOpeningWhatItNames) {
+  auto s = OpenGearbox();
+  ASSERT_TRUE(s);
+  Drag(*s, "axle_out", {0, 0, 4});
+  nlohmann::json j = SessionToJson(*s, {{"camera", {{"yaw", 0.5}}}});
+  j["template"] = "../templates/gear_train.json";
+  j["shape"] = "/nowhere/gearbox.obj";  // not opened
+  auto contents = ParseSessionFile(j.dump(), "/some/folder/session.json");
+  ASSERT_TRUE(contents.ok()) << contents.error().message;
+  EXPECT_EQ(contents->template_path, "/some/templates/gear_train.json");
+  EXPECT_EQ(contents->shape_path, "/nowhere/gearbox.obj");
+  EXPECT_EQ(contents->view["camera"]["yaw"], 0.5);
+  auto state = ReadSessionState(*contents, "session.json", s->mechanism());
+  ASSERT_TRUE(state.ok()) << state.error().message;
+  ExpectSameDesign(state->design, s->design());
+  // The fuzz target's seed is a whole session of DRIVETRAIN that reads to the end.
+  auto seed = ReadTextFile(Source("tests/fuzz/seeds/session/drivetrain_car.json"));
+  ASSERT_TRUE(seed.ok()) << seed.error().message;
+  auto seeded = ParseSessionFile(*seed, "seed.json");
+  ASSERT_TRUE(seeded.ok()) << seeded.error().message;
+  auto drivetrain = LoadTemplate(Source("templates/drivetrain.json"));
+  ASSERT_TRUE(drivetrain.ok());
+  EXPECT_TRUE(ReadSessionState(*seeded, "seed.json", *drivetrain).ok());
+  // A wrong type anywhere is a message with its JSON path, not an exception.
+  j["shape_options"]["size_mm"] = "big";
+  auto bad = ParseSessionFile(j.dump(), "s.json");
+  ASSERT_FALSE(bad.ok());
+  EXPECT_NE(bad.error().message.find("shape_options.size_mm"), std::string::npos) << bad.error().message;
 }
 
 }  // namespace
