@@ -60,6 +60,7 @@ add_library(cogform_core STATIC
   session/placement.cc
   session/session.cc
   session/session_fit.cc
+  session/conflict_explanation.cc
   session/session_teeth.cc
   session/session_motion.cc
   session/design_report.cc

@@ -7,6 +7,8 @@ namespace cogform::gui {
 bool RefusedTheLastStep(const WorkerView& view, int component) {
   for (const auto& v : view.rejected_by)
     if (std::find(v.components.begin(), v.components.end(), component) != v.components.end()) return true;
+  for (const auto& m : view.conflict)
+    if (std::find(m.components.begin(), m.components.end(), component) != m.components.end()) return true;
   return false;
 }
 

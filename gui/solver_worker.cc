@@ -247,7 +247,17 @@ void SolverWorker::Execute(const Command& c) {
     case K::kEdit: {
       size_t before = session_->log().size();
       auto applied = session_->Apply(c.edit);
-      if (!applied) return Fail(applied.error().message);
+      if (!applied) {
+        Fail(applied.error().message);
+        // A refused set: its conflict is tinted like a refused drag's.
+        if (session_->log().size() > before && !session_->log().back().report.is_accepted) {
+          std::lock_guard<std::mutex> lock(mutex_);
+          view_.rejected_by = session_->log().back().report.violated;
+          view_.conflict = session_->log().back().report.conflict;
+          view_.version++;
+        }
+        return;
+      }
       const StepReport* r = session_->log().size() > before ? &session_->log().back().report : nullptr;
       std::string action = session_->log().size() > before ? session_->log().back().action : "edit";
       PushHistory(action);
@@ -386,12 +396,14 @@ void SolverWorker::Publish(const std::string& action, const StepReport* report) 
   v.message = action;
   v.message_is_error = false;
   v.rejected_by.clear();
+  v.conflict.clear();
   if (report) {
     v.last_report = *report;
     if (!report->is_accepted) {
       v.message = action + ": rejected, " + report->message;
       v.message_is_error = true;
       v.rejected_by = report->violated;
+      v.conflict = report->conflict;
     }
   }
   v.is_paused = paused_;

@@ -69,6 +69,7 @@ struct WorkerView {
   std::string message;
   bool message_is_error = false;
   std::vector<Violation> rejected_by;    // hard constraints that refused the last rejected step
+  std::vector<ConflictMember> conflict;  // and what it conflicts with (its message says it in words)
   bool is_busy = false;                  // commands waiting or running
   bool is_paused = false;
   bool can_undo = false, can_redo = false;

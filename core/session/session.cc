@@ -246,13 +246,43 @@ Status Session::RestoreSnapshot(const SessionState& state) {
   return Ok{};
 }
 
+void Session::ExplainRefusal(const ConflictRequest& request, StepReport* r) const {
+  ConflictInput in;
+  in.mechanism = template_.get();
+  in.valid = &solver_->design();
+  in.held = solver_->fixed_scalars();
+  in.grid = shape_->grid.get();
+  in.segmentation = segmentation();
+  in.options = solver_->options();
+  in.violated = r->violated;
+  ConflictExplanation why = ExplainConflict(in, request);
+  if (why.members.empty()) return;
+  r->conflict = why.members;
+  r->message += ": " + why.Sentence();
+}
+
 StepReport Session::DragStep(int component, const Eigen::Vector3d& target) {
   StepReport r = solver_->Drag(component, target);
+  if (!r.is_accepted && component >= 0 && component < static_cast<int>(template_->components.size())) {
+    if (explained_drag_ != component) {
+      ConflictRequest request;
+      request.dragged = component, request.target = target;
+      std::string plain = r.message;
+      ExplainRefusal(request, &r);
+      explained_drag_ = component;
+      drag_conflict_ = r.conflict;
+      drag_conflict_sentence_ = r.message.substr(plain.size());
+    } else {
+      r.conflict = drag_conflict_;
+      r.message += drag_conflict_sentence_;
+    }
+  }
   Record("drag " + template_->components[component].id, r);
   return r;
 }
 
 StepReport Session::Release(int component) {
+  explained_drag_ = -1;
   StepReport r = solver_->Release(component);
   Record("release " + template_->components[component].id, r);
   return r;
@@ -299,6 +329,12 @@ Status Session::Apply(const Edit& edit) {
       // A refused set is an error, not a quiet line in the log: the state stays as it was.
       const std::string what = id + "." + KindInfo(template_->components[edit.component].kind).scalars[edit.slot];
       StepReport r = solver_->SetScalar(edit.component, edit.slot, edit.value, edit.keep_fixed);
+      if (!r.is_accepted && r.message.rfind("rejected", 0) == 0) {  // not a value refused before any solve
+        ConflictRequest request;
+        request.values = {{edit.component, edit.slot, edit.value}};
+        request.keep_fixed = edit.keep_fixed;
+        ExplainRefusal(request, &r);
+      }
       Record("set " + what, r);
       if (!r.is_accepted) {
         char value[32];

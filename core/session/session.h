@@ -13,6 +13,7 @@
 #include "geometry/target_shape.h"
 #include "io/design_reader.h"
 #include "io/edit_script.h"
+#include "session/conflict_explanation.h"
 #include "kinematics/forward_simulation.h"
 #include "kinematics/motion_verdict.h"
 #include "model/design.h"
@@ -110,6 +111,8 @@ class Session {
 
   // One drag step towards target, and the release that keeps the user constraint: what an edit
   // script's drag does, one target at a time, for the editor's mouse. Recorded in the log like it.
+  // A refused step says what conflicts (session/conflict_explanation.h): found at the first
+  // refusal of a drag, and given again for the later refused steps of the same drag.
   StepReport DragStep(int component, const Eigen::Vector3d& target);
   StepReport Release(int component);
   // The editor's paused mode: the user constraint is placed, nothing is solved (not logged).
@@ -166,6 +169,9 @@ class Session {
   Session() = default;
   void Record(const std::string& action, const StepReport& r) { log_.push_back({action, r}); }
   void RoundTeeth();
+  // What conflicts with a refused step, from the solver's state before it: added to the report
+  // (members and a sentence in the message).
+  void ExplainRefusal(const ConflictRequest& request, StepReport* r) const;
   // A new solver on the current template and shape at design, holding fixed without solving.
   Result<std::unique_ptr<MechanismSolver>> MakeSolver(const TargetShape& shape, const Design& design,
                                                       const std::vector<FixedScalar>& fixed) const;
@@ -180,6 +186,10 @@ class Session {
   Design initial_;
   std::vector<StepRecord> log_;
   std::vector<std::string> warnings_;
+  // The explanation of the current drag's first refusal (component -1: none yet).
+  int explained_drag_ = -1;
+  std::vector<ConflictMember> drag_conflict_;
+  std::string drag_conflict_sentence_;
 };
 
 // A design's coordinates are in the frame of the shape as it was placed: an error when the

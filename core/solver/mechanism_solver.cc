@@ -153,6 +153,15 @@ Result<std::unique_ptr<MechanismSolver>> MechanismSolver::Create(const Mechanism
   s->work_ = initial;
   s->valid_ = initial;
   s->hard_ = std::move(*hard);
+  if (!options.without_declarations.empty()) {
+    const auto& left_out = options.without_declarations;
+    s->hard_.erase(std::remove_if(s->hard_.begin(), s->hard_.end(),
+                                  [&](const ConstraintTerm& term) {
+                                    return !term.json_path.empty() &&
+                                           std::find(left_out.begin(), left_out.end(), term.json_path) != left_out.end();
+                                  }),
+                   s->hard_.end());
+  }
   for (auto [a, b] : UnconnectedPairs(t)) s->collisions_.push_back(MakeCollisionTerm(t, initial, a, b));
   s->collision_near_.assign(s->collisions_.size(), 0);
   s->collision_extra_.assign(s->collisions_.size(), 0);
@@ -587,7 +596,7 @@ double MechanismSolver::MaxHardResidual(const Design& d, std::vector<Violation>*
   auto visit = [&](const ConstraintTerm& t) {
     double m = TermMaxAbs(t, d);
     worst = std::max(worst, m);
-    if (m > options_.hard_tolerance_mm) bad.push_back({t.name, t.components, m});
+    if (m > options_.hard_tolerance_mm) bad.push_back({t.name, t.components, m, t.json_path});
   };
   for (const auto& t : hard_) visit(t);
   // Pairs outside the near set are farther apart (bounding spheres) than d_gap plus the

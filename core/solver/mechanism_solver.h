@@ -23,16 +23,26 @@ struct Violation {
   std::string term;             // the term's name: "TOUCH gear_a with pinion: gear_mesh"
   std::vector<int> components;  // indices into the template's components
   double off_by = 0;            // mm, or the term's own unit
+  std::string declaration;      // the template's JSON path the term comes from ("" for collisions)
 };
 // "name (off by v)": how reports, files and messages word a violation.
 std::string Describe(const Violation& v);
 // The first at most `most` of them, each described, joined by "; ".
 std::string Describe(const std::vector<Violation>& v, size_t most);
 
+// One of the things that cannot all hold together when an edit is refused: the edit itself, a
+// parameter the user holds, or a declaration of the template (session/conflict_explanation.h).
+struct ConflictMember {
+  std::string what;             // in the template's words: "gear_rear meshing with gear_b (connections[7])"
+  std::vector<int> components;  // to highlight
+  std::string json_path;        // the template declaration, when it is one
+};
+
 struct StepReport {
   bool is_accepted = false;
   std::string message;                 // plain words, for the CLI and the GUI
   std::vector<Violation> violated;     // hard constraints above the tolerance, worst first
+  std::vector<ConflictMember> conflict;  // refused: the smallest set found that cannot all hold
   double max_hard_residual = 0;        // mm, of the state that is kept
   double energy = 0;                   // E of Eq. 6 (user + lambda * containment)
   double containment_energy = 0;       // its containment part, without lambda

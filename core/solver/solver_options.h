@@ -2,6 +2,7 @@
 #pragma once
 
 #include <string>
+#include <vector>
 
 #include "util/result.h"
 
@@ -30,6 +31,10 @@ struct SolverOptions {
   double hard_weight = 1e3;            // weight of hard terms in the full (release) solve
   int max_full_iterations = 60;        // of the penalty solve on release
   int max_descent_steps = 40;          // projected gradient steps on release
+  // Template declarations (JSON paths: "connections[2]", "functional[0]") whose hard terms are left
+  // out, as if the template did not declare them; their pairs stay exempt from collision. Used to
+  // find which declarations a refused edit conflicts with (session/conflict_explanation.h).
+  std::vector<std::string> without_declarations;
 
   Status Validate() const;
 };

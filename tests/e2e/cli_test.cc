@@ -215,6 +215,22 @@ TEST_F(CliBadInput, ARefusedSetIsAnErrorAndWritesNothing) {
   }
 }
 
+// A set that cannot be met says which holds and declarations it conflicts with (issue 13 item 7).
+TEST_F(CliBadInput, ARefusedSetSaysWhatItConflictsWith) {
+  std::string script = Temp("conflicting_set.json");
+  std::ofstream(script) << R"({"edits": [
+    {"set": {"component": "gear_a", "param": "teeth", "value": 20, "fix": true}},
+    {"set": {"component": "gear_rear", "param": "teeth", "value": 18, "fix": true}},
+    {"set": {"component": "wheel_rr", "param": "radius", "value": 20}}]})";
+  CliRun r = Cli("retarget --template " + Source("templates/drivetrain.json") + " --shape " + Source("assets/car.obj") +
+                 " --edits " + script + " --out " + Temp("conflicting_set"));
+  EXPECT_EQ(r.code, 1) << r.output;
+  EXPECT_NE(r.output.find("edits[2]: wheel_rr.radius cannot be set to 20"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("cannot all hold: remove one"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("equal linear speed of wheel_rl and wheel_rr (functional[4])"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("gear_a's teeth held at 20"), std::string::npos) << r.output;
+}
+
 TEST_F(CliBadInput, UsageErrors) {
   EXPECT_EQ(Cli("retarget --template x").code, 2);
   EXPECT_EQ(Cli("retarget --frobnicate 1").code, 2);

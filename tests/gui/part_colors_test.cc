@@ -1,5 +1,5 @@
 // The viewport's colours without a window: after a drag the mechanism refuses, the components of
-// the constraints that refused it are orange, and the others are not.
+// the constraints that refused it and of what it conflicts with are orange, and the others are not.
 #include "gui/part_colors.h"
 
 #include <gtest/gtest.h>
@@ -33,6 +33,11 @@ TEST(PartColors, TheComponentsOfTheConstraintsThatRefusedADragAreOrange) {
   for (const auto& r : v.rejected_by)
     for (int c : r.components) refusing[c] = true;
   EXPECT_TRUE(refusing[wheel]) << Describe(v.rejected_by, 3);
+  // What the drag conflicts with is tinted too, and said in the message.
+  ASSERT_FALSE(v.conflict.empty()) << v.message;
+  EXPECT_NE(v.message.find("remove one"), std::string::npos) << v.message;
+  for (const auto& m : v.conflict)
+    for (int c : m.components) refusing[c] = true;
   for (int i = 0; i < static_cast<int>(refusing.size()); ++i) {
     if (i == wheel) continue;  // it is the dragged one; pointed-at red wins while dragging
     if (refusing[i]) EXPECT_TRUE(PartColor(v, i, {}) == kRefusingColor) << v.mechanism->components[i].id;

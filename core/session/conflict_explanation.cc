@@ -1,0 +1,209 @@
+#include "session/conflict_explanation.h"
+
+#include <algorithm>
+#include <chrono>
+#include <cstdio>
+
+#include "model/component_kind.h"
+
+namespace cogform {
+namespace {
+
+double Now() { return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now().time_since_epoch()).count(); }
+
+std::string Number(double v) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%g", v);
+  return buf;
+}
+
+std::string ScalarName(const MechanismTemplate& t, int component, int slot) {
+  const auto& scalars = KindInfo(t.components[component].kind).scalars;
+  return t.components[component].id + "'s " + (slot >= 0 && slot < static_cast<int>(scalars.size()) ? scalars[slot] : "parameter");
+}
+
+// A candidate that may be taken out: a held parameter or a declaration.
+struct Candidate {
+  bool is_held = false;
+  FixedScalar held{};
+  std::string json_path;
+};
+
+}  // namespace
+
+SolverOptions ConflictTestOptions(const SolverOptions& base) {
+  SolverOptions o = base;
+  o.min_step_mm = o.initial_step_mm;  // the step is tried once, not again at half its length
+  return o;
+}
+
+std::string DescribeDeclaration(const MechanismTemplate& t, const std::string& json_path, std::vector<int>* components) {
+  auto id = [&](int i) { return i >= 0 && i < static_cast<int>(t.components.size()) ? t.components[i].id : "?"; };
+  for (const auto& c : t.connections) {
+    if (c.json_path != json_path) continue;
+    if (components) components->insert(components->end(), {c.a, c.b});
+    std::string words;
+    switch (c.type) {
+      case ConnectionType::kFix: words = id(c.a) + " fixed on " + id(c.b); break;
+      case ConnectionType::kSlide: words = id(c.a) + " turning on " + id(c.b); break;
+      case ConnectionType::kTouch:
+        words = id(c.a) + (IsGear(t.components[c.a].kind) ? " meshing with " : " touching ") + id(c.b);
+        break;
+      case ConnectionType::kParallel: words = id(c.a) + " parallel to " + id(c.b); break;
+    }
+    return words + " (" + json_path + ")";
+  }
+  for (const auto& f : t.functionals) {
+    if (f.json_path != json_path) continue;
+    std::string parts;
+    for (size_t k = 0; k < f.parts.size(); ++k) {
+      parts += (k == 0 ? "" : k + 1 == f.parts.size() ? " and " : ", ") + id(f.parts[k]);
+      if (components) components->push_back(f.parts[k]);
+    }
+    std::string what = FunctionalTypeName(f.type);
+    std::replace(what.begin(), what.end(), '_', ' ');
+    return what + " of " + parts + " (" + json_path + ")";
+  }
+  for (size_t i = 0; i < t.components.size(); ++i)
+    if (t.components[i].json_path == json_path) {
+      if (components) components->push_back(static_cast<int>(i));
+      return t.components[i].id + "'s bounds and sizes (" + json_path + ")";
+    }
+  return json_path;
+}
+
+std::string ConflictExplanation::Sentence() const {
+  if (members.empty()) return "";
+  if (members.size() == 1)
+    return members[0].what + " cannot be met even with every parameter released and every declaration it meets taken out";
+  std::string list;
+  for (size_t k = 0; k < members.size(); ++k)
+    list += (k == 0 ? "" : k + 1 == members.size() ? " and " : ", ") + members[k].what;
+  return list + (members.size() == 2 ? " cannot both hold" : " cannot all hold") + ": remove one" +
+         (minimal ? "" : " (the search ran out of time: the set may hold more than it needs)");
+}
+
+ConflictExplanation ExplainConflict(const ConflictInput& in, const ConflictRequest& request) {
+  const double start = Now();
+  const MechanismTemplate& t = *in.mechanism;
+  ConflictExplanation out;
+  // Every declaration of the template, with the components it names.
+  std::vector<std::string> declarations;
+  std::vector<std::vector<int>> named;
+  auto declare = [&](const std::string& path, std::vector<int> components) {
+    if (path.empty() || std::find(declarations.begin(), declarations.end(), path) != declarations.end()) return;
+    declarations.push_back(path), named.push_back(std::move(components));
+  };
+  for (const auto& c : t.connections) declare(c.json_path, {c.a, c.b});
+  for (const auto& f : t.functionals) declare(f.json_path, f.parts);
+  for (size_t i = 0; i < t.components.size(); ++i) declare(t.components[i].json_path, {static_cast<int>(i)});
+
+  // The candidates: the user's holds (but the ones the set itself asks for), then declarations.
+  std::vector<Candidate> candidates;
+  for (const auto& h : in.held) {
+    bool asked = std::any_of(request.values.begin(), request.values.end(),
+                             [&](const FixedScalar& v) { return v.component == h.component && v.slot == h.slot; });
+    if (!asked) candidates.push_back({true, h, ""});
+  }
+  auto has = [&](const std::string& path) {
+    return std::any_of(candidates.begin(), candidates.end(), [&](const Candidate& c) { return c.json_path == path; });
+  };
+  for (const auto& v : in.violated)
+    if (!v.declaration.empty() && !has(v.declaration)) candidates.push_back({false, {}, v.declaration});
+
+  // The refused step made by a solver that knows only the candidates marked on (every other
+  // declaration left out); one attempt, no halving of the step.
+  const SolverOptions options = ConflictTestOptions(in.options);
+  auto met = [&](const std::vector<char>& on) {
+    SolverOptions o = options;
+    for (const auto& d : declarations) {
+      bool kept = false;
+      for (size_t k = 0; k < candidates.size(); ++k) kept = kept || (on[k] && candidates[k].json_path == d);
+      if (!kept) o.without_declarations.push_back(d);
+    }
+    auto solver = MechanismSolver::Create(t, *in.valid, in.grid, o, in.segmentation);
+    ++out.solves;
+    if (!solver) return true;  // cannot be built without them: counted as met, so they stay
+    for (size_t k = 0; k < candidates.size(); ++k)
+      if (on[k] && candidates[k].is_held) (*solver)->HoldScalar(candidates[k].held.component, candidates[k].held.slot);
+    StepReport r = request.dragged >= 0 ? (*solver)->Drag(request.dragged, request.target)
+                                        : (*solver)->SetScalars(request.values, request.keep_fixed);
+    return r.is_accepted;
+  };
+  auto over_budget = [&] { return Now() - start > in.budget_ms; };
+
+  // 1. Grow the set along the template's connections until it alone refuses the step: the
+  //    declarations naming a component that one already in the set names.
+  std::vector<char> on(candidates.size(), 1);
+  while (met(on)) {
+    std::vector<int> reached;
+    if (request.dragged >= 0) reached.push_back(request.dragged);
+    for (const auto& v : request.values) reached.push_back(v.component);
+    for (const auto& c : candidates) {
+      if (c.is_held) reached.push_back(c.held.component);
+      for (size_t d = 0; d < declarations.size(); ++d)
+        if (declarations[d] == c.json_path) reached.insert(reached.end(), named[d].begin(), named[d].end());
+    }
+    bool added = false;
+    for (size_t d = 0; d < declarations.size(); ++d) {
+      if (has(declarations[d])) continue;
+      bool touches = std::any_of(named[d].begin(), named[d].end(),
+                                 [&](int i) { return std::find(reached.begin(), reached.end(), i) != reached.end(); });
+      if (touches) candidates.push_back({false, {}, declarations[d]}), added = true;
+    }
+    on.assign(candidates.size(), 1);
+    if (!added || over_budget()) return out;  // nothing refuses it alone (or no time): no set to name
+  }
+  // 2. Deletion filtering: each candidate out in turn, kept out while the rest still refuse. The
+  //    solver's answers are those of a local solve, not always monotone (a member that was needed
+  //    beside others may not be once they are out): passes repeat until every member that stays
+  //    was found needed against the final set.
+  out.minimal = false;
+  for (bool changed = true; changed && !over_budget();) {
+    changed = false;
+    bool tested_all = true;
+    for (size_t k = 0; k < candidates.size(); ++k) {
+      if (!on[k]) continue;
+      if (over_budget()) {
+        tested_all = false;
+        break;
+      }
+      on[k] = 0;
+      if (met(on)) on[k] = 1;  // needed: it stays
+      else changed = true;
+    }
+    out.minimal = tested_all && !changed;
+  }
+
+  ConflictMember asked;
+  if (request.dragged >= 0) {
+    char at[96];
+    std::snprintf(at, sizeof at, " dragged to (%.1f, %.1f, %.1f)", request.target.x(), request.target.y(), request.target.z());
+    asked.what = t.components[request.dragged].id + at;
+    asked.components = {request.dragged};
+  } else {
+    for (size_t k = 0; k < request.values.size(); ++k) {
+      const FixedScalar& v = request.values[k];
+      asked.what += (k ? " and " : "") + ScalarName(t, v.component, v.slot) + " set to " + Number(v.value);
+      asked.components.push_back(v.component);
+    }
+  }
+  out.members.push_back(asked);
+  for (size_t k = 0; k < candidates.size(); ++k) {
+    if (!on[k]) continue;
+    ConflictMember m;
+    if (candidates[k].is_held) {
+      const FixedScalar& h = candidates[k].held;
+      m.what = ScalarName(t, h.component, h.slot) + " held at " + Number(in.valid->parts[h.component].s[h.slot]);
+      m.components = {h.component};
+    } else {
+      m.json_path = candidates[k].json_path;
+      m.what = DescribeDeclaration(t, m.json_path, &m.components);
+    }
+    out.members.push_back(m);
+  }
+  out.milliseconds = Now() - start;
+  return out;
+}
+
+}  // namespace cogform
