@@ -25,14 +25,25 @@ command -v clang++ > /dev/null || { echo "fuzz: needs clang++ (apt-get install c
 out=$root/build-fuzz
 mkdir -p "$out/corpus/$target" "$out/findings/$target"
 binary=$out/fuzz_$target
+# The loaders and what they need, compiled once into one library for every target; the target's
+# entry point is compiled on its own (it is chosen at compile time).
 sources=("$root"/core/io/{template_json,json_util,mesh_io,edit_script,design_reader,component_ref}.cc
          "$root"/core/io/{segmentation_json,session_file_reader,shape_edit_json}.cc "$root"/core/model/*.cc
-         "$root"/core/geometry/{surface_samples,mesh,shape_segmentation,exact_shape,up_axis}.cc "$root/tests/fuzz/fuzz_target.cc")
-if [[ ! -x $binary || -n $(find "${sources[@]}" "$root/core" -newer "$binary" -name '*.[ch]*' -print -quit) ]]; then
+         "$root"/core/geometry/{surface_samples,mesh,shape_segmentation,exact_shape,up_axis}.cc)
+flags=(-std=c++17 -O1 -g -fsanitize=fuzzer-no-link,address,undefined -fno-sanitize-recover=undefined
+       -I"$root/core" -I/usr/include/eigen3)
+library=$out/libloaders.a
+if [[ ! -f $library || -n $(find "$root/core" -newer "$library" -name '*.[ch]*' -print -quit) ]]; then
+  echo "fuzz: building $library" >&2
+  rm -rf "$out/obj" && mkdir -p "$out/obj"
+  printf '%s\n' "${sources[@]}" | xargs -P "$(nproc)" -I{} sh -c \
+    'clang++ "$@" -c "{}" -o "'"$out"'/obj/$(basename "{}" .cc)_$(basename "$(dirname "{}")").o"' _ "${flags[@]}"
+  rm -f "$library" && ar rcs "$library" "$out"/obj/*.o
+fi
+if [[ ! -x $binary || $library -nt $binary || "$root/tests/fuzz/fuzz_target.cc" -nt $binary ]]; then
   echo "fuzz: building $binary" >&2
-  clang++ -std=c++17 -O1 -g -fsanitize=fuzzer,address,undefined -fno-sanitize-recover=undefined \
-    -I"$root/core" -I/usr/include/eigen3 -DCOGFORM_FUZZ_TARGET="\"$target\"" -DCOGFORM_SOURCE_DIR="\"$root\"" \
-    "${sources[@]}" -lembree3 -o "$binary"
+  clang++ "${flags[@]}" -fsanitize=fuzzer -DCOGFORM_FUZZ_TARGET="\"$target\"" -DCOGFORM_SOURCE_DIR="\"$root\"" \
+    "$root/tests/fuzz/fuzz_target.cc" "$library" -lembree3 -o "$binary"
 fi
 for s in "${seeds[@]}" "$root"/tests/fuzz/seeds/"$target"/*; do
   [[ -f $s ]] && cp -n "$s" "$out/corpus/$target/" 2>/dev/null || true
