@@ -14,6 +14,11 @@ option(COGFORM_BUILD_GUI "Build cogform-gui when Dear ImGui and GLFW are present
 # any undefined behaviour ends the test that met it.
 option(COGFORM_SANITIZE "Build with -fsanitize=address,undefined" OFF)
 if(COGFORM_SANITIZE)
+  # Under AddressSanitizer Eigen switches to its own aligned allocator, which frees by reading a
+  # pointer stored just before each block; Debian's Ceres, built without it, hands us matrices
+  # from plain malloc (ceres::GradientChecker's results), and freeing them read 8 bytes to the left
+  # of the block. glibc's malloc is 16-byte aligned on x86-64, which is all Eigen asks here.
+  add_compile_definitions(EIGEN_MALLOC_ALREADY_ALIGNED=1)
   add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer)
   add_link_options(-fsanitize=address,undefined)
 endif()
