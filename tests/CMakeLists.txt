@@ -64,6 +64,7 @@ foreach(target template edit_script design segmentation session mesh_obj mesh_st
        ${CMAKE_CURRENT_SOURCE_DIR}/fuzz/regressions/${target}/*)
   add_executable(fuzz_replay_${target} fuzz/fuzz_target.cc fuzz/replay_main.cc)
   target_link_libraries(fuzz_replay_${target} PRIVATE cogform_core)
+  target_include_directories(fuzz_replay_${target} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
   target_compile_definitions(fuzz_replay_${target} PRIVATE COGFORM_FUZZ_TARGET="${target}"
                              COGFORM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
   add_test(NAME FuzzReplay.${target} COMMAND fuzz_replay_${target} ${inputs})

@@ -31,7 +31,7 @@ sources=("$root"/core/io/{template_json,json_util,mesh_io,edit_script,design_rea
          "$root"/core/io/{segmentation_json,session_file_reader,shape_edit_json}.cc "$root"/core/model/*.cc
          "$root"/core/geometry/{surface_samples,mesh,shape_segmentation,exact_shape,up_axis}.cc)
 flags=(-std=c++17 -O1 -g -fsanitize=fuzzer-no-link,address,undefined -fno-sanitize-recover=undefined
-       -I"$root/core" -I/usr/include/eigen3)
+       -I"$root/core" -I"$root/tests" -I/usr/include/eigen3)
 library=$out/libloaders.a
 if [[ ! -f $library || -n $(find "$root/core" -newer "$library" -name '*.[ch]*' -print -quit) ]]; then
   echo "fuzz: building $library" >&2

@@ -31,6 +31,18 @@ struct Candidate {
 
 }  // namespace
 
+std::vector<Declaration> TemplateDeclarations(const MechanismTemplate& t) {
+  std::vector<Declaration> out;
+  auto declare = [&](const std::string& path, std::vector<int> components) {
+    if (path.empty() || std::any_of(out.begin(), out.end(), [&](const Declaration& d) { return d.json_path == path; })) return;
+    out.push_back({path, std::move(components)});
+  };
+  for (const auto& c : t.connections) declare(c.json_path, {c.a, c.b});
+  for (const auto& f : t.functionals) declare(f.json_path, f.parts);
+  for (size_t i = 0; i < t.components.size(); ++i) declare(t.components[i].json_path, {static_cast<int>(i)});
+  return out;
+}
+
 SolverOptions ConflictTestOptions(const SolverOptions& base) {
   SolverOptions o = base;
   o.min_step_mm = o.initial_step_mm;  // the step is tried once, not again at half its length
@@ -87,16 +99,9 @@ ConflictExplanation ExplainConflict(const ConflictInput& in, const ConflictReque
   const double start = Now();
   const MechanismTemplate& t = *in.mechanism;
   ConflictExplanation out;
-  // Every declaration of the template, with the components it names.
   std::vector<std::string> declarations;
   std::vector<std::vector<int>> named;
-  auto declare = [&](const std::string& path, std::vector<int> components) {
-    if (path.empty() || std::find(declarations.begin(), declarations.end(), path) != declarations.end()) return;
-    declarations.push_back(path), named.push_back(std::move(components));
-  };
-  for (const auto& c : t.connections) declare(c.json_path, {c.a, c.b});
-  for (const auto& f : t.functionals) declare(f.json_path, f.parts);
-  for (size_t i = 0; i < t.components.size(); ++i) declare(t.components[i].json_path, {static_cast<int>(i)});
+  for (auto& d : TemplateDeclarations(t)) declarations.push_back(d.json_path), named.push_back(std::move(d.components));
 
   // The candidates: the user's holds (but the ones the set itself asks for), then declarations.
   std::vector<Candidate> candidates;

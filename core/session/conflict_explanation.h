@@ -49,6 +49,13 @@ struct ConflictInput {
 };
 
 ConflictExplanation ExplainConflict(const ConflictInput& in, const ConflictRequest& request);
+// Every declaration of the template (connections, functional specs, components) by JSON path,
+// with the components each names: the set a conflict is drawn from.
+struct Declaration {
+  std::string json_path;
+  std::vector<int> components;
+};
+std::vector<Declaration> TemplateDeclarations(const MechanismTemplate& t);
 // The options of the solver each test is made with: the session's, with the step tried once.
 SolverOptions ConflictTestOptions(const SolverOptions& base);
 

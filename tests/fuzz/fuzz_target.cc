@@ -22,6 +22,7 @@
 #include "io/segmentation_json.h"
 #include "io/session_file.h"
 #include "io/template_json.h"
+#include "support/shapes.h"
 
 #ifndef COGFORM_FUZZ_TARGET
 #error "define COGFORM_FUZZ_TARGET"
@@ -58,10 +59,7 @@ const MechanismTemplate& Windup() {
 const TargetShape& BoxShape() {
   static const TargetShape shape = [] {
     TargetShape s;
-    for (int k = 0; k < 8; ++k) s.mesh.vertices.emplace_back(k & 1 ? 100 : -100, k & 2 ? 60 : -60, k & 4 ? 150 : 0);
-    const int faces[12][3] = {{0, 2, 1}, {1, 2, 3}, {4, 5, 6}, {5, 7, 6}, {0, 1, 4}, {1, 5, 4},
-                              {2, 6, 3}, {3, 6, 7}, {0, 4, 2}, {2, 4, 6}, {1, 3, 5}, {3, 7, 5}};
-    for (const auto& f : faces) s.mesh.triangles.push_back({f[0], f[1], f[2]});
+    s.mesh = testing::MakeBox({-100, -60, 0}, {100, 60, 150});
     return s;
   }();
   return shape;

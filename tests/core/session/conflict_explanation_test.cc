@@ -37,9 +37,7 @@ Mechanism Open(const std::string& name) {
 
 std::vector<std::string> AllDeclarations(const MechanismTemplate& t) {
   std::vector<std::string> out;
-  for (const auto& c : t.connections) out.push_back(c.json_path);
-  for (const auto& f : t.functionals) out.push_back(f.json_path);
-  for (const auto& c : t.components) out.push_back(c.json_path);
+  for (const auto& d : TemplateDeclarations(t)) out.push_back(d.json_path);
   return out;
 }
 
