@@ -96,6 +96,13 @@ Result<FabGrid> SolidGrid(const ComponentSolid& solid, double voxel, const Progr
     if (!g) return g.error();
     out = std::move(*g);
   }
+  for (const ExtrudedShell& e : solid.extruded) {
+    if (!FabGrid::PrismAlongGridAxis(e.outline, e.frame, e.z0, e.z1)) continue;  // its triangles, below
+    auto g = FabGrid::FromPrism(e.outline, e.frame, e.z0, e.z1, voxel);
+    if (!g) return MakeError(stage + ": " + g.error().message);
+    out.Union(std::move(*g));
+    is_exact[e.shell] = true;
+  }
   for (size_t k = 0; k < solid.shells.size(); ++k) {
     if (is_exact[k]) continue;
     auto g = FabGrid::FromMesh(solid.shells[k], voxel, 0, progress, stage);
@@ -627,49 +634,8 @@ Result<Fabrication> Fabricate(const FabInput& in, const Progress& progress) {
   }
   timer.Done("place the fixations");
 
-  // 9. The body: ((O u G_fix) \ G_cut) u its still components, less the bores of its joints.
-  std::vector<Primitive> fix_solids;
-  for (const auto& fx : body_fix) fix_solids.insert(fix_solids.end(), fx.solids.begin(), fx.solids.end());
-  // A coarse sweep that reaches a fixation (an axle in its bearing) cuts it: swept again finely.
-  for (int k : body_cut_index) {
-    CutawayRecord& rec = f.cutaways[k];
-    if (rec.is_subtracted) continue;
-    Box3 b = rec.grid.Bounds();
-    bool touches = false;
-    for (const auto& fs : fix_solids) {
-      Box3 fb = fs.Bounds();
-      touches = touches || ((b.min.array() <= fb.max.array()).all() && (b.max.array() >= fb.min.array()).all());
-    }
-    if (!touches) continue;
-    int i = t.IndexOf(rec.owner);
-    SweepPlan sp = PlanSweep(motion_of(i), ShapeOf(envelopes[i]), tol);
-    auto g = SweepPrimitives(envelopes[i], sp, grow, h, progress, "cutaway " + rec.owner);
-    if (!g) return g.error();
-    rec.grid = std::move(*g), rec.poses = sp.poses.size(), rec.chord_bound_mm = sp.max_grow, rec.is_subtracted = true;
-  }
-  FabGrid body = f.shell.shell.Copy();
-  if (!fix_solids.empty()) {
-    auto fix = FabGrid::FromPrimitives(fix_solids, h, progress, "fixations");
-    if (!fix) return fix.error();
-    FabGrid inside = f.shell.shape.Copy();
-    fix->Intersect(std::move(inside));
-    f.fixation_grid = fix->Copy();
-    body.Union(std::move(*fix));
-  }
-  for (int k : body_cut_index) {
-    if (!f.cutaways[k].is_subtracted) continue;
-    FabGrid cut = f.cutaways[k].grid.Copy();
-    f.cutaways[k].removed_mm3 = RemovedVolume(cut, body);
-    body.Subtract(std::move(cut));
-  }
-  if (!openings.empty()) {
-    auto g = FabGrid::FromPrimitives(openings, h, progress, "openings");
-    if (!g) return g.error();
-    body.Subtract(std::move(*g));
-  }
+  // The fixations of the body first (the parts of the shape add theirs after them).
   f.fixations = body_fix;
-  if (!progress.Update("body", 0.5)) return Progress::CancelledError();
-
   // Joint bores, per part, in its own frame.
   auto joint_cuts = [&](size_t p, double voxel, FabGrid* grid) -> Status {
     for (const auto& j : plan.joints) {
@@ -693,26 +659,71 @@ Result<Fabrication> Fabricate(const FabInput& in, const Progress& progress) {
     return Ok{};
   };
 
-  {
-    PrintedPart bp;
-    bp.name = "body", bp.is_body = true, bp.voxel_mm = h, bp.motion = plan.parts[0].motion;
-    bp.components = plan.parts[0].components;
-    for (int i : plan.parts[0].components) {
-      auto g = SolidGrid(component_solids[i], h, progress, t.components[i].id);
+  // 9. The body, built beside the moving parts: ((O u G_fix) \ G_cut) u its still components,
+  // less the bores of its joints. It reads the body's cutaways only, which no moving part reads.
+  PrintedPart body_part;
+  auto build_body = [&]() -> Status {
+    std::vector<Primitive> fix_solids;
+    for (const auto& fx : body_fix) fix_solids.insert(fix_solids.end(), fx.solids.begin(), fx.solids.end());
+    // A coarse sweep that reaches a fixation (an axle in its bearing) cuts it: swept again finely.
+    for (int k : body_cut_index) {
+      CutawayRecord& rec = f.cutaways[k];
+      if (rec.is_subtracted) continue;
+      Box3 b = rec.grid.Bounds();
+      bool touches = false;
+      for (const auto& fs : fix_solids) {
+        Box3 fb = fs.Bounds();
+        touches = touches || ((b.min.array() <= fb.max.array()).all() && (b.max.array() >= fb.min.array()).all());
+      }
+      if (!touches) continue;
+      int i = t.IndexOf(rec.owner);
+      SweepPlan sp = PlanSweep(motion_of(i), ShapeOf(envelopes[i]), tol);
+      auto g = SweepPrimitives(envelopes[i], sp, grow, h, progress, "cutaway " + rec.owner);
       if (!g) return g.error();
-      body.Union(std::move(*g));
+      rec.grid = std::move(*g), rec.poses = sp.poses.size(), rec.chord_bound_mm = sp.max_grow, rec.is_subtracted = true;
     }
-    auto st = joint_cuts(0, h, &body);
-    if (!st) return st.error();
-    body.Normalize();
-    bp.grid = std::move(body);
-    bp.check_motion = bp.motion;
-    f.parts.push_back(std::move(bp));
-  }
-  timer.Done("build the body");
+    FabGrid body = f.shell.shell.Copy();
+    if (!fix_solids.empty()) {
+      auto fix = FabGrid::FromPrimitives(fix_solids, h, progress, "fixations");
+      if (!fix) return fix.error();
+      FabGrid inside = f.shell.shape.Copy();
+      fix->Intersect(std::move(inside));
+      f.fixation_grid = fix->Copy();
+      body.Union(std::move(*fix));
+    }
+    for (int k : body_cut_index) {
+      if (!f.cutaways[k].is_subtracted) continue;
+      FabGrid cut = f.cutaways[k].grid.Copy();
+      f.cutaways[k].removed_mm3 = RemovedVolume(cut, body);
+      body.Subtract(std::move(cut));
+    }
+    if (!openings.empty()) {
+      auto g = FabGrid::FromPrimitives(openings, h, progress, "openings");
+      if (!g) return g.error();
+      body.Subtract(std::move(*g));
+    }
+
+    {
+      PrintedPart bp;
+      bp.name = "body", bp.is_body = true, bp.voxel_mm = h, bp.motion = plan.parts[0].motion;
+      bp.components = plan.parts[0].components;
+      for (int i : plan.parts[0].components) {
+        auto g = SolidGrid(component_solids[i], h, progress, t.components[i].id);
+        if (!g) return g.error();
+        body.Union(std::move(*g));
+      }
+      auto st = joint_cuts(0, h, &body);
+      if (!st) return st.error();
+      body.Normalize();
+      bp.grid = std::move(body);
+      bp.check_motion = bp.motion;
+      body_part = std::move(bp);
+    }
+    return Ok{};
+  };
 
   // 10. The moving parts. Parts of the shape first, one after the other (their struts join the
-  // list of fixations in order); then the parts made of components, side by side.
+  // list of fixations in order); then the body and the parts made of components, side by side.
   std::vector<PrintedPart> moving(plan.parts.size());
   std::vector<Status> built(plan.parts.size(), Ok{});
   std::atomic<size_t> parts_done{0};
@@ -783,14 +794,18 @@ Result<Fabrication> Fabricate(const FabInput& in, const Progress& progress) {
       if (!st) return st.error();
     }
   ParallelFor(plan.parts.size(), [&](size_t p) {
-    if (p > 0 && plan.parts[p].shape_part < 0 && !progress.cancelled()) built[p] = build_part(p);
+    if (progress.cancelled()) return;
+    if (p == 0) built[p] = build_body();
+    else if (plan.parts[p].shape_part < 0) built[p] = build_part(p);
   });
+  if (!built[0]) return built[0].error();
+  f.parts.push_back(std::move(body_part));
   for (size_t p = 1; p < plan.parts.size(); ++p) {
     if (!built[p]) return built[p].error();
     f.parts.push_back(std::move(moving[p]));
   }
   if (progress.cancelled()) return Progress::CancelledError();
-  timer.Done("build the moving parts");
+  timer.Done("build the parts");
 
   // A body split by a plane (FABRICATION.md 5.7), for printers that cannot print an assembly in
   // place: the lower half, and the upper half d_gap above the plane; alignment pins stand on the

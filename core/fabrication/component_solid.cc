@@ -285,6 +285,14 @@ Status ComponentSolid::AddRevolved(const Polygon2& profile, const Eigen::Isometr
   return Ok{};
 }
 
+Status ComponentSolid::AddExtruded(const Polygon2& outline, const Eigen::Isometry3d& frame, double z0, double z1) {
+  auto m = ExtrudeOutline(outline, frame, z0, z1);
+  if (!m) return m.error();
+  extruded.push_back({shells.size(), outline, frame, z0, z1});
+  shells.push_back(std::move(*m));
+  return Ok{};
+}
+
 Status ComponentSolid::AddCylinder(const Eigen::Isometry3d& frame, double r, double z0, double z1) {
   return AddRevolved({{0, z0}, {r, z0}, {r, z1}, {0, z1}}, frame);
 }
@@ -320,7 +328,7 @@ Result<ComponentSolid> BuildSolid(const MechanismTemplate& t, const Design& d, i
       cutter.module = plan.module, cutter.profile_shift = plan.shift, cutter.backlash = options.backlash_mm;
       auto outline = SpurOutline(0.5 * plan.module * plan.teeth, plan.teeth, cutter);
       if (!outline) return MakeError("gear '" + c.id + "': " + outline.error().message);
-      st = add(ExtrudeOutline(Rotated(*outline, plan.phase), frame, -0.5 * s[slot::kLength], 0.5 * s[slot::kLength]));
+      st = named(solid.AddExtruded(Rotated(*outline, plan.phase), frame, -0.5 * s[slot::kLength], 0.5 * s[slot::kLength]));
       break;
     }
     case K::kBevelGear: {
@@ -378,7 +386,7 @@ Result<ComponentSolid> BuildSolid(const MechanismTemplate& t, const Design& d, i
         std::unique_lock<std::mutex> lock(EllipticCache().mutex);
         EllipticCache().outlines[key] = outline;
       }
-      st = add(ExtrudeOutline(Rotated(outline, plan.phase), frame, -0.5 * s[slot::kLength], 0.5 * s[slot::kLength]));
+      st = named(solid.AddExtruded(Rotated(outline, plan.phase), frame, -0.5 * s[slot::kLength], 0.5 * s[slot::kLength]));
       break;
     }
     case K::kWheel: {
@@ -459,7 +467,7 @@ Result<ComponentSolid> BuildSolid(const MechanismTemplate& t, const Design& d, i
             outline.emplace_back(-half + Re * std::cos(a), Re * std::sin(a));
           }
         }
-        st = add(ExtrudeOutline(outline, plate, -0.5 * w, 0.5 * w));
+        st = named(solid.AddExtruded(outline, plate, -0.5 * w, 0.5 * w));
       } else {
         st = named(solid.AddCylinder(ComponentFrame(d, i), 0.5 * w, -0.5 * L, 0.5 * L));
         for (int end = 0; end < 2 && st; ++end) {

@@ -56,12 +56,25 @@ struct RevolvedShell {
   Box3 Bounds() const;                                  // world box
 };
 
+// A shell that is a prism, given exactly: the outline (counter-clockwise, in the frame's x-y
+// plane) that ExtrudeOutline meshed between z0 and z1. Where the frame's axis is a grid axis a
+// part's grid takes its distances from the outline (FabGrid::FromPrism), not from the triangles.
+struct ExtrudedShell {
+  size_t shell = 0;  // index into ComponentSolid::shells
+  Polygon2 outline;
+  Eigen::Isometry3d frame = Eigen::Isometry3d::Identity();
+  double z0 = 0, z1 = 0;
+};
+
 // The solid of a component: closed meshes in world mm (a propeller's hub and blades are separate
 // shells that overlap), and those of them that are solids of revolution exactly.
 struct ComponentSolid {
   std::vector<Mesh> shells;
   std::vector<RevolvedShell> revolved;
+  std::vector<ExtrudedShell> extruded;
   bool empty() const { return shells.empty(); }
+  // Adds a prism: its mesh and its exact form.
+  Status AddExtruded(const Polygon2& outline, const Eigen::Isometry3d& frame, double z0, double z1);
   // Adds a solid of revolution: its mesh (round to 0.01 mm) and its exact form.
   Status AddRevolved(const Polygon2& profile, const Eigen::Isometry3d& frame);
   // A cylinder of radius r about the frame's z axis from z0 to z1.

@@ -333,6 +333,72 @@ Result<FabGrid> FabGrid::FromPrimitives(const std::vector<Primitive>& primitives
   return WriteUnion(items, voxel_mm, progress, stage);
 }
 
+bool FabGrid::PrismAlongGridAxis(const Polygon2& outline, const Eigen::Isometry3d& frame, double z0, double z1) {
+  double reach = std::max(std::abs(z0), std::abs(z1));
+  for (const auto& q : outline) reach = std::max(reach, q.norm());
+  Eigen::Vector3d a = frame.linear().col(2).normalized();
+  int k;
+  a.cwiseAbs().maxCoeff(&k);
+  double tilt = std::hypot(a[(k + 1) % 3], a[(k + 2) % 3]);  // its sine
+  return std::isfinite(tilt) && tilt * reach <= 1e-6;
+}
+
+Result<FabGrid> FabGrid::FromPrism(const Polygon2& outline, const Eigen::Isometry3d& frame, double z0, double z1,
+                                   double voxel_mm) {
+  const Eigen::Matrix3d& R = frame.linear();
+  const Eigen::Vector3d& t = frame.translation();
+  if (outline.size() < 3 || !(z1 > z0)) return MakeError("a prism needs an outline of 3 points and a height");
+  if (!PrismAlongGridAxis(outline, frame, z0, z1)) return MakeError("the prism's axis is not a grid axis");
+  int a;
+  R.col(2).cwiseAbs().maxCoeff(&a);
+  const int u = (a + 1) % 3, v = (a + 2) % 3;
+  const double h = voxel_mm, s = R(a, 2) > 0 ? 1 : -1;
+  const float bw = static_cast<float>(kHalfWidthVoxels * voxel_mm);
+  // The outline in the (u, v) plane, in voxels.
+  Polygon2 lattice;
+  lattice.reserve(outline.size());
+  Eigen::Vector2d lo(1e300, 1e300), hi(-1e300, -1e300);
+  for (const auto& q : outline) {
+    Eigen::Vector3d w = t + R.col(0) * q.x() + R.col(1) * q.y();
+    lattice.emplace_back(w[u] / h, w[v] / h);
+    lo = lo.cwiseMin(lattice.back()), hi = hi.cwiseMax(lattice.back());
+  }
+  const double band = kHalfWidthVoxels + 1;
+  const int x0 = static_cast<int>(std::floor(lo.x() - band)), y0 = static_cast<int>(std::floor(lo.y() - band));
+  const int nx = static_cast<int>(std::ceil(hi.x() + band)) - x0 + 1, ny = static_cast<int>(std::ceil(hi.y() + band)) - y0 + 1;
+  std::vector<float> across = PolygonDistanceRaster(lattice, x0, y0, nx, ny, band);
+  // Along the axis: the frame's z at index k is s (k h - t_a); the voxels from one band below the
+  // lower face to one above the upper.
+  const double w0 = t[a] + s * z0, w1 = t[a] + s * z1;
+  const int k0 = static_cast<int>(std::floor((std::min(w0, w1) - bw) / h)) - 1;
+  const int k1 = static_cast<int>(std::ceil((std::max(w0, w1) + bw) / h)) + 1;
+  std::vector<double> along(k1 - k0 + 1);
+  for (int k = k0; k <= k1; ++k) {
+    double z = s * (k * h - t[a]);
+    along[k - k0] = std::max(z0 - z, z - z1);  // signed distance to the slab between the faces
+  }
+  FloatGrid::Ptr g = NewLevelSet(h);
+  FloatGrid::Accessor acc = g->getAccessor();
+  Coord c;
+  for (int j = 0; j < ny; ++j)
+    for (int i = 0; i < nx; ++i) {
+      const double d2 = across[static_cast<size_t>(j) * nx + i] * h;
+      if (d2 >= bw) continue;
+      c[u] = x0 + i, c[v] = y0 + j;
+      for (int k = k0; k <= k1; ++k) {
+        const double dz = along[k - k0];
+        const double d = (d2 > 0 || dz > 0) ? std::hypot(std::max(d2, 0.0), std::max(dz, 0.0)) : std::max(d2, dz);
+        const float value = static_cast<float>(d);
+        if (std::abs(value) >= bw) continue;
+        c[a] = k;
+        acc.setValue(c, value);
+      }
+    }
+  openvdb::tools::signedFloodFill(g->tree());
+  openvdb::tools::pruneLevelSet(g->tree());
+  return Wrap(std::move(g), voxel_mm);
+}
+
 FabGrid FabGrid::FromFunction(const std::function<double(const Eigen::Vector3d&)>& sdf, const Box3& box,
                               double voxel_mm) {
   // Outside the box the solid is not: clip the function by the box so its band closes there.

@@ -11,6 +11,7 @@
 #include <utility>
 #include <vector>
 
+#include "fabrication/polygon2d.h"
 #include "fabrication/primitive.h"
 #include "fabrication/progress.h"
 #include "geometry/mesh.h"
@@ -42,6 +43,16 @@ class FabGrid {
   };
   static Result<FabGrid> FromSolids(const std::vector<Solid>& solids, double voxel_mm, const Progress& progress,
                                     const std::string& stage);
+  // A prism: the simple polygon outline (in the frame's x-y plane) between z0 and z1 of the frame,
+  // whose z axis must lie along a grid axis (PrismAlongGridAxis). Every slice across that axis cuts the
+  // voxels' centres at the same points, so the outline's 2D distances are found once and each
+  // voxel's is closed-form from them and its height: the exact distance, without voxelising the
+  // prism's triangles (a gear at 0.1 mm voxels several times faster).
+  static Result<FabGrid> FromPrism(const Polygon2& outline, const Eigen::Isometry3d& frame, double z0, double z1,
+                                   double voxel_mm);
+  // Whether the prism's axis is a grid axis closely enough that taking it for one moves no point
+  // of the prism by more than 1e-6 mm.
+  static bool PrismAlongGridAxis(const Polygon2& outline, const Eigen::Isometry3d& frame, double z0, double z1);
   // Any 1-Lipschitz signed distance over a box (everything outside the box is outside).
   static FabGrid FromFunction(const std::function<double(const Eigen::Vector3d&)>& sdf, const Box3& box, double voxel_mm);
   static FabGrid Empty(double voxel_mm);

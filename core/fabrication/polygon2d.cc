@@ -216,6 +216,55 @@ double RevolvedDistance(const Polygon2& profile, double r, double z) {
   return inside ? -best : best;
 }
 
+std::vector<float> PolygonDistanceRaster(const Polygon2& p, int x0, int y0, int nx, int ny, double band) {
+  std::vector<float> out(static_cast<size_t>(nx) * ny, static_cast<float>(band));
+  const size_t n = p.size();
+  // Distances: each edge to the lattice points of the rows within band of it, from where the
+  // edge enters the row's strip of half-width band to where it leaves, widened by band.
+  for (size_t e = 0; e < n; ++e) {
+    const Eigen::Vector2d &a = p[e], &b = p[(e + 1) % n];
+    const Eigen::Vector2d ab = b - a;
+    int j0 = std::max(0, static_cast<int>(std::ceil(std::min(a.y(), b.y()) - band)) - y0);
+    int j1 = std::min(ny - 1, static_cast<int>(std::floor(std::max(a.y(), b.y()) + band)) - y0);
+    for (int j = j0; j <= j1; ++j) {
+      const double y = y0 + j;
+      double t0 = 0, t1 = 1;
+      if (ab.y() != 0) {
+        t0 = (y - band - a.y()) / ab.y(), t1 = (y + band - a.y()) / ab.y();
+        if (t0 > t1) std::swap(t0, t1);
+        t0 = std::max(t0, 0.0), t1 = std::min(t1, 1.0);
+        if (t0 > t1) continue;
+      }
+      double xa = a.x() + t0 * ab.x(), xb = a.x() + t1 * ab.x();
+      int i0 = std::max(0, static_cast<int>(std::ceil(std::min(xa, xb) - band)) - x0);
+      int i1 = std::min(nx - 1, static_cast<int>(std::floor(std::max(xa, xb) + band)) - x0);
+      float* row = out.data() + static_cast<size_t>(j) * nx;
+      for (int i = i0; i <= i1; ++i) {
+        float d = static_cast<float>(SegmentDistance(Eigen::Vector2d(x0 + i, y), a, b));
+        if (d < row[i]) row[i] = d;
+      }
+    }
+  }
+  // Signs: along each row, the points between the 1st and 2nd crossing, the 3rd and 4th, ...
+  std::vector<double> crossings;
+  for (int j = 0; j < ny; ++j) {
+    const double y = y0 + j;
+    crossings.clear();
+    for (size_t e = 0; e < n; ++e) {
+      const Eigen::Vector2d &a = p[e], &b = p[(e + 1) % n];
+      if ((a.y() <= y) != (b.y() <= y)) crossings.push_back(a.x() + (y - a.y()) * (b.x() - a.x()) / (b.y() - a.y()));
+    }
+    std::sort(crossings.begin(), crossings.end());
+    float* row = out.data() + static_cast<size_t>(j) * nx;
+    for (size_t k = 0; k + 1 < crossings.size(); k += 2) {
+      int i0 = std::max(0, static_cast<int>(std::floor(crossings[k])) + 1 - x0);
+      int i1 = std::min(nx - 1, static_cast<int>(std::ceil(crossings[k + 1])) - 1 - x0);
+      for (int i = i0; i <= i1; ++i) row[i] = -row[i];
+    }
+  }
+  return out;
+}
+
 void AppendMesh(const Mesh& add, Mesh* into) {
   int base = static_cast<int>(into->vertices.size());
   into->vertices.insert(into->vertices.end(), add.vertices.begin(), add.vertices.end());

@@ -39,6 +39,12 @@ Result<Mesh> RevolveProfile(const Polygon2& profile, const Eigen::Isometry3d& fr
 // that solid of revolution (the round one, not its mesh): the distance in the (r, z) half-plane
 // to the profile's edges, leaving out the edges on the axis (they are no surface).
 double RevolvedDistance(const Polygon2& profile, double r, double z);
+// Signed distances (negative inside) from the points (x0 + i, y0 + j) of the unit lattice,
+// 0 <= i < nx and 0 <= j < ny, to the simple polygon p (either orientation, in lattice units):
+// exact where below band in magnitude, +-band beyond it. Row-major (j * nx + i). Each edge visits
+// only the lattice points within band of it, so the cost is the outline's length times the band,
+// not the lattice's size times the edges.
+std::vector<float> PolygonDistanceRaster(const Polygon2& p, int x0, int y0, int nx, int ny, double band);
 // Concatenates meshes that do not overlap (one closed mesh each) into one mesh.
 void AppendMesh(const Mesh& add, Mesh* into);
 

@@ -2,8 +2,11 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <cmath>
 #include <random>
 
+#include "fabrication/gear_profile.h"
 #include "fabrication/primitive.h"
 
 namespace cogform {
@@ -84,6 +87,72 @@ TEST(FabGrid, ASolidWhoseDistanceRoundsToTheBandsEdgeLeavesNoWrongSignedLeaf) {
         }
     EXPECT_EQ(wrong, 0) << "grow " << grow;
   }
+}
+
+// The exact signed distance to a prism the slow way: to every edge of the outline, combined with
+// the distance to the slab between its faces.
+double BruteForcePrism(const Polygon2& outline, const Eigen::Isometry3d& frame, double z0, double z1,
+                       const Eigen::Vector3d& world) {
+  Eigen::Vector3d q = frame.inverse() * world;
+  double across = 1e300;
+  bool inside = false;
+  for (size_t i = 0; i < outline.size(); ++i) {
+    const Eigen::Vector2d &a = outline[i], &b = outline[(i + 1) % outline.size()];
+    Eigen::Vector2d e = b - a, p(q.x(), q.y());
+    double t = std::clamp((p - a).dot(e) / e.squaredNorm(), 0.0, 1.0);
+    across = std::min(across, (p - a - t * e).norm());
+    if ((a.y() > p.y()) != (b.y() > p.y()) && p.x() < a.x() + (p.y() - a.y()) * e.x() / e.y()) inside = !inside;
+  }
+  if (inside) across = -across;
+  double along = std::max(z0 - q.z(), q.z() - z1);
+  if (across > 0 || along > 0) return std::hypot(std::max(across, 0.0), std::max(along, 0.0));
+  return std::max(across, along);
+}
+
+TEST(FabGrid, APrismAlongAGridAxisHasItsExactDistancesAtTheVoxels) {
+  // A 20-tooth gear turned about an axis along -y, off the lattice, against the brute-force
+  // distance at every voxel centre of its box (the sampler returns a voxel's own value there).
+  RackCutter cutter;
+  cutter.module = 1;
+  auto outline = GenerateSpurOutline(10, 20, cutter);
+  ASSERT_TRUE(outline.ok()) << outline.error().message;
+  Eigen::Isometry3d frame = Eigen::Isometry3d::Identity();
+  frame.linear() = (Eigen::AngleAxisd(-M_PI / 2, Eigen::Vector3d::UnitX()) * Eigen::AngleAxisd(0.3, Eigen::Vector3d::UnitZ()))
+                       .toRotationMatrix();
+  frame.translation() = Eigen::Vector3d(1.234, -5.67, 0.891);
+  const double h = 0.1, z0 = -2.05, z1 = 2.05;
+  ASSERT_TRUE(FabGrid::PrismAlongGridAxis(*outline, frame, z0, z1));
+  auto grid = FabGrid::FromPrism(*outline, frame, z0, z1, h);
+  ASSERT_TRUE(grid.ok()) << grid.error().message;
+  FabGrid::Sampler s(*grid);
+  const double bw = FabGrid::kHalfWidthVoxels * h;
+  int in_band = 0, wrong_sign = 0;
+  double worst = 0;
+  for (int i = -130; i <= 130; i += 2)
+    for (int j = -90; j <= -25; j += 1)
+      for (int k = -130; k <= 130; k += 7) {
+        Eigen::Vector3d x(i * h, j * h, k * h);
+        double exact = BruteForcePrism(*outline, frame, z0, z1, x), got = s(x);
+        if (std::abs(exact) < bw - 1e-6) {
+          ++in_band;
+          worst = std::max(worst, std::abs(got - exact));
+        } else if ((exact < 0) != (got < 0)) {
+          ++wrong_sign;
+        }
+      }
+  EXPECT_GT(in_band, 10000);
+  EXPECT_LT(worst, 1e-5);
+  EXPECT_EQ(wrong_sign, 0);
+}
+
+TEST(FabGrid, APrismOffTheGridAxesIsNotTakenForOne) {
+  Polygon2 square = {{-5, -5}, {5, -5}, {5, 5}, {-5, 5}};
+  Eigen::Isometry3d frame = Eigen::Isometry3d::Identity();
+  frame.linear() = Eigen::AngleAxisd(1e-9, Eigen::Vector3d::UnitX()).toRotationMatrix();
+  EXPECT_TRUE(FabGrid::PrismAlongGridAxis(square, frame, -1, 1));  // 1e-8 mm off at most
+  frame.linear() = Eigen::AngleAxisd(1e-5, Eigen::Vector3d::UnitX()).toRotationMatrix();
+  EXPECT_FALSE(FabGrid::PrismAlongGridAxis(square, frame, -1, 1));
+  EXPECT_FALSE(FabGrid::FromPrism(square, frame, -1, 1, 0.25).ok());
 }
 
 TEST(FabGrid, CancellingTheUnionStopsIt) {

@@ -2,6 +2,9 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <cmath>
+
 #include "geometry/mesh_check.h"
 
 namespace cogform {
@@ -25,6 +28,52 @@ TEST(Polygon2d, ANonConvexOutlineTriangulatesAndExtrudesClosed) {
   MeshCheck c = CheckMesh(*prism);
   EXPECT_TRUE(c.is_valid_solid()) << c.Describe();
   EXPECT_NEAR(c.signed_volume, 3 * SignedArea(star), 1e-9);
+}
+
+// The signed distance to a polygon the slow way: every edge, and an inside test by crossings.
+double BruteForceDistance(const Polygon2& p, const Eigen::Vector2d& q) {
+  double best = 1e300;
+  bool inside = false;
+  for (size_t i = 0; i < p.size(); ++i) {
+    const Eigen::Vector2d &a = p[i], &b = p[(i + 1) % p.size()];
+    Eigen::Vector2d e = b - a;
+    double t = std::clamp((q - a).dot(e) / e.squaredNorm(), 0.0, 1.0);
+    best = std::min(best, (q - a - t * e).norm());
+    if ((a.y() > q.y()) != (b.y() > q.y()) && q.x() < a.x() + (q.y() - a.y()) * e.x() / e.y()) inside = !inside;
+  }
+  return inside ? -best : best;
+}
+
+TEST(Polygon2d, TheDistanceRasterIsExactInItsBandAndSignedBeyondIt) {
+  // A star with long diagonal edges and a clockwise copy, at an offset that puts no vertex on the
+  // lattice: every lattice point against the brute-force distance.
+  Polygon2 star;
+  for (int k = 0; k < 14; ++k) {
+    double r = k % 2 ? 7.3 : 21.7, a = M_PI * k / 7 + 0.1;
+    star.emplace_back(3.31 + r * std::cos(a), -2.17 + r * std::sin(a));
+  }
+  Polygon2 clockwise(star.rbegin(), star.rend());
+  const double band = 4;
+  for (const Polygon2* p : {&star, &clockwise}) {
+    const int x0 = -25, y0 = -27, nx = 57, ny = 53;
+    std::vector<float> raster = PolygonDistanceRaster(*p, x0, y0, nx, ny, band);
+    ASSERT_EQ(raster.size(), size_t{nx} * ny);
+    int in_band = 0, beyond = 0;
+    for (int j = 0; j < ny; ++j)
+      for (int i = 0; i < nx; ++i) {
+        double exact = BruteForceDistance(*p, Eigen::Vector2d(x0 + i, y0 + j));
+        float got = raster[size_t(j) * nx + i];
+        if (std::abs(exact) < band) {
+          ++in_band;
+          EXPECT_NEAR(got, exact, 1e-5) << "at (" << x0 + i << ", " << y0 + j << ")";
+        } else {
+          ++beyond;
+          EXPECT_EQ(got, exact < 0 ? -band : band) << "at (" << x0 + i << ", " << y0 + j << ")";
+        }
+      }
+    EXPECT_GT(in_band, 500);
+    EXPECT_GT(beyond, 500);
+  }
 }
 
 TEST(Polygon2d, AClockwiseOutlineIsRefused) {
