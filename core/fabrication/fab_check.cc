@@ -19,10 +19,6 @@
 namespace cogform {
 namespace {
 
-uint64_t EdgeKey(int a, int b) {
-  if (a > b) std::swap(a, b);
-  return (static_cast<uint64_t>(static_cast<uint32_t>(a)) << 32) | static_cast<uint32_t>(b);
-}
 
 // The closest point of triangle abc to p, and where it lies: 0 inside, 1..3 at a corner (a, b,
 // c), 4..6 on an edge (ab, bc, ca). Ericson, Real-Time Collision Detection, 5.1.5.
@@ -137,7 +133,7 @@ bool QueryCallback(RTCPointQueryFunctionArguments* args) {
 
 }  // namespace
 
-MeshDistance::MeshDistance(const Mesh& mesh) : impl_(std::make_unique<Impl>()) {
+MeshDistance::MeshDistance(const Mesh& mesh, const EdgeCorners* sorted) : impl_(std::make_unique<Impl>()) {
   Impl& m = *impl_;
   m.mesh = mesh;
   m.device = rtcNewDevice(nullptr);  // not "threads=1": see ExactShape::Build
@@ -171,12 +167,9 @@ MeshDistance::MeshDistance(const Mesh& mesh) : impl_(std::make_unique<Impl>()) {
   }
   // An edge's normal is the sum of its two faces' normals: the face corners sorted by edge put
   // the two sides of each edge next to each other.
-  std::vector<std::pair<uint64_t, uint32_t>> corners;
-  corners.reserve(3 * mesh.triangles.size());
-  for (size_t f = 0; f < mesh.triangles.size(); ++f)
-    for (int k = 0; k < 3; ++k)
-      corners.push_back({EdgeKey(mesh.triangles[f][k], mesh.triangles[f][(k + 1) % 3]), static_cast<uint32_t>(3 * f + k)});
-  std::sort(corners.begin(), corners.end());
+  EdgeCorners own;
+  if (!sorted) own = SortedEdgeCorners(mesh);
+  const EdgeCorners& corners = sorted ? *sorted : own;
   m.edge_normal.assign(corners.size(), Eigen::Vector3d::Zero());
   for (size_t i = 0; i < corners.size();) {
     size_t j = i;
@@ -256,7 +249,8 @@ FabChecks CheckFabrication(const Fabrication& f, const FabOptions& options, cons
       PartReport& r = out.parts[p];
       r.name = f.parts[p].name;
       r.triangles = static_cast<int>(m.triangles.size()), r.vertices = static_cast<int>(m.vertices.size());
-      r.topology = CheckMesh(m);
+      EdgeCorners corners = SortedEdgeCorners(m);
+      r.topology = CheckMesh(m, corners);
       r.volume_mm3 = r.topology.signed_volume;
       for (const auto& t : m.triangles)
         r.area_mm2 += 0.5 * (m.vertices[t[1]] - m.vertices[t[0]]).cross(m.vertices[t[2]] - m.vertices[t[0]]).norm();
@@ -264,7 +258,7 @@ FabChecks CheckFabrication(const Fabrication& f, const FabOptions& options, cons
       r.pieces = CountPieces(m);
       // Counted when the mesh was made, if it was none (a count above 0 is counted again for where).
       if (f.parts[p].self_intersections != 0) r.self_intersections = CountSelfIntersections(m, &r.self_intersection_at);
-      dist[p] = std::make_unique<MeshDistance>(m);
+      dist[p] = std::make_unique<MeshDistance>(m, &corners);
       near[p] = std::make_unique<SurfaceMask>(m, cap);
       boxes[p] = r.box;
       // Wall thickness: from each vertex straight in to the far side.

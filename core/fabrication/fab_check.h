@@ -59,7 +59,8 @@ FabChecks CheckFabrication(const Fabrication& f, const FabOptions& options, cons
 // (Baerentzen and Aanaes 2005): negative inside.
 class MeshDistance {
  public:
-  explicit MeshDistance(const Mesh& mesh);
+  // corners: the mesh's SortedEdgeCorners when the caller has them (found here otherwise).
+  explicit MeshDistance(const Mesh& mesh, const EdgeCorners* corners = nullptr);
   ~MeshDistance();
   MeshDistance(const MeshDistance&) = delete;
   MeshDistance& operator=(const MeshDistance&) = delete;

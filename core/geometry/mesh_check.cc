@@ -3,14 +3,9 @@
 #include <algorithm>
 #include <map>
 #include <tuple>
-#include <unordered_map>
 
 namespace cogform {
 namespace {
-
-uint64_t EdgeKey(int a, int b) {
-  return (static_cast<uint64_t>(std::min(a, b)) << 32) | static_cast<uint32_t>(std::max(a, b));
-}
 
 bool HasRepeatedIndex(const std::array<int, 3>& t) {
   return t[0] == t[1] || t[1] == t[2] || t[0] == t[2];
@@ -25,26 +20,43 @@ bool IsDegenerate(const Mesh& mesh, const std::array<int, 3>& t) {
 
 }  // namespace
 
-MeshCheck CheckMesh(const Mesh& mesh) {
+uint64_t EdgeKey(int a, int b) {
+  if (a > b) std::swap(a, b);
+  return (static_cast<uint64_t>(static_cast<uint32_t>(a)) << 32) | static_cast<uint32_t>(b);
+}
+
+EdgeCorners SortedEdgeCorners(const Mesh& mesh) {
+  EdgeCorners corners;
+  corners.reserve(3 * mesh.triangles.size());
+  for (size_t f = 0; f < mesh.triangles.size(); ++f)
+    for (int k = 0; k < 3; ++k)
+      corners.push_back({EdgeKey(mesh.triangles[f][k], mesh.triangles[f][(k + 1) % 3]), static_cast<uint32_t>(3 * f + k)});
+  std::sort(corners.begin(), corners.end());
+  return corners;
+}
+
+MeshCheck CheckMesh(const Mesh& mesh) { return CheckMesh(mesh, SortedEdgeCorners(mesh)); }
+
+MeshCheck CheckMesh(const Mesh& mesh, const EdgeCorners& corners) {
   MeshCheck check;
-  // Per undirected edge: use count and the sum of directions (+1 for a<b, -1 for a>b).
-  std::unordered_map<uint64_t, std::pair<int, int>> edges;
-  edges.reserve(mesh.triangles.size() * 2);
-  for (const auto& t : mesh.triangles) {
-    // Zero-area slivers still close the surface; only collapsed index triples carry no edges.
+  // Zero-area slivers still close the surface; only collapsed index triples carry no edges.
+  for (const auto& t : mesh.triangles)
     if (IsDegenerate(mesh, t)) ++check.degenerate_triangles;
-    if (HasRepeatedIndex(t)) continue;
-    for (int k = 0; k < 3; ++k) {
-      int a = t[k], b = t[(k + 1) % 3];
-      auto& e = edges[EdgeKey(a, b)];
-      e.first += 1;
-      e.second += a < b ? 1 : -1;
+  // Per undirected edge: its use count and the sum of its directions (+1 for a < b, -1 for a > b).
+  for (size_t i = 0; i < corners.size();) {
+    int uses = 0, direction = 0;
+    size_t j = i;
+    for (; j < corners.size() && corners[j].first == corners[i].first; ++j) {
+      const auto& t = mesh.triangles[corners[j].second / 3];
+      if (HasRepeatedIndex(t)) continue;
+      int k = corners[j].second % 3;
+      ++uses, direction += t[k] < t[(k + 1) % 3] ? 1 : -1;
     }
-  }
-  for (const auto& [key, e] : edges) {
-    if (e.first == 1) ++check.boundary_edges;
-    else if (e.first > 2) ++check.non_manifold_edges;
-    else if (e.second != 0) ++check.misoriented_edges;
+    i = j;
+    if (uses == 0) continue;
+    if (uses == 1) ++check.boundary_edges;
+    else if (uses > 2) ++check.non_manifold_edges;
+    else if (direction != 0) ++check.misoriented_edges;
   }
   check.signed_volume = SignedVolume(mesh);
   return check;

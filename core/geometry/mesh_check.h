@@ -2,7 +2,10 @@
 // interior of a mesh with a hole as outside, so open meshes must be caught here.
 #pragma once
 
+#include <cstdint>
 #include <string>
+#include <utility>
+#include <vector>
 
 #include "geometry/mesh.h"
 #include "util/result.h"
@@ -25,7 +28,17 @@ struct MeshCheck {
   std::string Describe() const;
 };
 
+// An undirected edge's two vertex ids as one key (the smaller in the high half).
+uint64_t EdgeKey(int a, int b);
+// Every face corner as (EdgeKey of the edge from corner k to corner k + 1 of face f, 3 f + k),
+// sorted: the faces on the sides of each edge come next to each other. Sorting beats a hash map
+// of edges several times on the export's meshes (a million corners).
+using EdgeCorners = std::vector<std::pair<uint64_t, uint32_t>>;
+EdgeCorners SortedEdgeCorners(const Mesh& mesh);
+
 MeshCheck CheckMesh(const Mesh& mesh);
+// The same with the mesh's SortedEdgeCorners, for a caller that needs them for more.
+MeshCheck CheckMesh(const Mesh& mesh, const EdgeCorners& corners);
 
 // Drops degenerate triangles and flips an inside-out mesh. Returns what was repaired.
 std::string RepairMesh(Mesh* mesh);

@@ -35,6 +35,31 @@ TEST(MeshCheck, FlippedFaceAndInsideOut) {
   EXPECT_TRUE(CheckMesh(inverted).is_valid_solid());
 }
 
+TEST(MeshCheck, EdgesOfThreeFacesAreNonManifoldAndCollapsedFacesHaveNone) {
+  // Two boxes glued along one edge: four faces at that edge.
+  Mesh m = testing::MakeBox({0, 0, 0}, {1, 1, 1});
+  Mesh other = testing::MakeBox({1, 1, 0}, {2, 2, 1});
+  int base = static_cast<int>(m.vertices.size());
+  for (const auto& v : other.vertices) m.vertices.push_back(v);
+  for (const auto& t : other.triangles) m.triangles.push_back({t[0] + base, t[1] + base, t[2] + base});
+  Mesh glued = m;
+  for (auto& t : glued.triangles)
+    for (int& k : t)
+      for (int v = 0; v < base; ++v)
+        if (k >= base && glued.vertices[k] == glued.vertices[v]) k = v;
+  MeshCheck c = CheckMesh(glued);
+  EXPECT_EQ(c.non_manifold_edges, 1) << c.Describe();
+  EXPECT_EQ(c.boundary_edges, 0);
+  EXPECT_FALSE(c.is_closed());
+  // A collapsed triangle (a repeated index) counts as degenerate and adds no edge uses.
+  Mesh box = testing::MakeBox({0, 0, 0}, {1, 1, 1});
+  box.triangles.push_back({0, 0, 1});
+  MeshCheck d = CheckMesh(box);
+  EXPECT_EQ(d.degenerate_triangles, 1);
+  EXPECT_TRUE(d.is_closed()) << d.Describe();
+  EXPECT_EQ(d.misoriented_edges, 0);
+}
+
 TEST(MeshCheck, RepairWeldsDuplicatesAndDropsCollapsedTriangles) {
   Mesh m = testing::MakeBox({0, 0, 0}, {1, 1, 1});
   m.vertices.push_back(m.vertices[0]);  // a duplicate of vertex 0 used by one triangle
