@@ -6,6 +6,7 @@
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
+#include <malloc.h>
 #include <unistd.h>
 #include <filesystem>
 #include <map>
@@ -427,6 +428,11 @@ int Profile(int argc, char** argv) {
 // Printable parts of a design (paper Section 7): writes DIR/*.stl, parts.3mf, fabrication.vdb,
 // fabrication.json and preview.png, and exits 3 when a check of the exported meshes fails.
 int Export(int argc, char** argv) {
+  // The export makes and frees grids and meshes of many MB over and over: glibc gives a block
+  // that large back to the system at each free and faults it in again at the next allocation
+  // (about 300k page faults an export). Blocks up to glibc's largest threshold stay in the heap.
+  mallopt(M_MMAP_THRESHOLD, 32 << 20);
+  mallopt(M_TRIM_THRESHOLD, 1 << 30);
   // From here on Ctrl+C asks the export to stop cleanly.
   std::signal(SIGINT, OnInterrupt);
   auto interrupted = [] { return Fail(130, "export interrupted: " + Progress::CancelledError().message); };
