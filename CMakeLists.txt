@@ -19,7 +19,9 @@ if(COGFORM_SANITIZE)
   # from plain malloc (ceres::GradientChecker's results), and freeing them read 8 bytes to the left
   # of the block. glibc's malloc is 16-byte aligned on x86-64, which is all Eigen asks here.
   add_compile_definitions(EIGEN_MALLOC_ALREADY_ALIGNED=1)
-  add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer)
+  # -O1 (after the build type's -O3, so it wins): the checks are the same, and OpenVDB's templates
+  # compile several times faster (fab_grid.cc took over 8 CPU-minutes at -O3 with ASan).
+  add_compile_options(-O1 -fsanitize=address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer)
   add_link_options(-fsanitize=address,undefined)
 endif()
 
