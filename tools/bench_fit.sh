@@ -21,20 +21,25 @@ templates=("$@")
 
 # file, then the shape options that put it upright at a model's size (SOURCES.md gives the axes);
 # for the four whose upright pose no car or rotor mechanism fits (a plane, a standing man, an
-# octopus, a sitting monkey), the axis is left to `--shape-up auto`, as a user would.
+# octopus, a sitting monkey), the axis is left to `--shape-up auto`, as a user would. The size is
+# the toy's longest side, 200 mm unless the shape is slender: at 200 mm the airplane's fuselage
+# (about 1/8 of its span), the man's trunk and the scorpion's body are thinner than the smallest
+# mechanism the templates' bounds allow (gear modules down to 0.6 mm, 10 teeth): the fit says so
+# ("the shape is small for the template's smallest parts"), and a user gives such a toy the size
+# where it has room.
 shapes=(
   "$root/assets/car.obj|"
   "$root/assets/pickup.obj|"
   "$root/../shared/meshes/car_sports.obj|--shape-size 200 --shape-up y"
-  "$root/../shared/meshes/airplane.obj|--shape-size 200 --shape-up auto"
+  "$root/../shared/meshes/airplane.obj|--shape-size 400 --shape-up auto"
   "$root/../shared/meshes/hand.obj|--shape-size 220 --shape-up z"
-  "$root/../shared/meshes/human_man.obj|--shape-size 200 --shape-up auto"
+  "$root/../shared/meshes/human_man.obj|--shape-size 300 --shape-up auto"
   "$root/../shared/meshes/octopus.obj|--shape-size 200 --shape-up auto"
   "$root/../shared/meshes/penguin.obj|--shape-size 250 --shape-up y"
   "$root/../shared/meshes/spot_cow.obj|--shape-size 200 --shape-up y"
   "$root/../shared/meshes/koala.obj|--shape-size 200 --shape-up y"
   "$root/../shared/meshes/blub_fish.obj|--shape-size 200 --shape-up y"
-  "$root/../shared/meshes/scorpion.obj|--shape-size 200 --shape-up y"
+  "$root/../shared/meshes/scorpion.obj|--shape-size 250 --shape-up y"
   "$root/../shared/meshes/monkey.obj|--shape-size 200 --shape-up auto"
 )
 work=$(mktemp -d)

@@ -219,28 +219,44 @@ int Retarget(int argc, char** argv) {
     ProgressLine line;
     std::signal(SIGINT, OnInterrupt);
     fo.progress = [&line](const std::string& stage, double fraction) { return line("fit: " + stage, fraction); };
+    const auto fit_start = std::chrono::steady_clock::now();
+    const double budget = fo.seconds;
     fit_report = (*session)->Fit(fo);
-    // --shape-up auto: when the axis with the most room gives no fit, the next ones are tried.
+    // --shape-up auto: when the axis with the most room gives no fit, the next ones are tried,
+    // within what is left of the one budget (a user waits for the command, not for each axis): a
+    // later axis needs a quarter of it still left, and shares what is left with the ones after it.
     const std::vector<char> ranking = (*session)->shape().up_ranking;
+    auto left = [&]() {
+      return budget - std::chrono::duration<double>(std::chrono::steady_clock::now() - fit_start).count();
+    };
     auto fits = [](const FitReport& r) {
       return r.chosen >= 0 && r.attempts[r.chosen].valid && r.attempts[r.chosen].contained && r.motion_clear;
     };
     FitReport last = fit_report;
     char last_up = (*session)->shape().up;
+    bool last_printed = false;
     for (size_t k = 1; k < ranking.size() && !fits(fit_report) && !g_interrupted; ++k) {
       line.End();
       std::printf("fit with the file's %c axis up: %s\n", last_up, last.message.c_str());
+      last_printed = true;
+      if (left() < 0.25 * budget) {
+        std::printf("shape: the fit's time (--fit-seconds %g) is spent: the file's other axes are not tried\n", budget);
+        break;
+      }
+      fo.seconds = left() / (ranking.size() - k);
       SessionOptions next = *options;
       next.shape.up = ranking[k];
       auto other = OpenSession(a, next, &edits);
       if (!other) return Fail(kBadInput, other.error().message);
       std::printf("shape: trying the file's %c axis up\n", ranking[k]);
-      last = (*other)->Fit(fo), last_up = ranking[k];
+      last = (*other)->Fit(fo), last_up = ranking[k], last_printed = false;
       if (fits(last)) session = std::move(other), fit_report = last;
     }
-    if (!fits(fit_report) && ranking.size() > 1)
-      std::printf("fit with the file's %c axis up: %s\nno up axis fits: kept the file's %c axis up\n", last_up,
-                  last.message.c_str(), (*session)->shape().up);
+    if (!fits(fit_report) && ranking.size() > 1) {
+      line.End();
+      if (!last_printed) std::printf("fit with the file's %c axis up: %s\n", last_up, last.message.c_str());
+      std::printf("no up axis tried fits: kept the file's %c axis up\n", (*session)->shape().up);
+    }
     std::printf("fit: %d placements screened, %zu solved in %.1f s\n", fit_report.screened, fit_report.attempts.size(), fit_report.seconds);
     for (size_t k = 0; k < fit_report.attempts.size(); ++k) {
       const FitAttempt& t = fit_report.attempts[k];
@@ -272,8 +288,10 @@ int Retarget(int argc, char** argv) {
   // it kept a fallback).
   MotionCheck motion = fit_report.motion ? std::move(*fit_report.motion) : s.KeepMotionClear();
   for (auto [pa, pb] : motion.held_apart)
-    std::printf("held %s and %s farther apart at rest, so that their motion clears d_gap\n",
-                s.mechanism().components[pa].id.c_str(), s.mechanism().components[pb].id.c_str());
+    std::printf("held %s and %s farther apart at rest, %s\n", s.mechanism().components[pa].id.c_str(),
+                s.mechanism().components[pb].id.c_str(),
+                !motion.simulation || motion.clear() ? "so that their motion clears d_gap"
+                                                     : "for their motion; not enough (below)");
   DesignReport report = MakeDesignReport(s);
   nlohmann::json j = DesignToJson(s, report);
   if (const ShapeSegmentation* seg = s.segmentation())

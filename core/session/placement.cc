@@ -8,15 +8,14 @@
 #include <string>
 
 namespace cogform {
-namespace {
 
-// Scalars that are lengths (mm) and so follow the scale; teeth follow it too when the module is
-// fixed.
 bool IsScaledScalar(const char* name) {
   for (const char* n : {"radius", "length", "thickness", "width", "pitch_radius", "semi_major", "crank_radius", "teeth"})
     if (std::strcmp(name, n) == 0) return true;
   return false;
 }
+
+namespace {
 
 Box3 DesignBox(const MechanismTemplate& t, const Design& d, bool inside_only) {
   Box3 box;

@@ -21,6 +21,10 @@ struct Placement {
   std::string Describe() const;  // "yaw 180, scale 1.45, lift 20 mm, shift (+12, 0, 0) mm"
 };
 
+// Scalars that are lengths (mm) and so follow the scale; teeth follow it too when the module is
+// fixed (a gear whose module is free keeps its teeth and scales its module).
+bool IsScaledScalar(const char* name);
+
 // The design moved by a placement about pivot. Lengths (radii, lengths, thicknesses, widths) and
 // teeth scale together, so a gear keeps its module and meshing gears stay meshed; each scalar is
 // then brought within its bounds (the projection that follows repairs what that breaks). A ground

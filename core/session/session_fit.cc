@@ -14,6 +14,7 @@
 #include <tuple>
 
 #include "kinematics/forward_simulation.h"
+#include "session/placement.h"
 #include "session/session.h"
 
 namespace cogform {
@@ -29,8 +30,10 @@ std::string Format(const char* fmt, double a, double b = 0) {
   return buf;
 }
 
-// Free scalars held at one of their bounds: what stops a fit, in the template's terms.
-std::string ScalarsAtBounds(const MechanismTemplate& t, const Design& d) {
+// Free scalars held at one of their bounds: what stops a fit, in the template's terms. A size
+// (a length, teeth, a module) at its lower bound means the mechanism could shrink no further.
+std::string ScalarsAtBounds(const MechanismTemplate& t, const Design& d, bool* size_at_lower_bound) {
+  *size_at_lower_bound = false;
   std::string out;
   int named = 0;
   for (size_t i = 0; i < t.components.size() && named < 4; ++i) {
@@ -43,6 +46,7 @@ std::string ScalarsAtBounds(const MechanismTemplate& t, const Design& d) {
       bool at_hi = b.hi < 1e299 && v >= b.hi - 1e-3 * std::max(1.0, std::abs(b.hi));
       bool at_lo = b.lo > -1e299 && v <= b.lo + 1e-3 * std::max(1.0, std::abs(b.lo));
       if (!at_hi && !at_lo) continue;
+      if (at_lo && (IsScaledScalar(info.scalars[s]) || std::string(info.scalars[s]) == "module")) *size_at_lower_bound = true;
       out += std::string(named++ ? "; " : "") + c.id + "'s " + info.scalars[s] + " is at its " +
              (at_hi ? "upper" : "lower") + " bound " + Format("%.4g", at_hi ? b.hi : b.lo) + " (" + c.json_path +
              ".bounds." + info.scalars[s] + ")";
@@ -311,8 +315,10 @@ FitReport Session::Fit(const FitOptions& options) {
       const bool outside = w >= 0 && t.components[w].is_outside;
       report.message = "no placement fits inside the shape; the closest (" + a.placement.Describe() + ") leaves " + a.worst +
                        Format(" %.1f mm short of clearance", -a.margin_mm) + (outside ? " outside the shape" : "");
-      std::string held = ScalarsAtBounds(t, design());
+      bool smallest = false;
+      std::string held = ScalarsAtBounds(t, design(), &smallest);
       if (!held.empty()) report.message += "; held at their bounds: " + held;
+      if (smallest) report.message += "; the shape is small for the template's smallest parts: a larger shape gives them room";
     }
   } else {
     report.message = "no placement of the template could be solved onto its constraints in this shape";
