@@ -159,10 +159,28 @@ ConflictExplanation ExplainConflict(const ConflictInput& in, const ConflictReque
     on.assign(candidates.size(), 1);
     if (!added || over_budget()) return out;  // nothing refuses it alone (or no time): no set to name
   }
-  // 2. Deletion filtering: each candidate out in turn, kept out while the rest still refuse. The
-  //    solver's answers are those of a local solve, not always monotone (a member that was needed
-  //    beside others may not be once they are out): passes repeat until every member that stays
-  //    was found needed against the final set.
+  // 2. Deletion filtering. A conflict is a few members among many candidates (WIND-UP: 2 of
+  //    about 80), so candidates are first taken out in blocks, halving the block each pass: a
+  //    block the rest still refuse without stays out. The blocks go from the last grown towards
+  //    the terms the refused step violated, which are the likeliest members and are tried last. Then each candidate out in turn, kept out
+  //    while the rest still refuse. The solver's answers are those of a local solve, not always
+  //    monotone (a member that was needed beside others may not be once they are out): the
+  //    single passes repeat until every member that stays was found needed against the final set.
+  auto on_indices = [&]() {
+    std::vector<size_t> idx;
+    for (size_t k = 0; k < candidates.size(); ++k)
+      if (on[k]) idx.push_back(k);
+    return idx;
+  };
+  for (size_t block = on_indices().size() / 2; block >= 2 && !over_budget(); block /= 2) {
+    const std::vector<size_t> idx = on_indices();
+    for (size_t end = idx.size(); end > 0 && !over_budget(); end -= std::min(end, block)) {
+      const size_t first = end - std::min(end, block);
+      for (size_t j = first; j < end; ++j) on[idx[j]] = 0;
+      if (met(on))
+        for (size_t j = first; j < end; ++j) on[idx[j]] = 1;  // a member is among them
+    }
+  }
   out.minimal = false;
   for (bool changed = true; changed && !over_budget();) {
     changed = false;
