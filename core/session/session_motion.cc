@@ -11,7 +11,8 @@ namespace {
 // What a pair whose motion came too close is given beyond what it lacked (mm): the sweep's worst
 // pose moves a little when the pair is pushed apart.
 constexpr double kMotionMargin = 0.1;
-constexpr int kRounds = 2;
+constexpr int kRounds = 3;
+constexpr int kMoreSolves = 3;
 
 }  // namespace
 
@@ -30,6 +31,10 @@ MotionCheck Session::KeepMotionClear() {
     }
   };
   simulate();
+  // What the worst clearance gained per mm the last round added at rest, for the same pair: a
+  // steered wheel's worst pose moves as it is pushed, and the motion gains only part of it.
+  int last_a = -1, last_b = -1;
+  double last_short = 0, last_added = 0;
   // Only a collision is mended so; a lock-up, a tear or a part carried out of the shape is not.
   for (int round = 0; round < kRounds && out.simulation && out.verdict().kind == MotionVerdict::Kind::kCollides; ++round) {
     const SimulationResult& sim = *out.simulation;
@@ -38,11 +43,27 @@ MotionCheck Session::KeepMotionClear() {
     const double short_by = sim.d_gap - run.worst_clearance_mm;
     if (!(short_by > 0)) break;
     const Design before = design();
-    const double had = solver_->ExtraCollisionGap(a, b);  // a pair held apart before: more on top
-    if (!solver_->SetExtraCollisionGap(a, b, had + short_by + kMotionMargin)) break;
+    // The pair's rest clearance grows by what the motion lacked: on top of what it is held to and
+    // of what it has beyond that (a wheel steered into another is well clear of it at rest).
+    const double had = solver_->ExtraCollisionGap(a, b);
+    const double beyond = std::max(0.0, solver_->CollisionSlack(a, b));
+    double gain = 1;
+    if (a == last_a && b == last_b && last_added > 0) gain = std::clamp((last_short - short_by) / last_added, 0.25, 1.0);
+    const double added = short_by / gain + kMotionMargin;
+    if (!(beyond < 1e299) || !solver_->SetExtraCollisionGap(a, b, had + beyond + added)) break;
+    last_a = a, last_b = b, last_short = short_by, last_added = added;
     // The state it had breaks the wider gap: projected onto it first, then solved.
     StepReport r = solver_->Project();
     if (r.is_accepted) r = solver_->SolveFully();
+    // A pair pushed apart pushes others towards the shell: the full solve stops after its
+    // descent steps, and a few more (as the fit's polish does) while it still gains.
+    for (int more = 0; more < kMoreSolves && r.is_accepted && r.containment_energy > 1e-12 &&
+                       !CheckInsideAndOutside(t, *shape_, design()).is_ok;
+         ++more) {
+      StepReport again = solver_->SolveFully();
+      if (!again.is_accepted || again.containment_energy > 0.9 * r.containment_energy) break;
+      r = again;
+    }
     const bool valid = solver_->MaxHardResidual() <= solver_->options().hard_tolerance_mm;
     if (!valid || !CheckInsideAndOutside(t, *shape_, design()).is_ok) {
       solver_->SetExtraCollisionGap(a, b, had);

@@ -576,18 +576,29 @@ bool MechanismSolver::IsValidNearSet() const {
 }
 
 double MechanismSolver::CollisionResidual(size_t k, const Design& d) const {
+  const double least = LeastCollisionSlack(k, d);
+  return std::isfinite(least) ? std::max(0.0, -least) : 1e300;
+}
+
+double MechanismSolver::LeastCollisionSlack(size_t k, const Design& d) const {
   const ConstraintTerm& term = collisions_[k];
   const auto& check = static_cast<const SampleHingeCost<CollisionPair>&>(*term.check).functor();
   const double* blocks[6];
   for (int i = 0; i < 6; ++i) blocks[i] = BlockPointer(d, term.blocks[i]);
   slack_scratch_.resize(check.num_residuals());
   check.Slacks(blocks, slack_scratch_.data());
-  double worst = 0;
+  double least = 1e300;
   for (double slack : slack_scratch_) {
-    if (!std::isfinite(slack)) return 1e300;
-    worst = std::max(worst, -slack);
+    if (!std::isfinite(slack)) return std::numeric_limits<double>::quiet_NaN();
+    least = std::min(least, slack);
   }
-  return worst;
+  return least;
+}
+
+double MechanismSolver::CollisionSlack(int a, int b) const {
+  const int n = static_cast<int>(template_->components.size());
+  if (a < 0 || b < 0 || a >= n || b >= n || pair_index_[a * n + b] < 0) return 1e300;
+  return LeastCollisionSlack(pair_index_[a * n + b], work_);
 }
 
 double MechanismSolver::MaxHardResidual(const Design& d, std::vector<Violation>* violated) const {

@@ -99,6 +99,9 @@ class MechanismSolver {
   // False when the two are connected (no collision term) or extra_mm is negative.
   bool SetExtraCollisionGap(int a, int b, double extra_mm);
   double ExtraCollisionGap(int a, int b) const;  // 0 for a pair at d_gap or without a collision term
+  // How far the pair is beyond the gap it is held to now (mm, negative when closer; 1e300 for a
+  // pair without a collision term), in the solver's collision measure.
+  double CollisionSlack(int a, int b) const;
   // Goes back to a state this solver accepted before (trials that are not kept).
   void Restore(const Design& valid_state);
   bool IsFixed(int component, int slot) const;
@@ -138,6 +141,8 @@ class MechanismSolver {
   // A collision pair's worst residual at d (its largest penetration past d_gap, 0 when clear);
   // leaves every sample's slack in slack_scratch_.
   double CollisionResidual(size_t k, const Design& d) const;
+  // Its least sample slack beyond the gap it is held to (NaN when one is not finite).
+  double LeastCollisionSlack(size_t k, const Design& d) const;
   // The hard terms and the near collision pairs hold at work_ (what one projection can see).
   bool IsValidNearSet() const;
   double ContainmentEnergy(const Design& d) const;

@@ -15,18 +15,20 @@ namespace {
 
 std::string Source(const std::string& p) { return std::string(COGFORM_SOURCE_DIR) + "/" + p; }
 
-// DRIVETRAIN with one more motor standing free 1 mm in front of the right front wheel: at rest
-// every pair keeps d_gap, so the solver is content, but steering swings the wheel into it.
-std::string DrivetrainWithAMotorInTheSteeringSweep() {
+// DRIVETRAIN with one more motor standing free in front of the right front wheel (at x = -82 mm,
+// 1 mm in front): at rest every pair keeps d_gap, so the solver is content, but steering swings
+// the wheel into it.
+std::string DrivetrainWithAMotorInTheSteeringSweep(double x = -82) {
   std::ifstream in(Source("templates/drivetrain.json"));
   std::stringstream ss;
   ss << in.rdbuf();
   std::string text = ss.str();
   const std::string anchor = "\"components\": [";
   text.insert(text.find(anchor) + anchor.size(),
-              "\n    {\"id\": \"motor_spare\", \"type\": \"motor\", \"position\": [-82, 35, 20], \"axis\": [0, 1, 0],"
+              "\n    {\"id\": \"motor_spare\", \"type\": \"motor\", \"position\": [" + std::to_string(x) +
+                  ", 35, 20], \"axis\": [0, 1, 0],"
               " \"radius\": 6, \"length\": 10, \"bounds\": {\"radius\": [6, 6], \"length\": [10, 10]}},");
-  std::string path = testing::ScratchPath("drivetrain_spare_motor.json");
+  std::string path = testing::ScratchPath("drivetrain_spare_motor" + std::to_string(static_cast<int>(-x)) + ".json");
   std::ofstream(path) << text;
   return path;
 }
@@ -68,6 +70,37 @@ TEST(KeepMotionClear, AMotorTheSteeringSweepHitsIsHeldApartUntilTheSweepClearsIt
   EXPECT_TRUE(JudgeMotion(*after).clear()) << JudgeMotion(*after).message;
   EXPECT_GE(after->worst_clearance_mm, after->d_gap);
   EXPECT_NE(session.log().back().report.message.find("held apart for their motion"), std::string::npos);
+}
+
+// The same motor farther out, well clear of the wheel at rest: holding the pair d_gap plus what
+// the sweep lacked apart changed nothing (they were already farther apart than that), so the rest
+// clearance must grow by what the sweep lacked.
+TEST(KeepMotionClear, APairWellClearAtRestIsPushedFartherByWhatItsSweepLacks) {
+  std::string shape = testing::ScratchPath("roomy_box.obj");
+  ASSERT_TRUE(WriteObj(testing::MakeBox({-120, -70, 0}, {120, 70, 110}), shape).ok());
+  SessionOptions o;
+  o.shape.yaw_deg = 0;
+  auto s = Session::Open(DrivetrainWithAMotorInTheSteeringSweep(-88), shape, o);
+  ASSERT_TRUE(s.ok()) << s.error().message;
+  Session& session = **s;
+  const MechanismTemplate& t = session.mechanism();
+  const int spare = t.IndexOf("motor_spare"), wheel = t.IndexOf("wheel_fr");
+  ASSERT_TRUE(session.Apply({Edit::Kind::kSolve}).ok());
+  auto before = SimulateMechanism(t, session.design(), &session.shape(), SimulationOptions{});
+  ASSERT_TRUE(before.ok()) << before.error().message;
+  ASSERT_EQ(JudgeMotion(*before).kind, MotionVerdict::Kind::kCollides) << JudgeMotion(*before).message;
+  const double lacked = before->d_gap - before->worst_clearance_mm, rest = session.solver().CollisionSlack(spare, wheel);
+  std::printf("[ motion ] rest slack %.3f mm, the sweep lacks %.3f mm\n", rest, lacked);
+  ASSERT_GT(rest, lacked + 0.1) << "the case must be one where d_gap plus what was lacked is already met at rest";
+
+  MotionCheck motion = session.KeepMotionClear();
+  ASSERT_TRUE(motion.simulation) << motion.error;
+  EXPECT_TRUE(motion.clear()) << motion.verdict().message;
+  EXPECT_GT(session.solver().ExtraCollisionGap(spare, wheel), rest);
+  EXPECT_LE(session.solver().MaxHardResidual(), session.solver().options().hard_tolerance_mm);
+  auto after = SimulateMechanism(t, session.design(), &session.shape(), SimulationOptions{});
+  ASSERT_TRUE(after.ok());
+  EXPECT_GE(after->worst_clearance_mm, after->d_gap);
 }
 
 }  // namespace
