@@ -7,7 +7,8 @@ function(cogform_test name)
   target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
   target_compile_definitions(${name} PRIVATE
     COGFORM_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
-    COGFORM_SHARED_MESHES="${PROJECT_SOURCE_DIR}/../shared/meshes")
+    COGFORM_SHARED_MESHES="${PROJECT_SOURCE_DIR}/../shared/meshes"
+    COGFORM_TEST_GRID_CACHE="${CMAKE_BINARY_DIR}/test-grid-cache")
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
 endfunction()
 

@@ -14,6 +14,7 @@
 #include "session/session.h"
 #include "support/shapes.h"
 #include "support/scratch.h"
+#include "support/grid_cache.h"
 
 namespace cogform {
 namespace {
@@ -33,7 +34,7 @@ struct GearboxExport {
   FabOptions options;
   GearboxExport() {
     std::string src = COGFORM_SOURCE_DIR;
-    auto s = Session::Open(src + "/templates/gear_train.json", src + "/assets/gearbox.obj", SessionOptions());
+    auto s = Session::Open(src + "/templates/gear_train.json", src + "/assets/gearbox.obj", testing::WithSharedGridCache());
     EXPECT_TRUE(s.ok()) << (s.ok() ? "" : s.error().message);
     session = std::move(*s);
     auto edits = LoadEditScript(src + "/templates/edits/gear_train_gearbox.json", session->mechanism());
@@ -44,16 +45,24 @@ struct GearboxExport {
     EXPECT_TRUE(session->Apply(whole).ok());
     options.voxel_mm = 0.3;
   }
-  Result<Fabrication> Make(const Progress& progress = Progress()) const {
+  Result<Fabrication> Make(const FabOptions& with, const Progress& progress = Progress()) const {
     FabInput in;
     in.mechanism = &session->mechanism(), in.design = &session->design(), in.shape = &session->shape();
-    in.options = options;
+    in.options = with;
     return Fabricate(in, progress);
   }
+  Result<Fabrication> Make() const { return Make(options); }
 };
 
+// Every test only reads it: made once per process (ctest gives each test its own, where the
+// shared grid cache saves the most of opening it).
+const GearboxExport& Gearbox() {
+  static const GearboxExport* made = new GearboxExport();
+  return *made;
+}
+
 TEST(FabExport, FilesReadBackWithTheirPartsGridsAndChecks) {
-  GearboxExport g;
+  const GearboxExport& g = Gearbox();
   auto f = g.Make();
   ASSERT_TRUE(f.ok()) << f.error().message;
   std::string dir = testing::ScratchPath("export_roundtrip");
@@ -113,30 +122,31 @@ TEST(FabExport, FilesReadBackWithTheirPartsGridsAndChecks) {
 }
 
 TEST(FabExport, ACancelledExportLeavesTheEarlierOneAndALaterOneItsOwnFiles) {
-  GearboxExport g;
+  const GearboxExport& g = Gearbox();
+  FabOptions options = g.options;
   std::string dir = testing::ScratchPath("export_replace");
   fs::remove_all(dir);
-  g.options.split = SplitPlane{Eigen::Vector3d(0, 0, 30), Eigen::Vector3d::UnitZ(), true};
-  auto split = g.Make();
+  options.split = SplitPlane{Eigen::Vector3d(0, 0, 30), Eigen::Vector3d::UnitZ(), true};
+  auto split = g.Make(options);
   ASSERT_TRUE(split.ok()) << split.error().message;
-  FabChecks checks = CheckFabrication(*split, g.options, Progress());
-  ASSERT_TRUE(WriteFabrication(*split, checks, g.options, ExportInfo(), dir, Progress()).ok());
+  FabChecks checks = CheckFabrication(*split, options, Progress());
+  ASSERT_TRUE(WriteFabrication(*split, checks, options, ExportInfo(), dir, Progress()).ok());
   ASSERT_TRUE(fs::exists(dir + "/body_upper.stl"));
   std::string before = Slurp(dir + "/fabrication.json");
   // Cancelled while writing: nothing of it shows.
   Progress stop([](const std::string& stage, double) { return stage.find("write") == std::string::npos; });
-  g.options.split.reset();
-  auto whole = g.Make();
+  options.split.reset();
+  auto whole = g.Make(options);
   ASSERT_TRUE(whole.ok());
-  FabChecks whole_checks = CheckFabrication(*whole, g.options, Progress());
-  auto cancelled = CheckAndWriteFabrication(*whole, g.options, ExportInfo(), dir, stop);
+  FabChecks whole_checks = CheckFabrication(*whole, options, Progress());
+  auto cancelled = CheckAndWriteFabrication(*whole, options, ExportInfo(), dir, stop);
   ASSERT_FALSE(cancelled.ok());
   EXPECT_TRUE(Progress::Cancelled(cancelled.error()));
   EXPECT_EQ(Slurp(dir + "/fabrication.json"), before);
   EXPECT_TRUE(fs::exists(dir + "/body_upper.stl"));
   for (const auto& e : fs::directory_iterator(dir)) EXPECT_EQ(e.path().filename().string().rfind(".cogform", 0), std::string::npos);
   // Written through: the halves of the split are gone, the whole body is there.
-  ASSERT_TRUE(WriteFabrication(*whole, whole_checks, g.options, ExportInfo(), dir, Progress()).ok());
+  ASSERT_TRUE(WriteFabrication(*whole, whole_checks, options, ExportInfo(), dir, Progress()).ok());
   EXPECT_FALSE(fs::exists(dir + "/body_upper.stl"));
   EXPECT_TRUE(fs::exists(dir + "/body.stl"));
 }

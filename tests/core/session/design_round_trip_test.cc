@@ -4,6 +4,7 @@
 #include "io/design_json.h"
 #include "io/design_reader.h"
 #include "session/session.h"
+#include "support/grid_cache.h"
 
 namespace cogform {
 namespace {
@@ -11,7 +12,7 @@ namespace {
 std::string Source(const std::string& p) { return std::string(COGFORM_SOURCE_DIR) + "/" + p; }
 
 TEST(DesignRoundTrip, WrittenAndReadBackExactly) {
-  auto s = Session::Open(Source("templates/gear_train.json"), Source("assets/gearbox.obj"), SessionOptions{});
+  auto s = Session::Open(Source("templates/gear_train.json"), Source("assets/gearbox.obj"), testing::WithSharedGridCache());
   ASSERT_TRUE(s.ok()) << s.error().message;
   Session& session = **s;
   int out = session.mechanism().IndexOf("axle_out");
@@ -38,7 +39,7 @@ TEST(DesignRoundTrip, WrittenAndReadBackExactly) {
 }
 
 TEST(DesignRoundTrip, BadDesignsNameThePath) {
-  auto t = Session::Open(Source("templates/gear_train.json"), Source("assets/gearbox.obj"), SessionOptions{});
+  auto t = Session::Open(Source("templates/gear_train.json"), Source("assets/gearbox.obj"), testing::WithSharedGridCache());
   ASSERT_TRUE(t.ok());
   const MechanismTemplate& m = (*t)->mechanism();
   nlohmann::json j = DesignToJson(**t);

@@ -12,6 +12,7 @@
 #include "io/template_json.h"
 #include "session/session.h"
 #include "support/scratch.h"
+#include "support/grid_cache.h"
 
 namespace cogform {
 namespace {
@@ -19,7 +20,7 @@ namespace {
 std::string Source(const std::string& p) { return std::string(COGFORM_SOURCE_DIR) + "/" + p; }
 
 std::unique_ptr<Session> OpenGearbox() {
-  auto s = Session::Open(Source("templates/gear_train.json"), Source("assets/gearbox.obj"), SessionOptions{});
+  auto s = Session::Open(Source("templates/gear_train.json"), Source("assets/gearbox.obj"), testing::WithSharedGridCache());
   EXPECT_TRUE(s.ok()) << s.error().message;
   return s.ok() ? std::move(*s) : nullptr;
 }
@@ -142,7 +143,7 @@ TEST(SessionFile, SaveThenOpenGivesTheSameSessionBitForBit) {
   nlohmann::json view = {{"camera", {{"yaw", 0.25}, {"distance", 312.5}}}};
   ASSERT_TRUE(SaveSessionFile(path, *s, view).ok());
   nlohmann::json view_back;
-  auto back = OpenSessionFile(path, &view_back);
+  auto back = OpenSessionFile(path, &view_back, testing::SharedGridStore());
   ASSERT_TRUE(back.ok()) << back.error().message;
   ExpectSameDesign(s->design(), (*back)->design());
   EXPECT_EQ((*back)->shape_edit(), e);
@@ -160,7 +161,7 @@ TEST(SessionFile, BrokenFilesGetErrorsThatNameWhereTheyAre) {
   nlohmann::json good = SessionToJson(*s, nullptr);
   auto expect_error = [&](nlohmann::json j, const std::string& needle) {
     ASSERT_TRUE(WriteFileAtomically(path, j.dump()).ok());
-    auto r = OpenSessionFile(path, nullptr);
+    auto r = OpenSessionFile(path, nullptr, testing::SharedGridStore());
     ASSERT_FALSE(r.ok()) << needle;
     EXPECT_NE(r.error().message.find(needle), std::string::npos) << r.error().message;
   };
@@ -186,7 +187,7 @@ TEST(SessionFile, BrokenFilesGetErrorsThatNameWhereTheyAre) {
   j = good;
   for (auto& c : j["design"]["components"]) c["position"] = {1e4, 1e4, 1e4};
   ASSERT_TRUE(WriteFileAtomically(path, j.dump()).ok());
-  auto r = OpenSessionFile(path, nullptr);
+  auto r = OpenSessionFile(path, nullptr, testing::SharedGridStore());
   if (r.ok()) {
     EXPECT_LE(MaxHard(**r), 1e-6);  // repaired by projection
   } else {
@@ -194,7 +195,7 @@ TEST(SessionFile, BrokenFilesGetErrorsThatNameWhereTheyAre) {
   }
   // Broken JSON names the line and column.
   ASSERT_TRUE(WriteFileAtomically(path, "{\n  \"format\": \"cogform-session\",\n  oops\n}").ok());
-  r = OpenSessionFile(path, nullptr);
+  r = OpenSessionFile(path, nullptr, testing::SharedGridStore());
   ASSERT_FALSE(r.ok());
   EXPECT_NE(r.error().message.find(path + ":3:"), std::string::npos) << r.error().message;
   std::remove(path.c_str());

@@ -11,6 +11,7 @@
 #include "session/session.h"
 #include "support/shapes.h"
 #include "support/scratch.h"
+#include "support/grid_cache.h"
 
 namespace cogform {
 namespace {
@@ -34,7 +35,7 @@ double WorstHard(const Session& s) { return s.solver().MaxHardResidual(); }
 
 TEST(SessionFit, LiftsTheDrivetrainIntoABodyAboveTheGroundThatOneSolveMisses) {
   const std::string shape = BodyOnLegs();
-  SessionOptions o;
+  SessionOptions o = testing::WithSharedGridCache();
   o.shape.yaw_deg = 0;
   // One local solve from the template's start: valid, but the gears stay under the body.
   auto once = Session::Open(Source("templates/drivetrain.json"), shape, o);
@@ -89,7 +90,7 @@ TEST(SessionFit, LiftsTheDrivetrainIntoABodyAboveTheGroundThatOneSolveMisses) {
 }
 
 TEST(SessionFit, CancelledAtOnceItKeepsAValidStateAndSaysSo) {
-  auto s = Session::Open(Source("templates/drivetrain.json"), BodyOnLegs(), SessionOptions{});
+  auto s = Session::Open(Source("templates/drivetrain.json"), BodyOnLegs(), testing::WithSharedGridCache());
   ASSERT_TRUE(s.ok()) << s.error().message;
   FitOptions fo;
   fo.progress = [](const std::string&, double) { return false; };
@@ -104,7 +105,7 @@ TEST(SessionFit, WhenNothingFitsTheReportNamesThePartAndWhatHoldsIt) {
   // parameters sit at their bounds, in the template's terms.
   std::string path = testing::ScratchPath("small_ball.obj");
   ASSERT_TRUE(WriteObj(testing::MakeSphere(30, 3), path).ok());
-  auto s = Session::Open(Source("templates/drivetrain.json"), path, SessionOptions{});
+  auto s = Session::Open(Source("templates/drivetrain.json"), path, testing::WithSharedGridCache());
   ASSERT_TRUE(s.ok()) << s.error().message;
   FitOptions fo;
   fo.solved = 3;

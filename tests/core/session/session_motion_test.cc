@@ -7,6 +7,7 @@
 #include "io/mesh_io.h"
 #include "kinematics/motion_verdict.h"
 #include "session/session.h"
+#include "support/grid_cache.h"
 #include "support/scratch.h"
 #include "support/shapes.h"
 
@@ -36,7 +37,7 @@ std::string DrivetrainWithAMotorInTheSteeringSweep(double x = -82) {
 TEST(KeepMotionClear, AMotorTheSteeringSweepHitsIsHeldApartUntilTheSweepClearsIt) {
   std::string shape = testing::ScratchPath("roomy_box.obj");
   ASSERT_TRUE(WriteObj(testing::MakeBox({-120, -70, 0}, {120, 70, 110}), shape).ok());
-  SessionOptions o;
+  SessionOptions o = testing::WithSharedGridCache();
   o.shape.yaw_deg = 0;
   auto s = Session::Open(DrivetrainWithAMotorInTheSteeringSweep(), shape, o);
   ASSERT_TRUE(s.ok()) << s.error().message;
@@ -78,7 +79,7 @@ TEST(KeepMotionClear, AMotorTheSteeringSweepHitsIsHeldApartUntilTheSweepClearsIt
 TEST(KeepMotionClear, APairWellClearAtRestIsPushedFartherByWhatItsSweepLacks) {
   std::string shape = testing::ScratchPath("roomy_box.obj");
   ASSERT_TRUE(WriteObj(testing::MakeBox({-120, -70, 0}, {120, 70, 110}), shape).ok());
-  SessionOptions o;
+  SessionOptions o = testing::WithSharedGridCache();
   o.shape.yaw_deg = 0;
   auto s = Session::Open(DrivetrainWithAMotorInTheSteeringSweep(-88), shape, o);
   ASSERT_TRUE(s.ok()) << s.error().message;

@@ -12,6 +12,7 @@
 #include "session/session.h"
 #include "support/shapes.h"
 #include "support/scratch.h"
+#include "support/grid_cache.h"
 
 namespace cogform {
 namespace {
@@ -32,7 +33,7 @@ struct SessionWithSegmentation : public ::testing::Test {
       "planes": [{"point": [)" << hand_x - 5 << R"(, 0, 0], "normal": [1, 0, 0]}]}]})";
   }
   Result<std::unique_ptr<Session>> Open(const std::string& segmentation = "") {
-    SessionOptions o;
+    SessionOptions o = testing::WithSharedGridCache();
     o.segmentation_path = segmentation;
     return Session::Open(std::string(COGFORM_SOURCE_DIR) + "/tests/data/slider_crank.json", (dir / "ball.obj").string(), o);
   }
@@ -59,7 +60,7 @@ TEST_F(SessionWithSegmentation, TheSolverKeepsThePartAndDesignJsonReportsIt) {
 
   std::string path = (dir / "s.cogform.json").string();
   ASSERT_TRUE(SaveSessionFile(path, s, nlohmann::json()).ok());
-  auto back = OpenSessionFile(path, nullptr);
+  auto back = OpenSessionFile(path, nullptr, testing::SharedGridStore());
   ASSERT_TRUE(back.ok()) << back.error().message;
   ASSERT_NE((*back)->segmentation(), nullptr);
   EXPECT_EQ(PartTerms(**back), 1);

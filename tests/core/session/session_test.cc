@@ -8,6 +8,7 @@
 #include "io/design_json.h"
 #include "io/template_json.h"
 #include "support/scratch.h"
+#include "support/grid_cache.h"
 
 namespace cogform {
 namespace {
@@ -17,7 +18,7 @@ std::string Source(const std::string& p) { return std::string(COGFORM_SOURCE_DIR
 std::string GearTrainTextWithFreeModules();
 
 TEST(Session, GearTrainInTheGearboxStaysInsideByEmbree) {
-  auto s = Session::Open(Source("templates/gear_train.json"), Source("assets/gearbox.obj"), SessionOptions{});
+  auto s = Session::Open(Source("templates/gear_train.json"), Source("assets/gearbox.obj"), testing::WithSharedGridCache());
   ASSERT_TRUE(s.ok()) << s.error().message;
   Session& session = **s;
   int out = session.mechanism().IndexOf("axle_out");
@@ -34,7 +35,7 @@ TEST(Session, GearTrainInTheGearboxStaysInsideByEmbree) {
 }
 
 TEST(Session, RoundTeethLeavesWholeTeethAndAValidMechanism) {
-  auto s = Session::Open(Source("templates/gear_train.json"), Source("assets/gearbox.obj"), SessionOptions{});
+  auto s = Session::Open(Source("templates/gear_train.json"), Source("assets/gearbox.obj"), testing::WithSharedGridCache());
   ASSERT_TRUE(s.ok()) << s.error().message;
   Session& session = **s;
   int gear = session.mechanism().IndexOf("gear_mid");
@@ -59,7 +60,7 @@ TEST(Session, RoundTeethGivesEveryTrainOfMeshingGearsAPreferredModule) {
   std::string text = GearTrainTextWithFreeModules();
   std::string path = testing::ScratchPath("gear_train_free_modules.json");
   std::ofstream(path) << text;
-  auto s = Session::Open(path, Source("assets/gearbox.obj"), SessionOptions{});
+  auto s = Session::Open(path, Source("assets/gearbox.obj"), testing::WithSharedGridCache());
   ASSERT_TRUE(s.ok()) << s.error().message;
   Session& session = **s;
   const MechanismTemplate& t = session.mechanism();
@@ -90,7 +91,7 @@ TEST(Session, RoundTeethGivesEveryTrainOfMeshingGearsAPreferredModule) {
 }
 
 TEST(Session, ShapeTooSmallGetsAPlainWarning) {
-  SessionOptions o;
+  SessionOptions o = testing::WithSharedGridCache();
   o.shape.size_mm = 20;  // the gearbox shrunk to 20 mm cannot hold an 80 mm gear train
   auto s = Session::Open(Source("templates/gear_train.json"), Source("assets/gearbox.obj"), o);
   ASSERT_TRUE(s.ok()) << s.error().message;
@@ -120,7 +121,7 @@ TEST(Session, InitialStateOffTheManifoldIsRepairedAndReported) {
   text.replace(text.find("[10, -9, 30]"), 12, "[10.3, -9, 30]");
   auto t = ParseTemplate(text, "nudged.json");
   ASSERT_TRUE(t.ok()) << t.error().message;
-  auto s = Session::Open(std::move(*t), Source("assets/gearbox.obj"), SessionOptions{});
+  auto s = Session::Open(std::move(*t), Source("assets/gearbox.obj"), testing::WithSharedGridCache());
   ASSERT_TRUE(s.ok()) << s.error().message;
   ASSERT_FALSE((*s)->warnings().empty());
   EXPECT_NE((*s)->warnings().front().find("repaired by projection"), std::string::npos) << (*s)->warnings().front();
@@ -146,7 +147,7 @@ TEST(Session, InitialStateThatCannotBeRepairedIsAnError) {
   replace_after("\"teeth\": [10, 40]", "\"teeth\": [25, 40]");
   auto t = ParseTemplate(text, "clash.json");
   ASSERT_TRUE(t.ok()) << t.error().message;
-  auto s = Session::Open(std::move(*t), Source("assets/gearbox.obj"), SessionOptions{});
+  auto s = Session::Open(std::move(*t), Source("assets/gearbox.obj"), testing::WithSharedGridCache());
   ASSERT_FALSE(s.ok());
   EXPECT_NE(s.error().message.find("cannot repair"), std::string::npos) << s.error().message;
   EXPECT_NE(s.error().message.find("gear_mid"), std::string::npos) << s.error().message;
@@ -173,7 +174,7 @@ TEST(Session, EqualLinearSpeedWithoutATargetSpeedSolvesWithSharedGears) {
     if (f["type"] == "equal_linear_speed") f.erase("speed");
   auto t = ParseTemplate(j.dump(), "drivetrain_no_speed.json");
   ASSERT_TRUE(t.ok()) << t.error().message;
-  auto s = Session::Open(std::move(*t), std::string(COGFORM_SOURCE_DIR) + "/assets/car.obj", SessionOptions{});
+  auto s = Session::Open(std::move(*t), std::string(COGFORM_SOURCE_DIR) + "/assets/car.obj", testing::WithSharedGridCache());
   ASSERT_TRUE(s.ok()) << s.error().message;
   ASSERT_TRUE((*s)->Apply({Edit::Kind::kSolve}).ok());
   EXPECT_LE((*s)->solver().MaxHardResidual(), 1e-6);

@@ -11,6 +11,7 @@
 #include "session/session.h"
 #include "support/shapes.h"
 #include "support/scratch.h"
+#include "support/grid_cache.h"
 
 namespace cogform {
 namespace {
@@ -70,7 +71,7 @@ TEST(OutsideParts, TheTemplateSaysWhichPartsAndRefusesWhatCannotBe) {
 }
 
 TEST(OutsideParts, TheCheckMeasuresTheExactGapBelowAPropellerAboveTheShape) {
-  auto s = Session::Open(Write("cogform_prop_out.json", PropellerTemplate(R"(, "outside": true)")), BoxShape(), SessionOptions{});
+  auto s = Session::Open(Write("cogform_prop_out.json", PropellerTemplate(R"(, "outside": true)")), BoxShape(), testing::WithSharedGridCache());
   ASSERT_TRUE(s.ok()) << s.error().message;
   const MechanismTemplate& t = (*s)->mechanism();
   int prop = t.IndexOf("propeller");
@@ -91,7 +92,7 @@ TEST(OutsideParts, TheCheckMeasuresTheExactGapBelowAPropellerAboveTheShape) {
 }
 
 TEST(OutsideParts, TheSolverLiftsThePropellerOutAndKeepsTheGearIn) {
-  auto held = Session::Open(Write("cogform_prop_out.json", PropellerTemplate(R"(, "outside": true)")), BoxShape(), SessionOptions{});
+  auto held = Session::Open(Write("cogform_prop_out.json", PropellerTemplate(R"(, "outside": true)")), BoxShape(), testing::WithSharedGridCache());
   ASSERT_TRUE(held.ok()) << held.error().message;
   EXPECT_FALSE((*held)->VerifyOutside().is_ok);  // the start: the propeller in the box's top
   ASSERT_TRUE((*held)->Apply({Edit::Kind::kSolve}).ok());
@@ -100,7 +101,7 @@ TEST(OutsideParts, TheSolverLiftsThePropellerOutAndKeepsTheGearIn) {
   EXPECT_TRUE((*held)->VerifyContainment().is_ok);
   EXPECT_LE((*held)->solver().MaxHardResidual(), (*held)->solver().options().hard_tolerance_mm);
   // Without the flag nothing asks the propeller out: the same solve leaves it in the box.
-  auto free = Session::Open(Write("cogform_prop_in.json", PropellerTemplate("")), BoxShape(), SessionOptions{});
+  auto free = Session::Open(Write("cogform_prop_in.json", PropellerTemplate("")), BoxShape(), testing::WithSharedGridCache());
   ASSERT_TRUE(free.ok()) << free.error().message;
   ASSERT_TRUE((*free)->Apply({Edit::Kind::kSolve}).ok());
   int prop = (*free)->mechanism().IndexOf("propeller");
