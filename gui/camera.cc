@@ -4,6 +4,12 @@
 #include <cmath>
 
 namespace cogform::gui {
+namespace {
+
+constexpr double kMaxPitch = 1.55;                        // radians: short of looking straight down
+constexpr double kMinDistance = 1.0, kMaxDistance = 1e5;  // mm
+
+}  // namespace
 
 void OrbitCamera::Frame(const Eigen::Vector3d& lo, const Eigen::Vector3d& hi, double aspect) {
   target_ = 0.5 * (lo + hi);
@@ -16,7 +22,7 @@ void OrbitCamera::Frame(const Eigen::Vector3d& lo, const Eigen::Vector3d& hi, do
 
 void OrbitCamera::Orbit(double dx, double dy) {
   yaw_ -= dx * 0.008;
-  pitch_ = std::clamp(pitch_ + dy * 0.008, -1.55, 1.55);
+  pitch_ = std::clamp(pitch_ + dy * 0.008, -kMaxPitch, kMaxPitch);
 }
 
 void OrbitCamera::Pan(double dx, double dy, int viewport_height) {
@@ -25,7 +31,7 @@ void OrbitCamera::Pan(double dx, double dy, int viewport_height) {
   target_ += (-dx * right() + dy * up()) * mm_per_pixel;
 }
 
-void OrbitCamera::Zoom(double steps) { distance_ = std::clamp(distance_ * std::pow(0.88, steps), 1.0, 1e5); }
+void OrbitCamera::Zoom(double steps) { distance_ = std::clamp(distance_ * std::pow(0.88, steps), kMinDistance, kMaxDistance); }
 
 Eigen::Vector3d OrbitCamera::eye() const {
   return target_ + distance_ * Eigen::Vector3d(std::cos(pitch_) * std::cos(yaw_), std::cos(pitch_) * std::sin(yaw_),
@@ -76,22 +82,11 @@ bool OrbitCamera::Project(const Eigen::Vector3d& p, int width, int height, Eigen
   return true;
 }
 
-nlohmann::json OrbitCamera::ToJson() const {
-  return {{"target", {target_.x(), target_.y(), target_.z()}}, {"distance", distance_}, {"yaw", yaw_}, {"pitch", pitch_}};
-}
-
-bool OrbitCamera::FromJson(const nlohmann::json& j) {
-  if (!j.is_object() || !j.contains("target") || !j["target"].is_array() || j["target"].size() != 3) return false;
-  for (const char* k : {"distance", "yaw", "pitch"})
-    if (!j.contains(k) || !j[k].is_number()) return false;
-  for (int k = 0; k < 3; ++k) {
-    if (!j["target"][k].is_number()) return false;
-    target_[k] = j["target"][k].get<double>();
-  }
-  distance_ = std::clamp(j["distance"].get<double>(), 1.0, 1e5);
-  yaw_ = j["yaw"].get<double>();
-  pitch_ = std::clamp(j["pitch"].get<double>(), -1.55, 1.55);
-  return true;
+void OrbitCamera::SetPose(const CameraPose& p) {
+  target_ = p.target;
+  distance_ = std::clamp(p.distance, kMinDistance, kMaxDistance);
+  yaw_ = p.yaw;
+  pitch_ = std::clamp(p.pitch, -kMaxPitch, kMaxPitch);
 }
 
 }  // namespace cogform::gui

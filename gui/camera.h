@@ -4,9 +4,16 @@
 
 #include <Eigen/Core>
 #include <Eigen/Geometry>
-#include <nlohmann/json.hpp>
 
 namespace cogform::gui {
+
+// Where the camera is, as a saved session keeps it (gui/view_json.h reads and writes it).
+struct CameraPose {
+  Eigen::Vector3d target = Eigen::Vector3d::Zero();
+  double distance = 400;  // mm
+  double yaw = -0.6;      // about +Z, radians
+  double pitch = 0.45;    // above the horizon, radians
+};
 
 class OrbitCamera {
  public:
@@ -28,8 +35,8 @@ class OrbitCamera {
   // Where a world point lands in the window (pixels from the top-left); false when behind.
   bool Project(const Eigen::Vector3d& p, int width, int height, Eigen::Vector2d* pixel) const;
 
-  nlohmann::json ToJson() const;
-  bool FromJson(const nlohmann::json& j);  // false when the object is not a camera
+  CameraPose pose() const { return {target_, distance_, yaw_, pitch_}; }
+  void SetPose(const CameraPose& p);  // distance and pitch kept within what Zoom and Orbit allow
 
   double distance() const { return distance_; }
 

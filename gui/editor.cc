@@ -15,7 +15,6 @@
 #include "gui/part_colors.h"
 #include "gui/script_player.h"
 #include "io/json_util.h"
-#include "io/simulation_json.h"
 #include "util/statistics.h"
 
 namespace cogform::gui {
@@ -171,7 +170,7 @@ void Editor::Quit() {
   if (!options_.report_path.empty()) {
     Command c{Command::Kind::kWriteReport};
     c.path = options_.report_path;
-    c.extra = WindowFigures();
+    c.figures = Figures();
     worker_->Post(c);
     worker_->WaitIdle();
   }
@@ -184,28 +183,28 @@ void Editor::Quit() {
   quit_ = true;
 }
 
-nlohmann::json Editor::WindowFigures() const {
-  nlohmann::json pixels = nlohmann::json::object();
+WindowFigures Editor::Figures() const {
+  WindowFigures f;
   if (view_.mechanism)
     for (size_t i = 0; i < view_.mechanism->components.size(); ++i) {
       Eigen::Vector2d p;
-      if (PixelOf(static_cast<int>(i), &p)) pixels[view_.mechanism->components[i].id] = {p.x(), p.y()};
+      if (PixelOf(static_cast<int>(i), &p)) f.component_pixels.push_back({view_.mechanism->components[i].id, p});
     }
   std::vector<double> steps = worker_->step_milliseconds();
-  return {{"frames", frames_},
-          {"frame_ms_median", Median(frame_ms_)},
-          {"drag_frames", drag_frame_ms_.size()},
-          {"drag_frame_ms_median", Median(drag_frame_ms_)},
-          {"frame_work_ms_median", Median(frame_work_ms_)},
-          {"drag_frame_work_ms_median", Median(drag_frame_work_ms_)},
-          {"solver_drag_steps", steps.size()},
-          {"solver_drag_step_ms_median", Median(steps)},
-          {"window", {width_, height_}},
-          {"component_pixels", pixels},
-          {"camera", camera_.ToJson()},
-          {"paused", view_.is_paused},
-          {"simulation", view_.simulation ? SimulationToJson(*view_.simulation) : nlohmann::json()},
-          {"message", view_.message}};
+  f.frames = frames_;
+  f.frame_ms_median = Median(frame_ms_);
+  f.drag_frames = static_cast<int>(drag_frame_ms_.size());
+  f.drag_frame_ms_median = Median(drag_frame_ms_);
+  f.frame_work_ms_median = Median(frame_work_ms_);
+  f.drag_frame_work_ms_median = Median(drag_frame_work_ms_);
+  f.solver_drag_steps = static_cast<int>(steps.size());
+  f.solver_drag_step_ms_median = Median(steps);
+  f.width = width_, f.height = height_;
+  f.camera = camera_.pose();
+  f.paused = view_.is_paused;
+  f.simulation = view_.simulation;
+  f.message = view_.message;
+  return f;
 }
 
 void Editor::Frame() {
@@ -234,7 +233,7 @@ void Editor::Frame() {
   }
   if (view_.loaded_view_version != applied_view_) {
     applied_view_ = view_.loaded_view_version;
-    if (view_.loaded_view.is_object() && view_.loaded_view.contains("camera")) camera_.FromJson(view_.loaded_view["camera"]);
+    if (view_.loaded_camera) camera_.SetPose(*view_.loaded_camera);
   }
   RebuildComponentMeshes();
 
@@ -535,7 +534,7 @@ void Editor::Screenshot(const std::string& path) {
 void Editor::SaveSession(const std::string& path) {
   Command c{Command::Kind::kSaveSession};
   c.path = path;
-  c.extra = {{"camera", camera_.ToJson()}};
+  c.camera = camera_.pose();
   worker_->Post(c);
 }
 

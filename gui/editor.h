@@ -75,7 +75,7 @@ class Editor {
   void RebuildComponentMeshes();
   // The tint a moving part of the segmented shape is drawn in (and named in, in the panel).
   static Eigen::Vector4f PartTint(int part);
-  nlohmann::json WindowFigures() const;
+  WindowFigures Figures() const;
 
   EditorOptions options_;
   GLFWwindow* window_ = nullptr;

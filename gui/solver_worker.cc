@@ -14,6 +14,7 @@
 #include "io/session_file.h"
 #include "kinematics/motion_verdict.h"
 #include "session/design_report.h"
+#include "gui/view_json.h"
 
 namespace cogform::gui {
 
@@ -201,7 +202,7 @@ void SolverWorker::Execute(const Command& c) {
       view_.design = session_->design();
       view_.template_path = session_->mechanism().source;
       view_.shape_path = session_->shape().source;
-      view_.loaded_view = view;
+      view_.loaded_camera = CameraOfSessionView(view);
       view_.loaded_view_version++;
     }
     std::string opened_what = c.kind == K::kOpen ? "opened " + c.template_path : "opened session " + c.path;
@@ -211,13 +212,13 @@ void SolverWorker::Execute(const Command& c) {
   if (!session_) return Fail("open a template and a shape first");
   switch (c.kind) {
     case K::kSaveSession: {
-      auto saved = SaveSessionFile(c.path, *session_, c.extra);
+      auto saved = SaveSessionFile(c.path, *session_, SessionViewToJson(c.camera));
       if (!saved) return Fail(saved.error().message);
       return Publish("saved " + c.path, nullptr);
     }
     case K::kWriteReport: {
       nlohmann::json j = DesignToJson(*session_);
-      j["gui"] = c.extra;
+      j["gui"] = WindowFiguresToJson(c.figures);
       auto written = WriteFileAtomically(c.path, j.dump(2) + "\n");
       if (!written) return Fail(written.error().message);
       return;

@@ -9,11 +9,14 @@
 #include <deque>
 #include <memory>
 #include <mutex>
+#include <optional>
 #include <string>
 #include <thread>
 #include <vector>
 
 #include "fabrication/fab_options.h"
+#include "gui/camera.h"
+#include "gui/window_figures.h"
 #include "io/edit_script.h"
 #include "kinematics/forward_simulation.h"
 #include "session/edit_history.h"
@@ -75,7 +78,7 @@ struct WorkerView {
   bool can_undo = false, can_redo = false;
   std::string undo_label, redo_label;
   std::string template_path, shape_path;
-  nlohmann::json loaded_view;  // the "view" of a session just loaded (camera)
+  std::optional<CameraPose> loaded_camera;  // the camera of a session just loaded, if it kept one
   uint64_t loaded_view_version = 0;
   // The last forward simulation and the design it moved (stale once the design changes).
   std::shared_ptr<const SimulationResult> simulation;
@@ -98,8 +101,8 @@ struct Command {
   enum class Kind {
     kOpen,          // template_path + shape_path (+ options)
     kOpenSession,   // path
-    kSaveSession,   // path + view
-    kWriteReport,   // path + extra (design.json plus the window's figures)
+    kSaveSession,   // path + camera (the view kept with it)
+    kWriteReport,   // path + figures (design.json plus the window's figures)
     kDragTo,        // component + target: one pinned drag step
     kRelease,       // component (+ target while paused): sticky user constraint, full solve
     kEdit,          // an edit-script edit: set, remove user constraint, priority, solve, round teeth
@@ -122,7 +125,8 @@ struct Command {
   ShapeEdit shape_edit;
   std::string path, template_path, shape_path;
   SessionOptions options;
-  nlohmann::json extra;
+  CameraPose camera;
+  WindowFigures figures;
   FabOptions fab;
 };
 

@@ -7,6 +7,7 @@
 
 #include "constraints/expand_template.h"
 #include "geometry/surface_samples.h"
+#include "io/design_reader.h"
 #include "io/segmentation_json.h"
 #include "io/template_json.h"
 

@@ -11,7 +11,6 @@
 #include "geometry/containment_check.h"
 #include "geometry/shape_segmentation.h"
 #include "geometry/target_shape.h"
-#include "io/design_reader.h"
 #include "io/edit_script.h"
 #include "session/conflict_explanation.h"
 #include "kinematics/forward_simulation.h"
@@ -22,6 +21,8 @@
 #include "solver/mechanism_solver.h"
 
 namespace cogform {
+
+struct LoadedDesign;  // io/design_reader.h: a design.json read back
 
 struct StepRecord {
   std::string action;  // "drag wheel_rl", "release wheel_rl", ...

@@ -1,4 +1,5 @@
 #include "gui/camera.h"
+#include "gui/view_json.h"
 
 #include <gtest/gtest.h>
 
@@ -47,16 +48,31 @@ TEST(OrbitCamera, ZoomMovesTowardsTheTargetAndOrbitKeepsTheDistance) {
   EXPECT_NEAR(c.up().dot(c.forward()), 0, 1e-12);
 }
 
-TEST(OrbitCamera, JsonRoundTripAndRejectsWhatIsNotACamera) {
+TEST(OrbitCamera, ThePoseRoundTripsThroughJsonAndWhatIsNotACameraIsRefusedWhole) {
   OrbitCamera c;
   c.Frame({-10, -10, 0}, {10, 10, 10}, 1);
   c.Orbit(12, 3);
-  OrbitCamera back;
-  ASSERT_TRUE(back.FromJson(c.ToJson()));
-  EXPECT_EQ(back.ToJson(), c.ToJson());
-  EXPECT_FALSE(back.FromJson(nlohmann::json{{"target", {1, 2}}}));
-  EXPECT_FALSE(back.FromJson(nlohmann::json("camera")));
-  EXPECT_EQ(back.ToJson(), c.ToJson());  // a refused object changes nothing
+  auto back = CameraPoseFromJson(CameraPoseToJson(c.pose()));
+  ASSERT_TRUE(back);
+  OrbitCamera d;
+  d.SetPose(*back);
+  EXPECT_EQ(CameraPoseToJson(d.pose()), CameraPoseToJson(c.pose()));
+  EXPECT_EQ(d.eye(), c.eye());
+  EXPECT_FALSE(CameraPoseFromJson(nlohmann::json{{"target", {1, 2}}}));
+  EXPECT_FALSE(CameraPoseFromJson(nlohmann::json("camera")));
+  // One bad number refuses the whole object (the old reader had set the target's first value).
+  EXPECT_FALSE(CameraPoseFromJson(nlohmann::json{{"target", {1, "x", 3}}, {"distance", 5}, {"yaw", 0}, {"pitch", 0}}));
+  // A session's view keeps the camera under "camera"; a view without one gives none.
+  auto kept = CameraOfSessionView(SessionViewToJson(c.pose()));
+  ASSERT_TRUE(kept);
+  EXPECT_EQ(kept->target, c.pose().target);
+  EXPECT_FALSE(CameraOfSessionView(nlohmann::json::object()));
+  // A pose out of reach is brought within what Zoom and Orbit allow.
+  CameraPose far = c.pose();
+  far.distance = 1e9, far.pitch = 3;
+  d.SetPose(far);
+  EXPECT_LE(d.distance(), 1e5);
+  EXPECT_LE(d.pose().pitch, 1.55);
 }
 
 }  // namespace
