@@ -8,6 +8,7 @@
 
 #include "fabrication/gear_profile.h"
 #include "fabrication/primitive.h"
+#include "support/polygon_distance.h"
 
 namespace cogform {
 namespace {
@@ -94,16 +95,7 @@ TEST(FabGrid, ASolidWhoseDistanceRoundsToTheBandsEdgeLeavesNoWrongSignedLeaf) {
 double BruteForcePrism(const Polygon2& outline, const Eigen::Isometry3d& frame, double z0, double z1,
                        const Eigen::Vector3d& world) {
   Eigen::Vector3d q = frame.inverse() * world;
-  double across = 1e300;
-  bool inside = false;
-  for (size_t i = 0; i < outline.size(); ++i) {
-    const Eigen::Vector2d &a = outline[i], &b = outline[(i + 1) % outline.size()];
-    Eigen::Vector2d e = b - a, p(q.x(), q.y());
-    double t = std::clamp((p - a).dot(e) / e.squaredNorm(), 0.0, 1.0);
-    across = std::min(across, (p - a - t * e).norm());
-    if ((a.y() > p.y()) != (b.y() > p.y()) && p.x() < a.x() + (p.y() - a.y()) * e.x() / e.y()) inside = !inside;
-  }
-  if (inside) across = -across;
+  double across = testing::BruteForcePolygonDistance(outline, q.head<2>());
   double along = std::max(z0 - q.z(), q.z() - z1);
   if (across > 0 || along > 0) return std::hypot(std::max(across, 0.0), std::max(along, 0.0));
   return std::max(across, along);

@@ -6,6 +6,7 @@
 #include <cmath>
 
 #include "geometry/mesh_check.h"
+#include "support/polygon_distance.h"
 
 namespace cogform {
 namespace {
@@ -31,19 +32,6 @@ TEST(Polygon2d, ANonConvexOutlineTriangulatesAndExtrudesClosed) {
 }
 
 // The signed distance to a polygon the slow way: every edge, and an inside test by crossings.
-double BruteForceDistance(const Polygon2& p, const Eigen::Vector2d& q) {
-  double best = 1e300;
-  bool inside = false;
-  for (size_t i = 0; i < p.size(); ++i) {
-    const Eigen::Vector2d &a = p[i], &b = p[(i + 1) % p.size()];
-    Eigen::Vector2d e = b - a;
-    double t = std::clamp((q - a).dot(e) / e.squaredNorm(), 0.0, 1.0);
-    best = std::min(best, (q - a - t * e).norm());
-    if ((a.y() > q.y()) != (b.y() > q.y()) && q.x() < a.x() + (q.y() - a.y()) * e.x() / e.y()) inside = !inside;
-  }
-  return inside ? -best : best;
-}
-
 TEST(Polygon2d, TheDistanceRasterIsExactInItsBandAndSignedBeyondIt) {
   // A star with long diagonal edges and a clockwise copy, at an offset that puts no vertex on the
   // lattice: every lattice point against the brute-force distance.
@@ -61,7 +49,7 @@ TEST(Polygon2d, TheDistanceRasterIsExactInItsBandAndSignedBeyondIt) {
     int in_band = 0, beyond = 0;
     for (int j = 0; j < ny; ++j)
       for (int i = 0; i < nx; ++i) {
-        double exact = BruteForceDistance(*p, Eigen::Vector2d(x0 + i, y0 + j));
+        double exact = testing::BruteForcePolygonDistance(*p, Eigen::Vector2d(x0 + i, y0 + j));
         float got = raster[size_t(j) * nx + i];
         if (std::abs(exact) < band) {
           ++in_band;
