@@ -57,15 +57,15 @@ MotionCheck Session::KeepMotionClear() {
     if (r.is_accepted) r = solver_->SolveFully();
     // A pair pushed apart pushes others towards the shell: the full solve stops after its
     // descent steps, and a few more (as the fit's polish does) while it still gains.
-    for (int more = 0; more < kMoreSolves && r.is_accepted && r.containment_energy > 1e-12 &&
-                       !CheckInsideAndOutside(t, *shape_, design()).is_ok;
-         ++more) {
+    bool inside = CheckInsideAndOutside(t, *shape_, design()).is_ok;  // Embree: checked once per state
+    for (int more = 0; more < kMoreSolves && r.is_accepted && r.containment_energy > 1e-12 && !inside; ++more) {
       StepReport again = solver_->SolveFully();
+      inside = CheckInsideAndOutside(t, *shape_, design()).is_ok;  // of whatever state it left
       if (!again.is_accepted || again.containment_energy > 0.9 * r.containment_energy) break;
       r = again;
     }
     const bool valid = solver_->MaxHardResidual() <= solver_->options().hard_tolerance_mm;
-    if (!valid || !CheckInsideAndOutside(t, *shape_, design()).is_ok) {
+    if (!valid || !inside) {
       solver_->SetExtraCollisionGap(a, b, had);
       solver_->Restore(before);
       break;
