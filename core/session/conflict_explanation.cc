@@ -162,8 +162,8 @@ ConflictExplanation ExplainConflict(const ConflictInput& in, const ConflictReque
   // 2. Deletion filtering. A conflict is a few members among many candidates (WIND-UP: 2 of
   //    about 80), so candidates are first taken out in blocks, halving the block each pass: a
   //    block the rest still refuse without stays out. The blocks go from the last grown towards
-  //    the terms the refused step violated, which are the likeliest members and are tried last. Then each candidate out in turn, kept out
-  //    while the rest still refuse. The solver's answers are those of a local solve, not always
+  //    the terms the refused step violated, which are the likeliest members and are tried last.
+  //    Then each candidate out in turn, kept out while the rest still refuse. The solver's answers are those of a local solve, not always
   //    monotone (a member that was needed beside others may not be once they are out): the
   //    single passes repeat until every member that stays was found needed against the final set.
   auto on_indices = [&]() {
