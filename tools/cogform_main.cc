@@ -284,15 +284,25 @@ int Retarget(int argc, char** argv) {
       if (s.log()[k].action.rfind("round teeth", 0) == 0) std::printf("%s\n", s.log()[k].report.message.c_str());
   }
   // The motion check `simulate` makes: a pair only the motion brings closer than d_gap is held
-  // apart at rest and the design solved again (the fit has done so for its pick already, unless
-  // it kept a fallback).
-  MotionCheck motion = fit_report.motion ? std::move(*fit_report.motion) : s.KeepMotionClear();
+  // apart at rest and the design solved again (the fit has done so for what it kept). A design
+  // that already fails at rest (off its constraints, not contained) is refused for that, and its
+  // motion is not simulated: a repair could not make it valid, and it cost a TAPPING or WIND-UP
+  // that did not fit 10 s and more of simulations.
+  DesignReport report = MakeDesignReport(s);
+  MotionCheck motion;
+  if (fit_report.motion) {
+    motion = std::move(*fit_report.motion);
+  } else if (report.verdict() == DesignVerdict::kValid) {
+    motion = s.KeepMotionClear();
+    if (!motion.held_apart.empty()) report = MakeDesignReport(s);
+  } else {
+    motion.error = "the design is not valid at rest";
+  }
   for (auto [pa, pb] : motion.held_apart)
     std::printf("held %s and %s farther apart at rest, %s\n", s.mechanism().components[pa].id.c_str(),
                 s.mechanism().components[pb].id.c_str(),
                 !motion.simulation || motion.clear() ? "so that their motion clears d_gap"
                                                      : "for their motion; not enough (below)");
-  DesignReport report = MakeDesignReport(s);
   nlohmann::json j = DesignToJson(s, report);
   if (const ShapeSegmentation* seg = s.segmentation())
     for (const auto& p : seg->parts)

@@ -2,7 +2,10 @@
 
 #include <embree3/rtcore.h>
 
+#include <algorithm>
+#include <cmath>
 #include <limits>
+#include <vector>
 
 namespace cogform {
 
@@ -28,7 +31,10 @@ bool ClosestPointCallback(RTCPointQueryFunctionArguments* args) {
   Eigen::Vector3d c = ClosestPointOnTriangle(q->point, q->mesh->vertices[t[0]],
                                              q->mesh->vertices[t[1]], q->mesh->vertices[t[2]]);
   double sq = (c - q->point).squaredNorm();
-  if (sq < q->best_sq) {
+  const double radius = args->query->radius;
+  // Embree offers every triangle whose box meets the query ball: one beyond the ball's radius is
+  // not taken, since a nearer one outside the ball's boxes may not have been offered.
+  if (sq < q->best_sq && sq <= radius * radius) {
     q->best_sq = sq;
     q->best = c;
     q->best_face = static_cast<int>(args->primID);
@@ -36,6 +42,23 @@ bool ClosestPointCallback(RTCPointQueryFunctionArguments* args) {
     return true;  // the query radius shrank
   }
   return false;
+}
+
+// A ray that counts every triangle it crosses in one traversal: the filter records each hit's
+// distance and refuses it, so Embree looks on past it (a loop of nearest-hit casts traversed the
+// tree once per crossing).
+struct CrossingContext {
+  RTCIntersectContext base;  // first: Embree hands the filter a pointer to it
+  std::vector<float>* hits;
+};
+
+void RecordCrossing(const RTCFilterFunctionNArguments* args) {
+  auto* context = reinterpret_cast<CrossingContext*>(args->context);
+  for (unsigned i = 0; i < args->N; ++i) {
+    if (args->valid[i] != -1) continue;
+    context->hits->push_back(RTCRayN_tfar(args->ray, args->N, i));
+    args->valid[i] = 0;
+  }
 }
 
 }  // namespace
@@ -73,6 +96,7 @@ Result<std::unique_ptr<ExactShape>> ExactShape::Build(const Mesh& mesh) {
   impl.device = rtcNewDevice(nullptr);
   if (!impl.device) return MakeError("Embree could not create a device");
   impl.scene = rtcNewScene(impl.device);
+  rtcSetSceneFlags(impl.scene, RTC_SCENE_FLAG_CONTEXT_FILTER_FUNCTION);  // IsInside counts crossings so
   RTCGeometry geom = rtcNewGeometry(impl.device, RTC_GEOMETRY_TYPE_TRIANGLE);
   auto* vb = static_cast<float*>(rtcSetNewGeometryBuffer(geom, RTC_BUFFER_TYPE_VERTEX, 0, RTC_FORMAT_FLOAT3,
                                                          3 * sizeof(float), mesh.vertices.size()));
@@ -97,17 +121,22 @@ ExactShape::~ExactShape() {
   }
 }
 
-Eigen::Vector3d ExactShape::ClosestPoint(const Eigen::Vector3d& p, double* distance, int* face) const {
+Eigen::Vector3d ExactShape::ClosestPoint(const Eigen::Vector3d& p, double* distance, int* face, double within) const {
   ClosestQuery q{&impl_->mesh, p, p};
-  RTCPointQuery query;
-  query.x = static_cast<float>(p.x());
-  query.y = static_cast<float>(p.y());
-  query.z = static_cast<float>(p.z());
-  query.radius = std::numeric_limits<float>::infinity();
-  query.time = 0;
-  RTCPointQueryContext context;
-  rtcInitPointQueryContext(&context);
-  rtcPointQuery(impl_->scene, &query, &context, nullptr, &q);
+  for (double radius : {within, std::numeric_limits<double>::infinity()}) {
+    if (!(radius > 0)) continue;
+    RTCPointQuery query;
+    query.x = static_cast<float>(p.x());
+    query.y = static_cast<float>(p.y());
+    query.z = static_cast<float>(p.z());
+    // A float's rounding of the point and the radius: a triangle at the bound is still found.
+    query.radius = std::isinf(radius) ? std::numeric_limits<float>::infinity() : static_cast<float>(radius * 1.0001 + 1e-4);
+    query.time = 0;
+    RTCPointQueryContext context;
+    rtcInitPointQueryContext(&context);
+    rtcPointQuery(impl_->scene, &query, &context, nullptr, &q);
+    if (q.best_face >= 0 || std::isinf(radius)) break;
+  }
   if (distance) *distance = std::sqrt(q.best_sq);
   if (face) *face = q.best_face;
   return q.best;
@@ -133,28 +162,45 @@ bool ExactShape::Raycast(const Eigen::Vector3d& origin, const Eigen::Vector3d& d
 }
 
 bool ExactShape::IsInside(const Eigen::Vector3d& p) const {
-  // Past a hit by a micrometre: above float resolution within a metre of the origin.
+  // Hits closer than a micrometre to the one before (or to p) are one crossing: a ray through an
+  // edge or a vertex meets every triangle there at the same distance.
   constexpr double kRayStepMm = 1e-3;
   static const Eigen::Vector3d kDirections[5] = {
       Eigen::Vector3d(0.5773, 0.5774, 0.5775).normalized(), Eigen::Vector3d(-0.3141, 0.8660, -0.3889).normalized(),
       Eigen::Vector3d(0.7071, -0.6124, 0.3536).normalized(), Eigen::Vector3d(-0.2673, -0.5345, -0.8018).normalized(),
       Eigen::Vector3d(0.9129, 0.1826, -0.3651).normalized()};
-  int inside_votes = 0;
+  std::vector<float> hits;
+  int inside_votes = 0, outside_votes = 0;
   for (const auto& dir : kDirections) {
-    // The ray keeps its origin and looks on past each hit. Moving the origin to just past the
-    // hit does not work in Embree's single precision: 1e-5 mm is below a float's resolution at
-    // 150 mm, so the ray found the same triangle again and the parity flipped.
+    hits.clear();
+    CrossingContext context;
+    rtcInitIntersectContext(&context.base);
+    context.base.filter = RecordCrossing;
+    context.hits = &hits;
+    RTCRayHit rh;
+    rh.ray.org_x = float(p.x()); rh.ray.org_y = float(p.y()); rh.ray.org_z = float(p.z());
+    rh.ray.dir_x = float(dir.x()); rh.ray.dir_y = float(dir.y()); rh.ray.dir_z = float(dir.z());
+    rh.ray.tnear = static_cast<float>(kRayStepMm);
+    rh.ray.tfar = std::numeric_limits<float>::infinity();
+    rh.ray.mask = 0xFFFFFFFF;
+    rh.ray.flags = 0;
+    rh.ray.time = 0;
+    rh.hit.geomID = RTC_INVALID_GEOMETRY_ID;
+    rtcIntersect1(impl_->scene, &context.base, &rh);
+    std::sort(hits.begin(), hits.end());
     int crossings = 0;
-    double t = 0;
-    for (int guard = 0; guard < 10000 && Raycast(p, dir, &t, t + kRayStepMm); ++guard) ++crossings;
-    if (crossings % 2 == 1) ++inside_votes;
+    double last = 0;
+    for (float t : hits)
+      if (t > last + kRayStepMm) ++crossings, last = t;
+    // Five votes, the majority wins: the count stops at three alike.
+    if (crossings % 2 == 1 ? ++inside_votes >= 3 : ++outside_votes >= 3) break;
   }
   return inside_votes >= 3;
 }
 
-double ExactShape::SignedDistance(const Eigen::Vector3d& p) const {
+double ExactShape::SignedDistance(const Eigen::Vector3d& p, double within) const {
   double d;
-  ClosestPoint(p, &d);
+  ClosestPoint(p, &d, nullptr, within);
   return IsInside(p) ? -d : d;
 }
 

@@ -3,6 +3,7 @@
 // picking, and as a fallback while a new distance grid is being built.
 #pragma once
 
+#include <limits>
 #include <memory>
 
 #include "geometry/mesh.h"
@@ -18,12 +19,16 @@ class ExactShape {
   ExactShape& operator=(const ExactShape&) = delete;
 
   // Closest point on the surface, its unsigned distance (mm) and the index of its triangle.
-  Eigen::Vector3d ClosestPoint(const Eigen::Vector3d& p, double* distance = nullptr, int* face = nullptr) const;
+  // within: a guess of an upper bound on the distance (mm). Embree then looks only at triangles
+  // that near, far fewer than from an unbounded start; when none is that near, the search runs
+  // again unbounded, so the answer is exact whatever the guess.
+  Eigen::Vector3d ClosestPoint(const Eigen::Vector3d& p, double* distance = nullptr, int* face = nullptr,
+                               double within = std::numeric_limits<double>::infinity()) const;
   // Parity of ray crossings, voted over five directions: a single ray through a vertex or an
   // edge counts every triangle there, so one vote alone is unreliable.
   bool IsInside(const Eigen::Vector3d& p) const;
-  // Negative inside, mm.
-  double SignedDistance(const Eigen::Vector3d& p) const;
+  // Negative inside, mm; within as for ClosestPoint.
+  double SignedDistance(const Eigen::Vector3d& p, double within = std::numeric_limits<double>::infinity()) const;
   // First hit along a ray beyond t_near (mm); returns false when nothing is hit.
   bool Raycast(const Eigen::Vector3d& origin, const Eigen::Vector3d& direction, double* t, double t_near = 0) const;
 

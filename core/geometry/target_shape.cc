@@ -9,6 +9,12 @@
 
 namespace cogform {
 
+double ExactSignedDistance(const TargetShape& shape, const Eigen::Vector3d& p) {
+  double within = std::numeric_limits<double>::infinity();
+  if (shape.grid) within = std::abs(shape.grid->Distance(p.data())) + 2 * shape.grid->voxel_size();
+  return shape.exact->SignedDistance(p, within);
+}
+
 namespace {
 
 Status BuildShapeQueries(TargetShape* shape, const SdfGridOptions& options) {

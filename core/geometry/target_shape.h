@@ -37,6 +37,12 @@ struct TargetShape {
   std::unique_ptr<ExactShape> exact;
 };
 
+// Embree's exact signed distance at p (mm, negative inside), its closest-point search bounded by
+// the grid's distance there plus two voxels: the answer is exact whatever the grid says (a bound
+// too small costs a second, unbounded search), and a point deep inside visits a few triangles
+// instead of hundreds.
+double ExactSignedDistance(const TargetShape& shape, const Eigen::Vector3d& p);
+
 // extent: the mechanism's box (x, y along the ground, z up). Its footprint picks the yaw that
 // aligns the shape's long side with the mechanism's (unless options.yaw_deg is set); with up 'a'
 // the whole box picks the up axis: the one of x, y, z that lets the mechanism's box grow largest

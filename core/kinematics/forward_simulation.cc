@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <optional>
 #include <queue>
 #include <set>
 
@@ -567,6 +568,8 @@ Result<SimulationResult> SimulateMechanism(const MechanismTemplate& t, const Des
     std::vector<int> moved_inside;
     for (int i : run.moved)
       if (t.components[i].is_inside) moved_inside.push_back(i);
+    std::optional<ContainmentOverMotion> containment;
+    if (shape && !moved_inside.empty()) containment.emplace(t, *shape, design, moved_inside);
     bool has_linkage = linkage && !linkage->empty();
     bool poses_change = driver.role == "steer" || has_linkage;
     if (has_linkage) run.linkage_parts = linkage->parts();
@@ -630,12 +633,9 @@ Result<SimulationResult> SimulateMechanism(const MechanismTemplate& t, const Des
           run.worst_clearance_mm = c, run.worst_sample = static_cast<int>(s), run.worst_a = t.components[p.a].id,
           run.worst_b = t.components[p.b].id;
       }
-      if (shape && !moved_inside.empty() && poses_change) {
-        ContainmentCheck check = CheckContainment(t, *shape, posed, &moved_inside);
-        if (check.min_margin_mm < run.worst_containment_margin_mm)
-          run.worst_containment_margin_mm = check.min_margin_mm, run.worst_containment_sample = static_cast<int>(s),
-          run.worst_contained = check.worst_component;
-      }
+      if (containment && poses_change && containment->Check(posed))
+        run.worst_containment_margin_mm = containment->min_margin_mm(), run.worst_containment_sample = static_cast<int>(s),
+        run.worst_contained = containment->worst_component();
     }
     for (auto& traj : run.trajectories)
       // Closed within 0.1 micrometre: linkage poses are solved to about 1e-6 mm.

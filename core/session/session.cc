@@ -157,7 +157,7 @@ Result<std::unique_ptr<Session>> Session::Open(MechanismTemplate t, const std::s
 }
 
 Status Session::Reset(const Design& design) {
-  auto solver = MechanismSolver::Create(*template_, design, shape_->grid.get(), solver_->options(), segmentation());
+  auto solver = MakeSolver(*shape_, design, {});
   if (!solver) return solver.error();
   solver_ = std::move(*solver);
   log_.clear();

@@ -137,7 +137,7 @@ class Session {
   FitReport Fit(const FitOptions& options = {});
   // Simulates every driver as `cogform simulate` does. A pair of parts that only its motion
   // brings closer than d_gap (a wheel steered into a motor) is held apart at rest by what it
-  // lacked and the design solved again, at most twice, while it stays valid and contained; when
+  // lacked and the design solved again, at most three times, while it stays valid and contained; when
   // a repair would break either, it is taken back. The session then holds the result.
   MotionCheck KeepMotionClear();
   // A fresh solver on the same template and shape, started from design (for replays).

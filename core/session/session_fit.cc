@@ -220,8 +220,21 @@ FitReport Session::Fit(const FitOptions& options) {
   // 4. Keep the best; with whole teeth, the first of the contained ones that rounds and stays
   //    contained (at most three are tried: each rounding solves a few times). When none rounds,
   //    the best is kept as solved and the teeth stay fractional (export refuses it and says so).
+  // The first contained attempt whose motion collides, as its repair left it (solver, log and
+  // check): kept when no later one clears, with no second repair (a TAPPING simulation is 10 s).
+  int fallback = -1;
+  bool fallback_in_session = false;  // the session holds it still (no later attempt was kept yet)
+  std::unique_ptr<MechanismSolver> fallback_solver;
+  std::vector<StepRecord> fallback_log;
+  std::optional<MotionCheck> fallback_motion;
+  ContainmentCheck fallback_check;
   auto keep = [&](size_t k) {
-    if (!Reset(solved[k])) return false;
+    auto made = MakeSolver(*shape_, solved[k], {});
+    if (!made) return false;
+    if (fallback_in_session) fallback_solver = std::move(solver_), fallback_log = std::move(log_);
+    fallback_in_session = false;
+    solver_ = std::move(*made);
+    log_.clear();
     StepReport r;
     r.is_accepted = true;
     r.message = "fitted: " + ranked[k].placement.Describe();
@@ -232,10 +245,12 @@ FitReport Session::Fit(const FitOptions& options) {
     Record("fit", r);
     return true;
   };
-  int chosen_index = -1, tries = 0, fallback = -1;
+  int chosen_index = -1, tries = 0;
   for (size_t k : order) {
     FitAttempt& a = ranked[k];
     if (!a.valid || !options.whole_teeth || tries >= 3 || (tries > 0 && !a.contained) || cancelled) break;
+    // Past the budget only the first is rounded and checked (each check simulates the motion).
+    if (tries > 0 && Now() - start > options.seconds) break;
     if (!keep(k)) continue;
     ++tries;
     progress("rounding to whole teeth (" + a.placement.Describe() + ")", 0.8 + 0.05 * tries);
@@ -258,7 +273,10 @@ FitReport Session::Fit(const FitOptions& options) {
                     " held farther apart at rest for their motion";
         if (!a.motion_clear) {
           a.note = motion.verdict().message;
-          if (fallback < 0) fallback = static_cast<int>(k);
+          if (fallback < 0) {
+            fallback = static_cast<int>(k), fallback_in_session = true;
+            fallback_motion = std::move(checked), fallback_check = check;
+          }
           continue;
         }
       }
@@ -274,13 +292,15 @@ FitReport Session::Fit(const FitOptions& options) {
     }
     a.note = !whole ? "no combination of whole teeth keeps it valid" : "with whole teeth it no longer fits inside";
   }
-  // Nothing clear of its own motion: the first contained one whose motion collides, rounded again.
-  if (chosen_index < 0 && fallback >= 0 && keep(fallback)) {
-    RoundTeeth();
+  // Nothing clear of its own motion: the first contained one whose motion collides, as it was
+  // rounded and repaired, with its check (the CLI reports it without simulating again).
+  if (chosen_index < 0 && fallback >= 0) {
+    if (!fallback_in_session) solver_ = std::move(fallback_solver), log_ = std::move(fallback_log);
     chosen_index = fallback;
-    ContainmentCheck check = CheckInsideAndOutside(t, *shape_, design());
-    ranked[fallback].contained = check.is_ok && HasWholeTeeth(t, design());
-    ranked[fallback].margin_mm = check.min_margin_mm;
+    report.motion = std::move(fallback_motion);
+    ranked[fallback].contained = fallback_check.is_ok && HasWholeTeeth(t, design());
+    ranked[fallback].margin_mm = fallback_check.min_margin_mm;
+    ranked[fallback].worst = fallback_check.worst_component;
   }
   if (chosen_index < 0)
     for (size_t k : order)

@@ -2,6 +2,9 @@
 
 #include <gtest/gtest.h>
 
+#include <random>
+
+#include "io/mesh_io.h"
 #include "support/shapes.h"
 
 namespace cogform {
@@ -26,6 +29,76 @@ TEST(ExactShape, InsideVotesSurviveRaysThroughEdgesAndVertices) {
   EXPECT_TRUE((*shape)->IsInside({0.5, 0.5, 0.5}));
   EXPECT_FALSE((*shape)->IsInside({1.5, 1.5, 1.5}));
   EXPECT_FALSE((*shape)->IsInside({2, 0, 0}));
+}
+
+// Crossings of the ray p + t dir (t > 1e-3) with every triangle, by Moller and Trumbore's test:
+// what IsInside counts in Embree's one traversal, counted here without it.
+int BruteForceCrossings(const Mesh& m, const Eigen::Vector3d& p, const Eigen::Vector3d& dir) {
+  int n = 0;
+  for (const auto& tri : m.triangles) {
+    const Eigen::Vector3d a = m.vertices[tri[0]], e1 = m.vertices[tri[1]] - a, e2 = m.vertices[tri[2]] - a;
+    const Eigen::Vector3d h = dir.cross(e2);
+    const double det = e1.dot(h);
+    if (std::abs(det) < 1e-12) continue;
+    const Eigen::Vector3d s = p - a;
+    const double u = s.dot(h) / det;
+    if (u < 0 || u > 1) continue;
+    const Eigen::Vector3d q = s.cross(e1);
+    const double v = dir.dot(q) / det;
+    if (v < 0 || u + v > 1) continue;
+    if (e2.dot(q) / det > 1e-3) ++n;
+  }
+  return n;
+}
+
+TEST(ExactShape, InsideAgreesWithEveryTriangleCountedOnARealMesh) {
+  auto mesh = ReadMesh(std::string(COGFORM_SOURCE_DIR) + "/assets/car.obj");
+  ASSERT_TRUE(mesh.ok()) << mesh.error().message;
+  auto shape = ExactShape::Build(*mesh);
+  ASSERT_TRUE(shape.ok());
+  Box3 box = BoundingBox(*mesh);
+  std::mt19937 rng(7);
+  std::uniform_real_distribution<double> u(0, 1);
+  const Eigen::Vector3d dir = Eigen::Vector3d(0.5773, 0.5774, 0.5775).normalized();  // IsInside's first ray
+  int inside = 0, compared = 0;
+  for (int k = 0; k < 300; ++k) {
+    Eigen::Vector3d p = box.min + (box.size().array() * Eigen::Array3d(u(rng), u(rng), u(rng))).matrix();
+    double d;
+    (*shape)->ClosestPoint(p, &d);
+    if (d < 0.05) continue;  // the single-precision rays may round a grazing point either way
+    bool by_count = BruteForceCrossings(*mesh, p, dir) % 2 == 1;
+    EXPECT_EQ((*shape)->IsInside(p), by_count) << "at (" << p.transpose() << "), " << d << " mm from the surface";
+    inside += by_count;
+    ++compared;
+  }
+  EXPECT_GT(compared, 250);
+  EXPECT_GT(inside, 30);  // the box samples both sides
+  EXPECT_LT(inside, compared - 30);
+}
+
+TEST(ExactShape, ABoundedSearchIsExactWhateverTheBound) {
+  auto mesh = ReadMesh(std::string(COGFORM_SOURCE_DIR) + "/assets/car.obj");
+  ASSERT_TRUE(mesh.ok()) << mesh.error().message;
+  auto shape = ExactShape::Build(*mesh);
+  ASSERT_TRUE(shape.ok());
+  Box3 box = BoundingBox(*mesh);
+  std::mt19937 rng(11);
+  std::uniform_real_distribution<double> u(-0.1, 1.1);
+  for (int k = 0; k < 200; ++k) {
+    Eigen::Vector3d p = box.min + (box.size().array() * Eigen::Array3d(u(rng), u(rng), u(rng))).matrix();
+    double exact;
+    int face_bounded = -1;
+    Eigen::Vector3d c = (*shape)->ClosestPoint(p, &exact);
+    // A bound far too small (nothing is that near: searched again), one just above the distance,
+    // and a loose one: the same point every time.
+    for (double within : {0.25 * exact, exact * 1.001 + 1e-3, 3 * exact + 5}) {
+      double d;
+      Eigen::Vector3d b = (*shape)->ClosestPoint(p, &d, &face_bounded, within);
+      EXPECT_NEAR(d, exact, 1e-9) << "within " << within;
+      EXPECT_LT((b - c).norm(), 1e-9);
+      EXPECT_NEAR((*shape)->SignedDistance(p, within), (*shape)->SignedDistance(p), 1e-9);
+    }
+  }
 }
 
 TEST(ExactShape, ClosestPointOnTriangleRegions) {
