@@ -61,6 +61,20 @@ void RecordCrossing(const RTCFilterFunctionNArguments* args) {
   }
 }
 
+// A ray from origin along direction, looking from t_near on, with no hit yet.
+RTCRayHit MakeRay(const Eigen::Vector3d& origin, const Eigen::Vector3d& direction, double t_near) {
+  RTCRayHit rh;
+  rh.ray.org_x = float(origin.x()); rh.ray.org_y = float(origin.y()); rh.ray.org_z = float(origin.z());
+  rh.ray.dir_x = float(direction.x()); rh.ray.dir_y = float(direction.y()); rh.ray.dir_z = float(direction.z());
+  rh.ray.tnear = static_cast<float>(t_near);
+  rh.ray.tfar = std::numeric_limits<float>::infinity();
+  rh.ray.mask = 0xFFFFFFFF;
+  rh.ray.flags = 0;
+  rh.ray.time = 0;
+  rh.hit.geomID = RTC_INVALID_GEOMETRY_ID;
+  return rh;
+}
+
 }  // namespace
 
 Eigen::Vector3d ClosestPointOnTriangle(const Eigen::Vector3d& p, const Eigen::Vector3d& a,
@@ -146,15 +160,7 @@ bool ExactShape::Raycast(const Eigen::Vector3d& origin, const Eigen::Vector3d& d
                          double t_near) const {
   RTCIntersectContext context;
   rtcInitIntersectContext(&context);
-  RTCRayHit rh;
-  rh.ray.org_x = float(origin.x()); rh.ray.org_y = float(origin.y()); rh.ray.org_z = float(origin.z());
-  rh.ray.dir_x = float(direction.x()); rh.ray.dir_y = float(direction.y()); rh.ray.dir_z = float(direction.z());
-  rh.ray.tnear = static_cast<float>(t_near);
-  rh.ray.tfar = std::numeric_limits<float>::infinity();
-  rh.ray.mask = 0xFFFFFFFF;
-  rh.ray.flags = 0;
-  rh.ray.time = 0;
-  rh.hit.geomID = RTC_INVALID_GEOMETRY_ID;
+  RTCRayHit rh = MakeRay(origin, direction, t_near);
   rtcIntersect1(impl_->scene, &context, &rh);
   if (rh.hit.geomID == RTC_INVALID_GEOMETRY_ID) return false;
   if (t) *t = rh.ray.tfar;
@@ -177,15 +183,7 @@ bool ExactShape::IsInside(const Eigen::Vector3d& p) const {
     rtcInitIntersectContext(&context.base);
     context.base.filter = RecordCrossing;
     context.hits = &hits;
-    RTCRayHit rh;
-    rh.ray.org_x = float(p.x()); rh.ray.org_y = float(p.y()); rh.ray.org_z = float(p.z());
-    rh.ray.dir_x = float(dir.x()); rh.ray.dir_y = float(dir.y()); rh.ray.dir_z = float(dir.z());
-    rh.ray.tnear = static_cast<float>(kRayStepMm);
-    rh.ray.tfar = std::numeric_limits<float>::infinity();
-    rh.ray.mask = 0xFFFFFFFF;
-    rh.ray.flags = 0;
-    rh.ray.time = 0;
-    rh.hit.geomID = RTC_INVALID_GEOMETRY_ID;
+    RTCRayHit rh = MakeRay(p, dir, kRayStepMm);
     rtcIntersect1(impl_->scene, &context.base, &rh);
     std::sort(hits.begin(), hits.end());
     int crossings = 0;

@@ -51,12 +51,24 @@ int BruteForceCrossings(const Mesh& m, const Eigen::Vector3d& p, const Eigen::Ve
   return n;
 }
 
-TEST(ExactShape, InsideAgreesWithEveryTriangleCountedOnARealMesh) {
-  auto mesh = ReadMesh(std::string(COGFORM_SOURCE_DIR) + "/assets/car.obj");
-  ASSERT_TRUE(mesh.ok()) << mesh.error().message;
-  auto shape = ExactShape::Build(*mesh);
-  ASSERT_TRUE(shape.ok());
-  Box3 box = BoundingBox(*mesh);
+// The project's car (a real mesh: long thin triangles, a concave underside) and its queries.
+class ExactShapeOnTheCar : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    auto read = ReadMesh(std::string(COGFORM_SOURCE_DIR) + "/assets/car.obj");
+    ASSERT_TRUE(read.ok()) << read.error().message;
+    mesh = *read;
+    auto built = ExactShape::Build(mesh);
+    ASSERT_TRUE(built.ok());
+    shape = std::move(*built);
+    box = BoundingBox(mesh);
+  }
+  Mesh mesh;
+  std::unique_ptr<ExactShape> shape;
+  Box3 box;
+};
+
+TEST_F(ExactShapeOnTheCar, InsideAgreesWithEveryTriangleCounted) {
   std::mt19937 rng(7);
   std::uniform_real_distribution<double> u(0, 1);
   const Eigen::Vector3d dir = Eigen::Vector3d(0.5773, 0.5774, 0.5775).normalized();  // IsInside's first ray
@@ -64,10 +76,10 @@ TEST(ExactShape, InsideAgreesWithEveryTriangleCountedOnARealMesh) {
   for (int k = 0; k < 300; ++k) {
     Eigen::Vector3d p = box.min + (box.size().array() * Eigen::Array3d(u(rng), u(rng), u(rng))).matrix();
     double d;
-    (*shape)->ClosestPoint(p, &d);
+    shape->ClosestPoint(p, &d);
     if (d < 0.05) continue;  // the single-precision rays may round a grazing point either way
-    bool by_count = BruteForceCrossings(*mesh, p, dir) % 2 == 1;
-    EXPECT_EQ((*shape)->IsInside(p), by_count) << "at (" << p.transpose() << "), " << d << " mm from the surface";
+    bool by_count = BruteForceCrossings(mesh, p, dir) % 2 == 1;
+    EXPECT_EQ(shape->IsInside(p), by_count) << "at (" << p.transpose() << "), " << d << " mm from the surface";
     inside += by_count;
     ++compared;
   }
@@ -76,27 +88,21 @@ TEST(ExactShape, InsideAgreesWithEveryTriangleCountedOnARealMesh) {
   EXPECT_LT(inside, compared - 30);
 }
 
-TEST(ExactShape, ABoundedSearchIsExactWhateverTheBound) {
-  auto mesh = ReadMesh(std::string(COGFORM_SOURCE_DIR) + "/assets/car.obj");
-  ASSERT_TRUE(mesh.ok()) << mesh.error().message;
-  auto shape = ExactShape::Build(*mesh);
-  ASSERT_TRUE(shape.ok());
-  Box3 box = BoundingBox(*mesh);
+TEST_F(ExactShapeOnTheCar, ABoundedSearchIsExactWhateverTheBound) {
   std::mt19937 rng(11);
   std::uniform_real_distribution<double> u(-0.1, 1.1);
   for (int k = 0; k < 200; ++k) {
     Eigen::Vector3d p = box.min + (box.size().array() * Eigen::Array3d(u(rng), u(rng), u(rng))).matrix();
     double exact;
-    int face_bounded = -1;
-    Eigen::Vector3d c = (*shape)->ClosestPoint(p, &exact);
+    Eigen::Vector3d c = shape->ClosestPoint(p, &exact);
     // A bound far too small (nothing is that near: searched again), one just above the distance,
     // and a loose one: the same point every time.
     for (double within : {0.25 * exact, exact * 1.001 + 1e-3, 3 * exact + 5}) {
       double d;
-      Eigen::Vector3d b = (*shape)->ClosestPoint(p, &d, &face_bounded, within);
+      Eigen::Vector3d b = shape->ClosestPoint(p, &d, nullptr, within);
       EXPECT_NEAR(d, exact, 1e-9) << "within " << within;
       EXPECT_LT((b - c).norm(), 1e-9);
-      EXPECT_NEAR((*shape)->SignedDistance(p, within), (*shape)->SignedDistance(p), 1e-9);
+      EXPECT_NEAR(shape->SignedDistance(p, within), shape->SignedDistance(p), 1e-9);
     }
   }
 }
