@@ -35,18 +35,20 @@ std::string Format(const char* fmt, double a, double b = 0) {
 std::string ScalarsAtBounds(const MechanismTemplate& t, const Design& d, bool* size_at_lower_bound) {
   *size_at_lower_bound = false;
   std::string out;
-  int named = 0;
-  for (size_t i = 0; i < t.components.size() && named < 4; ++i) {
+  int named = 0;  // the first four are named; every one counts for the size
+  for (size_t i = 0; i < t.components.size(); ++i) {
     const auto& c = t.components[i];
     const auto& info = KindInfo(c.kind);
-    for (size_t s = 0; s < info.scalars.size() && named < 4; ++s) {
+    for (size_t s = 0; s < info.scalars.size(); ++s) {
       const ScalarBound& b = c.bounds[s];
       if (b.is_fixed()) continue;
       double v = d.parts[i].s[s];
       bool at_hi = b.hi < 1e299 && v >= b.hi - 1e-3 * std::max(1.0, std::abs(b.hi));
       bool at_lo = b.lo > -1e299 && v <= b.lo + 1e-3 * std::max(1.0, std::abs(b.lo));
       if (!at_hi && !at_lo) continue;
-      if (at_lo && (IsScaledScalar(info.scalars[s]) || std::string(info.scalars[s]) == "module")) *size_at_lower_bound = true;
+      const bool is_module = IsGear(c.kind) && static_cast<int>(s) == slot::kModule;
+      if (at_lo && (IsScaledScalar(info.scalars[s]) || is_module)) *size_at_lower_bound = true;
+      if (named >= 4) continue;
       out += std::string(named++ ? "; " : "") + c.id + "'s " + info.scalars[s] + " is at its " +
              (at_hi ? "upper" : "lower") + " bound " + Format("%.4g", at_hi ? b.hi : b.lo) + " (" + c.json_path +
              ".bounds." + info.scalars[s] + ")";
@@ -173,8 +175,8 @@ FitReport Session::Fit(const FitOptions& options) {
     solvers.swap(kept_solvers);
   }
   // 2b. One full solve stops after its descent steps; from a placement far from its fit more of
-  //     them still gain (penguin: containment energy 25000 -> 2400). The few valid attempts with
-  //     the lowest containment energy that still have some get more, while each gains 10 %.
+  //     them still gain. The few valid attempts with the lowest containment energy that still
+  //     have some get more, while each gains 10 %.
   std::vector<size_t> polish;
   for (size_t k = 0; k < ranked.size(); ++k)
     if (solvers[k] && ranked[k].valid && ranked[k].containment_energy > 1e-12) polish.push_back(k);
@@ -186,14 +188,12 @@ FitReport Session::Fit(const FitOptions& options) {
     for (size_t i; (i = next_polish++) < polish.size();) {
       if (cancelled) return;
       size_t k = polish[i];
-      double t0 = Now(), e = ranked[k].containment_energy;
-      for (int round = 1; round < options.max_solves_per_placement; ++round) {
-        if (Now() - start > 0.85 * options.seconds) break;
-        solvers[k]->SolveFully();
-        double now = solvers[k]->ContainmentEnergy();
-        if (now <= 1e-12 || now > 0.9 * e) break;
-        e = now;
-      }
+      double t0 = Now();
+      StepReport first;  // the solve of step 2 left it valid with this containment energy
+      first.is_accepted = true;
+      first.containment_energy = ranked[k].containment_energy;
+      solvers[k]->SolveFullyWhileGaining(first, options.max_solves_per_placement - 1,
+                                         [&]() { return Now() - start > 0.85 * options.seconds; });
       evaluate(k);
       ranked[k].seconds += Now() - t0;
       std::lock_guard<std::mutex> lock(report_mutex);
@@ -245,10 +245,15 @@ FitReport Session::Fit(const FitOptions& options) {
     Record("fit", r);
     return true;
   };
+  // After the first, an attempt is rounded when it is contained, or when it missed by so little
+  // that the solve with whole teeth may bring it inside (the only contained one may be the one
+  // whose teeth cannot round: DRIVETRAIN in the scorpion at scale 1.15; 0.1 mm short at 1.00).
+  constexpr double kNearMissMm = 0.5;
   int chosen_index = -1, tries = 0;
   for (size_t k : order) {
     FitAttempt& a = ranked[k];
-    if (!a.valid || !options.whole_teeth || tries >= 3 || (tries > 0 && !a.contained) || cancelled) break;
+    const bool near_miss = !a.contained && a.margin_mm >= -kNearMissMm;
+    if (!a.valid || !options.whole_teeth || tries >= 3 || (tries > 0 && !a.contained && !near_miss) || cancelled) break;
     // Past the budget only the first is rounded and checked (each check simulates the motion).
     if (tries > 0 && Now() - start > options.seconds) break;
     if (!keep(k)) continue;
@@ -257,7 +262,9 @@ FitReport Session::Fit(const FitOptions& options) {
     RoundTeeth();
     bool whole = HasWholeTeeth(t, design());
     ContainmentCheck check = CheckInsideAndOutside(t, *shape_, design());
-    bool ok = whole && solver_->MaxHardResidual() <= solver_->options().hard_tolerance_mm && (check.is_ok || !a.contained);
+    // The first is kept contained or not (it is the closest); a later one only contained.
+    bool ok = whole && solver_->MaxHardResidual() <= solver_->options().hard_tolerance_mm &&
+              (check.is_ok || (!a.contained && tries == 1));
     // The motion check simulate makes: a contained result whose drive or steering sweep brings
     // parts closer than d_gap, or locks up, gives way to the next one.
     std::optional<MotionCheck> checked;
@@ -290,7 +297,9 @@ FitReport Session::Fit(const FitOptions& options) {
       a.contained = check.is_ok;
       break;
     }
-    a.note = !whole ? "no combination of whole teeth keeps it valid" : "with whole teeth it no longer fits inside";
+    a.note = !whole       ? "no combination of whole teeth keeps it valid"
+             : a.contained ? "with whole teeth it no longer fits inside"
+                           : "with whole teeth it does not fit inside either";
   }
   // Nothing clear of its own motion: the first contained one whose motion collides, as it was
   // rounded and repaired, with its check (the CLI reports it without simulating again).

@@ -54,16 +54,15 @@ MotionCheck Session::KeepMotionClear() {
     last_a = a, last_b = b, last_short = short_by, last_added = added;
     // The state it had breaks the wider gap: projected onto it first, then solved.
     StepReport r = solver_->Project();
-    if (r.is_accepted) r = solver_->SolveFully();
     // A pair pushed apart pushes others towards the shell: the full solve stops after its
-    // descent steps, and a few more (as the fit's polish does) while it still gains.
-    bool inside = CheckInsideAndOutside(t, *shape_, design()).is_ok;  // Embree: checked once per state
-    for (int more = 0; more < kMoreSolves && r.is_accepted && r.containment_energy > 1e-12 && !inside; ++more) {
-      StepReport again = solver_->SolveFully();
-      inside = CheckInsideAndOutside(t, *shape_, design()).is_ok;  // of whatever state it left
-      if (!again.is_accepted || again.containment_energy > 0.9 * r.containment_energy) break;
-      r = again;
-    }
+    // descent steps, and a few more (as the fit's polish does) while it still gains and the
+    // state is not inside yet (Embree's check, once per state).
+    bool inside = false;
+    if (r.is_accepted)
+      r = solver_->SolveFullyWhileGaining(solver_->SolveFully(), kMoreSolves, [&]() {
+        inside = CheckInsideAndOutside(t, *shape_, design()).is_ok;
+        return inside;
+      });
     const bool valid = solver_->MaxHardResidual() <= solver_->options().hard_tolerance_mm;
     if (!valid || !inside) {
       solver_->SetExtraCollisionGap(a, b, had);

@@ -793,6 +793,18 @@ StepReport MechanismSolver::Release(int component) {
   return r;
 }
 
+StepReport MechanismSolver::SolveFullyWhileGaining(StepReport last, int more, const std::function<bool()>& stop) {
+  bool stopped = stop();
+  for (int k = 0; k < more && !stopped && last.is_accepted && last.containment_energy > 1e-12; ++k) {
+    StepReport again = SolveFully();
+    const bool gained = again.is_accepted && again.containment_energy <= 0.9 * last.containment_energy;
+    last = again;
+    stopped = stop();
+    if (!gained) break;
+  }
+  return last;
+}
+
 StepReport MechanismSolver::SolveFully() {
   double start = NowSeconds();
   Pin(pinned_, false);

@@ -4,6 +4,7 @@
 // names the constraints that stayed violated.
 #pragma once
 
+#include <functional>
 #include <memory>
 #include <string>
 #include <vector>
@@ -84,6 +85,13 @@ class MechanismSolver {
   StepReport Release(int component);
   // Full solve of Eq. 7 from the current state (after removing a constraint, a set, ...).
   StepReport SolveFully();
+  // More full solves, each from where the last stopped: one stops after its descent steps, and a
+  // state far from its fit still gains from more (penguin: containment energy 25000 -> 2400). At
+  // most `more`, while the containment energy is above zero, the solve before cut it by a tenth,
+  // and stop() is false. stop() is asked once of every state: the first and each one a solve
+  // leaves (a caller checks each there). last: the report of the solve that left the first
+  // state; returns the last one's.
+  StepReport SolveFullyWhileGaining(StepReport last, int more, const std::function<bool()>& stop);
   // Sets one scalar parameter (a radius, a length, teeth ...) and re-solves; rejected if
   // infeasible. With keep_fixed the value is held in every later solve (integer teeth for
   // printing) until ReleaseScalar.
