@@ -102,9 +102,9 @@ for t, shape, retarget, simulate, seconds, out in rows:
     why = ""
     # The fit's own verdict first ("no placement fits ... held at their bounds: ..."), else the
     # CLI's error line.
-    said = [m.group(1) for m in re.finditer(r"^(no placement.*|no combination.*)$", log, re.M)]
+    said = [m.group(1) for m in re.finditer(r"^(no placement.*|no combination.*|fitted at .*, but .*)$", log, re.M)]
     said = said or [m.group(1) for m in re.finditer(r"^cogform: (?!warning|fit)(.*)$", log, re.M)]
-    if said and not (valid and teeth):
+    if said and not (valid and teeth and clear):
         why = said[-1][:160]
     ok = valid and contained and teeth and clear and out_ok
     tally.setdefault(t, [0, 0])

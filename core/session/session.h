@@ -3,6 +3,7 @@
 #pragma once
 
 #include <functional>
+#include <limits>
 #include <memory>
 #include <optional>
 #include <string>
@@ -52,7 +53,8 @@ struct FitOptions {
   int max_solves_per_placement = 4;  // full solves in a row while each still gains, for the
   int polished = 4;                  // this many valid ones with the least containment energy
   // Wall-clock budget of the search, s: no new placement is solved after 60 % of it (once two
-  // have been) and no more polishing after 85 %; rounding and the motion check come on top.
+  // have been) and no more polishing after 85 %; what is left goes to rounding and the motion
+  // check, where the first candidate is always rounded, simulated and given one repair round.
   // Infinity: only the counts above bound the work, so the same input always gets the same fit.
   double seconds = 8;
   // Called with what the fit does and the share done; returning false cancels (the best result
@@ -80,6 +82,7 @@ struct MotionCheck {
   std::optional<SimulationResult> simulation;   // empty when the drivers could not be simulated
   std::string error;                            // why not
   std::vector<std::pair<int, int>> held_apart;  // pairs kept farther apart at rest for their motion
+  bool out_of_time = false;                     // still colliding when its time was spent
   MotionVerdict verdict() const { return simulation ? JudgeMotion(*simulation) : MotionVerdict{}; }
   bool clear() const { return simulation && verdict().clear(); }
 };
@@ -139,7 +142,9 @@ class Session {
   // brings closer than d_gap (a wheel steered into a motor) is held apart at rest by what it
   // lacked and the design solved again, at most three times, while it stays valid and contained; when
   // a repair would break either, it is taken back. The session then holds the result.
-  MotionCheck KeepMotionClear();
+  // seconds: no repair round starts after that long, the first excepted (each round simulates
+  // the motion again); the check then says it ran out of time.
+  MotionCheck KeepMotionClear(double seconds = std::numeric_limits<double>::infinity());
   // A fresh solver on the same template and shape, started from design (for replays).
   Status Reset(const Design& design);
   // The moving parts of the shape (SessionOptions::segmentation_path), null without one.

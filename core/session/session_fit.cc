@@ -269,7 +269,7 @@ FitReport Session::Fit(const FitOptions& options) {
     // parts closer than d_gap, or locks up, gives way to the next one.
     std::optional<MotionCheck> checked;
     if (ok && check.is_ok) {
-      checked = KeepMotionClear();
+      checked = KeepMotionClear(std::max(0.0, options.seconds - (Now() - start)));
       const MotionCheck& motion = *checked;
       if (motion.simulation) {
         a.motion_checked = true;
@@ -336,6 +336,8 @@ FitReport Session::Fit(const FitOptions& options) {
     if (a.contained && a.motion_checked && !a.motion_clear) {
       report.message = "fitted at " + a.placement.Describe() + ", but " + a.note +
                        "; no placement tried keeps its motion clear";
+      if (report.motion && report.motion->out_of_time)
+        report.message += Format(" (the fit's time, %g s, ran out while it held the parts apart: more time gives the repair more rounds)", options.seconds);
     } else if (a.contained) {
       report.message = "fitted at " + a.placement.Describe() +
                        Format(": every inside part clears the shell, and every outside part the shape, by %.3f mm or more", a.margin_mm);

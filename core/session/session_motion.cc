@@ -2,6 +2,7 @@
 // steering sweep or a linkage cycle moves them; the forward simulation measures the motion, and
 // a pair it finds too close is held apart at rest by what it lacked, then solved again.
 #include <algorithm>
+#include <chrono>
 
 #include "session/session.h"
 
@@ -16,7 +17,9 @@ constexpr int kMoreSolves = 3;
 
 }  // namespace
 
-MotionCheck Session::KeepMotionClear() {
+MotionCheck Session::KeepMotionClear(double seconds) {
+  const auto start = std::chrono::steady_clock::now();
+  auto elapsed = [&]() { return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count(); };
   const MechanismTemplate& t = *template_;
   SimulationOptions so;
   so.segmentation = segmentation();
@@ -37,6 +40,10 @@ MotionCheck Session::KeepMotionClear() {
   double last_short = 0, last_added = 0;
   // Only a collision is mended so; a lock-up, a tear or a part carried out of the shape is not.
   for (int round = 0; round < kRounds && out.simulation && out.verdict().kind == MotionVerdict::Kind::kCollides; ++round) {
+    if (round > 0 && elapsed() > seconds) {
+      out.out_of_time = true;
+      break;
+    }
     const SimulationResult& sim = *out.simulation;
     const DriverRun& run = sim.runs[std::max(0, sim.worst_run)];
     const int a = t.IndexOf(run.worst_a), b = t.IndexOf(run.worst_b);
