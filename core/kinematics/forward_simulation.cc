@@ -573,6 +573,16 @@ Result<SimulationResult> SimulateMechanism(const MechanismTemplate& t, const Des
     bool has_linkage = linkage && !linkage->empty();
     bool poses_change = driver.role == "steer" || has_linkage;
     if (has_linkage) run.linkage_parts = linkage->parts();
+    // The parts PoseAt moves: the linkage's, and for a steering run everything it turns.
+    std::vector<char> carried(t.components.size(), 0);
+    for (int i : run.linkage_parts) carried[i] = 1;
+    if (driver.role == "steer")
+      for (int i : run.moved) carried[i] = 1;
+    std::vector<size_t> all_pairs, carried_pairs;
+    for (size_t q = 0; q < pairs.size(); ++q) {
+      all_pairs.push_back(q);
+      if (carried[pairs[q].a] || carried[pairs[q].b]) carried_pairs.push_back(q);
+    }
     std::vector<int> carriers;
     if (options.segmentation)
       for (const ShapePart& part : options.segmentation->parts) {
@@ -625,9 +635,11 @@ Result<SimulationResult> SimulateMechanism(const MechanismTemplate& t, const Des
           traj.points.push_back(traj.point == "contact" ? ContactPoint(st)
                                                         : RimPoint(st, st.s[slot::kRadius], angles[i]));
       }
-      // Spinning parts are round, so their clearances only change when something is carried.
+      // Spinning parts are round, so their clearances only change when something is carried;
+      // and a pair of which neither part is carried keeps its first clearance.
       if (!options.check_motion || (!poses_change && s > 0)) continue;
-      for (const auto& p : pairs) {
+      for (size_t q : s == 0 ? all_pairs : carried_pairs) {
+        const PairCheck& p = pairs[q];
         double c = Clearance(p, posed);
         if (c < run.worst_clearance_mm)
           run.worst_clearance_mm = c, run.worst_sample = static_cast<int>(s), run.worst_a = t.components[p.a].id,
