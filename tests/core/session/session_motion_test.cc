@@ -104,5 +104,44 @@ TEST(KeepMotionClear, APairWellClearAtRestIsPushedFartherByWhatItsSweepLacks) {
   EXPECT_GE(after->worst_clearance_mm, after->d_gap);
 }
 
+// With no time for it, the repair makes its first round only, and says when that was not enough.
+// The motor at x = -84 mm takes the unhurried repair two rounds (the worst pose of the steered
+// wheel moves as the pair is pushed apart).
+TEST(KeepMotionClear, WithNoTimeLeftTheRepairMakesOneRoundAndSaysItRanOut) {
+  std::string shape = testing::ScratchPath("roomy_box.obj");
+  ASSERT_TRUE(WriteObj(testing::MakeBox({-120, -70, 0}, {120, 70, 110}), shape).ok());
+  SessionOptions o = testing::WithSharedGridCache();
+  o.shape.yaw_deg = 0;
+  auto count_rounds = [](const Session& s) {
+    int n = 0;
+    for (const auto& r : s.log()) n += r.action == "keep motion clear";
+    return n;
+  };
+  // The case as the unhurried repair mends it: how many rounds it takes.
+  int rounds_needed = 0;
+  {
+    auto s = Session::Open(DrivetrainWithAMotorInTheSteeringSweep(-84), shape, o);
+    ASSERT_TRUE(s.ok()) << s.error().message;
+    ASSERT_TRUE((*s)->Apply({Edit::Kind::kSolve}).ok());
+    MotionCheck motion = (*s)->KeepMotionClear();
+    ASSERT_TRUE(motion.clear()) << motion.verdict().message;
+    EXPECT_FALSE(motion.out_of_time);
+    rounds_needed = count_rounds(**s);
+    std::printf("[ motion ] the repair took %d rounds\n", rounds_needed);
+  }
+  ASSERT_GE(rounds_needed, 2) << "the case must need more than the first round";
+  auto s = Session::Open(DrivetrainWithAMotorInTheSteeringSweep(-84), shape, o);
+  ASSERT_TRUE(s.ok()) << s.error().message;
+  ASSERT_TRUE((*s)->Apply({Edit::Kind::kSolve}).ok());
+  MotionCheck motion = (*s)->KeepMotionClear(0);
+  EXPECT_EQ(count_rounds(**s), 1);
+  ASSERT_TRUE(motion.simulation) << motion.error;
+  EXPECT_FALSE(motion.clear());
+  EXPECT_TRUE(motion.out_of_time);
+  // What the one round did stands: valid, and the pair is held farther apart than before.
+  EXPECT_LE((*s)->solver().MaxHardResidual(), (*s)->solver().options().hard_tolerance_mm);
+  EXPECT_EQ(motion.held_apart.size(), 1u);
+}
+
 }  // namespace
 }  // namespace cogform
