@@ -157,9 +157,9 @@ Result<FabricationParameters> ParseFabrication(const JsonReader& r, const json& 
     if (!f.contains(key)) continue;
     auto v = r.Number(f[key], path + "." + key);
     if (!v) return v.error();
-    if (*v < 0) return r.Fail(path + "." + key, "must not be negative");
     *value = *v;
   }
+  if (auto problem = CheckFabrication(out)) return r.Fail(path + "." + problem->key, problem->name + " " + problem->why);
   return out;
 }
 

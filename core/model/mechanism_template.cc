@@ -1,9 +1,34 @@
 #include "model/mechanism_template.h"
 
 #include <algorithm>
+#include <cmath>
 #include <cstdio>
 
 namespace cogform {
+
+std::optional<FabricationProblem> CheckFabrication(const FabricationParameters& f) {
+  struct Range {
+    const char* key;
+    const char* name;
+    double value, lo, hi;
+    bool lo_open;  // the lower end itself is refused (a module of 0)
+    const char* unit;
+  };
+  // Past these no printer or toy is served: a 20 mm shell, a 10 mm gap, 200 teeth.
+  const Range ranges[] = {{"shell_thickness", "shell thickness d_O", f.shell_thickness, 0, 20, false, " mm"},
+                          {"min_gap", "minimal gap d_gap", f.min_gap, 0, 10, false, " mm"},
+                          {"min_teeth", "minimum teeth", f.min_teeth, 3, 200, false, ""},
+                          {"gear_module", "gear module", f.gear_module, 0, 20, true, " mm"}};
+  for (const Range& r : ranges) {
+    const bool ok = std::isfinite(r.value) && (r.lo_open ? r.value > r.lo : r.value >= r.lo) && r.value <= r.hi;
+    if (ok) continue;
+    char why[128];
+    std::snprintf(why, sizeof why, r.lo_open ? "must be above %g and at most %g%s, not %g" : "must be between %g and %g%s, not %g",
+                  r.lo, r.hi, r.unit, r.value);
+    return FabricationProblem{r.key, r.name, why};
+  }
+  return std::nullopt;
+}
 
 const char* ConnectionTypeName(ConnectionType type) {
   switch (type) {

@@ -5,6 +5,7 @@
 #include <Eigen/Core>
 #include <array>
 #include <limits>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -75,6 +76,15 @@ struct FabricationParameters {
   double min_teeth = 8;
   double gear_module = 1.0;      // mm
 };
+
+// The one check of fabrication parameters, wherever they come from (a template, a session file,
+// the editor's panel): the first one out of its range, or none.
+struct FabricationProblem {
+  std::string key;   // its JSON key: "min_gap"
+  std::string name;  // in words: "minimal gap d_gap"
+  std::string why;   // "must be between 0 and 10 mm, not -1"
+};
+std::optional<FabricationProblem> CheckFabrication(const FabricationParameters& f);
 
 struct Driver {
   int component = -1;

@@ -192,13 +192,7 @@ Status Session::EditShape(const ShapeEdit& edit) {
 }
 
 Status Session::SetFabrication(const FabricationParameters& f) {
-  auto bad = [](const char* what, const std::string& why) { return MakeError(std::string(what) + " " + why); };
-  if (!std::isfinite(f.shell_thickness) || f.shell_thickness < 0 || f.shell_thickness > 20)
-    return bad("shell thickness d_O", "must be between 0 and 20 mm");
-  if (!std::isfinite(f.min_gap) || f.min_gap < 0 || f.min_gap > 10) return bad("minimal gap d_gap", "must be between 0 and 10 mm");
-  if (!std::isfinite(f.min_teeth) || f.min_teeth < 3 || f.min_teeth > 200)
-    return bad("minimum teeth", "must be between 3 and 200");
-  if (!std::isfinite(f.gear_module) || f.gear_module <= 0) return bad("gear module", "must be positive");
+  if (auto problem = CheckFabrication(f)) return MakeError(problem->name + " " + problem->why);
   FabricationParameters before = template_->fabrication;
   Design start = design();
   std::vector<FixedScalar> fixed = solver_->fixed_scalars();

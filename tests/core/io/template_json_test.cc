@@ -96,6 +96,21 @@ TEST(TemplateJson, ImpossibleConnectionAndDuplicateId) {
   EXPECT_NE(d.find("duplicate id 'wheel_rl'"), std::string::npos) << d;
 }
 
+// The template's fabrication is held to the ranges the editor's panel and a session file are
+// (model's CheckFabrication): a 12 mm gap or a module of 0 is refused with its path and value.
+TEST(TemplateJson, FabricationOutOfItsRangeNamesItsPathAndValue) {
+  std::string gap = ErrorOf(Edit(DrivetrainText(), "\"min_gap\": 0.4", "\"min_gap\": 12"));
+  EXPECT_NE(gap.find("fabrication.min_gap"), std::string::npos) << gap;
+  EXPECT_NE(gap.find("minimal gap d_gap must be between 0 and 10 mm, not 12"), std::string::npos) << gap;
+  std::string module = ErrorOf(Edit(DrivetrainText(), "\"gear_module\": 1.0", "\"gear_module\": 0"));
+  EXPECT_NE(module.find("fabrication.gear_module"), std::string::npos) << module;
+  EXPECT_NE(module.find("must be above 0"), std::string::npos) << module;
+  std::string teeth = ErrorOf(Edit(DrivetrainText(), "\"min_teeth\": 10", "\"min_teeth\": 2"));
+  EXPECT_NE(teeth.find("fabrication.min_teeth"), std::string::npos) << teeth;
+  std::string shell = ErrorOf(Edit(DrivetrainText(), "\"shell_thickness\": 1.2", "\"shell_thickness\": -1"));
+  EXPECT_NE(shell.find("shell thickness d_O must be between 0 and 20 mm, not -1"), std::string::npos) << shell;
+}
+
 TEST(TemplateJson, ValueOutsideItsBoundsAndUnknownParameter) {
   EXPECT_NE(ErrorOf(Edit(DrivetrainText(), "\"radius\": 1.5, \"length\": 80,", "\"radius\": 1.5, \"length\": 200,"))
                 .find("outside its bounds"),
