@@ -12,6 +12,8 @@ namespace {
 // What a pair whose motion came too close is given beyond what it lacked (mm): the sweep's worst
 // pose moves a little when the pair is pushed apart.
 constexpr double kMotionMargin = 0.1;
+// How far the pair's rest gap widens per projection (mm).
+constexpr double kGapStepMm = 1;
 constexpr int kRounds = 3;
 constexpr int kMoreSolves = 3;
 
@@ -57,10 +59,31 @@ MotionCheck Session::KeepMotionClear(double seconds) {
     double gain = 1;
     if (a == last_a && b == last_b && last_added > 0) gain = std::clamp((last_short - short_by) / last_added, 0.25, 1.0);
     const double added = short_by / gain + kMotionMargin;
-    if (!(beyond < 1e299) || !solver_->SetExtraCollisionGap(a, b, had + beyond + added)) break;
+    if (!(beyond < 1e299)) break;
     last_a = a, last_b = b, last_short = short_by, last_added = added;
-    // The state it had breaks the wider gap: projected onto it first, then solved.
-    StepReport r = solver_->Project();
+    // The state it had breaks the wider gap: projected onto it, then solved. The gap widens at
+    // once, or when that projection stalls, a millimetre at a time, each projected from the
+    // last. Each way stalls where the other does not (DRIVETRAIN with a spare motor in front of a
+    // wheel: at once in a strained pose of the steering with the motor 10 mm away, by steps in
+    // a crawl near a contact's kink with it 14 mm away).
+    auto widen = [&](double step) {
+      StepReport r;
+      r.is_accepted = true;
+      for (double gap = had + beyond; r.is_accepted && gap < had + beyond + added;) {
+        gap = std::min(had + beyond + added, gap + step);
+        if (!solver_->SetExtraCollisionGap(a, b, gap)) {
+          r.is_accepted = false;
+          break;
+        }
+        r = solver_->Project();
+      }
+      return r;
+    };
+    StepReport r = widen(added);
+    if (!r.is_accepted) {
+      solver_->Restore(before);
+      r = widen(kGapStepMm);
+    }
     // A pair pushed apart pushes others towards the shell: the full solve stops after its
     // descent steps, and a few more (as the fit's polish does) while it still gains and the
     // state is not inside yet (Embree's check, once per state).

@@ -104,6 +104,28 @@ TEST(KeepMotionClear, APairWellClearAtRestIsPushedFartherByWhatItsSweepLacks) {
   EXPECT_GE(after->worst_clearance_mm, after->d_gap);
 }
 
+// At x = -86 mm one projection onto the whole wider gap stalls in a strained pose of the
+// steering (Ceres ends at cost 1e-3, off the constraints): the gap then widens a millimetre at a
+// time, and the sweep clears.
+TEST(KeepMotionClear, AGapTooWideToProjectAtOnceWidensStepByStep) {
+  std::string shape = testing::ScratchPath("roomy_box.obj");
+  ASSERT_TRUE(WriteObj(testing::MakeBox({-120, -70, 0}, {120, 70, 110}), shape).ok());
+  SessionOptions o = testing::WithSharedGridCache();
+  o.shape.yaw_deg = 0;
+  auto s = Session::Open(DrivetrainWithAMotorInTheSteeringSweep(-86), shape, o);
+  ASSERT_TRUE(s.ok()) << s.error().message;
+  Session& session = **s;
+  ASSERT_TRUE(session.Apply({Edit::Kind::kSolve}).ok());
+  auto before = SimulateMechanism(session.mechanism(), session.design(), &session.shape(), SimulationOptions{});
+  ASSERT_TRUE(before.ok()) << before.error().message;
+  ASSERT_EQ(JudgeMotion(*before).kind, MotionVerdict::Kind::kCollides) << JudgeMotion(*before).message;
+  MotionCheck motion = session.KeepMotionClear();
+  ASSERT_TRUE(motion.simulation) << motion.error;
+  EXPECT_TRUE(motion.clear()) << motion.verdict().message;
+  EXPECT_LE(session.solver().MaxHardResidual(), session.solver().options().hard_tolerance_mm);
+  EXPECT_TRUE(session.VerifyContainment().is_ok);
+}
+
 // With no time for it, the repair makes its first round only, and says when that was not enough.
 // The motor at x = -84 mm takes the unhurried repair two rounds (the worst pose of the steered
 // wheel moves as the pair is pushed apart).
