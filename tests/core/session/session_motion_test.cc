@@ -34,17 +34,25 @@ std::string DrivetrainWithAMotorInTheSteeringSweep(double x = -82) {
   return path;
 }
 
-TEST(KeepMotionClear, AMotorTheSteeringSweepHitsIsHeldApartUntilTheSweepClearsIt) {
+// That DRIVETRAIN in a roomy box, solved once: valid at rest.
+std::unique_ptr<Session> OpenWithASpareMotor(double x) {
   std::string shape = testing::ScratchPath("roomy_box.obj");
-  ASSERT_TRUE(WriteObj(testing::MakeBox({-120, -70, 0}, {120, 70, 110}), shape).ok());
+  EXPECT_TRUE(WriteObj(testing::MakeBox({-120, -70, 0}, {120, 70, 110}), shape).ok());
   SessionOptions o = testing::WithSharedGridCache();
   o.shape.yaw_deg = 0;
-  auto s = Session::Open(DrivetrainWithAMotorInTheSteeringSweep(), shape, o);
-  ASSERT_TRUE(s.ok()) << s.error().message;
-  Session& session = **s;
+  auto s = Session::Open(DrivetrainWithAMotorInTheSteeringSweep(x), shape, o);
+  EXPECT_TRUE(s.ok()) << s.error().message;
+  if (!s.ok()) return nullptr;
+  EXPECT_TRUE((*s)->Apply({Edit::Kind::kSolve}).ok());
+  return std::move(*s);
+}
+
+TEST(KeepMotionClear, AMotorTheSteeringSweepHitsIsHeldApartUntilTheSweepClearsIt) {
+  auto s = OpenWithASpareMotor(-82);
+  ASSERT_TRUE(s);
+  Session& session = *s;
   const MechanismTemplate& t = session.mechanism();
   const int spare = t.IndexOf("motor_spare"), wheel = t.IndexOf("wheel_fr");
-  ASSERT_TRUE(session.Apply({Edit::Kind::kSolve}).ok());
   ASSERT_LE(session.solver().MaxHardResidual(), session.solver().options().hard_tolerance_mm);
 
   // What the solver let through: valid at rest, but the steering sweep collides.
@@ -77,16 +85,11 @@ TEST(KeepMotionClear, AMotorTheSteeringSweepHitsIsHeldApartUntilTheSweepClearsIt
 // the sweep lacked apart changed nothing (they were already farther apart than that), so the rest
 // clearance must grow by what the sweep lacked.
 TEST(KeepMotionClear, APairWellClearAtRestIsPushedFartherByWhatItsSweepLacks) {
-  std::string shape = testing::ScratchPath("roomy_box.obj");
-  ASSERT_TRUE(WriteObj(testing::MakeBox({-120, -70, 0}, {120, 70, 110}), shape).ok());
-  SessionOptions o = testing::WithSharedGridCache();
-  o.shape.yaw_deg = 0;
-  auto s = Session::Open(DrivetrainWithAMotorInTheSteeringSweep(-88), shape, o);
-  ASSERT_TRUE(s.ok()) << s.error().message;
-  Session& session = **s;
+  auto s = OpenWithASpareMotor(-88);
+  ASSERT_TRUE(s);
+  Session& session = *s;
   const MechanismTemplate& t = session.mechanism();
   const int spare = t.IndexOf("motor_spare"), wheel = t.IndexOf("wheel_fr");
-  ASSERT_TRUE(session.Apply({Edit::Kind::kSolve}).ok());
   auto before = SimulateMechanism(t, session.design(), &session.shape(), SimulationOptions{});
   ASSERT_TRUE(before.ok()) << before.error().message;
   ASSERT_EQ(JudgeMotion(*before).kind, MotionVerdict::Kind::kCollides) << JudgeMotion(*before).message;
@@ -108,14 +111,9 @@ TEST(KeepMotionClear, APairWellClearAtRestIsPushedFartherByWhatItsSweepLacks) {
 // steering (Ceres ends at cost 1e-3, off the constraints): the gap then widens a millimetre at a
 // time, and the sweep clears.
 TEST(KeepMotionClear, AGapTooWideToProjectAtOnceWidensStepByStep) {
-  std::string shape = testing::ScratchPath("roomy_box.obj");
-  ASSERT_TRUE(WriteObj(testing::MakeBox({-120, -70, 0}, {120, 70, 110}), shape).ok());
-  SessionOptions o = testing::WithSharedGridCache();
-  o.shape.yaw_deg = 0;
-  auto s = Session::Open(DrivetrainWithAMotorInTheSteeringSweep(-86), shape, o);
-  ASSERT_TRUE(s.ok()) << s.error().message;
-  Session& session = **s;
-  ASSERT_TRUE(session.Apply({Edit::Kind::kSolve}).ok());
+  auto s = OpenWithASpareMotor(-86);
+  ASSERT_TRUE(s);
+  Session& session = *s;
   auto before = SimulateMechanism(session.mechanism(), session.design(), &session.shape(), SimulationOptions{});
   ASSERT_TRUE(before.ok()) << before.error().message;
   ASSERT_EQ(JudgeMotion(*before).kind, MotionVerdict::Kind::kCollides) << JudgeMotion(*before).message;
@@ -130,10 +128,6 @@ TEST(KeepMotionClear, AGapTooWideToProjectAtOnceWidensStepByStep) {
 // The motor at x = -84 mm takes the unhurried repair two rounds (the worst pose of the steered
 // wheel moves as the pair is pushed apart).
 TEST(KeepMotionClear, WithNoTimeLeftTheRepairMakesOneRoundAndSaysItRanOut) {
-  std::string shape = testing::ScratchPath("roomy_box.obj");
-  ASSERT_TRUE(WriteObj(testing::MakeBox({-120, -70, 0}, {120, 70, 110}), shape).ok());
-  SessionOptions o = testing::WithSharedGridCache();
-  o.shape.yaw_deg = 0;
   auto count_rounds = [](const Session& s) {
     int n = 0;
     for (const auto& r : s.log()) n += r.action == "keep motion clear";
@@ -142,26 +136,24 @@ TEST(KeepMotionClear, WithNoTimeLeftTheRepairMakesOneRoundAndSaysItRanOut) {
   // The case as the unhurried repair mends it: how many rounds it takes.
   int rounds_needed = 0;
   {
-    auto s = Session::Open(DrivetrainWithAMotorInTheSteeringSweep(-84), shape, o);
-    ASSERT_TRUE(s.ok()) << s.error().message;
-    ASSERT_TRUE((*s)->Apply({Edit::Kind::kSolve}).ok());
-    MotionCheck motion = (*s)->KeepMotionClear();
+    auto s = OpenWithASpareMotor(-84);
+    ASSERT_TRUE(s);
+    MotionCheck motion = s->KeepMotionClear();
     ASSERT_TRUE(motion.clear()) << motion.verdict().message;
     EXPECT_FALSE(motion.out_of_time);
-    rounds_needed = count_rounds(**s);
+    rounds_needed = count_rounds(*s);
     std::printf("[ motion ] the repair took %d rounds\n", rounds_needed);
   }
   ASSERT_GE(rounds_needed, 2) << "the case must need more than the first round";
-  auto s = Session::Open(DrivetrainWithAMotorInTheSteeringSweep(-84), shape, o);
-  ASSERT_TRUE(s.ok()) << s.error().message;
-  ASSERT_TRUE((*s)->Apply({Edit::Kind::kSolve}).ok());
-  MotionCheck motion = (*s)->KeepMotionClear(0);
-  EXPECT_EQ(count_rounds(**s), 1);
+  auto s = OpenWithASpareMotor(-84);
+  ASSERT_TRUE(s);
+  MotionCheck motion = s->KeepMotionClear(0);
+  EXPECT_EQ(count_rounds(*s), 1);
   ASSERT_TRUE(motion.simulation) << motion.error;
   EXPECT_FALSE(motion.clear());
   EXPECT_TRUE(motion.out_of_time);
   // What the one round did stands: valid, and the pair is held farther apart than before.
-  EXPECT_LE((*s)->solver().MaxHardResidual(), (*s)->solver().options().hard_tolerance_mm);
+  EXPECT_LE(s->solver().MaxHardResidual(), s->solver().options().hard_tolerance_mm);
   EXPECT_EQ(motion.held_apart.size(), 1u);
 }
 
