@@ -578,11 +578,6 @@ Result<SimulationResult> SimulateMechanism(const MechanismTemplate& t, const Des
     for (int i : run.linkage_parts) carried[i] = 1;
     if (driver.role == "steer")
       for (int i : run.moved) carried[i] = 1;
-    std::vector<size_t> all_pairs, carried_pairs;
-    for (size_t q = 0; q < pairs.size(); ++q) {
-      all_pairs.push_back(q);
-      if (carried[pairs[q].a] || carried[pairs[q].b]) carried_pairs.push_back(q);
-    }
     std::vector<int> carriers;
     if (options.segmentation)
       for (const ShapePart& part : options.segmentation->parts) {
@@ -638,8 +633,8 @@ Result<SimulationResult> SimulateMechanism(const MechanismTemplate& t, const Des
       // Spinning parts are round, so their clearances only change when something is carried;
       // and a pair of which neither part is carried keeps its first clearance.
       if (!options.check_motion || (!poses_change && s > 0)) continue;
-      for (size_t q : s == 0 ? all_pairs : carried_pairs) {
-        const PairCheck& p = pairs[q];
+      for (const auto& p : pairs) {
+        if (s > 0 && !carried[p.a] && !carried[p.b]) continue;
         double c = Clearance(p, posed);
         if (c < run.worst_clearance_mm)
           run.worst_clearance_mm = c, run.worst_sample = static_cast<int>(s), run.worst_a = t.components[p.a].id,
