@@ -11,7 +11,7 @@ Usage: tools/make_tapping_template.py > templates/tapping.json
 import json
 import math
 
-from template_geometry import circle_intersections, fixed, rounded
+from template_geometry import GROW, circle_intersections, fixed, rounded, scale_as_one
 
 Z = 36.0              # height of the shafts (mm)
 SEMI_MAJOR = 6.0      # elliptic gears: a; foci 2a apart
@@ -78,11 +78,11 @@ add({"id": "input_shaft", "type": "axle", "position": rounded([X_APEX, Y_FIRST -
      "radius": 1.5, "length": 42, "inside": True, "bounds": fixed(radius=1.5, length=42)})
 add({"id": "bevel_in", "type": "bevel_gear", "position": rounded([X_APEX, Y_FIRST - BEVEL_R, Z]), "axis": [0, 1, 0],
      "pitch_radius": BEVEL_R, "thickness": 3, "teeth": 12, "module": 1, "inside": True,
-     "bounds": fixed(pitch_radius=BEVEL_R, teeth=12, module=1)})
+     "bounds": {"pitch_radius": [0.6 * BEVEL_R, GROW * BEVEL_R], "teeth": [12, 12], "module": [0.6, GROW]}})
 fix("bevel_in", "input_shaft")
 add({"id": "bevel_out", "type": "bevel_gear", "position": rounded([X_APEX - BEVEL_R, Y_FIRST, Z]), "axis": [1, 0, 0],
      "pitch_radius": BEVEL_R, "thickness": 3, "teeth": 12, "module": 1, "inside": True,
-     "bounds": fixed(pitch_radius=BEVEL_R, teeth=12, module=1)})
+     "bounds": {"pitch_radius": [0.6 * BEVEL_R, GROW * BEVEL_R], "teeth": [12, 12], "module": [0.6, GROW]}})
 connections.append({"type": "TOUCH", "a": "bevel_in", "b": "bevel_out"})
 
 # The elliptic chain: identical gears, all periapses towards +y (towards the next), so each
@@ -117,14 +117,19 @@ for f, k, x, side, knuckle, theta in FINGERS:
          "bounds": {"radius": [6, 6], "thickness": [3, 3], "crank_radius": [CRANK_R, CRANK_R], "phase": [round(phi, 9)] * 2}})
     fix("disk_" + f, shaft, "end+" if side > 0 else "end-")
 
-    def pin(cid, p, x_a, x_b):
-        x_lo, x_hi = min(x_a, x_b), max(x_a, x_b)
-        length = round(x_hi - x_lo + PLATE + 1.0, 6)
+    def pin(cid, p, x_a, x_b, from_disk=False):
+        """A pin through the layers x_a..x_b, half a plate and 0.5 mm past each; a crank pin
+        starts at x_a, inside its disk, so that it sticks out of the disk's outer face only."""
+        end = 0.5 * PLATE + 0.5
+        x_lo, x_hi = min(x_a, x_b) - end, max(x_a, x_b) + end
+        if from_disk:
+            x_lo, x_hi = (x_a, x_hi) if x_b > x_a else (x_lo, x_a)
+        length = round(x_hi - x_lo, 6)
         add({"id": cid, "type": "pin", "position": rounded([(x_lo + x_hi) / 2, p[0], p[1]]), "axis": [1, 0, 0],
              "radius": PIN_R, "length": length, "inside": True,
              "bounds": {"radius": [PIN_R, PIN_R], "length": [length, length]}})
 
-    pin("crank_pin_" + f, crank, x - side * 1.0, lx["coupler"])
+    pin("crank_pin_" + f, crank, x - side * 1.0, lx["coupler"], from_disk=True)
     fix("crank_pin_" + f, "disk_" + f, "crank")
     pin("joint_" + f, joint, lx["coupler"], lx["rocker"])
     pin("knuckle_" + f, knuckle, lx["rocker"], lx["rocker"])
@@ -148,6 +153,15 @@ for f, k, x, side, knuckle, theta in FINGERS:
          "radius": 2, "length": PLATE, "inside": True, "bounds": fixed(radius=2, length=PLATE)})
     fix("tip_" + f, "finger_" + f, "end-")
 
+# The mechanism scales as one, so a larger hand gets a larger mechanism with the same taps: every
+# size but the bevel pair's, whose free module follows (its teeth fix the 1:1 ratio, and the
+# whole-teeth step moves its module to a preferred one).
+# Each finger's four-bar keeps its shape with its ground link: the knuckle pin's distance from the
+# crank's shaft.
+proportional = scale_as_one(components, ("radius", "length", "width", "thickness", "crank_radius", "semi_major"),
+                            leave_out=("bevel_in", "bevel_out"),
+                            ground_links=[("shaft_%d" % k, "knuckle_" + f) for f, k, *_ in FINGERS])
+
 template = {
     "name": "TAPPING",
     "note": ("TAPPING of the paper's Fig. 11, our layout: the input shaft from the wrist turns, through a 1:1 bevel "
@@ -159,9 +173,11 @@ template = {
     "fabrication": {"shell_thickness": 1.2, "min_gap": 0.4, "min_teeth": 10, "gear_module": 1.0},
     "components": components,
     # Each finger's pins stay parallel so its motion is planar: a mechanical orientation
-    # constraint, as in the paper, which lists no functional constraints for TAPPING.
+    # constraint, as in the paper, which lists no functional constraints for TAPPING (ours has the
+    # proportions above, for the fit).
     "connections": connections + [{"type": "PARALLEL", "a": p + "_" + f, "b": "crank_pin_" + f}
                                   for f, *_ in FINGERS for p in ("joint", "knuckle")],
+    "functional": [proportional],
     "drivers": [{"component": "input_shaft", "role": "drive"}],
 }
 print(json.dumps(template, indent=1))

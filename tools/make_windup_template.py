@@ -8,7 +8,7 @@ numbers here and re-running keeps the JSON consistent. Usage: tools/make_windup_
 import json
 import math
 
-from template_geometry import circle_intersections, fixed, rounded
+from template_geometry import circle_intersections, fixed, rounded, scalable, scale_as_one
 
 CRANK_Z = 114.0      # crank axle height (mm): the penguin's belly
 CRANK_R = 6.0        # crank radius
@@ -54,10 +54,15 @@ def link(cid, kind, a, b, width=PLATE, length_range=None, inside=True):
 
 
 def pin(cid, x, z, y_lo, y_hi, from_disk=False):
-    """A pin through the link layers y_lo..y_hi; a crank pin reaches back into its disk."""
+    """A pin through the link layers y_lo..y_hi, half a plate and 0.5 mm past each; a crank pin
+    starts inside its disk instead (1 mm short of the disk's mid-plane), so that it sticks out of
+    the disk's outer face only."""
+    end = 0.5 * PLATE + 0.5
+    lo, hi = y_lo - math.copysign(end, y_hi - y_lo), y_hi + math.copysign(end, y_hi - y_lo)
     if from_disk:
-        y_lo = math.copysign(DISK_Y, y_hi) - math.copysign(0.5 * PLATE + 0.5, y_hi)
-    length = round(abs(y_hi - y_lo) + PLATE + 1.0, 6)
+        lo = math.copysign(DISK_Y - 1.0, y_hi)
+    y_lo, y_hi = lo, hi
+    length = round(abs(y_hi - y_lo), 6)
     components.append({"id": cid, "type": "pin", "position": rounded([x, (y_lo + y_hi) / 2, z]), "axis": [0, 1, 0],
                        "radius": PIN_R, "length": round(length, 6), "inside": True,
                        "bounds": {"radius": [PIN_R, PIN_R], "length": [length, length + 4]}})
@@ -113,7 +118,7 @@ for side, sign, theta in (("l", 1, PHASE_LEFT), ("r", -1, PHASE_LEFT + math.pi))
     for name, k in (("shin_front_", 2), ("shin_back_", 3)):
         top = at((0.0, knee_z), L[k])
         # The shins leave the body for the feet, so they are not held inside the shape.
-        link(name + side, "rod", top, (top[0], top[1], top[2] - SHIN), length_range=[SHIN - 10, SHIN + 30], inside=False)
+        link(name + side, "rod", top, (top[0], top[1], top[2] - SHIN), length_range=scalable(SHIN), inside=False)
         fix(name + side, "knee_" + side, "end-")
         connections.append({"type": "SLIDE", "a": name + side, "b": "hip_board"})
         shin_holes.append(abs(L[k]))
@@ -137,6 +142,19 @@ components.append({"id": "hip_board", "type": "split_board", "position": [0, 0, 
                    "radius": board_r, "thickness": 3, "inside": True,
                    "bounds": {"radius": [board_r, board_r + 10], "thickness": [3, 3]}})
 
+# The walker scales as one, so a larger shape gets a larger walker with the same gait: every
+# size but the shins' lengths, which reach down to the feet wherever they are (their widths keep
+# the thighs' in a second group, so the layers they share stay apart).
+shins = ["shin_%s_%s" % (p, side) for side in ("l", "r") for p in ("front", "back")]
+# The arms' four-bars keep their shape with their ground links: each shoulder pivot's distance
+# from the crank axle.
+arms_ground = [("crank_axle", "shoulder_" + side) for side in ("l", "r")]
+proportional = [scale_as_one(components, ("radius", "length", "width", "thickness", "crank_radius"), leave_out=shins,
+                             ground_links=arms_ground),
+                {"type": "proportional", "parts": ["thigh_front_l"] + shins, "scalars": ["width"]}]
+for shin in shins:
+    next(c for c in components if c["id"] == shin)["bounds"]["width"] = scalable(PLATE)
+
 template = {
     "name": "WIND-UP",
     "note": ("WIND-UP of the paper's Fig. 11: turning the crank axle (the wind-up spring's output) turns two "
@@ -149,9 +167,10 @@ template = {
     "components": components,
     # A planar linkage needs parallel pins (a pin on a pair of parallel links could otherwise tilt
     # about them): a mechanical orientation constraint, as in the paper, which lists no
-    # functional constraints for WIND-UP.
+    # functional constraints for WIND-UP (ours has the proportions above, for the fit).
     "connections": connections + [{"type": "PARALLEL", "a": p + "_" + side, "b": "crank_pin_" + side}
                                   for side in ("l", "r") for p in ("knee", "elbow", "shoulder")],
+    "functional": proportional,
     "drivers": [{"component": "crank_axle", "role": "drive"}],
 }
 print(json.dumps(template, indent=1))

@@ -7,6 +7,37 @@ def rounded(v, digits=9):
     return [round(float(c), digits) for c in v]
 
 
+# How far a template may shrink or grow as one, for the automatic fit. At 0.6 the links' layers,
+# 0.7 mm apart at full size, still keep the printer's 0.4 mm gap.
+SHRINK, GROW = 0.6, 2.5
+
+
+def scalable(v):
+    """Bounds for a size that follows the template's scale."""
+    return [round(SHRINK * v, 6), round(GROW * v, 6)]
+
+
+def scale_as_one(components, scalars, leave_out=(), ground_links=()):
+    """A `proportional` spec over every component but leave_out: each named scalar it has keeps
+    its ratio to the others, and so does each ground link (a part's distance from another's axis,
+    such as a rocker's pivot from the crank axle), so the mechanism grows or shrinks as a whole
+    (its motion keeps its shape); those scalars get bounds for that range."""
+    members = []
+    for c in components:
+        if c["id"] in leave_out:
+            continue
+        named = [k for k in scalars if k in c]
+        if not named:
+            continue
+        members.append(c["id"])
+        for k in named:
+            c["bounds"][k] = scalable(c[k])
+    spec = {"type": "proportional", "parts": members, "scalars": list(scalars)}
+    if ground_links:
+        spec["axis_distances"] = [list(pair) for pair in ground_links]
+    return spec
+
+
 def fixed(**kw):
     """Bounds that hold each named scalar at its value."""
     return {k: [v, v] for k, v in kw.items()}

@@ -19,7 +19,7 @@
 #include "constraints/rod_through_board.h"
 #include "constraints/gear_module.h"
 #include "constraints/linear_speed.h"
-#include "constraints/equal_scalar.h"
+#include "constraints/scalar_ratio.h"
 #include "constraints/midplane_symmetry.h"
 #include "constraints/part_side.h"
 #include "constraints/parallel_axes.h"
@@ -287,7 +287,33 @@ Result<std::vector<ConstraintTerm>> ExpandHardConstraints(const MechanismTemplat
       case FunctionalType::kEqualScalar: {
         std::string scalar = KindInfo(t.components[f.parts[0]].kind).scalars[f.slot];
         out.push_back(Term(ids[0] + " " + scalar + " equal to " + ids[1] + "'s", "equal_scalar", func, f.parts,
-                           EqualScalar::Create(f.slot), {S(f.parts[0]), S(f.parts[1])}, f.json_path));
+                           ScalarRatio::Create(f.slot, f.slot, 1.0), {S(f.parts[0]), S(f.parts[1])}, f.json_path));
+        break;
+      }
+      case FunctionalType::kProportional: {
+        // Each member against the first: n - 1 linear terms, none of them redundant.
+        const int ref = f.parts[0];
+        const std::string ref_name = ids[0] + "'s " + KindInfo(t.components[ref].kind).scalars[f.slots[0]];
+        for (size_t k = 1; k < f.parts.size(); ++k) {
+          const int p = f.parts[k];
+          const double ratio = f.values[k] / f.values[0];
+          const std::string name = ids[k] + "'s " + KindInfo(t.components[p].kind).scalars[f.slots[k]] + " in proportion to " + ref_name;
+          if (p == ref)
+            out.push_back(Term(name, "scalar_ratio", func, {p}, ScalarRatioWithinPart::Create(f.slots[k], f.slots[0], ratio),
+                               {S(p)}, f.json_path));
+          else
+            out.push_back(Term(name, "scalar_ratio", func, {p, ref}, ScalarRatio::Create(f.slots[k], f.slots[0], ratio),
+                               {S(p), S(ref)}, f.json_path));
+        }
+        for (size_t k = 0; k < f.axis_pairs.size(); ++k) {
+          const auto [a, b] = f.axis_pairs[k];
+          const std::string name = t.components[b].id + "'s distance from " + t.components[a].id + "'s axis in proportion to " + ref_name;
+          std::vector<int> parts = {a, b};
+          if (ref != a && ref != b) parts.push_back(ref);
+          out.push_back(Term(name, "axis_distance_ratio", func, parts,
+                             AxisDistanceRatio::Create(f.slots[0], f.axis_values[k] / f.values[0]), {X(a), D(a), X(b), S(ref)},
+                             f.json_path));
+        }
         break;
       }
       case FunctionalType::kEqualLinearSpeed: {

@@ -1,5 +1,6 @@
 #include "io/template_json.h"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdlib>
 #include <set>
@@ -266,6 +267,62 @@ Result<MechanismTemplate> ParseTemplate(const std::string& text, const std::stri
           return r.Fail(path + ".scalar", "'" + scalar + "' means different things for '" + t.components[f.parts[0]].id + "' and '" + c.id + "'");
         f.slot = slot;
       }
+    } else if (type == "proportional") {
+      // Every listed scalar of every listed part keeps its ratio to the others at the template's
+      // values: the group scales as one.
+      f.type = FunctionalType::kProportional;
+      const json& parts = fj.value("parts", json());
+      const json& scalars = fj.value("scalars", json());
+      if (!parts.is_array() || parts.size() < 2) return r.Fail(path + ".parts", "expected an array of at least two component ids");
+      if (!scalars.is_array() || scalars.empty())
+        return r.Fail(path + ".scalars", "expected a non-empty array of scalar names (\"length\", \"crank_radius\", ...)");
+      std::vector<std::string> names;
+      for (size_t k = 0; k < scalars.size(); ++k) {
+        std::string name;
+        COGFORM_TRY_ASSIGN(name, r.String(scalars[k], path + ".scalars[" + std::to_string(k) + "]"));
+        names.push_back(name);
+      }
+      for (size_t k = 0; k < parts.size(); ++k) {
+        const std::string part_path = path + ".parts[" + std::to_string(k) + "]";
+        int idx;
+        COGFORM_TRY_ASSIGN(idx, ComponentRef(t, r, parts[k], part_path));
+        if (std::find(f.parts.begin(), f.parts.end(), idx) != f.parts.end())
+          return r.Fail(part_path, "'" + t.components[idx].id + "' is listed twice");
+        const ComponentSpec& c = t.components[idx];
+        bool any = false;
+        for (const std::string& name : names) {
+          int slot = ScalarSlot(c.kind, name);
+          if (slot < 0) continue;
+          any = true;
+          const double v = c.scalars[slot];
+          if (!(std::abs(v) > 1e-9))
+            return r.Fail(part_path, "'" + c.id + "''s " + name + " is 0: a ratio to it means nothing");
+          if (c.bounds[slot].is_fixed())
+            return r.Fail(part_path, "'" + c.id + "''s " + name + " is fixed by its bounds, so the group could not scale at all: give it a range (" +
+                                         c.json_path + ".bounds." + name + ")");
+          f.parts.push_back(idx);
+          f.slots.push_back(slot);
+          f.values.push_back(v);
+        }
+        if (!any) return r.Fail(part_path, "'" + c.id + "' (" + KindInfo(c.kind).name + ") has none of the listed scalars");
+      }
+      // Distances between parts that scale with the group: a linkage's ground links.
+      const json& pairs = fj.value("axis_distances", json::array());
+      if (!pairs.is_array()) return r.Fail(path + ".axis_distances", "expected an array of [axis part, other part] pairs");
+      for (size_t k = 0; k < pairs.size(); ++k) {
+        const std::string pair_path = path + ".axis_distances[" + std::to_string(k) + "]";
+        if (!pairs[k].is_array() || pairs[k].size() != 2) return r.Fail(pair_path, "expected [axis part, other part]");
+        int a, b;
+        COGFORM_TRY_ASSIGN(a, ComponentRef(t, r, pairs[k][0], pair_path + "[0]"));
+        COGFORM_TRY_ASSIGN(b, ComponentRef(t, r, pairs[k][1], pair_path + "[1]"));
+        const Eigen::Vector3d q = t.components[b].position - t.components[a].position;
+        const Eigen::Vector3d d = t.components[a].axis.normalized();
+        const double distance = (q - q.dot(d) * d).norm();
+        if (!(distance > 1e-6))
+          return r.Fail(pair_path, "'" + t.components[b].id + "' lies on '" + t.components[a].id + "''s axis: a ratio to that distance means nothing");
+        f.axis_pairs.push_back({a, b});
+        f.axis_values.push_back(distance);
+      }
     } else if (type == "equal_linear_speed") {
       f.type = FunctionalType::kEqualLinearSpeed;
       const json& wheels = fj.value("wheels", json());
@@ -285,7 +342,7 @@ Result<MechanismTemplate> ParseTemplate(const std::string& text, const std::stri
         return r.Fail(path, "one wheel needs a target 'speed' (mm per motor radian)");
     } else {
       return r.Fail(path + ".type", "unknown functional constraint '" + type +
-                                        "' (parallel, perpendicular, coaxial, midplane, equal, equal_linear_speed)");
+                                        "' (parallel, perpendicular, coaxial, midplane, equal, proportional, equal_linear_speed)");
     }
     if (!s) return s.error();
     t.functionals.push_back(f);

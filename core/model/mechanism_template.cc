@@ -48,6 +48,7 @@ const char* FunctionalTypeName(FunctionalType type) {
     case FunctionalType::kEqualLinearSpeed: return "equal_linear_speed";
     case FunctionalType::kMidplane: return "midplane";
     case FunctionalType::kEqualScalar: return "equal";
+    case FunctionalType::kProportional: return "proportional";
   }
   return "?";
 }

@@ -55,14 +55,19 @@ struct Connection {
   std::string json_path;
 };
 
-enum class FunctionalType { kParallel, kPerpendicular, kCoaxial, kEqualLinearSpeed, kMidplane, kEqualScalar };
+enum class FunctionalType { kParallel, kPerpendicular, kCoaxial, kEqualLinearSpeed, kMidplane, kEqualScalar, kProportional };
 const char* FunctionalTypeName(FunctionalType type);
 
 struct FunctionalSpec {
   FunctionalType type;
   std::vector<int> parts;  // parallel/perpendicular/coaxial: 2; midplane: part, a, b;
-                           // equal_linear_speed: the wheels; equal: a, b
+                           // equal_linear_speed: the wheels; equal: a, b; proportional: one
+                           // entry per member (a part listed with two of the scalars appears twice)
   int slot = -1;           // equal: the scalar slot both parts share
+  std::vector<int> slots;       // proportional: each member's scalar slot
+  std::vector<double> values;   // proportional: each member's value in the template (the ratios)
+  std::vector<std::pair<int, int>> axis_pairs;  // proportional: (a, b), b's distance from a's axis
+  std::vector<double> axis_values;              // ... in the template
   int driver = -1;         // equal_linear_speed: the motor the trains start from
   double speed = 0;        // equal_linear_speed: target mm per motor radian, 0 = only equal
   std::string json_path;

@@ -103,6 +103,22 @@ Design PlaceDesign(const MechanismTemplate& t, const Design& d, const Eigen::Vec
   return out;
 }
 
+std::pair<double, double> ProportionalScaleRange(const MechanismTemplate& t) {
+  double lo = 0, hi = 1e300;
+  for (const auto& f : t.functionals) {
+    if (f.type != FunctionalType::kProportional) continue;
+    for (size_t k = 0; k < f.parts.size(); ++k) {
+      const ScalarBound& b = t.components[f.parts[k]].bounds[f.slots[k]];
+      const double v = f.values[k];
+      double a = b.lo / v, c = b.hi / v;
+      if (v < 0) std::swap(a, c);
+      lo = std::max(lo, a);
+      hi = std::min(hi, c);
+    }
+  }
+  return {lo, hi};
+}
+
 std::vector<Placement> CandidatePlacements(const MechanismTemplate& t, const Design& d, const Box3& shape_box) {
   const bool grounded = t.ground() >= 0;
   const Eigen::Vector3d pivot = PlacementPivot(t, d);
@@ -124,8 +140,10 @@ std::vector<Placement> CandidatePlacements(const MechanismTemplate& t, const Des
   // What rests on the ground grows by the lift: no lift past the least room any of them has
   // below its upper bound (a wheel clamped at its bound would no longer touch the ground).
   const std::vector<int> resting = RestingOnGround(t);
+  const auto [scale_lo, scale_hi] = ProportionalScaleRange(t);
   std::vector<Placement> out;
   for (double scale : {1.0, 0.9, 1.15, 0.75, 1.35, 0.6, 1.6, 1.9, 2.25, 2.7, 3.2}) {
+    if (scale != 1 && (scale < scale_lo * (1 - 1e-9) || scale > scale_hi * (1 + 1e-9))) continue;
     for (double yaw : yaws) {
       Placement p;
       p.yaw_deg = yaw;

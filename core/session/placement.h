@@ -4,6 +4,7 @@
 
 #include <Eigen/Core>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "geometry/mesh.h"
@@ -35,9 +36,14 @@ Design PlaceDesign(const MechanismTemplate& t, const Design& d, const Eigen::Vec
 // box when it has a ground plane, else the centre of its box (ground plane excluded).
 Eigen::Vector3d PlacementPivot(const MechanismTemplate& t, const Design& d);
 
+// The scales a template's `proportional` groups allow (each member's bounds over its template
+// value, intersected); [0, inf] when it has none.
+std::pair<double, double> ProportionalScaleRange(const MechanismTemplate& t);
+
 // The placements worth screening for design d in a shape of the given box: turns of 0 and 180
 // degrees (and 90 and 270 when the shape's footprint is nearly square), scales from 0.6 to 3.2 that
-// keep the mechanism's inside parts no larger than the shape, shifts over the shape's box
+// keep the mechanism's inside parts no larger than the shape and its proportional groups within
+// their range, shifts over the shape's box
 // (horizontal only for a grounded mechanism, which stays on the ground) and, for a grounded one,
 // lifts up to 40 % of the shape's height.
 std::vector<Placement> CandidatePlacements(const MechanismTemplate& t, const Design& d, const Box3& shape_box);

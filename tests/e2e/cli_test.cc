@@ -426,16 +426,21 @@ TEST(CliWindup, RetargetsIntoThePenguinAndWalksAFullCrankTurn) {
   EXPECT_EQ(part_terms, 4 * 2 + 36 * 2);
   // The paper's counts (46 components, 67 mechanical, 0 functional, 36 containment): 60
   // connections and 10 hand handles held by the pins through their rocker ends; kept inside the
-  // shape, the 36 inside components and the 4 foot handles, in their legs' solid.
+  // shape, the 36 inside components and the 4 foot handles, in their legs' solid. Our two
+  // functional specs are the proportions the walker scales by (the paper's WIND-UP has a fixed size).
   EXPECT_EQ(d["summary"]["counts"]["connections"].get<int>(), 60);
   EXPECT_EQ(d["summary"]["counts"]["handles_on_pins"].get<int>(), 10);
-  EXPECT_EQ(d["summary"]["counts"]["functional_specs"].get<int>(), 0);
+  EXPECT_EQ(d["summary"]["counts"]["functional_specs"].get<int>(), 2);
   EXPECT_EQ(d["summary"]["counts"]["containment_components"].get<int>(), 40);
   for (const auto& c : d["components"])
     if (c["id"] == "foot_front_r") {  // pulled down to z = 15, then lifted about 2 mm with the crank
       EXPECT_GT(c["position"][2].get<double>(), 14);
       EXPECT_LT(c["position"][2].get<double>(), 19);
     }
+  double crank = 0;  // the walker scales as one: its crank is about the template's 6 mm
+  for (const auto& c : d["components"])
+    if (c["id"] == "disk_l") crank = c["parameters"]["crank_radius"].get<double>();
+  EXPECT_NEAR(crank, 6, 0.3);
   const auto& run = sim["runs"][0];
   for (const auto& t : run["trajectories"]) EXPECT_TRUE(t["closed"].get<bool>()) << t["component"];
   ASSERT_EQ(run["parts"].size(), 2u);
@@ -447,7 +452,7 @@ TEST(CliWindup, RetargetsIntoThePenguinAndWalksAFullCrankTurn) {
       EXPECT_NEAR(p[0].get<double>(), 1, 1e-9);  // a leg slides: no turn
       lo = std::min(lo, p[6].get<double>()), hi = std::max(hi, p[6].get<double>());
     }
-    EXPECT_NEAR(hi - lo, 12, 0.1) << part["part"];  // the stroke: twice the 6 mm crank
+    EXPECT_NEAR(hi - lo, 2 * crank, 0.1) << part["part"];  // the stroke: twice the crank
   }
   // profile replays the same script with the segmentation: the very same solver steps.
   std::string json = Temp("windup_profile.json");
@@ -474,10 +479,11 @@ TEST(CliTapping, RetargetsIntoTheHandAndTapsUnevenly) {
   if (HasFatalFailure()) return;
   EXPECT_EQ(d["summary"]["counts"]["containment_components"].get<int>(), 48);  // the tips too
   // The paper's counts: 64 mechanical and no functional constraints (the pins' PARALLEL is
-  // mechanical): 57 connections and the 5 tips held by their joint pins.
+  // mechanical): 57 connections and the 5 tips held by their joint pins. Our one functional spec
+  // is the proportion the mechanism scales by.
   EXPECT_EQ(d["summary"]["counts"]["connections"].get<int>(), 57);
   EXPECT_EQ(d["summary"]["counts"]["handles_on_pins"].get<int>(), 5);
-  EXPECT_EQ(d["summary"]["counts"]["functional_specs"].get<int>(), 0);
+  EXPECT_EQ(d["summary"]["counts"]["functional_specs"].get<int>(), 1);
   int tips = 0;
   double quickest = 1;
   for (const auto& t : sim["runs"][0]["trajectories"]) {

@@ -14,13 +14,13 @@ using testing::Residuals;
 // A disk on +y: its frame is u = -z, v = -x, so phase -90 degrees points the crank at +x.
 TEST(CrankPin, ZeroWithThePinThroughTheCrankPointAndReachingTheDisk) {
   double xd[3] = {0, 0, 30}, dd[3] = {0, 1, 0}, sd[4] = {14, 3, 10, -M_PI / 2};
-  double xp[3] = {10, 0, 30}, dp[3] = {0, 1, 0}, sp[4] = {1, 12, 0, 0};
+  double xp[3] = {10, 5, 30}, dp[3] = {0, 1, 0}, sp[4] = {1, 12, 0, 0};  // its near end 1 mm behind the mid-plane
   std::unique_ptr<ceres::CostFunction> f(CrankPin::Create(0));
   EXPECT_LT(MaxAbs(Residuals(f.get(), {xd, dd, sd, xp, dp, sp})), 1e-14);
-  double sticking_out[3] = {10, 5.5, 30};  // one end 0.5 mm behind the disk's mid-plane
+  double sticking_out[3] = {10, 5.5, 30};  // its near end 0.5 mm behind the disk's mid-plane, within the disk
   EXPECT_LT(MaxAbs(Residuals(f.get(), {xd, dd, sd, sticking_out, dp, sp})), 1e-14);
   sd[3] = 0;  // phase 0: the crank points along u = -z
-  double below[3] = {0, -4, 20};
+  double below[3] = {0, -5, 20};  // on the other side of the disk
   EXPECT_LT(MaxAbs(Residuals(f.get(), {xd, dd, sd, below, dp, sp})), 1e-14);
 }
 
@@ -36,8 +36,16 @@ TEST(CrankPin, KnownViolations) {
   r = Residuals(f.get(), {xd, dd, sd, away, dd, sp});
   EXPECT_NEAR(MaxAbs({r[0], r[1], r[2], r[3]}), 0, 1e-12);
   EXPECT_NEAR(r[4], -2, 1e-12);
+  EXPECT_NEAR(r[5], 0, 1e-12);
   std::unique_ptr<ceres::CostFunction> aiming(CrankPin::Create(0.5));  // the solver aims 0.5 inside
   EXPECT_NEAR(Residuals(aiming.get(), {xd, dd, sd, away, dd, sp})[4], -2.5, 1e-12);
+  // 3 mm along the axis: the near end is 3 mm behind the mid-plane, 1.5 mm out of the disk's
+  // back face (thickness 3), where its turning would sweep a ring.
+  double through[3] = {10, 3, 30};
+  r = Residuals(f.get(), {xd, dd, sd, through, dd, sp});
+  EXPECT_NEAR(r[4], 0, 1e-12);
+  EXPECT_NEAR(r[5], -1.5, 1e-12);
+  EXPECT_NEAR(Residuals(aiming.get(), {xd, dd, sd, through, dd, sp})[5], -2, 1e-12);
 }
 
 TEST(CrankPin, GradientMatchesFiniteDifferences) {

@@ -5,6 +5,8 @@
 #include <fstream>
 #include <sstream>
 
+#include <nlohmann/json.hpp>
+
 namespace cogform {
 namespace {
 
@@ -120,6 +122,57 @@ TEST(TemplateJson, ValueOutsideItsBoundsAndUnknownParameter) {
             std::string::npos);
 }
 
+
+// `proportional` (FORMAT.md, "functional"): each listed scalar of each part keeps its template
+// ratio; a member fixed by its bounds, one without any listed scalar or one listed twice names
+// its path.
+TEST(TemplateJson, ProportionalSpecKeepsTheTemplateValuesAndNamesABadMember) {
+  auto four_bar = ReadTextFile(std::string(COGFORM_SOURCE_DIR) + "/tests/data/four_bar.json");
+  ASSERT_TRUE(four_bar.ok());
+  // Free the linkage's sizes so that it may scale.
+  nlohmann::json base = nlohmann::json::parse(*four_bar);
+  for (auto& c : base["components"]) {
+    if (c["id"] == "disk") c["bounds"]["crank_radius"] = {5, 20};
+    if (c["id"] == "coupler") c["bounds"]["length"] = {20, 90};
+    if (c["id"] == "rocker") c["bounds"]["length"] = {15, 60};
+  }
+  auto with = [&](const std::string& spec) {
+    nlohmann::json j = base;
+    j["functional"] = nlohmann::json::array({nlohmann::json::parse(spec)});
+    return j.dump(1);
+  };
+  auto t = ParseTemplate(with("{\"type\": \"proportional\", \"parts\": [\"disk\", \"coupler\", \"rocker\"], "
+                              "\"scalars\": [\"crank_radius\", \"length\"]}"),
+                         "four_bar.json");
+  ASSERT_TRUE(t.ok()) << t.error().message;
+  ASSERT_EQ(t->functionals.size(), 1u);
+  const FunctionalSpec& f = t->functionals[0];
+  EXPECT_EQ(f.type, FunctionalType::kProportional);
+  ASSERT_EQ(f.parts.size(), 3u);
+  EXPECT_EQ(f.slots, (std::vector<int>{slot::kCrankRadius, slot::kBarLength, slot::kBarLength}));
+  EXPECT_EQ(f.values, (std::vector<double>{10, 45, 30}));
+  std::string fixed = ErrorOf(with("{\"type\": \"proportional\", \"parts\": [\"disk\", \"crank_pin\"], "
+                                   "\"scalars\": [\"crank_radius\", \"radius\"]}"));
+  EXPECT_NE(fixed.find("functional[0].parts[0]: 'disk''s radius is fixed by its bounds"), std::string::npos) << fixed;
+  std::string none = ErrorOf(with("{\"type\": \"proportional\", \"parts\": [\"disk\", \"coupler\"], "
+                                  "\"scalars\": [\"crank_radius\"]}"));
+  EXPECT_NE(none.find("functional[0].parts[1]: 'coupler' (bar) has none of the listed scalars"), std::string::npos) << none;
+  std::string twice = ErrorOf(with("{\"type\": \"proportional\", \"parts\": [\"coupler\", \"coupler\"], "
+                                   "\"scalars\": [\"length\"]}"));
+  EXPECT_NE(twice.find("functional[0].parts[1]: 'coupler' is listed twice"), std::string::npos) << twice;
+  // The ground link: the pivot pin's distance from the crank axle's axis (40 mm in the template).
+  auto linked = ParseTemplate(with("{\"type\": \"proportional\", \"parts\": [\"disk\", \"coupler\"], "
+                                   "\"scalars\": [\"crank_radius\", \"length\"], \"axis_distances\": [[\"crank_axle\", \"pivot_pin\"]]}"),
+                              "four_bar.json");
+  ASSERT_TRUE(linked.ok()) << linked.error().message;
+  ASSERT_EQ(linked->functionals[0].axis_pairs.size(), 1u);
+  EXPECT_NEAR(linked->functionals[0].axis_values[0], 40, 1e-9);
+  std::string on_axis = ErrorOf(with("{\"type\": \"proportional\", \"parts\": [\"disk\", \"coupler\"], "
+                                     "\"scalars\": [\"crank_radius\", \"length\"], \"axis_distances\": [[\"crank_axle\", \"disk\"]]}"));
+  EXPECT_NE(on_axis.find("functional[0].axis_distances[0]: 'disk' lies on 'crank_axle''s axis"), std::string::npos) << on_axis;
+  std::string one = ErrorOf(with("{\"type\": \"proportional\", \"parts\": [\"coupler\"], \"scalars\": [\"length\"]}"));
+  EXPECT_NE(one.find("functional[0].parts: expected an array of at least two component ids"), std::string::npos) << one;
+}
 }  // namespace
 }  // namespace cogform
 
@@ -152,7 +205,8 @@ TEST(TemplateJson, ParallelPinsAreReadAndAWrongPairNamesItsPath) {
   int parallel = 0;
   for (const auto& c : t->connections) parallel += c.type == ConnectionType::kParallel;
   EXPECT_EQ(parallel, 6);  // knee, elbow and shoulder to the crank pin, per side
-  EXPECT_TRUE(t->functionals.empty());
+  ASSERT_EQ(t->functionals.size(), 2u);  // the walker's proportions: its sizes, and the shins' widths
+  for (const auto& f : t->functionals) EXPECT_EQ(f.type, FunctionalType::kProportional);
   std::string e = ErrorOf(Edit(ss.str(), "\"type\": \"PARALLEL\",\n   \"a\": \"knee_l\"",
                                "\"type\": \"PARALLEL\",\n   \"a\": \"thigh_front_l\""));
   EXPECT_NE(e.find("a PARALLEL connection between 'bar' and 'pin' is not possible"), std::string::npos) << e;

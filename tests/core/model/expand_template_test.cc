@@ -63,7 +63,18 @@ TEST(ExpandTemplate, ParallelPinsAreMechanicalAndStillCollisionChecked) {
   Design d = Design::FromTemplate(t);
   int joint = t.IndexOf("joint_thumb"), crank = t.IndexOf("crank_pin_thumb"), parallel = 0, functional = 0;
   for (const auto& term : *terms) {
-    functional += term.category == ConstraintCategory::kFunctional;
+    if (term.category == ConstraintCategory::kFunctional) {  // the proportions: met at the template's sizes
+      ++functional;
+      EXPECT_TRUE(term.functor == "scalar_ratio" || term.functor == "axis_distance_ratio") << term.name;
+      std::vector<const double*> blocks;
+      for (const BlockRef& b : term.blocks)
+        blocks.push_back(b.block == Block::kPosition ? d.parts[b.component].x
+                         : b.block == Block::kAxis   ? d.parts[b.component].d
+                                                     : d.parts[b.component].s);
+      std::vector<double> r(term.check->num_residuals());
+      ASSERT_TRUE(term.check->Evaluate(blocks.data(), r.data(), nullptr));
+      for (double v : r) EXPECT_LT(std::abs(v), 1e-9) << term.name;
+    }
     if (term.name.rfind("PARALLEL ", 0) != 0) continue;
     EXPECT_EQ(term.functor, "parallel_axes");
     EXPECT_EQ(term.category, ConstraintCategory::kMechanical) << term.name;
@@ -75,7 +86,9 @@ TEST(ExpandTemplate, ParallelPinsAreMechanicalAndStillCollisionChecked) {
     for (double v : r) EXPECT_LT(std::abs(v), 1e-8) << term.name;
   }
   EXPECT_EQ(parallel, 10);  // joint and knuckle of five fingers
-  EXPECT_EQ(functional, 0);
+  ASSERT_EQ(t.functionals.size(), 1u);  // one group: each member but the first against the first
+  EXPECT_EQ(functional, static_cast<int>(t.functionals[0].parts.size() - 1 + t.functionals[0].axis_pairs.size()));
+  EXPECT_EQ(t.functionals[0].axis_pairs.size(), 5u);  // each finger's ground link: crank shaft to knuckle
   auto pairs = UnconnectedPairs(t);
   EXPECT_NE(std::find(pairs.begin(), pairs.end(), std::make_pair(std::min(joint, crank), std::max(joint, crank))),
             pairs.end());

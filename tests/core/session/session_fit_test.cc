@@ -187,5 +187,86 @@ TEST(Placement, CandidatesStayOnTheGroundAndNeverOutgrowTheShape) {
   for (const auto& p : CandidatePlacements(*t, d, tight)) EXPECT_LE(p.scale, 1.0) << p.Describe();
 }
 
+
+// TAPPING and WIND-UP scale as one (a `proportional` group over their sizes): a placement at any
+// scale of the group's range keeps every ratio and projects onto the constraints, and the fit
+// offers no scale beyond the range.
+TEST(Placement, AProportionalMechanismScalesAsOneWithinItsRange) {
+  for (const char* name : {"templates/tapping.json", "templates/windup.json"}) {
+    SCOPED_TRACE(name);
+    auto t = LoadTemplate(Source(name));
+    ASSERT_TRUE(t.ok()) << t.error().message;
+    auto [lo, hi] = ProportionalScaleRange(*t);
+    EXPECT_NEAR(lo, 0.6, 1e-6);
+    EXPECT_NEAR(hi, 2.5, 1e-6);
+    Design d = Design::FromTemplate(*t);
+    const Eigen::Vector3d pivot = PlacementPivot(*t, d);
+    for (double scale : {0.6, 1.6}) {
+      Placement p;
+      p.scale = scale;
+      auto solver = MechanismSolver::Create(*t, PlaceDesign(*t, d, pivot, p), nullptr, SolverOptions{});
+      ASSERT_TRUE(solver.ok()) << solver.error().message;
+      StepReport r = (*solver)->Project();
+      ASSERT_TRUE(r.is_accepted) << scale << ": " << Describe(r.violated, 3);
+      // One factor for every member, near the placement's (the projection may move it a little).
+      const Design& solved = (*solver)->design();
+      for (const auto& f : t->functionals) {
+        if (f.type != FunctionalType::kProportional) continue;
+        const double factor = solved.parts[f.parts[0]].s[f.slots[0]] / f.values[0];
+        EXPECT_NEAR(factor, scale, 0.01 * scale);
+        for (size_t k = 0; k < f.parts.size(); ++k)
+          EXPECT_NEAR(solved.parts[f.parts[k]].s[f.slots[k]] / f.values[k], factor, 1e-6) << t->components[f.parts[k]].id;
+      }
+    }
+    Box3 roomy;  // large enough for any scale
+    roomy.Extend({-1000, -1000, -1000});
+    roomy.Extend({1000, 1000, 1000});
+    bool shrunk = false;
+    for (const auto& p : CandidatePlacements(*t, d, roomy)) {
+      EXPECT_GE(p.scale, 0.6 - 1e-9) << p.Describe();
+      EXPECT_LE(p.scale, 2.5 + 1e-9) << p.Describe();
+      shrunk |= p.scale < 1;
+    }
+    EXPECT_TRUE(shrunk);
+  }
+}
+
+// The fit shrinks TAPPING as one into a box too small for it at its own size (80 %).
+TEST(SessionFit, ShrinksAProportionalMechanismIntoABoxTooSmallForIt) {
+  auto t = LoadTemplate(Source("templates/tapping.json"));
+  ASSERT_TRUE(t.ok()) << t.error().message;
+  Design d = Design::FromTemplate(*t);
+  Box3 need;
+  for (size_t i = 0; i < t->components.size(); ++i) need.Extend(d.position(static_cast<int>(i)));
+  // 80 % of the mechanism's box (its parts' centres' box, 68 x 85 x 16 mm, and 8 mm each side for
+  // the disks and the elliptic gears about them), with the shell's clearance (1.6 mm) about it.
+  const Eigen::Vector3d half = 0.4 * (need.size() + Eigen::Vector3d(16, 16, 17)) + Eigen::Vector3d::Constant(1.6);
+  std::string path = testing::ScratchPath("small_palm.obj");
+  ASSERT_TRUE(WriteObj(testing::MakeBox(need.center() - half, need.center() + half), path).ok());
+  SessionOptions o = testing::WithSharedGridCache();
+  o.shape.yaw_deg = 0;
+  auto s = Session::Open(Source("templates/tapping.json"), path, o);
+  ASSERT_TRUE(s.ok()) << s.error().message;
+  EXPECT_FALSE((*s)->VerifyContainment().is_ok);  // at its own size it does not fit
+  FitOptions fo;
+  fo.seconds = std::numeric_limits<double>::infinity();
+  FitReport r = (*s)->Fit(fo);
+  for (const auto& a : r.attempts)
+    std::printf("  %s: %s%s, margin %.3f at %s %s\n", a.placement.Describe().c_str(), a.valid ? "valid" : "not valid",
+                a.contained ? ", contained" : "", a.margin_mm, a.worst.c_str(), a.note.c_str());
+  ASSERT_GE(r.chosen, 0) << r.message;
+  EXPECT_TRUE(r.contained) << r.message;
+  EXPECT_LE(WorstHard(**s), (*s)->solver().options().hard_tolerance_mm);
+  EXPECT_TRUE((*s)->VerifyContainment().is_ok);
+  // The mechanism is smaller (by the placement's scale, or the local solve's, which may move the
+  // group's size too), and every member of the group moved by one factor.
+  const auto& f = (*s)->mechanism().functionals.at(0);
+  ASSERT_EQ(f.type, FunctionalType::kProportional);
+  const double factor = (*s)->design().parts[f.parts[0]].s[f.slots[0]] / f.values[0];
+  EXPECT_LT(factor, 0.95) << r.message;
+  for (size_t k = 0; k < f.parts.size(); ++k)
+    EXPECT_NEAR((*s)->design().parts[f.parts[k]].s[f.slots[k]] / f.values[k], factor, 1e-5);
+}
+
 }  // namespace
 }  // namespace cogform

@@ -180,3 +180,43 @@ TEST(SolverOptions, ValidateThemselves) {
 
 }  // namespace
 }  // namespace cogform
+
+namespace cogform {
+namespace {
+
+// A `proportional` group is held by the solver: whatever a drag does to the sizes, every member
+// keeps one factor of its template value, and a value past a member's bound is refused.
+TEST(ProportionalGroup, ADragKeepsEveryMemberAtOneFactor) {
+  auto t = LoadTemplate(std::string(COGFORM_SOURCE_DIR) + "/templates/windup.json");
+  ASSERT_TRUE(t.ok()) << t.error().message;
+  const FunctionalSpec* group = nullptr;
+  for (const auto& f : t->functionals)
+    if (f.type == FunctionalType::kProportional && f.parts.size() > 10) group = &f;
+  ASSERT_NE(group, nullptr);
+  auto s = MechanismSolver::Create(*t, Design::FromTemplate(*t), nullptr, SolverOptions{});
+  ASSERT_TRUE(s.ok()) << s.error().message;
+  MechanismSolver& solver = **s;
+  // The shoulder pulled 1 mm away from the crank axle: its distance from the axle (the arm's
+  // ground link) is in the group, so the walker can only follow by growing.
+  const int shoulder = t->IndexOf("shoulder_l"), axle = t->IndexOf("crank_axle");
+  const Eigen::Vector3d from = solver.design().position(shoulder);
+  Eigen::Vector3d away = from - solver.design().position(axle);
+  away.y() = 0;
+  const Eigen::Vector3d to = from + away.normalized();
+  StepReport last;
+  for (int k = 1; k <= 4; ++k) last = solver.Drag(shoulder, from + (to - from) * k / 4.0);
+  ASSERT_TRUE(last.is_accepted) << last.message << " " << Describe(last.violated, 3);
+  const Design& d = solver.design();
+  const double factor = d.parts[group->parts[0]].s[group->slots[0]] / group->values[0];
+  EXPECT_GT(factor, 1.003);  // it grew (the axle also moved some of the way)
+  for (size_t k = 0; k < group->parts.size(); ++k)
+    EXPECT_NEAR(d.parts[group->parts[k]].s[group->slots[k]] / group->values[k], factor, 1e-6)
+        << t->components[group->parts[k]].id << "'s " << KindInfo(t->components[group->parts[k]].kind).scalars[group->slots[k]];
+  // Three times the crank is past every member's bound (2.5 times the template's).
+  const Design before = solver.design();
+  EXPECT_FALSE(solver.SetScalar(t->IndexOf("disk_l"), slot::kCrankRadius, 18).is_accepted);
+  EXPECT_EQ(solver.design().parts[t->IndexOf("disk_l")].s[slot::kCrankRadius], before.parts[t->IndexOf("disk_l")].s[slot::kCrankRadius]);
+}
+
+}  // namespace
+}  // namespace cogform
