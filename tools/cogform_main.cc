@@ -294,7 +294,7 @@ int Retarget(int argc, char** argv) {
     motion = std::move(*fit_report.motion);
   } else if (report.verdict() == DesignVerdict::kValid) {
     motion = s.KeepMotionClear();
-    if (!motion.held_apart.empty()) report = MakeDesignReport(s);
+    if (!motion.held_apart.empty() || !motion.held_inside.empty()) report = MakeDesignReport(s);
   } else {
     motion.error = "the design is not valid at rest";
   }
@@ -303,6 +303,10 @@ int Retarget(int argc, char** argv) {
                 s.mechanism().components[pb].id.c_str(),
                 !motion.simulation || motion.clear() ? "so that their motion clears d_gap"
                                                      : "for their motion; not enough (below)");
+  for (int p : motion.held_inside)
+    std::printf("held %s deeper inside at rest, %s\n", s.mechanism().components[p].id.c_str(),
+                !motion.simulation || motion.clear() ? "so that its motion stays inside the shape"
+                                                     : "for its motion; not enough (below)");
   nlohmann::json j = DesignToJson(s, report);
   if (const ShapeSegmentation* seg = s.segmentation())
     for (const auto& p : seg->parts)

@@ -82,6 +82,7 @@ struct MotionCheck {
   std::optional<SimulationResult> simulation;   // empty when the drivers could not be simulated
   std::string error;                            // why not
   std::vector<std::pair<int, int>> held_apart;  // pairs kept farther apart at rest for their motion
+  std::vector<int> held_inside;                 // parts kept deeper inside at rest for their motion
   bool out_of_time = false;                     // still colliding when its time was spent
   MotionVerdict verdict() const { return simulation ? JudgeMotion(*simulation) : MotionVerdict{}; }
   bool clear() const { return simulation && verdict().clear(); }

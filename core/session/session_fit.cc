@@ -274,10 +274,13 @@ FitReport Session::Fit(const FitOptions& options) {
       if (motion.simulation) {
         a.motion_checked = true;
         a.motion_clear = motion.clear();
-        if (!motion.held_apart.empty()) check = CheckInsideAndOutside(t, *shape_, design());  // the repair moved it
+        if (!motion.held_apart.empty() || !motion.held_inside.empty())
+          check = CheckInsideAndOutside(t, *shape_, design());  // the repair moved it
         for (auto [pa, pb] : motion.held_apart)
           a.note += (a.note.empty() ? "" : "; ") + t.components[pa].id + " and " + t.components[pb].id +
                     " held farther apart at rest for their motion";
+        for (int p : motion.held_inside)
+          a.note += (a.note.empty() ? "" : "; ") + t.components[p].id + " held deeper inside at rest for its motion";
         if (!a.motion_clear) {
           a.note = motion.verdict().message;
           if (fallback < 0) {

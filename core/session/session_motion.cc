@@ -1,6 +1,7 @@
 // Session::KeepMotionClear: the solver's collision terms hold parts d_gap apart at rest, but a
 // steering sweep or a linkage cycle moves them; the forward simulation measures the motion, and
-// a pair it finds too close is held apart at rest by what it lacked, then solved again.
+// a pair it finds too close is held apart at rest by what it lacked, or a part it carries out of
+// the shape held deeper inside, then solved again.
 #include <algorithm>
 #include <chrono>
 
@@ -36,53 +37,81 @@ MotionCheck Session::KeepMotionClear(double seconds) {
     }
   };
   simulate();
-  // What the worst clearance gained per mm the last round added at rest, for the same pair: a
-  // steered wheel's worst pose moves as it is pushed, and the motion gains only part of it.
+  // What the worst clearance gained per mm the last round added at rest, for the same pair (or
+  // part): a steered wheel's worst pose moves as it is pushed, and the motion gains only part of it.
   int last_a = -1, last_b = -1;
   double last_short = 0, last_added = 0;
-  // Only a collision is mended so; a lock-up, a tear or a part carried out of the shape is not.
-  for (int round = 0; round < kRounds && out.simulation && out.verdict().kind == MotionVerdict::Kind::kCollides; ++round) {
+  // A collision is mended so, and a part the motion carries out of the shape (it is held deeper
+  // at rest); a lock-up or a tear is not.
+  auto mendable = [&]() {
+    const auto kind = out.verdict().kind;
+    return kind == MotionVerdict::Kind::kCollides || kind == MotionVerdict::Kind::kLeavesTheShape;
+  };
+  for (int round = 0; round < kRounds && out.simulation && mendable(); ++round) {
     if (round > 0 && elapsed() > seconds) {
       out.out_of_time = true;
       break;
     }
     const SimulationResult& sim = *out.simulation;
-    const DriverRun& run = sim.runs[std::max(0, sim.worst_run)];
-    const int a = t.IndexOf(run.worst_a), b = t.IndexOf(run.worst_b);
-    const double short_by = sim.d_gap - run.worst_clearance_mm;
-    if (!(short_by > 0)) break;
+    const bool leaves = out.verdict().kind == MotionVerdict::Kind::kLeavesTheShape;
+    int a = -1, b = -1;
+    double short_by = 0;
+    for (const DriverRun& run : sim.runs) {  // the run the verdict names
+      if (leaves && run.worst_containment_sample >= 0 && run.worst_containment_margin_mm < -short_by)
+        a = t.IndexOf(run.worst_contained), short_by = -run.worst_containment_margin_mm;
+      if (!leaves && &run == &sim.runs[std::max(0, sim.worst_run)])
+        a = t.IndexOf(run.worst_a), b = t.IndexOf(run.worst_b), short_by = sim.d_gap - run.worst_clearance_mm;
+    }
+    if (a < 0 || !(short_by > 0)) break;
     const Design before = design();
     // The pair's rest clearance grows by what the motion lacked: on top of what it is held to and
-    // of what it has beyond that (a wheel steered into another is well clear of it at rest).
-    const double had = solver_->ExtraCollisionGap(a, b);
-    const double beyond = std::max(0.0, solver_->CollisionSlack(a, b));
+    // of what it has beyond that (a wheel steered into another is well clear of it at rest). A
+    // part carried out is held deeper by what it lacked, on top of what it is held to.
+    const double had = leaves ? solver_->ExtraContainmentClearance(a) : solver_->ExtraCollisionGap(a, b);
+    double beyond = 0;
+    if (leaves) {  // how deep it is at rest beyond what it is held to (Embree's measure, as the motion's)
+      const std::vector<int> only = {a};
+      const ContainmentCheck rest = CheckContainment(t, *shape_, design(), &only);
+      beyond = std::max(0.0, rest.min_margin_mm - had);
+    } else {
+      beyond = std::max(0.0, solver_->CollisionSlack(a, b));
+    }
     double gain = 1;
     if (a == last_a && b == last_b && last_added > 0) gain = std::clamp((last_short - short_by) / last_added, 0.25, 1.0);
     const double added = short_by / gain + kMotionMargin;
     if (!(beyond < 1e299)) break;
     last_a = a, last_b = b, last_short = short_by, last_added = added;
-    // The state it had breaks the wider gap: projected onto it, then solved. The gap widens at
-    // once, or when that projection stalls, a millimetre at a time, each projected from the
-    // last. Each way stalls where the other does not (DRIVETRAIN with a spare motor in front of a
-    // wheel: at once in a strained pose of the steering with the motor 10 mm away, by steps in
-    // a crawl near a contact's kink with it 14 mm away).
-    auto widen = [&](double step) {
-      StepReport r;
-      r.is_accepted = true;
-      for (double gap = had + beyond; r.is_accepted && gap < had + beyond + added;) {
-        gap = std::min(had + beyond + added, gap + step);
-        if (!solver_->SetExtraCollisionGap(a, b, gap)) {
-          r.is_accepted = false;
-          break;
-        }
-        r = solver_->Project();
-      }
-      return r;
+    auto hold = [&](double extra) {
+      return leaves ? solver_->SetExtraContainmentClearance(a, extra) : solver_->SetExtraCollisionGap(a, b, extra);
     };
-    StepReport r = widen(added);
-    if (!r.is_accepted) {
-      solver_->Restore(before);
-      r = widen(kGapStepMm);
+    StepReport r;
+    if (leaves) {
+      // Containment is soft: the full solve below moves the part deeper.
+      r.is_accepted = hold(had + beyond + added);
+    } else {
+      // The state it had breaks the wider gap: projected onto it, then solved. The gap widens at
+      // once, or when that projection stalls, a millimetre at a time, each projected from the
+      // last. Each way stalls where the other does not (DRIVETRAIN with a spare motor in front of
+      // a wheel: at once in a strained pose of the steering with the motor 10 mm away, by steps
+      // in a crawl near a contact's kink with it 14 mm away).
+      auto widen = [&](double step) {
+        StepReport w;
+        w.is_accepted = true;
+        for (double gap = had + beyond; w.is_accepted && gap < had + beyond + added;) {
+          gap = std::min(had + beyond + added, gap + step);
+          if (!hold(gap)) {
+            w.is_accepted = false;
+            break;
+          }
+          w = solver_->Project();
+        }
+        return w;
+      };
+      r = widen(added);
+      if (!r.is_accepted) {
+        solver_->Restore(before);
+        r = widen(kGapStepMm);
+      }
     }
     // A pair pushed apart pushes others towards the shell: the full solve stops after its
     // descent steps, and a few more (as the fit's polish does) while it still gains and the
@@ -95,14 +124,19 @@ MotionCheck Session::KeepMotionClear(double seconds) {
       });
     const bool valid = solver_->MaxHardResidual() <= solver_->options().hard_tolerance_mm;
     if (!valid || !inside) {
-      solver_->SetExtraCollisionGap(a, b, had);
+      hold(had);
       solver_->Restore(before);
       break;
     }
-    r.message = t.components[a].id + " and " + t.components[b].id + " held apart for their motion: " + r.message;
+    if (leaves) {
+      r.message = t.components[a].id + " held deeper inside for its motion: " + r.message;
+      if (std::find(out.held_inside.begin(), out.held_inside.end(), a) == out.held_inside.end()) out.held_inside.push_back(a);
+    } else {
+      r.message = t.components[a].id + " and " + t.components[b].id + " held apart for their motion: " + r.message;
+      if (std::find(out.held_apart.begin(), out.held_apart.end(), std::make_pair(a, b)) == out.held_apart.end())
+        out.held_apart.push_back({a, b});
+    }
     Record("keep motion clear", r);
-    if (std::find(out.held_apart.begin(), out.held_apart.end(), std::make_pair(a, b)) == out.held_apart.end())
-      out.held_apart.push_back({a, b});
     simulate();
   }
   return out;

@@ -371,6 +371,29 @@ bool MechanismSolver::SetExtraCollisionGap(int a, int b, double extra_mm) {
   return true;
 }
 
+bool MechanismSolver::SetExtraContainmentClearance(int component, double extra_mm) {
+  if (!grid_ || component < 0 || component >= static_cast<int>(template_->components.size()) || !(extra_mm >= 0) ||
+      !std::isfinite(extra_mm))
+    return false;
+  for (auto& term : containment_) {
+    if (term.functor != "containment" || term.components[0] != component) continue;
+    const FabricationParameters& f = template_->fabrication;
+    ConstraintTerm deeper = MakeContainmentTerm(*template_, work_, component, grid_,
+                                                f.shell_thickness + f.min_gap + options_.containment_safety_mm + extra_mm,
+                                                options_.containment_weight);
+    std::swap(term, deeper);  // the old term outlives the problem's residual block of it
+    RebuildSoftTerms();
+    containment_extra_.resize(template_->components.size(), 0);
+    containment_extra_[component] = extra_mm;
+    return true;
+  }
+  return false;
+}
+
+double MechanismSolver::ExtraContainmentClearance(int component) const {
+  return component >= 0 && component < static_cast<int>(containment_extra_.size()) ? containment_extra_[component] : 0;
+}
+
 double MechanismSolver::ExtraCollisionGap(int a, int b) const {
   const int n = static_cast<int>(template_->components.size());
   if (a < 0 || b < 0 || a >= n || b >= n || pair_index_[a * n + b] < 0) return 0;

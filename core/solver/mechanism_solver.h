@@ -107,6 +107,11 @@ class MechanismSolver {
   // False when the two are connected (no collision term) or extra_mm is negative.
   bool SetExtraCollisionGap(int a, int b, double extra_mm);
   double ExtraCollisionGap(int a, int b) const;  // 0 for a pair at d_gap or without a collision term
+  // Keeps an inside part extra_mm deeper than d_O + d_gap from the shape's surface in every later
+  // solve (a part whose motion, not its rest pose, leaves the shape); 0 goes back. False for a
+  // part without a containment term (not inside, or no shape) or a negative extra_mm.
+  bool SetExtraContainmentClearance(int component, double extra_mm);
+  double ExtraContainmentClearance(int component) const;  // 0 unless set
   // How far the pair is beyond the gap it is held to now (mm, negative when closer; 1e300 for a
   // pair without a collision term), in the solver's collision measure.
   double CollisionSlack(int a, int b) const;
@@ -175,6 +180,7 @@ class MechanismSolver {
   std::vector<std::vector<int>> collision_samples_;  // samples with residuals, per pair
   std::vector<std::vector<char>> collision_held_;    // which of them are held at contact
   std::vector<double> collision_extra_;              // per pair: its gap beyond d_gap (mm), 0 for most
+  std::vector<double> containment_extra_;            // per component: its clearance beyond d_O + d_gap (mm)
   std::vector<double> collision_worst_;              // per near pair at near_set_parts_ (all samples)
   int pinned_ = -1;
   // The states the near set and the worst residual were last found for: both depend on the state

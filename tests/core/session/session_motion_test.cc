@@ -159,3 +159,43 @@ TEST(KeepMotionClear, WithNoTimeLeftTheRepairMakesOneRoundAndSaysItRanOut) {
 
 }  // namespace
 }  // namespace cogform
+
+#include <filesystem>
+#include <limits>
+
+namespace cogform {
+namespace {
+
+// TAPPING fitted into the hand with no drags: at rest every part clears the shell, but the thumb's
+// tip swings 0.26 mm too near it over the cycle. The repair holds the tip deeper inside at rest
+// until its whole motion stays inside, and simulate then agrees.
+TEST(KeepMotionClear, APartTheMotionCarriesOutOfTheShapeIsHeldDeeperInside) {
+  const std::string mesh = COGFORM_SHARED_MESHES "/hand.obj";
+  if (!std::filesystem::exists(mesh)) GTEST_SKIP() << "shared meshes are not here";
+  SessionOptions o = testing::WithSharedGridCache();
+  o.shape.size_mm = 220;
+  o.shape.up = 'z';
+  auto s = Session::Open(Source("templates/tapping.json"), mesh, o);
+  ASSERT_TRUE(s.ok()) << s.error().message;
+  FitOptions fo;
+  fo.seconds = std::numeric_limits<double>::infinity();  // counts alone bound it: the same fit every run
+  FitReport r = (*s)->Fit(fo);
+  ASSERT_TRUE(r.motion.has_value()) << r.message;
+  const MechanismTemplate& t = (*s)->mechanism();
+  ASSERT_FALSE(r.motion->held_inside.empty()) << r.message;  // the case needs the repair
+  EXPECT_EQ(t.components[r.motion->held_inside[0]].id, "tip_thumb");
+  EXPECT_TRUE(r.motion_clear) << r.message;
+  EXPECT_TRUE(r.contained) << r.message;
+  EXPECT_GT((*s)->solver().ExtraContainmentClearance(r.motion->held_inside[0]), 0);
+  // An independent simulation of the state the session holds: clear, and every moved inside part
+  // keeps its clearance over the whole cycle.
+  SimulationOptions so;
+  auto sim = SimulateMechanism(t, (*s)->design(), &(*s)->shape(), so);
+  ASSERT_TRUE(sim.ok()) << sim.error().message;
+  EXPECT_TRUE(JudgeMotion(*sim).clear()) << JudgeMotion(*sim).message;
+  for (const auto& run : sim->runs) EXPECT_GE(run.worst_containment_margin_mm, 0) << run.worst_contained;
+  EXPECT_LE((*s)->solver().MaxHardResidual(), (*s)->solver().options().hard_tolerance_mm);
+}
+
+}  // namespace
+}  // namespace cogform
