@@ -76,7 +76,10 @@ MotionCheck Session::KeepMotionClear(double seconds) {
     } else {
       beyond = std::max(0.0, solver_->CollisionSlack(a, b));
     }
-    double gain = 1;
+    // A part held deeper moves its whole linkage, whose far pose gains about half of it (TAPPING's
+    // thumb tip in the hand: 0.36 mm deeper at rest, 0.17 mm over the cycle): the first round
+    // counts on half, so that one round is often enough when the fit's time is short.
+    double gain = leaves ? 0.5 : 1;
     if (a == last_a && b == last_b && last_added > 0) gain = std::clamp((last_short - short_by) / last_added, 0.25, 1.0);
     const double added = short_by / gain + kMotionMargin;
     if (!(beyond < 1e299)) break;
