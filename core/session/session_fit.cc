@@ -113,7 +113,11 @@ FitReport Session::Fit(const FitOptions& options) {
   std::vector<std::unique_ptr<MechanismSolver>> solvers(ranked.size());
   std::vector<char> tried(ranked.size(), 0), could_project(ranked.size(), 0);
   std::atomic<size_t> next{0};
-  std::atomic<int> projected_ok{0};
+  std::atomic<int> projected_ok{0}, contained_ok{0};
+  // With a time budget, three contained attempts end the search: the rest screened worse, and
+  // each costs a full solve (WIND-UP: 5 s for one that ends outside the shape). Without one, the
+  // counts alone bound it, so that the same shape always gets the same fit.
+  const bool timed = std::isfinite(options.seconds);
   std::mutex report_mutex;
   // What an attempt's solver holds now: validity, containment, outside parts, the score.
   auto evaluate = [&](size_t k) {
@@ -124,6 +128,7 @@ FitReport Session::Fit(const FitOptions& options) {
     a.containment_energy = solver.ContainmentEnergy();
     ContainmentCheck check = CheckInsideAndOutside(t, *shape_, solved[k]);
     a.contained = a.valid && check.is_ok;
+    if (a.contained) ++contained_ok;
     a.margin_mm = check.min_margin_mm;
     a.worst = check.worst_component;
     // Contained attempts rank by margin (up to 2 mm counts) and by a scale near the template's
@@ -135,6 +140,7 @@ FitReport Session::Fit(const FitOptions& options) {
     for (size_t k; (k = next++) < ranked.size();) {
       if (cancelled || projected_ok >= quota || static_cast<int>(k) >= 4 * quota) return;
       if (projected_ok >= 2 && Now() - start > 0.6 * options.seconds) return;
+      if (timed && contained_ok >= 3) return;
       FitAttempt& a = ranked[k];
       tried[k] = 1;
       double t0 = Now();
@@ -177,8 +183,12 @@ FitReport Session::Fit(const FitOptions& options) {
   // 2b. One full solve stops after its descent steps; from a placement far from its fit more of
   //     them still gain. The few valid attempts with the lowest containment energy that still
   //     have some get more, while each gains 10 %.
+  //     Not when two are contained already: one polished into the shape ends just inside it,
+  //     and ranks below them.
   std::vector<size_t> polish;
-  for (size_t k = 0; k < ranked.size(); ++k)
+  int contained = 0;
+  for (const auto& a : ranked) contained += a.contained;
+  for (size_t k = 0; k < ranked.size() && contained < 2; ++k)
     if (solvers[k] && ranked[k].valid && ranked[k].containment_energy > 1e-12) polish.push_back(k);
   std::stable_sort(polish.begin(), polish.end(),
                    [&](size_t x, size_t y) { return ranked[x].containment_energy < ranked[y].containment_energy; });
