@@ -157,11 +157,18 @@ Result<std::unique_ptr<Session>> Session::Open(MechanismTemplate t, const std::s
 }
 
 Status Session::Reset(const Design& design) {
+  auto replaced = ReplaceSolver(design);
+  if (!replaced) return replaced.error();
+  return Ok{};
+}
+
+Result<Session::Replaced> Session::ReplaceSolver(const Design& design) {
   auto solver = MakeSolver(*shape_, design, {});
   if (!solver) return solver.error();
+  Replaced old{std::move(solver_), std::move(log_)};
   solver_ = std::move(*solver);
   log_.clear();
-  return Ok{};
+  return old;
 }
 
 

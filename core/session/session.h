@@ -179,6 +179,13 @@ class Session {
   // What conflicts with a refused step, from the solver's state before it: added to the report
   // (members and a sentence in the message).
   void ExplainRefusal(const ConflictRequest& request, StepReport* r) const;
+  // A fresh solver at design takes the session's place, with an empty log; the ones it replaces
+  // are handed back (the fit keeps a fallback so).
+  struct Replaced {
+    std::unique_ptr<MechanismSolver> solver;
+    std::vector<StepRecord> log;
+  };
+  Result<Replaced> ReplaceSolver(const Design& design);
   // A new solver on the current template and shape at design, holding fixed without solving.
   Result<std::unique_ptr<MechanismSolver>> MakeSolver(const TargetShape& shape, const Design& design,
                                                       const std::vector<FixedScalar>& fixed) const;

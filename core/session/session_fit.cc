@@ -239,12 +239,10 @@ FitReport Session::Fit(const FitOptions& options) {
   std::optional<MotionCheck> fallback_motion;
   ContainmentCheck fallback_check;
   auto keep = [&](size_t k) {
-    auto made = MakeSolver(*shape_, solved[k], {});
-    if (!made) return false;
-    if (fallback_in_session) fallback_solver = std::move(solver_), fallback_log = std::move(log_);
+    auto old = ReplaceSolver(solved[k]);
+    if (!old) return false;
+    if (fallback_in_session) fallback_solver = std::move(old->solver), fallback_log = std::move(old->log);
     fallback_in_session = false;
-    solver_ = std::move(*made);
-    log_.clear();
     StepReport r;
     r.is_accepted = true;
     r.message = "fitted: " + ranked[k].placement.Describe();
