@@ -53,7 +53,8 @@ struct FitOptions {
   int max_solves_per_placement = 4;  // full solves in a row while each still gains, for the
   int polished = 4;                  // this many valid ones with the least containment energy
   // Wall-clock budget of the search, s: no new placement is solved after 60 % of it (once two
-  // have been) and no more polishing after 85 %; what is left goes to rounding and the motion
+  // have been) or once three are contained, none is polished once two are contained, and no more
+  // polishing after 85 %; what is left goes to rounding and the motion
   // check, where the first candidate is always rounded, simulated and given one repair round.
   // Infinity: only the counts above bound the work, so the same input always gets the same fit.
   double seconds = 8;
