@@ -56,11 +56,13 @@ MotionCheck Session::KeepMotionClear(double seconds) {
     const bool leaves = out.verdict().kind == MotionVerdict::Kind::kLeavesTheShape;
     int a = -1, b = -1;
     double short_by = 0;
-    for (const DriverRun& run : sim.runs) {  // the run the verdict names
-      if (leaves && run.worst_containment_sample >= 0 && run.worst_containment_margin_mm < -short_by)
-        a = t.IndexOf(run.worst_contained), short_by = -run.worst_containment_margin_mm;
-      if (!leaves && &run == &sim.runs[std::max(0, sim.worst_run)])
-        a = t.IndexOf(run.worst_a), b = t.IndexOf(run.worst_b), short_by = sim.d_gap - run.worst_clearance_mm;
+    if (leaves) {  // the part carried farthest out, over every run
+      for (const DriverRun& run : sim.runs)
+        if (run.worst_containment_sample >= 0 && run.worst_containment_margin_mm < -short_by)
+          a = t.IndexOf(run.worst_contained), short_by = -run.worst_containment_margin_mm;
+    } else {  // the closest pair, of the run the verdict names
+      const DriverRun& run = sim.runs[std::max(0, sim.worst_run)];
+      a = t.IndexOf(run.worst_a), b = t.IndexOf(run.worst_b), short_by = sim.d_gap - run.worst_clearance_mm;
     }
     if (a < 0 || !(short_by > 0)) break;
     const Design before = design();

@@ -21,6 +21,12 @@
 namespace cogform {
 namespace {
 
+// What the solver keeps an inside part from the shape's surface: the shell, the printing gap and
+// its own safety margin (a part held deeper for its motion gets more on top).
+double InsideClearance(const MechanismTemplate& t, const SolverOptions& o) {
+  return t.fabrication.shell_thickness + t.fabrication.min_gap + o.containment_safety_mm;
+}
+
 double NowSeconds() {
   return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count();
 }
@@ -173,7 +179,7 @@ Result<std::unique_ptr<MechanismSolver>> MechanismSolver::Create(const Mechanism
   }
   s->collision_samples_.assign(s->collisions_.size(), {});
   s->collision_held_.assign(s->collisions_.size(), {});
-  double clearance = t.fabrication.shell_thickness + t.fabrication.min_gap + options.containment_safety_mm;
+  const double clearance = InsideClearance(t, options);
   if (grid)
     for (size_t i = 0; i < t.components.size(); ++i)
       if (t.components[i].is_inside)
@@ -377,10 +383,8 @@ bool MechanismSolver::SetExtraContainmentClearance(int component, double extra_m
     return false;
   for (auto& term : containment_) {
     if (term.functor != "containment" || term.components[0] != component) continue;
-    const FabricationParameters& f = template_->fabrication;
     ConstraintTerm deeper = MakeContainmentTerm(*template_, work_, component, grid_,
-                                                f.shell_thickness + f.min_gap + options_.containment_safety_mm + extra_mm,
-                                                options_.containment_weight);
+                                                InsideClearance(*template_, options_) + extra_mm, options_.containment_weight);
     std::swap(term, deeper);  // the old term outlives the problem's residual block of it
     RebuildSoftTerms();
     containment_extra_.resize(template_->components.size(), 0);
