@@ -16,18 +16,13 @@
 #include "kinematics/forward_simulation.h"
 #include "session/placement.h"
 #include "session/session.h"
+#include "util/text_format.h"
 
 namespace cogform {
 namespace {
 
 double Now() {
   return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count();
-}
-
-std::string Format(const char* fmt, double a, double b = 0) {
-  char buf[96];
-  std::snprintf(buf, sizeof buf, fmt, a, b);
-  return buf;
 }
 
 // Free scalars held at one of their bounds: what stops a fit, in the template's terms. A size
@@ -50,7 +45,7 @@ std::string ScalarsAtBounds(const MechanismTemplate& t, const Design& d, bool* s
       if (at_lo && (IsScaledScalar(info.scalars[s]) || is_module)) *size_at_lower_bound = true;
       if (named >= 4) continue;
       out += std::string(named++ ? "; " : "") + c.id + "'s " + info.scalars[s] + " is at its " +
-             (at_hi ? "upper" : "lower") + " bound " + Format("%.4g", at_hi ? b.hi : b.lo) + " (" + c.json_path +
+             (at_hi ? "upper" : "lower") + " bound " + Printf("%.4g", at_hi ? b.hi : b.lo) + " (" + c.json_path +
              ".bounds." + info.scalars[s] + ")";
     }
   }
@@ -348,15 +343,15 @@ FitReport Session::Fit(const FitOptions& options) {
       report.message = "fitted at " + a.placement.Describe() + ", but " + a.note +
                        "; no placement tried keeps its motion clear";
       if (report.motion && report.motion->out_of_time)
-        report.message += Format(" (the fit's time, %g s, ran out while it held the parts apart: more time gives the repair more rounds)", options.seconds);
+        report.message += Printf(" (the fit's time, %g s, ran out while it held the parts apart: more time gives the repair more rounds)", options.seconds);
     } else if (a.contained) {
       report.message = "fitted at " + a.placement.Describe() +
-                       Format(": every inside part clears the shell, and every outside part the shape, by %.3f mm or more", a.margin_mm);
+                       Printf(": every inside part clears the shell, and every outside part the shape, by %.3f mm or more", a.margin_mm);
     } else {
       const int w = t.IndexOf(a.worst);
       const bool outside = w >= 0 && t.components[w].is_outside;
       report.message = "no placement fits inside the shape; the closest (" + a.placement.Describe() + ") leaves " + a.worst +
-                       Format(" %.1f mm short of clearance", -a.margin_mm) + (outside ? " outside the shape" : "");
+                       Printf(" %.1f mm short of clearance", -a.margin_mm) + (outside ? " outside the shape" : "");
       bool smallest = false;
       std::string held = ScalarsAtBounds(t, design(), &smallest);
       if (!held.empty()) report.message += "; held at their bounds: " + held;
