@@ -65,6 +65,10 @@ void Editor::StepScript() {
       return;
     }
     case ScriptPlayer::Phase::kMove: {
+      // Each target waits for the last one's step: the worker lets a newer target replace one
+      // not yet started (a pointer's drag), which would make a script's result depend on the
+      // machine's load; waiting makes it the edit script's, step for step, as the CLI plays it.
+      if (view_.is_busy) return;
       const Edit& e = s.edits[s.next];
       if (s.step < e.path.size()) {
         DragTo(e.path[s.step++]);
