@@ -11,7 +11,7 @@ Usage: tools/make_tapping_template.py > templates/tapping.json
 import json
 import math
 
-from template_geometry import GROW, circle_intersections, fixed, rounded, scale_as_one
+from template_geometry import GROW, circle_intersections, fixed, phase_towards, rounded, scale_as_one
 
 Z = 36.0              # height of the shafts (mm)
 SEMI_MAJOR = 6.0      # elliptic gears: a; foci 2a apart
@@ -90,11 +90,11 @@ connections.append({"type": "TOUCH", "a": "bevel_in", "b": "bevel_out"})
 for k in range(5):
     y = Y_FIRST + 2 * SEMI_MAJOR * k
     axle("shaft_%d" % (k + 1), *shaft_span(k + 1), y, Z)
-    # For an axis along +x the frame is u = (0, 0, 1), v = (0, -1, 0): phase -pi/2 points along +y.
+    periapsis = round(phase_towards([1, 0, 0], [0, 1, 0]), 9)
     add({"id": "ellipse_%d" % (k + 1), "type": "elliptic_gear", "position": [X_ELLIPSE, y, Z], "axis": [1, 0, 0],
-         "semi_major": SEMI_MAJOR, "thickness": 3, "eccentricity": ECC, "phase": round(-math.pi / 2, 9), "inside": True,
+         "semi_major": SEMI_MAJOR, "thickness": 3, "eccentricity": ECC, "phase": periapsis, "inside": True,
          "bounds": {"semi_major": [SEMI_MAJOR, SEMI_MAJOR], "thickness": [3, 3], "eccentricity": [ECC, ECC],
-                    "phase": [round(-math.pi / 2, 9)] * 2}})
+                    "phase": [periapsis] * 2}})
     fix("ellipse_%d" % (k + 1), "shaft_%d" % (k + 1))
     if k == 0:
         fix("bevel_out", "shaft_1")
@@ -105,8 +105,8 @@ for k in range(5):
 # from the joint to the knuckle pin (fixed in the frame), and a handle on the rocker's joint end.
 for f, k, x, side, knuckle, theta in FINGERS:
     shaft, y0 = "shaft_%d" % k, Y_FIRST + 2 * SEMI_MAJOR * (k - 1)
-    # Frame: axis +x -> u = (0, 0, 1), v = (0, -1, 0); pin at r (cos(phi) u + sin(phi) v).
-    phi = theta - math.pi / 2
+    # The crank points at theta in the finger's plane (y forward, z up).
+    phi = phase_towards([1, 0, 0], [0, math.cos(theta), math.sin(theta)])
     crank = (y0 + CRANK_R * math.cos(theta), Z + CRANK_R * math.sin(theta))
     ground = math.hypot(knuckle[0] - y0, knuckle[1] - Z)
     coupler = ground - 1.0

@@ -8,7 +8,7 @@ numbers here and re-running keeps the JSON consistent. Usage: tools/make_windup_
 import json
 import math
 
-from template_geometry import circle_intersections, fixed, rounded, scalable, scale_as_one
+from template_geometry import circle_intersections, fixed, phase_towards, rounded, scalable, scale_as_one
 
 CRANK_Z = 114.0      # crank axle height (mm): the penguin's belly
 CRANK_R = 6.0        # crank radius
@@ -82,11 +82,13 @@ lowest_knee = 1e9
 shin_holes = []
 for side, sign, theta in (("l", 1, PHASE_LEFT), ("r", -1, PHASE_LEFT + math.pi)):
     disk = "disk_" + side
+    # The crank points at theta in the side view (x forward, z up).
+    phase = round(phase_towards([0, 1, 0], [math.cos(theta), 0, math.sin(theta)]), 9)
     components.append({"id": disk, "type": "driving_disk", "position": [0, sign * DISK_Y, CRANK_Z],
                        "axis": [0, 1, 0], "radius": 10, "thickness": 3, "crank_radius": CRANK_R,
-                       "phase": round(-theta - math.pi / 2, 9), "inside": True,
+                       "phase": phase, "inside": True,
                        "bounds": {"radius": [10, 14], "thickness": [3, 3], "crank_radius": [CRANK_R, CRANK_R],
-                                  "phase": [round(-theta - math.pi / 2, 9)] * 2}})
+                                  "phase": [phase] * 2}})
     fix(disk, "crank_axle", "end+" if sign > 0 else "end-")
     L = {k: layer(k, sign) for k in range(1, 10)}
     crank = (CRANK_R * math.cos(theta), CRANK_R * math.sin(theta))

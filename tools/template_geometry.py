@@ -38,6 +38,19 @@ def scale_as_one(components, scalars, leave_out=(), ground_links=()):
     return spec
 
 
+def phase_towards(axis, direction):
+    """The phase (rad) at which a crank pin or a periapsis points along `direction`, for a part
+    turning about the unit `axis`: the angle from u towards v in the axis frame FORMAT.md defines
+    (u: world up made perpendicular to the axis, or world x for a near-vertical axis; v = axis x u),
+    the frame of PerpendicularFrame in core/util/vec3.h."""
+    helper = 0 if abs(axis[2]) > 0.9 else 2
+    u = [-axis[i] * axis[helper] + (1.0 if i == helper else 0.0) for i in range(3)]
+    n = math.sqrt(sum(c * c for c in u))
+    u = [c / n for c in u]
+    v = [axis[1] * u[2] - axis[2] * u[1], axis[2] * u[0] - axis[0] * u[2], axis[0] * u[1] - axis[1] * u[0]]
+    return math.atan2(sum(a * b for a, b in zip(direction, v)), sum(a * b for a, b in zip(direction, u)))
+
+
 def fixed(**kw):
     """Bounds that hold each named scalar at its value."""
     return {k: [v, v] for k, v in kw.items()}

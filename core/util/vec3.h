@@ -36,14 +36,22 @@ T MinOf(const T& a, const T& b) {
   return ScalarOf(a) < ScalarOf(b) ? a : b;
 }
 
-// Two unit vectors u, v with (u, v, d) right-handed, for a unit d. The helper axis is world X
-// unless d is close to X: the frame jumps only where |d_x| crosses 0.9, far from the axis-aligned
-// poses parts usually take, so sample positions stay continuous while solving.
+// Two unit vectors u, v with (u, v, d) right-handed, for a unit d: u is world up (+Z) made
+// perpendicular to d, and v = d x u. A phase (the angle from u towards v, right-handed about d) thus
+// turns with its mechanism under any yaw about Z: a crank pin at phase 0 points up, whichever way
+// its horizontal axle points. A near-vertical axis (|d_z| > 0.9) has u = d x X instead (+Y for
+// d = +Z); the frame jumps only there, far from the poses parts usually take, so samples stay
+// continuous while solving.
 template <typename T>
 void PerpendicularFrame(const T d[3], T u[3], T v[3]) {
-  T e[3] = {T(0), T(0), T(0)};
-  e[std::abs(ScalarOf(d[0])) > 0.9 ? 1 : 0] = T(1);
-  Cross3(d, e, u);
+  if (std::abs(ScalarOf(d[2])) > 0.9) {
+    const T x[3] = {T(1), T(0), T(0)};
+    Cross3(d, x, u);
+  } else {
+    // Z (d.d) - d (d.Z): perpendicular to d even when d is not quite unit.
+    for (int i = 0; i < 3; ++i) u[i] = -d[i] * d[2];
+    u[2] += Dot3(d, d);
+  }
   T n = SafeNorm3(u);
   for (int i = 0; i < 3; ++i) u[i] /= n;
   Cross3(d, u, v);

@@ -231,6 +231,28 @@ TEST(Placement, AProportionalMechanismScalesAsOneWithinItsRange) {
   }
 }
 
+// A placement turns the whole mechanism about the vertical, and a phase is measured from up about
+// the part's axis, so a turned linkage is as valid as the template: its crank pins and elliptic
+// gears' periapses turn with it, with no projection needed (before the axis frame was taken from
+// up, a turned WIND-UP or TAPPING could not be projected at all).
+TEST(Placement, ATurnedLinkageIsAsValidAsTheTemplate) {
+  for (const char* name : {"templates/tapping.json", "templates/windup.json", "tests/data/four_bar.json"}) {
+    SCOPED_TRACE(name);
+    auto t = LoadTemplate(Source(name));
+    ASSERT_TRUE(t.ok()) << t.error().message;
+    Design d = Design::FromTemplate(*t);
+    const Eigen::Vector3d pivot = PlacementPivot(*t, d);
+    for (double yaw : {0.0, 90.0, 180.0, 270.0, 33.0}) {
+      Placement p;
+      p.yaw_deg = yaw;
+      auto solver = MechanismSolver::Create(*t, PlaceDesign(*t, d, pivot, p), nullptr, SolverOptions{});
+      ASSERT_TRUE(solver.ok()) << solver.error().message;
+      std::vector<Violation> violated;
+      EXPECT_LE((*solver)->MaxHardResidual(&violated), 1e-6) << "yaw " << yaw << ": " << Describe(violated, 3);
+    }
+  }
+}
+
 // The fit shrinks TAPPING as one into a box too small for it at its own size (80 %).
 TEST(SessionFit, ShrinksAProportionalMechanismIntoABoxTooSmallForIt) {
   auto t = LoadTemplate(Source("templates/tapping.json"));

@@ -3,6 +3,8 @@
 #include <fstream>
 #include <sstream>
 
+#include <nlohmann/json.hpp>
+
 #include "geometry/mesh.h"
 #include "io/mesh_io.h"
 #include "kinematics/motion_verdict.h"
@@ -81,11 +83,11 @@ TEST(KeepMotionClear, AMotorTheSteeringSweepHitsIsHeldApartUntilTheSweepClearsIt
   EXPECT_NE(session.log().back().report.message.find("held apart for their motion"), std::string::npos);
 }
 
-// The same motor farther out, well clear of the wheel at rest: holding the pair d_gap plus what
-// the sweep lacked apart changed nothing (they were already farther apart than that), so the rest
-// clearance must grow by what the sweep lacked.
+// The same motor farther out (x = -89 mm), well clear of the wheel at rest: holding the pair d_gap
+// plus what the sweep lacked apart changed nothing (they were already farther apart than that), so
+// the rest clearance must grow by what the sweep lacked.
 TEST(KeepMotionClear, APairWellClearAtRestIsPushedFartherByWhatItsSweepLacks) {
-  auto s = OpenWithASpareMotor(-88);
+  auto s = OpenWithASpareMotor(-89);
   ASSERT_TRUE(s);
   Session& session = *s;
   const MechanismTemplate& t = session.mechanism();
@@ -160,41 +162,81 @@ TEST(KeepMotionClear, WithNoTimeLeftTheRepairMakesOneRoundAndSaysItRanOut) {
 }  // namespace
 }  // namespace cogform
 
-#include <filesystem>
-#include <limits>
-
 namespace cogform {
 namespace {
 
-// TAPPING fitted into the hand with no drags: at rest every part clears the shell, but the thumb's
-// tip swings 0.26 mm too near it over the cycle. The repair holds the tip deeper inside at rest
-// until its whole motion stays inside, and simulate then agrees.
+// The four-bar of tests/data with every part inside, in a box whose right wall the parts clear by
+// 1 mm at rest: the joint of the coupler and the rocker swings 2.8 mm farther right over the
+// crank's turn (x = 43.75 to 46.56, worked out from the linkage's circles), so the motion carries
+// them out. Its crank axle is cut to a 3 mm stub and the links move 2 mm farther from the disk:
+// in tests/data the axle reaches through the coupler's layer, which the linkage tests do not mind
+// but a collision check does.
 TEST(KeepMotionClear, APartTheMotionCarriesOutOfTheShapeIsHeldDeeperInside) {
-  const std::string mesh = COGFORM_SHARED_MESHES "/hand.obj";
-  if (!std::filesystem::exists(mesh)) GTEST_SKIP() << "shared meshes are not here";
+  std::ifstream in(Source("tests/data/four_bar.json"));
+  nlohmann::json j = nlohmann::json::parse(in);
+  for (auto& c : j["components"]) {
+    c["inside"] = true;
+    if (c["id"] == "crank_axle") c["length"] = 3, c["bounds"]["length"] = {3, 3};
+    if (c["type"] == "bar" || (c["type"] == "pin" && c["id"] != "crank_pin")) c["position"][1] = c["position"][1].get<double>() + 2;
+  }
+  // The pins of one planar linkage stay parallel (held, the linkage could tilt out of its plane).
+  for (const char* pin : {"joint_pin", "pivot_pin"})
+    j["connections"].push_back({{"type", "PARALLEL"}, {"a", pin}, {"b", "crank_pin"}});
+  const std::string mechanism = testing::ScratchPath("four_bar_inside.json");
+  std::ofstream(mechanism) << j.dump(1);
+  // The session centres the mechanism in the box; offset it so that its rightmost part clears the
+  // right wall by 1 mm more than d_O + d_gap and the solver's safety, with room on the other sides.
+  const std::string roomy = testing::ScratchPath("four_bar_roomy.obj");
+  ASSERT_TRUE(WriteObj(testing::MakeBox({-100, -40, 0}, {100, 40, 100}), roomy).ok());
   SessionOptions o = testing::WithSharedGridCache();
-  o.shape.size_mm = 220;
-  o.shape.up = 'z';
-  auto s = Session::Open(Source("templates/tapping.json"), mesh, o);
+  o.shape.yaw_deg = 0;
+  double rightmost = -1e300, leftmost = 1e300;
+  {
+    auto centred = Session::Open(mechanism, roomy, o);
+    ASSERT_TRUE(centred.ok()) << centred.error().message;
+    const MechanismTemplate& t = (*centred)->mechanism();
+    for (size_t i = 0; i < t.components.size(); ++i) {
+      const ComponentState& q = (*centred)->design().parts[i];
+      double r, h;
+      ProxyDimensions(t.components[i].kind, q.s, &r, &h);
+      const bool capsule = KindInfo(t.components[i].kind).proxy == ProxyShape::kCapsule;
+      const double reach = h * std::abs(q.d[0]) + r * (capsule ? 1 : std::sqrt(std::max(0.0, 1 - q.d[0] * q.d[0])));
+      rightmost = std::max(rightmost, q.x[0] + reach);
+      leftmost = std::min(leftmost, q.x[0] - reach);
+    }
+  }
+  const double wall = 0.5 * (rightmost - leftmost) + 15, clearance = 1.2 + 0.4 + SolverOptions{}.containment_safety_mm;
+  o.has_offset = true;
+  o.offset = Eigen::Vector3d(wall - clearance - 1 - rightmost, 0, 0);
+  const std::string shape = testing::ScratchPath("four_bar_box.obj");
+  ASSERT_TRUE(WriteObj(testing::MakeBox({-wall, -40, 0}, {wall, 40, 100}), shape).ok());
+  auto s = Session::Open(mechanism, shape, o);
   ASSERT_TRUE(s.ok()) << s.error().message;
-  FitOptions fo;
-  fo.seconds = std::numeric_limits<double>::infinity();  // counts alone bound it: the same fit every run
-  FitReport r = (*s)->Fit(fo);
-  ASSERT_TRUE(r.motion.has_value()) << r.message;
-  const MechanismTemplate& t = (*s)->mechanism();
-  ASSERT_FALSE(r.motion->held_inside.empty()) << r.message;  // the case needs the repair
-  EXPECT_EQ(t.components[r.motion->held_inside[0]].id, "tip_thumb");
-  EXPECT_TRUE(r.motion_clear) << r.message;
-  EXPECT_TRUE(r.contained) << r.message;
-  EXPECT_GT((*s)->solver().ExtraContainmentClearance(r.motion->held_inside[0]), 0);
+  Session& session = **s;
+  ASSERT_TRUE(session.Apply({Edit::Kind::kSolve}).ok());
+  ASSERT_TRUE(session.VerifyContainment().is_ok) << "the case must fit at rest: " << session.VerifyContainment().worst_component << " " << session.VerifyContainment().min_margin_mm << " " << session.log().back().report.message;
+  const MechanismTemplate& t = session.mechanism();
+  auto before = SimulateMechanism(t, session.design(), &session.shape(), SimulationOptions{});
+  ASSERT_TRUE(before.ok()) << before.error().message;
+  ASSERT_EQ(JudgeMotion(*before).kind, MotionVerdict::Kind::kLeavesTheShape) << JudgeMotion(*before).message;
+
+  MotionCheck motion = session.KeepMotionClear();
+  ASSERT_TRUE(motion.simulation) << motion.error;
+  ASSERT_FALSE(motion.held_inside.empty());
+  const std::string held = t.components[motion.held_inside[0]].id;
+  EXPECT_TRUE(held == "coupler" || held == "rocker") << held;  // the two links that end at the joint
+  EXPECT_TRUE(motion.clear()) << motion.verdict().message;
+  EXPECT_GT(session.solver().ExtraContainmentClearance(motion.held_inside[0]), 0);
+  EXPECT_TRUE(session.VerifyContainment().is_ok);
+  EXPECT_LE(session.solver().MaxHardResidual(), session.solver().options().hard_tolerance_mm);
   // An independent simulation of the state the session holds: clear, and every moved inside part
   // keeps its clearance over the whole cycle.
-  SimulationOptions so;
-  auto sim = SimulateMechanism(t, (*s)->design(), &(*s)->shape(), so);
-  ASSERT_TRUE(sim.ok()) << sim.error().message;
-  EXPECT_TRUE(JudgeMotion(*sim).clear()) << JudgeMotion(*sim).message;
-  for (const auto& run : sim->runs) EXPECT_GE(run.worst_containment_margin_mm, 0) << run.worst_contained;
-  EXPECT_LE((*s)->solver().MaxHardResidual(), (*s)->solver().options().hard_tolerance_mm);
+  auto after = SimulateMechanism(t, session.design(), &session.shape(), SimulationOptions{});
+  ASSERT_TRUE(after.ok()) << after.error().message;
+  EXPECT_TRUE(JudgeMotion(*after).clear()) << JudgeMotion(*after).message;
+  for (const auto& run : after->runs) EXPECT_GE(run.worst_containment_margin_mm, 0) << run.worst_contained;
+  EXPECT_NE(session.log().back().report.message.find("held deeper inside for its motion"), std::string::npos)
+      << session.log().back().report.message;
 }
 
 }  // namespace
