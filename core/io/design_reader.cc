@@ -3,10 +3,31 @@
 #include <cmath>
 
 #include "io/component_ref.h"
+#include "util/vec3.h"
 
 namespace cogform {
 
 using nlohmann::json;
+
+namespace {
+
+// A phase of a design written before the axis frame was taken from up: that frame's u was
+// d x X (d x Y for an axis near X), v = d x u. The same direction, measured in today's frame.
+double PhaseFromTheLegacyFrame(const double d[3], double phase) {
+  const Eigen::Vector3d axis(d[0], d[1], d[2]);
+  const Eigen::Vector3d helper = std::abs(d[0]) > 0.9 ? Eigen::Vector3d::UnitY() : Eigen::Vector3d::UnitX();
+  const Eigen::Vector3d u_old = axis.cross(helper).normalized(), v_old = axis.cross(u_old);
+  const Eigen::Vector3d p = std::cos(phase) * u_old + std::sin(phase) * v_old;
+  double u[3], v[3];
+  PerpendicularFrame(d, u, v);
+  const double turned = std::atan2(p.dot(Eigen::Vector3d(v[0], v[1], v[2])), p.dot(Eigen::Vector3d(u[0], u[1], u[2])));
+  // The same angle up to whole turns of the original, so that a value at its bound stays there.
+  return phase + std::remainder(turned - phase, 2 * M_PI);
+}
+
+bool HasPhase(ComponentKind kind) { return kind == ComponentKind::kDrivingDisk || kind == ComponentKind::kEllipticGear; }
+
+}  // namespace
 
 Result<LoadedDesign> ParseDesign(const std::string& text, const std::string& source, const MechanismTemplate& t) {
   auto parsed = ParseJsonText(text, source);
@@ -55,6 +76,19 @@ Result<LoadedDesign> ParseDesignJson(const json& root, const std::string& source
   }
   for (size_t k = 0; k < seen.size(); ++k)
     if (!seen[k]) return r.Fail("components", "component '" + t.components[k].id + "' of the template is missing");
+  const bool legacy_phases = !root.contains("axis_frame");
+  if (!legacy_phases) {
+    auto frame = r.String(root["axis_frame"], "axis_frame");
+    if (!frame) return frame.error();
+    if (*frame != kAxisFrameFromUp)
+      return r.Fail("axis_frame", std::string("this build measures phases from \"") + kAxisFrameFromUp + "\", not from \"" + *frame + "\"");
+  }
+  if (legacy_phases)
+    for (size_t k = 0; k < t.components.size(); ++k)
+      if (HasPhase(t.components[k].kind)) {
+        ComponentState& s = out.design.parts[k];
+        s.s[slot::kPhase] = PhaseFromTheLegacyFrame(s.d, s.s[slot::kPhase]);
+      }
 
   const json& user = root.value("user_constraints", json::array());
   for (size_t i = 0; i < user.size(); ++i) {
@@ -100,7 +134,10 @@ Result<LoadedDesign> ParseDesignJson(const json& root, const std::string& source
     if (!slot) return slot.error();
     auto v = r.Number(fixed[i].value("value", json()), path + ".value");
     if (!v) return v.error();
-    out.fixed.push_back({*k, *slot, *v});
+    double value = *v;
+    if (legacy_phases && HasPhase(t.components[*k].kind) && *slot == slot::kPhase)
+      value = PhaseFromTheLegacyFrame(out.design.parts[*k].d, value);
+    out.fixed.push_back({*k, *slot, value});
   }
   return out;
 }
