@@ -210,7 +210,9 @@ class LinkageClosure {
     }
     anchor_.parts = state_.parts;
     ceres::Solver::Options o;
-    o.linear_solver_type = ceres::DENSE_QR;
+    // Each joint ties two links: the Jacobian is sparse, and a dense QR of WIND-UP's 30 links
+    // took 60 % of its simulation (5.4 s; 1.9 s sparse, the same poses to 1e-12 mm).
+    o.linear_solver_type = ceres::SPARSE_NORMAL_CHOLESKY;
     o.max_num_iterations = 100;
     o.function_tolerance = 1e-14;
     o.gradient_tolerance = 1e-14;
