@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <limits>
 #include <optional>
 #include <queue>
 #include <set>
@@ -430,13 +431,31 @@ Eigen::Vector3d ContactPoint(const ComponentState& s) {
 struct PairCheck {
   int a, b;
   CollisionPair pair;
+  double reach_a, reach_b;  // SampleReach of each part (its sizes do not change in a motion)
 };
 
-double Clearance(const PairCheck& p, const Design& d) {
+// How far a part's samples and their balls reach from its position: a ball chain's end ball
+// reaches its radius past the half length, so h + r bounds every kind (infinite for a half-space).
+double SampleReach(ComponentKind kind, const ComponentState& s) {
+  if (KindInfo(kind).proxy == ProxyShape::kHalfSpace) return 1e300;
+  double r, h;
+  ProxyDimensions(kind, s.s, &r, &h);
+  return r + h;
+}
+
+// The pair's clearance, or +infinity when it cannot be below `beat`: a proxy lies within the ball
+// of its reach, and a signed distance is at least the distance to that ball, so parts whose
+// balls are more than `beat` apart are not measured. The least clearance over many poses, its
+// pair and its sample are then the ones measuring every pair gives.
+double Clearance(const PairCheck& p, const Design& d, double beat, std::vector<double>* slacks) {
   const ComponentState &A = d.parts[p.a], &B = d.parts[p.b];
+  const double apart = (d.position(p.a) - d.position(p.b)).norm() - p.reach_a - p.reach_b;
+  if (apart > beat) return std::numeric_limits<double>::infinity();
   const double* blocks[6] = {A.x, A.d, A.s, B.x, B.d, B.s};
+  slacks->resize(p.pair.num_residuals());
+  p.pair.Slacks(blocks, slacks->data());
   double worst = 1e300;
-  for (int i = 0; i < p.pair.num_residuals(); ++i) worst = std::min(worst, p.pair.Slack(i, blocks));
+  for (double v : *slacks) worst = std::min(worst, v);
   return worst;
 }
 
@@ -496,7 +515,8 @@ Result<SimulationResult> SimulateMechanism(const MechanismTemplate& t, const Des
     // holds, with no sampling gap between them (issue 12, item 3).
     CollisionPair pair = MakeCollisionPair(t, design, a, b);
     pair.gap = 0;
-    pairs.push_back({a, b, std::move(pair)});
+    pairs.push_back({a, b, std::move(pair), SampleReach(t.components[a].kind, design.parts[a]),
+                     SampleReach(t.components[b].kind, design.parts[b])});
   }
 
   for (size_t k = 0; k < t.drivers.size(); ++k) {
@@ -591,6 +611,7 @@ Result<SimulationResult> SimulateMechanism(const MechanismTemplate& t, const Des
         run.parts.push_back(std::move(m));
       }
     bool locked = false;
+    std::vector<double> slacks;  // one pair's, reused
     for (size_t s = 0; s < run.inputs.size(); ++s) {
       double input = run.inputs[s];
       std::vector<double> angles =
@@ -637,7 +658,7 @@ Result<SimulationResult> SimulateMechanism(const MechanismTemplate& t, const Des
       if (!options.check_motion || (!poses_change && s > 0)) continue;
       for (const auto& p : pairs) {
         if (s > 0 && !carried[p.a] && !carried[p.b]) continue;
-        double c = Clearance(p, posed);
+        double c = Clearance(p, posed, options.skip_far_pairs ? run.worst_clearance_mm : 1e300, &slacks);
         if (c < run.worst_clearance_mm)
           run.worst_clearance_mm = c, run.worst_sample = static_cast<int>(s), run.worst_a = t.components[p.a].id,
           run.worst_b = t.components[p.b].id;

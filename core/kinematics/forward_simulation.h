@@ -26,6 +26,10 @@ struct SimulationOptions {
   // false: poses and trajectories only, no clearance or containment check (the export checks the
   // printed meshes themselves, and needs many more poses than the proxies' check would take).
   bool check_motion = true;
+  // false: every pair is measured at every pose, also those whose bounding balls are farther
+  // apart than the least clearance found so far. The result is the same (the test that says so
+  // sets it); true measures fewer.
+  bool skip_far_pairs = true;
 };
 
 // A moving part of the shape over a run: at each sample it is turned by rotation about the design

@@ -112,6 +112,52 @@ TEST_F(DrivetrainSimulation, APartInTheSweptPathIsFoundWithTheSampleAndThePair) 
   EXPECT_NE(hit.inputs[hit.worst_sample], 0);
 }
 
+// Pairs whose bounding balls are farther apart than the least clearance so far are not measured;
+// every run's least clearance, its pair and its sample stay those of measuring every pair: for
+// DRIVETRAIN's sweep with a motor in its way, and for the two linkage templates' cycles.
+TEST(SimulationPairs, SkippingFarPairsFindsWhatMeasuringEveryPairFinds) {
+  std::vector<std::pair<MechanismTemplate, Design>> cases;
+  for (const char* name : {"templates/drivetrain.json", "templates/windup.json", "templates/tapping.json"}) {
+    auto t = LoadTemplate(Source(name));
+    ASSERT_TRUE(t.ok()) << t.error().message;
+    cases.push_back({*t, Design::FromTemplate(*t)});
+  }
+  {  // the DRIVETRAIN motor parked in the swept path of the left front wheel (as above)
+    MechanismTemplate& t = cases[0].first;
+    for (auto& d : t.drivers)
+      if (d.role == "steer") d.range_lo_deg = -85, d.range_hi_deg = 85;
+    Design& d = cases[0].second;
+    auto wide = SimulateMechanism(t, d, nullptr, {});
+    ASSERT_TRUE(wide.ok());
+    const DriverRun* steer = nullptr;
+    for (const auto& run : wide->runs)
+      if (run.role == "steer") steer = &run;
+    ASSERT_NE(steer, nullptr);
+    const int motor = t.IndexOf("motor_drive");
+    d.SetPosition(motor, PoseAt(t, d, *steer, 80 * M_PI / 180).position(t.IndexOf("wheel_fl")));
+    d.parts[motor].s[slot::kRadius] = 3;
+    d.parts[motor].s[slot::kLength] = 6;
+  }
+  for (const auto& [t, d] : cases) {
+    SCOPED_TRACE(t.name);
+    SimulationOptions every;
+    every.skip_far_pairs = false;
+    auto full = SimulateMechanism(t, d, nullptr, every), fast = SimulateMechanism(t, d, nullptr, {});
+    ASSERT_TRUE(full.ok()) << full.error().message;
+    ASSERT_TRUE(fast.ok()) << fast.error().message;
+    ASSERT_EQ(full->runs.size(), fast->runs.size());
+    for (size_t k = 0; k < full->runs.size(); ++k) {
+      const DriverRun &a = full->runs[k], &b = fast->runs[k];
+      EXPECT_EQ(a.worst_clearance_mm, b.worst_clearance_mm) << a.role;
+      EXPECT_EQ(a.worst_sample, b.worst_sample) << a.role;
+      EXPECT_EQ(a.worst_a, b.worst_a) << a.role;
+      EXPECT_EQ(a.worst_b, b.worst_b) << a.role;
+    }
+    EXPECT_EQ(full->worst_clearance_mm, fast->worst_clearance_mm);
+    if (t.name == "DRIVETRAIN") EXPECT_LT(fast->worst_clearance_mm, 0) << "the case must collide";
+  }
+}
+
 TEST_F(DrivetrainSimulation, InputsThatCannotBeSimulatedAreRefusedInPlainWords) {
   SimulationOptions few;
   few.samples = 2;
