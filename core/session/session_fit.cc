@@ -7,6 +7,7 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <limits>
 #include <map>
 #include <memory>
 #include <mutex>
@@ -71,16 +72,39 @@ FitReport Session::Fit(const FitOptions& options) {
 
   // 1. Screen: containment energy of each placed template, the best shift per turn, scale and lift.
   //    A small penalty on the scale keeps the template's own size among equals.
+  //    Two threads, each keeping the best of every group among the placements it takes (a
+  //    placement stops being summed once it is worse than that); merged by energy, then by
+  //    screening order, so that the result is the one a single pass over them gives.
+  using ScreenKey = std::tuple<double, double, double>;
   auto screen_key = [](const Placement& p) { return std::make_tuple(p.yaw_deg, p.scale, p.lift_mm); };
-  std::map<std::tuple<double, double, double>, FitAttempt> best_of;
-  for (size_t k = 0; k < placements.size(); ++k) {
-    if (k % 64 == 0 && !progress("screening placements", 0.1 * k / placements.size())) break;
-    FitAttempt a;
-    a.placement = placements[k];
-    a.screen_energy = solver_->ContainmentEnergyAt(PlaceDesign(t, base, pivot, placements[k]));
-    auto it = best_of.find(screen_key(a.placement));
-    if (it == best_of.end() || a.screen_energy < it->second.screen_energy) best_of[screen_key(a.placement)] = a;
+  std::vector<std::map<ScreenKey, std::pair<FitAttempt, size_t>>> best_per_thread(2);
+  std::atomic<size_t> next_screened{0};
+  auto screen = [&](int thread) {
+    auto& best_of = best_per_thread[thread];
+    for (size_t k; !cancelled && (k = next_screened++) < placements.size();) {
+      if (thread == 0 && k % 64 == 0 && !progress("screening placements", 0.1 * k / placements.size())) return;
+      auto it = best_of.find(screen_key(placements[k]));
+      const double limit = it == best_of.end() ? std::numeric_limits<double>::infinity() : it->second.first.screen_energy;
+      const double e = solver_->ContainmentEnergyBelow(PlaceDesign(t, base, pivot, placements[k]), limit);
+      if (it != best_of.end() && !(e < limit)) continue;
+      FitAttempt a;
+      a.placement = placements[k];
+      a.screen_energy = e;
+      best_of[screen_key(a.placement)] = {a, k};
+    }
+  };
+  std::thread screen_helper(screen, 1);
+  screen(0);
+  screen_helper.join();
+  std::map<ScreenKey, std::pair<FitAttempt, size_t>> merged = best_per_thread[0];
+  for (const auto& [key, found] : best_per_thread[1]) {
+    auto it = merged.find(key);
+    const bool better = it == merged.end() || found.first.screen_energy < it->second.first.screen_energy ||
+                        (found.first.screen_energy == it->second.first.screen_energy && found.second < it->second.second);
+    if (better) merged[key] = found;
   }
+  std::map<ScreenKey, FitAttempt> best_of;
+  for (const auto& [key, found] : merged) best_of[key] = found.first;
   // The best of each group is also charged for the hard constraints it breaks (1e4 / mm^2): a
   // small mechanism lifted high scores well on containment but its grown wheels overlap.
   std::vector<FitAttempt> ranked;
@@ -141,6 +165,9 @@ FitReport Session::Fit(const FitOptions& options) {
       double t0 = Now();
       Design placed = PlaceDesign(t, base, pivot, a.placement);
       auto solver = MechanismSolver::Create(t, placed, shape_->grid.get(), solver_->options(), segmentation());
+      // One full solve from far can take seconds (TAPPING in the octopus: 3 to 8 s): it ends
+      // where polishing would, with the state it reached (valid: each kept one was projected).
+      if (solver && timed) (*solver)->SetSolveDeadline(start + 0.85 * options.seconds);
       if (!solver) {
         a.note = solver.error().message;
       } else if (!(*solver)->Project().is_accepted) {

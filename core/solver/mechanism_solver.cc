@@ -584,6 +584,7 @@ int MechanismSolver::SolveFullWork() {
   o.linear_solver_type = ceres::SPARSE_NORMAL_CHOLESKY;
   o.trust_region_strategy_type = ceres::LEVENBERG_MARQUARDT;
   o.max_num_iterations = options_.max_full_iterations;
+  if (std::isfinite(solve_deadline_)) o.max_solver_time_in_seconds = std::max(1e-3, solve_deadline_ - NowSeconds());
   o.function_tolerance = 1e-10;
   o.min_lm_diagonal = 1e-2;
   o.num_threads = 1;
@@ -663,6 +664,16 @@ double MechanismSolver::ContainmentEnergy(const Design& d) const {
   containment_energy_parts_ = d.parts;
   containment_energy_ = e / options_.containment_weight;
   return containment_energy_;
+}
+
+double MechanismSolver::ContainmentEnergyBelow(const Design& d, double limit) const {
+  const double most = limit * options_.containment_weight;
+  double e = 0;
+  for (const auto& t : containment_) {
+    e += TermSquaredNorm(t, d);
+    if (e > most) return std::numeric_limits<double>::infinity();
+  }
+  return e / options_.containment_weight;
 }
 
 double MechanismSolver::UserEnergy(const Design& d, int skip) const {
@@ -852,7 +863,7 @@ StepReport MechanismSolver::SolveFully() {
   // 2. Differential manipulation without a pin: gradient steps on E, each projected onto the
   //    manifold, growing while they succeed and halving when they do not.
   double step = options_.initial_step_mm;
-  for (int k = 0; k < options_.max_descent_steps && best > 1e-12 && step >= options_.min_step_mm; ++k) {
+  for (int k = 0; k < options_.max_descent_steps && best > 1e-12 && step >= options_.min_step_mm && NowSeconds() < solve_deadline_; ++k) {
     work_.parts = valid_.parts;
     EnergyGradientStep(step, -1, true);
     r.iterations += ProjectWork();

@@ -5,6 +5,7 @@
 #pragma once
 
 #include <functional>
+#include <limits>
 #include <memory>
 #include <string>
 #include <vector>
@@ -85,6 +86,10 @@ class MechanismSolver {
   StepReport Release(int component);
   // Full solve of Eq. 7 from the current state (after removing a constraint, a set, ...).
   StepReport SolveFully();
+  // A wall-clock time (steady clock, s) after which full solves stop early: the penalty solve
+  // ends where it got to and no more descent steps start. Every state kept is still valid (each
+  // was projected whole). Infinity, the default: no limit.
+  void SetSolveDeadline(double steady_seconds) { solve_deadline_ = steady_seconds; }
   // More full solves, each from where the last stopped: one stops after its descent steps, and a
   // state far from its fit still gains from more (penguin: containment energy 25000 -> 2400). At
   // most `more`, while the containment energy is above zero, the solve before cut it by a tenth,
@@ -137,6 +142,9 @@ class MechanismSolver {
   double ContainmentEnergy() const { return ContainmentEnergy(valid_); }
   // The containment energy of any state, valid or not (screening placements before a solve).
   double ContainmentEnergyAt(const Design& d) const { return ContainmentEnergy(d); }
+  // The same, or infinity as soon as the sum passes `limit` (the terms are squares: the rest can
+  // only add). Keeps no cache, so several threads may call it at once (screening placements).
+  double ContainmentEnergyBelow(const Design& d, double limit) const;
   // The largest hard residual of any state (collisions of every pair included), mm.
   double MaxHardResidualAt(const Design& d) const { return MaxHardResidual(d, nullptr); }
 
@@ -183,6 +191,7 @@ class MechanismSolver {
   std::vector<double> containment_extra_;            // per component: its clearance beyond d_O + d_gap (mm)
   std::vector<double> collision_worst_;              // per near pair at near_set_parts_ (all samples)
   int pinned_ = -1;
+  double solve_deadline_ = std::numeric_limits<double>::infinity();
   // The states the near set and the worst residual were last found for: both depend on the state
   // alone (the near set also on the dragged part, the residual on the fixed scalars), so a step
   // that ends where its last projection did reuses them.

@@ -171,6 +171,27 @@ TEST_F(DrivetrainSolver, AnExtraGapForOnePairHoldsItFartherApartInEverySolveAndC
   EXPECT_LE(s->MaxHardResidual(), 1e-6);
 }
 
+// A deadline already past: the full solve's penalty stage stops early and no descent step starts;
+// what it keeps is valid. Without one the same solve does more and gets nearer its target.
+TEST_F(DrivetrainSolver, ASolveDeadlineEndsTheFullSolveEarlyWithAValidState) {
+  Design d = Design::FromTemplate(template_);
+  const int wheel = Index("wheel_fl");
+  UserConstraint u;
+  u.component = wheel;
+  u.target = d.position(wheel) + Eigen::Vector3d(6, 0, 0);
+  d.user.push_back(u);
+  auto unhurried = Make(d);
+  StepReport a = unhurried->SolveFully();
+  auto hurried = Make(d);
+  hurried->SetSolveDeadline(0);
+  StepReport b = hurried->SolveFully();
+  EXPECT_TRUE(b.is_accepted);
+  EXPECT_LE(MaxHard(*hurried), hurried->options().hard_tolerance_mm);
+  EXPECT_EQ(b.halvings, 0);
+  EXPECT_LT(b.iterations, a.iterations);
+  EXPECT_LT(unhurried->Energy(), hurried->Energy());
+}
+
 TEST(SolverOptions, ValidateThemselves) {
   SolverOptions o;
   EXPECT_TRUE(o.Validate().ok());
