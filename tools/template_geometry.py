@@ -41,13 +41,17 @@ def scale_as_one(components, scalars, leave_out=(), ground_links=()):
 def phase_towards(axis, direction):
     """The phase (rad) at which a crank pin or a periapsis points along `direction`, for a part
     turning about the unit `axis`: the angle from u towards v in the axis frame FORMAT.md defines
-    (u: world up made perpendicular to the axis, or world x for a near-vertical axis; v = axis x u),
-    the frame of PerpendicularFrame in core/util/vec3.h."""
-    helper = 0 if abs(axis[2]) > 0.9 else 2
-    u = [-axis[i] * axis[helper] + (1.0 if i == helper else 0.0) for i in range(3)]
+    (u: world down made perpendicular to the axis, or axis x world x for a near-vertical axis;
+    v = axis x u), the frame of PerpendicularFrame in core/util/vec3.h."""
+    def cross(a, b):
+        return [a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0]]
+    if abs(axis[2]) > 0.9:
+        u = cross(axis, [1, 0, 0])
+    else:
+        u = [axis[i] * axis[2] - (1.0 if i == 2 else 0.0) for i in range(3)]
     n = math.sqrt(sum(c * c for c in u))
     u = [c / n for c in u]
-    v = [axis[1] * u[2] - axis[2] * u[1], axis[2] * u[0] - axis[0] * u[2], axis[0] * u[1] - axis[1] * u[0]]
+    v = cross(axis, u)
     return math.atan2(sum(a * b for a, b in zip(direction, v)), sum(a * b for a, b in zip(direction, u)))
 
 

@@ -12,7 +12,7 @@ namespace cogform {
 template <typename T>
 void CrankPoint(const T* xd, const T* dd, const T* sd, T* c) {
   T u[3], v[3];
-  PerpendicularFrame(dd, u, v);
+  PhaseFrame(dd, u, v);
   using std::cos;
   using std::sin;
   T cs = cos(sd[slot::kPhase]), sn = sin(sd[slot::kPhase]);

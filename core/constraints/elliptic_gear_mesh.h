@@ -20,11 +20,11 @@ void EllipticContactAngles(const T* xa, const T* da, const T* sa, const T* xb, c
   T n = SafeNorm3(c);
   for (int k = 0; k < 3; ++k) c[k] /= n;
   T u[3], v[3], p[3], q[3], w[3];
-  PerpendicularFrame(da, u, v);
+  PhaseFrame(da, u, v);
   for (int k = 0; k < 3; ++k) p[k] = cos(sa[slot::kPhase]) * u[k] + sin(sa[slot::kPhase]) * v[k];
   Cross3(p, c, w);
   *alpha = atan2(Dot3(w, da), Dot3(p, c));
-  PerpendicularFrame(db, u, v);
+  PhaseFrame(db, u, v);
   T back[3] = {-c[0], -c[1], -c[2]};
   for (int k = 0; k < 3; ++k) q[k] = -(cos(sb[slot::kPhase]) * u[k] + sin(sb[slot::kPhase]) * v[k]);  // apoapsis
   Cross3(q, back, w);

@@ -136,7 +136,7 @@ Result<std::vector<SolidPlan>> PlanSolids(const MechanismTemplate& t, const Desi
         PitchCurve curve = PitchCurve::EllipseAboutFocus(s[slot::kSemiMajor], s[slot::kEccentricity]);
         p.teeth = EllipticTeeth(curve.length(), t.fabrication.gear_module);
         p.module = curve.length() / (M_PI * p.teeth);
-        p.phase = s[slot::kPhase];
+        p.phase = s[slot::kPhase] + PhaseOffset(d.parts[i].d);  // in FrameAlong's frame
         break;
       }
       case K::kBar:

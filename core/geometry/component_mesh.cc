@@ -77,7 +77,7 @@ Mesh ComponentMesh(ComponentKind kind, const ComponentState& state, int segments
       return Prism(GearProfile(s[slot::kRadius], s[slot::kModule], s[slot::kTeeth]), x, d, s[slot::kLength], spin);
     case ComponentKind::kEllipticGear: {
       // The pitch ellipse about its focus (the centre of rotation), periapsis at the phase.
-      double a = s[slot::kSemiMajor], e = s[slot::kEccentricity], phase = s[slot::kPhase];
+      double a = s[slot::kSemiMajor], e = s[slot::kEccentricity], phase = s[slot::kPhase] + PhaseOffset(state.d);
       std::vector<Eigen::Vector2d> outline;
       for (int i = 0; i < 2 * segments; ++i) {
         double q = M_PI * i / segments, r = a * (1 - e * e) / (1 + e * std::cos(q - phase));

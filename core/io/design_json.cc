@@ -28,7 +28,7 @@ json DesignStateToJson(const Session& session) {
   json root;
   root["template"] = t.name;
   root["template_file"] = t.source;
-  root["axis_frame"] = kAxisFrameFromUp;  // what the phases are measured from (FORMAT.md)
+  root["axis_frame"] = kAxisFrameFromDown;  // what the phases are measured from (FORMAT.md)
   root["shape"] = {{"file", session.shape().source},
                    {"scale", session.shape().scale},
                    {"translation", {session.shape().translation.x(), session.shape().translation.y(), session.shape().translation.z()}},

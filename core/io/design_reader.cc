@@ -11,18 +11,25 @@ using nlohmann::json;
 
 namespace {
 
-// A phase of a design written before the axis frame was taken from up: that frame's u was
-// d x X (d x Y for an axis near X), v = d x u. The same direction, measured in today's frame.
-double PhaseFromTheLegacyFrame(const double d[3], double phase) {
+// A phase of a design written before the axis frame was taken from down: that frame's u was
+// d x X (d x Y for an axis near X), v = d x u. The same direction in today's frame, as the
+// whole turn nearest `near` (the middle of the phase's bounds, so that a phase the template fixes
+// reads as its bound).
+double PhaseFromTheLegacyFrame(const double d[3], double phase, double near) {
   const Eigen::Vector3d axis(d[0], d[1], d[2]);
   const Eigen::Vector3d helper = std::abs(d[0]) > 0.9 ? Eigen::Vector3d::UnitY() : Eigen::Vector3d::UnitX();
   const Eigen::Vector3d u_old = axis.cross(helper).normalized(), v_old = axis.cross(u_old);
   const Eigen::Vector3d p = std::cos(phase) * u_old + std::sin(phase) * v_old;
   double u[3], v[3];
-  PerpendicularFrame(d, u, v);
+  PhaseFrame(d, u, v);
   const double turned = std::atan2(p.dot(Eigen::Vector3d(v[0], v[1], v[2])), p.dot(Eigen::Vector3d(u[0], u[1], u[2])));
-  // The same angle up to whole turns of the original, so that a value at its bound stays there.
-  return phase + std::remainder(turned - phase, 2 * M_PI);
+  return near + std::remainder(turned - near, 2 * M_PI);
+}
+
+// Where a converted phase should land among its whole turns: its bounds' middle, or itself.
+double PhaseNear(const ComponentSpec& c, double phase) {
+  const ScalarBound& b = c.bounds[slot::kPhase];
+  return b.lo > -1e299 && b.hi < 1e299 ? 0.5 * (b.lo + b.hi) : phase;  // unbounded: +-1e300
 }
 
 bool HasPhase(ComponentKind kind) { return kind == ComponentKind::kDrivingDisk || kind == ComponentKind::kEllipticGear; }
@@ -80,14 +87,14 @@ Result<LoadedDesign> ParseDesignJson(const json& root, const std::string& source
   if (!legacy_phases) {
     auto frame = r.String(root["axis_frame"], "axis_frame");
     if (!frame) return frame.error();
-    if (*frame != kAxisFrameFromUp)
-      return r.Fail("axis_frame", std::string("this build measures phases from \"") + kAxisFrameFromUp + "\", not from \"" + *frame + "\"");
+    if (*frame != kAxisFrameFromDown)
+      return r.Fail("axis_frame", std::string("this build measures phases from \"") + kAxisFrameFromDown + "\", not from \"" + *frame + "\"");
   }
   if (legacy_phases)
     for (size_t k = 0; k < t.components.size(); ++k)
       if (HasPhase(t.components[k].kind)) {
         ComponentState& s = out.design.parts[k];
-        s.s[slot::kPhase] = PhaseFromTheLegacyFrame(s.d, s.s[slot::kPhase]);
+        s.s[slot::kPhase] = PhaseFromTheLegacyFrame(s.d, s.s[slot::kPhase], PhaseNear(t.components[k], s.s[slot::kPhase]));
       }
 
   const json& user = root.value("user_constraints", json::array());
@@ -136,7 +143,7 @@ Result<LoadedDesign> ParseDesignJson(const json& root, const std::string& source
     if (!v) return v.error();
     double value = *v;
     if (legacy_phases && HasPhase(t.components[*k].kind) && *slot == slot::kPhase)
-      value = PhaseFromTheLegacyFrame(out.design.parts[*k].d, value);
+      value = PhaseFromTheLegacyFrame(out.design.parts[*k].d, value, PhaseNear(t.components[*k], value));
     out.fixed.push_back({*k, *slot, value});
   }
   return out;

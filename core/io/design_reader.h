@@ -21,9 +21,10 @@ struct LoadedDesign {
   Eigen::Matrix3d rotation = Eigen::Matrix3d::Identity();
 };
 
-// The design's "axis_frame": phases (a crank's, a periapsis') measured from up about the part's
-// axis. A design without it was written before that frame, and its phases are turned into it.
-constexpr const char* kAxisFrameFromUp = "up";
+// The design's "axis_frame": phases (a crank's, a periapsis') measured from down about the part's
+// axis (templates/FORMAT.md). A design without it was written before that frame, and its phases
+// are turned into it.
+constexpr const char* kAxisFrameFromDown = "down";
 
 // Every component of the template must appear once, with its type; errors name the JSON path.
 Result<LoadedDesign> ParseDesignJson(const nlohmann::json& root, const std::string& source, const MechanismTemplate& t);

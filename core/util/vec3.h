@@ -36,25 +36,48 @@ T MinOf(const T& a, const T& b) {
   return ScalarOf(a) < ScalarOf(b) ? a : b;
 }
 
-// Two unit vectors u, v with (u, v, d) right-handed, for a unit d: u is world up (+Z) made
-// perpendicular to d, and v = d x u. A phase (the angle from u towards v, right-handed about d) thus
-// turns with its mechanism under any yaw about Z: a crank pin at phase 0 points up, whichever way
-// its horizontal axle points. A near-vertical axis (|d_z| > 0.9) has u = d x X instead (+Y for
-// d = +Z); the frame jumps only there, far from the poses parts usually take, so samples stay
-// continuous while solving.
+// Two unit vectors u, v with (u, v, d) right-handed, for a unit d: the tangent basis of the
+// samples and of the axis manifold. The helper axis is world X unless d is close to X: the frame
+// jumps only where |d_x| crosses 0.9, far from the axis-aligned poses parts usually take, so
+// sample positions stay continuous while solving. Not what a phase is measured in: PhaseFrame.
 template <typename T>
 void PerpendicularFrame(const T d[3], T u[3], T v[3]) {
+  T e[3] = {T(0), T(0), T(0)};
+  e[std::abs(ScalarOf(d[0])) > 0.9 ? 1 : 0] = T(1);
+  Cross3(d, e, u);
+  T n = SafeNorm3(u);
+  for (int i = 0; i < 3; ++i) u[i] /= n;
+  Cross3(d, u, v);
+}
+
+// The axis frame a phase (a crank pin's, a periapsis') is measured in (templates/FORMAT.md): u is
+// world down (-Z) made perpendicular to d, v = d x u, (u, v, d) right-handed. It turns with its
+// mechanism under any yaw about Z, so a turned linkage keeps its cranks where they were: phase 0
+// points down whichever way a horizontal axle points. Down rather than up makes it the samples'
+// frame for axles along +y, the templates' usual ones. A near-vertical axis (|d_z| > 0.9) has
+// u = d x X (+Y for d = +Z), the samples' frame there too.
+template <typename T>
+void PhaseFrame(const T d[3], T u[3], T v[3]) {
   if (std::abs(ScalarOf(d[2])) > 0.9) {
     const T x[3] = {T(1), T(0), T(0)};
     Cross3(d, x, u);
   } else {
-    // Z (d.d) - d (d.Z): perpendicular to d even when d is not quite unit.
-    for (int i = 0; i < 3; ++i) u[i] = -d[i] * d[2];
-    u[2] += Dot3(d, d);
+    // d (d.Z) - Z (d.d): -Z made perpendicular to d, even when d is not quite unit.
+    for (int i = 0; i < 3; ++i) u[i] = d[i] * d[2];
+    u[2] -= Dot3(d, d);
   }
   T n = SafeNorm3(u);
   for (int i = 0; i < 3; ++i) u[i] /= n;
   Cross3(d, u, v);
+}
+
+// Where phase 0 of PhaseFrame lies in PerpendicularFrame (rad): a phase p is at angle
+// p + PhaseOffset(d) there, for drawing and fabricating in the samples' frame.
+inline double PhaseOffset(const double d[3]) {
+  double pu[3], pv[3], u[3], v[3];
+  PhaseFrame(d, pu, pv);
+  PerpendicularFrame(d, u, v);
+  return std::atan2(Dot3(pu, v), Dot3(pu, u));
 }
 
 // The part of b perpendicular to the unit axis a, in a's tangent frame (2 numbers). Zero exactly

@@ -11,21 +11,21 @@ using testing::GradientsAgree;
 using testing::MaxAbs;
 using testing::Residuals;
 
-// A disk on +y: its frame is u = +z (up), v = +x, so phase 90 degrees points the crank at +x.
+// A disk on +y: its frame is u = -z, v = -x, so phase -90 degrees points the crank at +x.
 TEST(CrankPin, ZeroWithThePinThroughTheCrankPointAndReachingTheDisk) {
-  double xd[3] = {0, 0, 30}, dd[3] = {0, 1, 0}, sd[4] = {14, 3, 10, M_PI / 2};
+  double xd[3] = {0, 0, 30}, dd[3] = {0, 1, 0}, sd[4] = {14, 3, 10, -M_PI / 2};
   double xp[3] = {10, 5, 30}, dp[3] = {0, 1, 0}, sp[4] = {1, 12, 0, 0};  // its near end 1 mm behind the mid-plane
   std::unique_ptr<ceres::CostFunction> f(CrankPin::Create(0));
   EXPECT_LT(MaxAbs(Residuals(f.get(), {xd, dd, sd, xp, dp, sp})), 1e-14);
   double sticking_out[3] = {10, 5.5, 30};  // its near end 0.5 mm behind the disk's mid-plane, within the disk
   EXPECT_LT(MaxAbs(Residuals(f.get(), {xd, dd, sd, sticking_out, dp, sp})), 1e-14);
-  sd[3] = 0;  // phase 0: the crank points up, along u = +z
-  double above[3] = {0, -5, 40};  // sticking out of the other face of the disk
-  EXPECT_LT(MaxAbs(Residuals(f.get(), {xd, dd, sd, above, dp, sp})), 1e-14);
+  sd[3] = 0;  // phase 0: the crank points along u = -z
+  double below[3] = {0, -5, 20};  // on the other side of the disk
+  EXPECT_LT(MaxAbs(Residuals(f.get(), {xd, dd, sd, below, dp, sp})), 1e-14);
 }
 
 TEST(CrankPin, KnownViolations) {
-  double xd[3] = {0, 0, 30}, dd[3] = {0, 1, 0}, sd[4] = {14, 3, 10, M_PI / 2};
+  double xd[3] = {0, 0, 30}, dd[3] = {0, 1, 0}, sd[4] = {14, 3, 10, -M_PI / 2};
   double xp[3] = {12, 1, 29}, dp[3] = {0.6, 0.8, 0}, sp[4] = {1, 12, 0, 0};  // 2 mm out, 1 mm low, tilted
   std::unique_ptr<ceres::CostFunction> f(CrankPin::Create(0));
   auto r = Residuals(f.get(), {xd, dd, sd, xp, dp, sp});

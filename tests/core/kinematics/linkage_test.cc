@@ -101,7 +101,7 @@ TEST_F(FourBar, ACrankTooLongForItsFrameLocksUpAndSaysWhere) {
   Design d = design;
   int disk = t.IndexOf("disk"), coupler = t.IndexOf("coupler"), rocker = t.IndexOf("rocker");
   d.parts[disk].s[slot::kCrankRadius] = 35;
-  d.parts[disk].s[slot::kPhase] = 0;  // the crank points up (+z) and turns towards +x
+  d.parts[disk].s[slot::kPhase] = M_PI;  // the crank points up (+z) and turns towards +x
   Eigen::Vector2d a(0, 65), p(40, 30);
   Eigen::Vector2d b = CirclesMeet(a, 45, p, 30);
   auto at = [](const Eigen::Vector2d& v, double y) { return Eigen::Vector3d(v.x(), y, v.y()); };

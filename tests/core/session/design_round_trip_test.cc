@@ -64,39 +64,39 @@ TEST(DesignRoundTrip, BadDesignsNameThePath) {
 namespace cogform {
 namespace {
 
-// A design written before the axis frame was taken from up has no "axis_frame", and its phases are
-// in the old frame: for a disk on +y that frame was u = -z, v = -x (d x X), so a crank pointing
-// forward (+x) had phase -90 degrees where today's frame (u = +z, v = +x) says +90. Read back, the
-// crank points where it pointed.
-TEST(DesignRoundTrip, ADesignWrittenBeforeTheUpFrameKeepsWhereItsCranksPoint) {
-  auto s = Session::Open(Source("templates/windup.json"), Source("assets/pickup.obj"), testing::WithSharedGridCache());
+// A design written before the axis frame was taken from down has no "axis_frame", and its phases
+// are in the old frame: for a part turning about +x that frame was u = +z, v = -y (d x Y), half a
+// turn from today's u = -z, v = +y. TAPPING's disks and elliptic gears turn about +x; read back,
+// each points where it pointed, at the phase its bounds fix.
+TEST(DesignRoundTrip, ADesignWrittenBeforeTheDownFrameKeepsWhereItsCranksPoint) {
+  auto s = Session::Open(Source("templates/tapping.json"), Source("assets/pickup.obj"), testing::WithSharedGridCache());
   ASSERT_TRUE(s.ok()) << s.error().message;
   const MechanismTemplate& m = (*s)->mechanism();
   nlohmann::json j = DesignToJson(**s);
-  ASSERT_EQ(j["axis_frame"], "up");
+  ASSERT_EQ(j["axis_frame"], "down");
   nlohmann::json legacy = j;
   legacy.erase("axis_frame");
-  int disks = 0;
+  int phased = 0;
   for (auto& c : legacy["components"]) {
-    if (c["type"] != "driving_disk") continue;
-    ASSERT_NEAR(std::abs(c["axis"][1].get<double>()), 1, 1e-9) << "the case is a disk on the y axis";
-    const double sign = c["axis"][1].get<double>() > 0 ? 1 : -1;
-    // On +y the old frame is today's turned half a turn; on -y the two agree.
-    if (sign > 0) c["parameters"]["phase"] = c["parameters"]["phase"].get<double>() - M_PI;
-    ++disks;
+    if (c["type"] != "driving_disk" && c["type"] != "elliptic_gear") continue;
+    ASSERT_NEAR(c["axis"][0].get<double>(), 1, 1e-9) << "the case is a part on +x";
+    c["parameters"]["phase"] = c["parameters"]["phase"].get<double>() + M_PI;
+    ++phased;
   }
-  ASSERT_EQ(disks, 2);
+  ASSERT_EQ(phased, 10);
   auto back = ParseDesign(legacy.dump(), "old_design.json", m);
   ASSERT_TRUE(back.ok()) << back.error().message;
-  for (size_t i = 0; i < m.components.size(); ++i)
-    if (m.components[i].kind == ComponentKind::kDrivingDisk)
+  for (size_t i = 0; i < m.components.size(); ++i) {
+    const auto kind = m.components[i].kind;
+    if (kind == ComponentKind::kDrivingDisk || kind == ComponentKind::kEllipticGear)
       EXPECT_NEAR(back->design.parts[i].s[slot::kPhase], (*s)->design().parts[i].s[slot::kPhase], 1e-12) << m.components[i].id;
+  }
 
   nlohmann::json unknown = j;
   unknown["axis_frame"] = "x";
   auto e1 = ParseDesign(unknown.dump(), "d.json", m);
   ASSERT_FALSE(e1.ok());
-  EXPECT_NE(e1.error().message.find("d.json: axis_frame: this build measures phases from \"up\", not from \"x\""), std::string::npos)
+  EXPECT_NE(e1.error().message.find("d.json: axis_frame: this build measures phases from \"down\", not from \"x\""), std::string::npos)
       << e1.error().message;
   unknown["axis_frame"] = 5;
   auto e2 = ParseDesign(unknown.dump(), "d.json", m);

@@ -231,10 +231,10 @@ TEST(Placement, AProportionalMechanismScalesAsOneWithinItsRange) {
   }
 }
 
-// A placement turns the whole mechanism about the vertical, and a phase is measured from up about
+// A placement turns the whole mechanism about the vertical, and a phase is measured from down about
 // the part's axis, so a turned linkage is as valid as the template: its crank pins and elliptic
 // gears' periapses turn with it, with no projection needed (before the axis frame was taken from
-// up, a turned WIND-UP or TAPPING could not be projected at all).
+// down, a turned WIND-UP or TAPPING could not be projected at all).
 TEST(Placement, ATurnedLinkageIsAsValidAsTheTemplate) {
   for (const char* name : {"templates/tapping.json", "templates/windup.json", "tests/data/four_bar.json"}) {
     SCOPED_TRACE(name);

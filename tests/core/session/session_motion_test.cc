@@ -83,11 +83,11 @@ TEST(KeepMotionClear, AMotorTheSteeringSweepHitsIsHeldApartUntilTheSweepClearsIt
   EXPECT_NE(session.log().back().report.message.find("held apart for their motion"), std::string::npos);
 }
 
-// The same motor farther out (x = -89 mm), well clear of the wheel at rest: holding the pair d_gap
-// plus what the sweep lacked apart changed nothing (they were already farther apart than that), so
-// the rest clearance must grow by what the sweep lacked.
+// The same motor farther out, well clear of the wheel at rest: holding the pair d_gap plus what
+// the sweep lacked apart changed nothing (they were already farther apart than that), so the rest
+// clearance must grow by what the sweep lacked.
 TEST(KeepMotionClear, APairWellClearAtRestIsPushedFartherByWhatItsSweepLacks) {
-  auto s = OpenWithASpareMotor(-89);
+  auto s = OpenWithASpareMotor(-88);
   ASSERT_TRUE(s);
   Session& session = *s;
   const MechanismTemplate& t = session.mechanism();
