@@ -128,7 +128,7 @@ Result<std::vector<ConstraintTerm>> ExpandHardConstraints(const MechanismTemplat
         out.push_back(HingeTerm(c.id + ": teeth >= " + std::to_string(static_cast<int>(min_teeth)), "scalar_at_least", mech,
                                 {ci}, [&](double sl) { return ScalarAtLeast::Create(slot::kTeeth, min_teeth, sl); }, {S(ci)},
                                 c.json_path));
-      } else if ((c.kind == K::kDrivingDisk || c.kind == K::kEllipticGear) && static_cast<int>(s) == slot::kPhase) {
+      } else if (HasPhase(c.kind) && static_cast<int>(s) == slot::kPhase) {
         continue;  // an angle: any value
       } else {
         out.push_back(HingeTerm(c.id + ": " + KindInfo(c.kind).scalars[s] + " > 0", "scalar_at_least", mech, {ci},

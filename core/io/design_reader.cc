@@ -11,19 +11,12 @@ using nlohmann::json;
 
 namespace {
 
-// A phase of a design written before the axis frame was taken from down: that frame's u was
-// d x X (d x Y for an axis near X), v = d x u. The same direction in today's frame, as the
+// A phase of a design written before the axis frame was taken from down: it was measured in
+// PerpendicularFrame, where today's phase 0 lies at PhaseOffset. The same direction today, as the
 // whole turn nearest `near` (the middle of the phase's bounds, so that a phase the template fixes
 // reads as its bound).
 double PhaseFromTheLegacyFrame(const double d[3], double phase, double near) {
-  const Eigen::Vector3d axis(d[0], d[1], d[2]);
-  const Eigen::Vector3d helper = std::abs(d[0]) > 0.9 ? Eigen::Vector3d::UnitY() : Eigen::Vector3d::UnitX();
-  const Eigen::Vector3d u_old = axis.cross(helper).normalized(), v_old = axis.cross(u_old);
-  const Eigen::Vector3d p = std::cos(phase) * u_old + std::sin(phase) * v_old;
-  double u[3], v[3];
-  PhaseFrame(d, u, v);
-  const double turned = std::atan2(p.dot(Eigen::Vector3d(v[0], v[1], v[2])), p.dot(Eigen::Vector3d(u[0], u[1], u[2])));
-  return near + std::remainder(turned - near, 2 * M_PI);
+  return near + std::remainder(phase - PhaseOffset(d) - near, 2 * M_PI);
 }
 
 // Where a converted phase should land among its whole turns: its bounds' middle, or itself.
@@ -31,8 +24,6 @@ double PhaseNear(const ComponentSpec& c, double phase) {
   const ScalarBound& b = c.bounds[slot::kPhase];
   return b.lo > -1e299 && b.hi < 1e299 ? 0.5 * (b.lo + b.hi) : phase;  // unbounded: +-1e300
 }
-
-bool HasPhase(ComponentKind kind) { return kind == ComponentKind::kDrivingDisk || kind == ComponentKind::kEllipticGear; }
 
 }  // namespace
 

@@ -24,6 +24,8 @@ inline bool IsGear(ComponentKind k) { return k == ComponentKind::kSpurGear || k 
 // Bars and rods are the links of planar linkages: scalars length and width, ends on pins; a rod
 // may also slide through a split board.
 inline bool IsLink(ComponentKind k) { return k == ComponentKind::kBar || k == ComponentKind::kRod; }
+// Kinds with a `phase` scalar (slot::kPhase): an angle about the axis, in PhaseFrame.
+inline bool HasPhase(ComponentKind k) { return k == ComponentKind::kDrivingDisk || k == ComponentKind::kEllipticGear; }
 
 // The collision and containment proxy of a kind.
 enum class ProxyShape { kCylinder, kCapsule, kHalfSpace };
