@@ -41,6 +41,7 @@ add_library(cogform_core STATIC
   io/design_reader.cc
   io/file_cache.cc
   io/edit_script.cc
+  io/json_field.cc
   io/json_util.cc
   io/mesh_3mf.cc
   io/mesh_io.cc

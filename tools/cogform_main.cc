@@ -594,8 +594,9 @@ int main(int argc, char** argv) {
     if (command == "simulate") return Simulate(argc, argv);
     if (command == "export") return Export(argc, argv);
   } catch (const nlohmann::json::exception& e) {
-    return Fail(kBadInput, std::string("an input file has a value of the wrong type or shape (") + e.what() +
-                               "): check it against templates/FORMAT.md");
+    // The readers check every value's type by its JSON path (io/json_field.h): reaching here is a bug.
+    return Fail(kBadInput, std::string("internal error reading an input file (") + e.what() +
+                               "); please report it with the file, and check the file against templates/FORMAT.md");
   } catch (const std::bad_alloc&) {
     return Fail(kBadInput, "out of memory: an input asks for more than this machine can hold");
   } catch (const std::exception& e) {

@@ -27,7 +27,7 @@ mkdir -p "$out/corpus/$target" "$out/findings/$target"
 binary=$out/fuzz_$target
 # The loaders and what they need, compiled once into one library for every target; the target's
 # entry point is compiled on its own (it is chosen at compile time).
-sources=("$root"/core/io/{template_json,json_util,mesh_io,edit_script,design_reader,component_ref}.cc
+sources=("$root"/core/io/{template_json,json_field,json_util,mesh_io,edit_script,design_reader,component_ref}.cc
          "$root"/core/io/{segmentation_json,session_file_reader,shape_edit_json}.cc "$root"/core/model/*.cc
          "$root"/core/geometry/{surface_samples,mesh,shape_segmentation,exact_shape,up_axis}.cc)
 flags=(-std=c++17 -O1 -g -fsanitize=fuzzer-no-link,address,undefined -fno-sanitize-recover=undefined

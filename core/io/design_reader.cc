@@ -3,11 +3,10 @@
 #include <cmath>
 
 #include "io/component_ref.h"
+#include "io/json_util.h"
 #include "util/vec3.h"
 
 namespace cogform {
-
-using nlohmann::json;
 
 namespace {
 
@@ -30,56 +29,46 @@ double PhaseNear(const ComponentSpec& c, double phase) {
 Result<LoadedDesign> ParseDesign(const std::string& text, const std::string& source, const MechanismTemplate& t) {
   auto parsed = ParseJsonText(text, source);
   if (!parsed) return parsed.error();
-  return ParseDesignJson(*parsed, source, t);
+  return ParseDesignJson(JsonField(*parsed, source), t);
 }
 
-Result<LoadedDesign> ParseDesignJson(const json& root, const std::string& source, const MechanismTemplate& t) {
-  JsonReader r(source);
-  if (!root.is_object() || !root.contains("components") || !root["components"].is_array())
-    return r.Fail("$", "a design has an array \"components\"");
+Result<LoadedDesign> ParseDesignJson(const JsonField& root, const MechanismTemplate& t) {
+  if (!root.is_object() || !root["components"].is_array()) return root.Fail("a design has an array \"components\"");
   LoadedDesign out;
   out.design = Design::FromTemplate(t);
   std::vector<char> seen(t.components.size(), 0);
-  const json& comps = root["components"];
+  const JsonField comps = root["components"];
   for (size_t i = 0; i < comps.size(); ++i) {
-    std::string path = "components[" + std::to_string(i) + "]";
-    const json& c = comps[i];
-    if (!c.is_object()) return r.Fail(path, "a component must be an object");
-    auto ref = ReadComponentRef(r, t, c.value("id", json()), path + ".id");
-    if (!ref) return ref.error();
-    int k = *ref;
+    const JsonField c = comps[i];
+    if (auto ok = c.Object("a component must be an object"); !ok) return ok.error();
+    COGFORM_TRY_ASSIGN(const int k, ReadComponentRef(t, c["id"]));
     const std::string& id = t.components[k].id;
-    if (seen[k]) return r.Fail(path + ".id", "component '" + id + "' appears twice");
+    if (seen[k]) return c["id"].Fail("component '" + id + "' appears twice");
     seen[k] = 1;
     const auto& info = KindInfo(t.components[k].kind);
-    auto type = r.String(c.value("type", json()), path + ".type");
-    if (!type) return type.error();
-    if (*type != info.name)
-      return r.Fail(path + ".type", "'" + id + "' is a " + info.name + " in the template, not a " + *type);
-    auto x = r.Vector3(c.value("position", json()), path + ".position");
-    if (!x) return x.error();
-    auto d = r.Vector3(c.value("axis", json()), path + ".axis");
-    if (!d) return d.error();
-    if (d->norm() < 1e-9) return r.Fail(path + ".axis", "the axis is the zero vector");
+    COGFORM_TRY_ASSIGN(const std::string type, c["type"].String());
+    if (type != info.name) return c["type"].Fail("'" + id + "' is a " + info.name + " in the template, not a " + type);
+    COGFORM_TRY_ASSIGN(const Eigen::Vector3d x, c["position"].Vector3());
+    COGFORM_TRY_ASSIGN(const Eigen::Vector3d d, c["axis"].Vector3());
+    if (d.norm() < 1e-9) return c["axis"].Fail("the axis is the zero vector");
     // Written axes are unit already; renormalising them would change their last bits.
-    Eigen::Vector3d axis = std::abs(d->norm() - 1) > 1e-12 ? d->normalized() : *d;
+    Eigen::Vector3d axis = std::abs(d.norm() - 1) > 1e-12 ? d.normalized() : d;
     ComponentState& s = out.design.parts[k];
-    for (int a = 0; a < 3; ++a) s.x[a] = (*x)[a], s.d[a] = axis[a];
-    const json& params = c.value("parameters", json::object());
+    for (int a = 0; a < 3; ++a) s.x[a] = x[a], s.d[a] = axis[a];
+    const JsonField params = c["parameters"];
+    if (params.has_value())
+      if (auto ok = params.Object("expected an object of the part's parameters"); !ok) return ok.error();
     for (size_t p = 0; p < info.scalars.size(); ++p) {
-      auto v = r.Number(params.value(info.scalars[p], json()), path + ".parameters." + info.scalars[p]);
-      if (!v) return v.error();
-      s.s[p] = *v;
+      COGFORM_TRY_ASSIGN(s.s[p], params[info.scalars[p]].Number());
     }
   }
   for (size_t k = 0; k < seen.size(); ++k)
-    if (!seen[k]) return r.Fail("components", "component '" + t.components[k].id + "' of the template is missing");
+    if (!seen[k]) return root["components"].Fail("component '" + t.components[k].id + "' of the template is missing");
   const bool legacy_phases = !root.contains("axis_frame");
   if (!legacy_phases) {
-    auto frame = r.String(root["axis_frame"], "axis_frame");
-    if (!frame) return frame.error();
-    if (*frame != kAxisFrameFromDown)
-      return r.Fail("axis_frame", std::string("this build measures phases from \"") + kAxisFrameFromDown + "\", not from \"" + *frame + "\"");
+    COGFORM_TRY_ASSIGN(const std::string frame, root["axis_frame"].String());
+    if (frame != kAxisFrameFromDown)
+      return root["axis_frame"].Fail(std::string("this build measures phases from \"") + kAxisFrameFromDown + "\", not from \"" + frame + "\"");
   }
   if (legacy_phases)
     for (size_t k = 0; k < t.components.size(); ++k)
@@ -88,54 +77,47 @@ Result<LoadedDesign> ParseDesignJson(const json& root, const std::string& source
         s.s[slot::kPhase] = PhaseFromTheLegacyFrame(s.d, s.s[slot::kPhase], PhaseNear(t.components[k], s.s[slot::kPhase]));
       }
 
-  const json& user = root.value("user_constraints", json::array());
+  const JsonField user = root["user_constraints"];
+  if (user.has_value())
+    if (auto ok = user.Array("expected an array of {component, target, priority}"); !ok) return ok.error();
   for (size_t i = 0; i < user.size(); ++i) {
-    std::string path = "user_constraints[" + std::to_string(i) + "]";
-    auto component = ReadComponentRef(r, t, user[i].value("component", json()), path + ".component");
-    if (!component) return component.error();
+    const JsonField u_json = user[i];
+    if (auto ok = u_json.Object("a user constraint is {\"component\": ID, \"target\": [x, y, z]}"); !ok) return ok.error();
     UserConstraint u;
-    u.component = *component;
-    auto target = r.Vector3(user[i].value("target", json()), path + ".target");
-    if (!target) return target.error();
-    u.target = *target;
-    auto priority = r.Number(user[i].value("priority", json(1.0)), path + ".priority");
-    if (!priority) return priority.error();
-    if (*priority <= 0) return r.Fail(path + ".priority", "must be positive");
-    u.priority = *priority;
+    COGFORM_TRY_ASSIGN(u.component, ReadComponentRef(t, u_json["component"]));
+    COGFORM_TRY_ASSIGN(u.target, u_json["target"].Vector3());
+    COGFORM_TRY_ASSIGN(u.priority, u_json["priority"].NumberOr(1.0));
+    if (u.priority <= 0) return u_json["priority"].Fail("must be positive");
     out.design.user.push_back(u);
   }
-  const json& shape = root.value("shape", json::object());
+  const JsonField shape = root["shape"];
+  if (shape.has_value())
+    if (auto ok = shape.Object("expected an object with the shape's scale, translation and rotation"); !ok) return ok.error();
   if (shape.contains("scale") && shape.contains("translation")) {
-    auto scale = r.Number(shape["scale"], "shape.scale");
-    if (!scale) return scale.error();
-    auto t = r.Vector3(shape["translation"], "shape.translation");
-    if (!t) return t.error();
+    COGFORM_TRY_ASSIGN(out.scale, shape["scale"].Number());
+    COGFORM_TRY_ASSIGN(out.translation, shape["translation"].Vector3());
     out.has_placement = true;
-    out.scale = *scale;
-    out.translation = *t;
     if (shape.contains("rotation")) {
-      const json& rot = shape["rotation"];
-      if (!rot.is_array() || rot.size() != 3) return r.Fail("shape.rotation", "expected 3 rows of 3 numbers");
-      for (int row = 0; row < 3; ++row) {
-        auto v = r.Vector3(rot[row], "shape.rotation[" + std::to_string(row) + "]");
-        if (!v) return v.error();
-        out.rotation.row(row) = v->transpose();
+      const JsonField rot = shape["rotation"];
+      if (!rot.is_array() || rot.size() != 3) return rot.Fail("expected 3 rows of 3 numbers");
+      for (size_t row = 0; row < 3; ++row) {
+        COGFORM_TRY_ASSIGN(const Eigen::Vector3d v, rot[row].Vector3());
+        out.rotation.row(static_cast<int>(row)) = v.transpose();
       }
     }
   }
-  const json& fixed = root.value("fixed_parameters", json::array());
+  const JsonField fixed = root["fixed_parameters"];
+  if (fixed.has_value())
+    if (auto ok = fixed.Array("expected an array of {component, param, value}"); !ok) return ok.error();
   for (size_t i = 0; i < fixed.size(); ++i) {
-    std::string path = "fixed_parameters[" + std::to_string(i) + "]";
-    auto k = ReadComponentRef(r, t, fixed[i].value("component", json()), path + ".component");
-    if (!k) return k.error();
-    auto slot = ReadScalarSlot(r, t.components[*k].kind, fixed[i].value("param", json()), path + ".param");
-    if (!slot) return slot.error();
-    auto v = r.Number(fixed[i].value("value", json()), path + ".value");
-    if (!v) return v.error();
-    double value = *v;
-    if (legacy_phases && HasPhase(t.components[*k].kind) && *slot == slot::kPhase)
-      value = PhaseFromTheLegacyFrame(out.design.parts[*k].d, value, PhaseNear(t.components[*k], value));
-    out.fixed.push_back({*k, *slot, value});
+    const JsonField f = fixed[i];
+    if (auto ok = f.Object("a fixed parameter is {\"component\": ID, \"param\": NAME, \"value\": NUMBER}"); !ok) return ok.error();
+    COGFORM_TRY_ASSIGN(const int k, ReadComponentRef(t, f["component"]));
+    COGFORM_TRY_ASSIGN(const int slot, ReadScalarSlot(t.components[k].kind, f["param"]));
+    COGFORM_TRY_ASSIGN(double value, f["value"].Number());
+    if (legacy_phases && HasPhase(t.components[k].kind) && slot == slot::kPhase)
+      value = PhaseFromTheLegacyFrame(out.design.parts[k].d, value, PhaseNear(t.components[k], value));
+    out.fixed.push_back({k, slot, value});
   }
   return out;
 }

@@ -2,8 +2,9 @@
 // retargeting can be continued where it stopped.
 #pragma once
 
-#include <nlohmann/json.hpp>
 #include <string>
+
+#include "io/json_field.h"
 
 #include "model/design.h"
 #include "solver/mechanism_solver.h"
@@ -27,7 +28,7 @@ struct LoadedDesign {
 constexpr const char* kAxisFrameFromDown = "down";
 
 // Every component of the template must appear once, with its type; errors name the JSON path.
-Result<LoadedDesign> ParseDesignJson(const nlohmann::json& root, const std::string& source, const MechanismTemplate& t);
+Result<LoadedDesign> ParseDesignJson(const JsonField& root, const MechanismTemplate& t);
 Result<LoadedDesign> ParseDesign(const std::string& json_text, const std::string& source, const MechanismTemplate& t);
 Result<LoadedDesign> LoadDesign(const std::string& path, const MechanismTemplate& t);
 

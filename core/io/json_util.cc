@@ -2,7 +2,6 @@
 
 #include <unistd.h>
 
-#include <Eigen/Core>
 #include <atomic>
 #include <cerrno>
 #include <cmath>
@@ -71,30 +70,6 @@ Result<nlohmann::json> ReadJsonFile(const std::string& path) {
   auto text = ReadTextFile(path);
   if (!text) return text.error();
   return ParseJsonText(*text, path);
-}
-
-Result<double> JsonReader::Number(const nlohmann::json& j, const std::string& path) const {
-  if (!j.is_number()) return Fail(path, j.is_null() ? "missing number" : "expected a number, got " + j.dump());
-  double v = j.get<double>();
-  if (!std::isfinite(v)) return Fail(path, "the number is not finite");
-  return v;
-}
-
-Result<Eigen::Vector3d> JsonReader::Vector3(const nlohmann::json& j, const std::string& path) const {
-  if (!j.is_array()) return Fail(path, j.is_null() ? "missing [x, y, z]" : "expected [x, y, z], got " + j.dump());
-  if (j.size() != 3) return Fail(path, "expected 3 numbers, got " + std::to_string(j.size()));
-  Eigen::Vector3d v;
-  for (int k = 0; k < 3; ++k) {
-    auto n = Number(j[k], path + "[" + std::to_string(k) + "]");
-    if (!n) return n.error();
-    v[k] = *n;
-  }
-  return v;
-}
-
-Result<std::string> JsonReader::String(const nlohmann::json& j, const std::string& path) const {
-  if (!j.is_string()) return Fail(path, j.is_null() ? "missing string" : "expected a string, got " + j.dump());
-  return j.get<std::string>();
 }
 
 std::string TempSiblingPath(const std::string& path) {

@@ -1,7 +1,6 @@
 // Shared helpers for reading JSON with errors that name the file, the line and the JSON path.
 #pragma once
 
-#include <Eigen/Core>
 #include <nlohmann/json.hpp>
 #include <string>
 
@@ -15,22 +14,6 @@ Result<std::string> ReadTextFile(const std::string& path, const std::string& wha
 // Parses text; a syntax error names file:line:column.
 Result<nlohmann::json> ParseJsonText(const std::string& text, const std::string& source);
 Result<nlohmann::json> ReadJsonFile(const std::string& path);
-
-// A field reader that keeps the source name for messages: "file: components[2].radius: ...".
-class JsonReader {
- public:
-  explicit JsonReader(std::string source) : source_(std::move(source)) {}
-  Error Fail(const std::string& path, const std::string& what) const {
-    return MakeError(source_ + ": " + path + ": " + what);
-  }
-  Result<double> Number(const nlohmann::json& j, const std::string& path) const;
-  Result<Eigen::Vector3d> Vector3(const nlohmann::json& j, const std::string& path) const;
-  Result<std::string> String(const nlohmann::json& j, const std::string& path) const;
-  const std::string& source() const { return source_; }
-
- private:
-  std::string source_;
-};
 
 // Writes text to path atomically: a temporary file in the same folder, then rename, so that a
 // crash never leaves a half-written file.

@@ -4,11 +4,10 @@
 #include <set>
 #include <sstream>
 
+#include "io/json_field.h"
 #include "io/json_util.h"
 
 namespace cogform {
-
-using nlohmann::json;
 
 namespace {
 
@@ -49,63 +48,59 @@ Result<ShapeSegmentation> LoadSegmentation(const std::string& path, const Mechan
 
 Result<ShapeSegmentation> ParseSegmentation(const std::string& text, const std::string& path, const MechanismTemplate& t,
                                             const TargetShape& shape) {
-  auto j = ParseJsonText(text, path);
-  if (!j) return j.error();
-  JsonReader r(path);
+  auto parsed = ParseJsonText(text, path);
+  if (!parsed) return parsed.error();
+  const JsonField root(*parsed, path);
   ShapeSegmentation seg;
   seg.source = path;
-  if (!j->is_object() || !j->contains("parts") || !(*j)["parts"].is_array())
-    return r.Fail("parts", "a segmentation is an object with an array \"parts\"");
-  const json& parts = (*j)["parts"];
-  bool labelled = j->contains("face_labels");
+  if (!root.is_object() || !root["parts"].is_array())
+    return root["parts"].Fail("a segmentation is an object with an array \"parts\"");
+  const JsonField parts = root["parts"];
+  bool labelled = root.contains("face_labels");
   std::set<std::string> names;
   std::set<int> taken;
   for (size_t k = 0; k < parts.size(); ++k) {
-    std::string at = "parts[" + std::to_string(k) + "]";
-    const json& p = parts[k];
-    if (!p.is_object()) return r.Fail(at, "a part is an object with name, handles and planes");
+    const JsonField p = parts[k];
+    if (auto ok = p.Object("a part is an object with name, handles and planes"); !ok) return ok.error();
     ShapePart part;
-    auto name = r.String(p.value("name", json()), at + ".name");
-    if (!name) return name.error();
-    if (name->empty() || *name == "body") return r.Fail(at + ".name", "a moving part needs a name other than \"body\" (the rest of the shape)");
-    if (!names.insert(*name).second) return r.Fail(at + ".name", "'" + *name + "' names two parts");
-    part.name = *name;
+    COGFORM_TRY_ASSIGN(part.name, p["name"].String());
+    if (part.name.empty() || part.name == "body")
+      return p["name"].Fail("a moving part needs a name other than \"body\" (the rest of the shape)");
+    if (!names.insert(part.name).second) return p["name"].Fail("'" + part.name + "' names two parts");
     for (const std::string field : {"handles", "components"}) {
       bool handles = field == "handles";
-      const json& list = p.value(field, json::array());
-      std::string lat = at + "." + field;
-      if (!list.is_array()) return r.Fail(lat, "expected an array of component ids");
+      const JsonField list = p[field];
+      if (list.has_value())
+        if (auto ok = list.Array("expected an array of component ids"); !ok) return ok.error();
       for (size_t i = 0; i < list.size(); ++i) {
-        auto id = r.String(list[i], lat + "[" + std::to_string(i) + "]");
-        if (!id) return id.error();
-        int c = t.IndexOf(*id);
-        if (c < 0) return r.Fail(lat + "[" + std::to_string(i) + "]", "no component '" + *id + "' in " + t.source);
+        COGFORM_TRY_ASSIGN(const std::string id, list[i].String());
+        int c = t.IndexOf(id);
+        if (c < 0) return list[i].Fail("no component '" + id + "' in " + t.source);
         bool handle = t.components[c].kind == ComponentKind::kHandle;
-        if (handles && !handle) return r.Fail(lat + "[" + std::to_string(i) + "]", "'" + *id + "' is not a handle");
-        if (!taken.insert(c).second) return r.Fail(lat + "[" + std::to_string(i) + "]", "'" + *id + "' already belongs to another part");
+        if (handles && !handle) return list[i].Fail("'" + id + "' is not a handle");
+        if (!taken.insert(c).second) return list[i].Fail("'" + id + "' already belongs to another part");
         (handles ? part.handles : part.components).push_back(c);
       }
     }
-    if (part.handles.empty()) return r.Fail(at + ".handles", "a moving part must be held by at least one handle");
-    const json& planes = p.value("planes", json::array());
-    if (!planes.is_array()) return r.Fail(at + ".planes", "expected an array of {point, normal}");
-    if (planes.empty() && !labelled) return r.Fail(at + ".planes", "give the part's cutting planes, or a \"face_labels\" file for all parts");
+    if (part.handles.empty()) return p["handles"].Fail("a moving part must be held by at least one handle");
+    const JsonField planes = p["planes"];
+    if (planes.has_value())
+      if (auto ok = planes.Array("expected an array of {point, normal}"); !ok) return ok.error();
+    if (planes.size() == 0 && !labelled)
+      return planes.Fail("give the part's cutting planes, or a \"face_labels\" file for all parts");
     for (size_t i = 0; i < planes.size(); ++i) {
-      std::string pat = at + ".planes[" + std::to_string(i) + "]";
-      if (!planes[i].is_object()) return r.Fail(pat, "a cutting plane is {\"point\": [x, y, z], \"normal\": [x, y, z]}");
-      auto point = r.Vector3(planes[i].value("point", json()), pat + ".point");
-      if (!point) return point.error();
-      auto normal = r.Vector3(planes[i].value("normal", json()), pat + ".normal");
-      if (!normal) return normal.error();
-      if (normal->norm() < 1e-9) return r.Fail(pat + ".normal", "must not be zero");
-      part.planes.push_back({*point, normal->normalized()});
+      const JsonField plane = planes[i];
+      if (auto ok = plane.Object("a cutting plane is {\"point\": [x, y, z], \"normal\": [x, y, z]}"); !ok) return ok.error();
+      COGFORM_TRY_ASSIGN(const Eigen::Vector3d point, plane["point"].Vector3());
+      COGFORM_TRY_ASSIGN(const Eigen::Vector3d normal, plane["normal"].Vector3());
+      if (normal.norm() < 1e-9) return plane["normal"].Fail("must not be zero");
+      part.planes.push_back({point, normal.normalized()});
     }
     seg.parts.push_back(std::move(part));
   }
   if (labelled) {
-    auto file = r.String((*j)["face_labels"], "face_labels");
-    if (!file) return file.error();
-    std::filesystem::path lp(*file);
+    COGFORM_TRY_ASSIGN(const std::string file, root["face_labels"].String());
+    std::filesystem::path lp(file);
     if (lp.is_relative()) lp = std::filesystem::path(path).parent_path() / lp;
     auto s = ReadFaceLabels(lp.string(), seg, shape.mesh.triangles.size(), &seg.face_part);
     if (!s) return s.error();
@@ -116,7 +111,7 @@ Result<ShapeSegmentation> ParseSegmentation(const std::string& text, const std::
     if (f >= 0) seg.parts[f].faces++;
   for (size_t k = 0; k < seg.parts.size(); ++k)
     if (seg.parts[k].faces == 0)
-      return r.Fail("parts[" + std::to_string(k) + "]", "'" + seg.parts[k].name + "' has no faces of the shape: its planes cut nothing off (or no label names it)");
+      return parts[k].Fail("'" + seg.parts[k].name + "' has no faces of the shape: its planes cut nothing off (or no label names it)");
   FitBorderPlanes(shape.mesh, &seg);
   return seg;
 }

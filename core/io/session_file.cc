@@ -5,6 +5,7 @@
 
 #include "io/design_json.h"
 #include "io/design_reader.h"
+#include "io/json_util.h"
 #include "io/shape_edit_json.h"
 #include "io/template_json.h"
 

@@ -11,30 +11,24 @@ json ShapeEditToJson(const ShapeEdit& edit) {
   return {{"scale", {edit.scale.x(), edit.scale.y(), edit.scale.z()}}, {"slabs", slabs}};
 }
 
-Result<ShapeEdit> ParseShapeEdit(const JsonReader& r, const json& j, const std::string& path) {
+Result<ShapeEdit> ParseShapeEdit(const JsonField& j) {
   ShapeEdit edit;
-  if (!j.is_object()) return r.Fail(path, "a shape edit is an object with \"scale\" and \"slabs\"");
+  if (auto ok = j.Object("a shape edit is an object with \"scale\" and \"slabs\""); !ok) return ok.error();
   if (j.contains("scale")) {
-    auto scale = r.Vector3(j["scale"], path + ".scale");
-    if (!scale) return scale.error();
-    edit.scale = *scale;
+    COGFORM_TRY_ASSIGN(edit.scale, j["scale"].Vector3());
   }
-  const json& slabs = j.value("slabs", json::array());
-  if (!slabs.is_array()) return r.Fail(path + ".slabs", "expected an array");
+  const JsonField slabs = j["slabs"];
+  if (slabs.has_value())
+    if (auto ok = slabs.Array("expected an array of {axis, cut, amount}"); !ok) return ok.error();
   for (size_t i = 0; i < slabs.size(); ++i) {
-    std::string at = path + ".slabs[" + std::to_string(i) + "]";
-    if (!slabs[i].is_object()) return r.Fail(at, "a slab stretch is an object with axis, cut and amount");
+    const JsonField slab = slabs[i];
+    if (auto ok = slab.Object("a slab stretch is an object with axis, cut and amount"); !ok) return ok.error();
     SlabStretch s;
-    auto axis = r.String(slabs[i].value("axis", json()), at + ".axis");
-    if (!axis) return axis.error();
-    if (*axis != "x" && *axis != "y" && *axis != "z") return r.Fail(at + ".axis", "must be \"x\", \"y\" or \"z\"");
-    s.axis = (*axis)[0] - 'x';
-    auto cut = r.Number(slabs[i].value("cut", json()), at + ".cut");
-    if (!cut) return cut.error();
-    auto amount = r.Number(slabs[i].value("amount", json()), at + ".amount");
-    if (!amount) return amount.error();
-    s.cut_mm = *cut;
-    s.amount_mm = *amount;
+    COGFORM_TRY_ASSIGN(const std::string axis, slab["axis"].String());
+    if (axis != "x" && axis != "y" && axis != "z") return slab["axis"].Fail("must be \"x\", \"y\" or \"z\"");
+    s.axis = axis[0] - 'x';
+    COGFORM_TRY_ASSIGN(s.cut_mm, slab["cut"].Number());
+    COGFORM_TRY_ASSIGN(s.amount_mm, slab["amount"].Number());
     edit.slabs.push_back(s);
   }
   return edit;

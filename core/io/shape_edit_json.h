@@ -4,12 +4,11 @@
 #include <nlohmann/json.hpp>
 
 #include "geometry/shape_edit.h"
-#include "io/json_util.h"
+#include "io/json_field.h"
 
 namespace cogform {
 
 nlohmann::json ShapeEditToJson(const ShapeEdit& edit);
-// path: where the object sits in its file ("shape_edit"), for messages.
-Result<ShapeEdit> ParseShapeEdit(const JsonReader& r, const nlohmann::json& j, const std::string& path);
+Result<ShapeEdit> ParseShapeEdit(const JsonField& j);
 
 }  // namespace cogform

@@ -4,7 +4,7 @@
 
 #include <string>
 
-#include "io/json_util.h"
+#include "io/json_field.h"
 #include "model/mechanism_template.h"
 #include "util/result.h"
 
@@ -12,9 +12,8 @@ namespace cogform {
 
 Result<MechanismTemplate> LoadTemplate(const std::string& path);
 // The fabrication object (shell_thickness, min_gap, min_teeth, gear_module; none negative) over
-// defaults, for templates and session files; path names the object in messages.
-Result<FabricationParameters> ParseFabrication(const JsonReader& r, const nlohmann::json& f, const std::string& path,
-                                               FabricationParameters defaults);
+// defaults, for templates and session files.
+Result<FabricationParameters> ParseFabrication(const JsonField& f, FabricationParameters defaults);
 Result<MechanismTemplate> ParseTemplate(const std::string& json_text, const std::string& source);
 
 }  // namespace cogform

@@ -51,3 +51,12 @@ inline Error MakeError(std::string message) { return Error{std::move(message)}; 
 
 #define COGFORM_CHECK(expr) \
   ((expr) ? (void)0 : ::cogform::CheckFailed(__FILE__, __LINE__, #expr))
+
+// `COGFORM_TRY_ASSIGN(x, expr);` sets x to the value of the Result expr, or returns its error.
+#define COGFORM_TRY_ASSIGN(lhs, expr) COGFORM_TRY_ASSIGN_IMPL(lhs, expr, COGFORM_CONCAT(cogform_result_, __LINE__))
+#define COGFORM_TRY_ASSIGN_IMPL(lhs, expr, tmp) \
+  auto tmp = (expr);                            \
+  if (!tmp) return tmp.error();                 \
+  lhs = std::move(*tmp)
+#define COGFORM_CONCAT(a, b) COGFORM_CONCAT_INNER(a, b)
+#define COGFORM_CONCAT_INNER(a, b) a##b

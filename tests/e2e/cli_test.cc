@@ -278,8 +278,7 @@ TEST_F(CliBadInput, HelpAfterACommandPrintsTheUsage) {
   }
 }
 
-TEST_F(CliBadInput, AValueOfTheWrongTypeIsAnErrorNotAnAbort) {
-  // What the readers do not yet check by JSON path must still end in a message and exit 1.
+TEST_F(CliBadInput, AValueOfTheWrongTypeIsAnErrorWithItsPath) {
   std::ifstream in(Source("templates/gear_train.json"));
   std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
   size_t at = text.find("\"name\"");
@@ -288,11 +287,12 @@ TEST_F(CliBadInput, AValueOfTheWrongTypeIsAnErrorNotAnAbort) {
   std::ofstream(Temp("typed.json")) << text.substr(0, value) << " 5" << text.substr(end);
   CliRun r = Retarget(Temp("typed.json"), Source("assets/gearbox.obj"));
   EXPECT_EQ(r.code, 1) << r.output;
-  EXPECT_NE(r.output.find("a value of the wrong type"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find(Temp("typed.json") + ": name: expected a string, got 5"), std::string::npos) << r.output;
   EXPECT_EQ(r.output.find("terminate called"), std::string::npos) << r.output;
   std::ofstream(Temp("typed_edits.json")) << R"({"edits": [{"set": 5}]})";
   CliRun e = Retarget(Source("templates/gear_train.json"), Source("assets/gearbox.obj"), "--edits " + Temp("typed_edits.json"));
   EXPECT_EQ(e.code, 1) << e.output;
+  EXPECT_NE(e.output.find(Temp("typed_edits.json") + ": edits[0].set: expected {"), std::string::npos) << e.output;
   EXPECT_EQ(e.output.find("terminate called"), std::string::npos) << e.output;
 }
 

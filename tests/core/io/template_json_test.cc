@@ -1,4 +1,5 @@
 #include "io/template_json.h"
+#include "io/json_util.h"
 
 #include <gtest/gtest.h>
 

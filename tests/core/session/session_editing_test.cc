@@ -232,6 +232,12 @@ TEST(SessionFile, ParsesWithoutOpeningWhatItNames) {
   auto bad = ParseSessionFile(j.dump(), "s.json");
   ASSERT_FALSE(bad.ok());
   EXPECT_NE(bad.error().message.find("shape_options.size_mm"), std::string::npos) << bad.error().message;
+  // A negative size is refused, as the CLI refuses --shape-size -5, not read as "the file's own size".
+  j["shape_options"]["size_mm"] = -5;
+  auto negative = ParseSessionFile(j.dump(), "s.json");
+  ASSERT_FALSE(negative.ok());
+  EXPECT_NE(negative.error().message.find("s.json: shape_options.size_mm: must be positive"), std::string::npos)
+      << negative.error().message;
 }
 
 }  // namespace
