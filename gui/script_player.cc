@@ -59,7 +59,8 @@ void Editor::StepScript() {
       if (s.frames_in_phase == 1 && artefacts) artefact("hover.png");
       if (s.frames_in_phase < 3) return;
       const Edit& e = s.edits[s.next];
-      BeginDrag(e.component, view_.design.position(e.component), false);
+      s.start = view_.design.position(e.component);
+      BeginDrag(e.component, s.start, false);
       s.phase = ScriptPlayer::Phase::kMove;
       s.step = 0;
       return;
@@ -71,7 +72,7 @@ void Editor::StepScript() {
       if (view_.is_busy) return;
       const Edit& e = s.edits[s.next];
       if (s.step < e.path.size()) {
-        DragTo(e.path[s.step++]);
+        DragTo(e.Target(s.step++, s.start));
         if (artefacts && s.step == (e.path.size() + 1) / 2) artefact("drag.png");
         return;
       }

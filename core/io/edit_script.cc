@@ -22,8 +22,14 @@ Result<std::vector<Edit>> ParseEditScript(const std::string& text, const std::st
     if (e.contains("drag")) {
       edit.kind = Edit::Kind::kDrag;
       COGFORM_TRY_ASSIGN(edit.component, ReadComponentRef(t, e["drag"]));
-      const JsonField to = e["to"];
-      if (!to.is_array() || to.size() == 0) return to.Fail("expected a list of [x, y, z] targets");
+      // "to": absolute targets; "by": offsets from where the part is when the edit starts, the
+      // polyline starting there.
+      edit.relative = e.contains("by");
+      if (edit.relative && e.contains("to")) return e.Fail("a drag has either \"to\" (targets) or \"by\" (offsets), not both");
+      const JsonField to = e[edit.relative ? "by" : "to"];
+      if (!to.is_array() || to.size() == 0)
+        return to.Fail(edit.relative ? "expected a list of [dx, dy, dz] offsets" : "expected a list of [x, y, z] targets");
+      if (edit.relative) edit.path.push_back(Eigen::Vector3d::Zero());
       // A single point is allowed too: "to": [x, y, z].
       if (to[0].is_number()) {
         COGFORM_TRY_ASSIGN(Eigen::Vector3d p, to.Vector3());
@@ -49,6 +55,7 @@ Result<std::vector<Edit>> ParseEditScript(const std::string& text, const std::st
           for (int s = 1; s <= steps; ++s) dense.push_back(edit.path[k - 1] + (edit.path[k] - edit.path[k - 1]) * (double(s) / steps));
         edit.path = dense;
       }
+      if (edit.relative) edit.path.erase(edit.path.begin());  // the start itself is no step
       constexpr size_t kMaxTargets = 100000;
       if (edit.path.size() > kMaxTargets)
         return e.Fail("the drag has " + std::to_string(edit.path.size()) + " targets; at most 100000 (fewer steps or fewer points)");

@@ -21,6 +21,12 @@ struct Edit {
   int slot = -1;                      // set: which scalar
   double value = 0;                   // set: the new value; priority: the weight
   std::string json_path;
+  bool relative = false;  // drag ("by"): path holds offsets from where the part is when the edit starts
+
+  // The drag's target at a step, for a part that was at `start` when the edit began.
+  Eigen::Vector3d Target(size_t step, const Eigen::Vector3d& start) const {
+    return relative ? Eigen::Vector3d(start + path[step]) : path[step];
+  }
 };
 
 Result<std::vector<Edit>> ParseEditScript(const std::string& json_text, const std::string& source,

@@ -317,10 +317,12 @@ Status Session::Apply(const Edit& edit) {
     return MakeError(edit.json_path + ": the edit names no component of the template");
   const std::string id = whole_design ? "" : template_->components[edit.component].id;
   switch (edit.kind) {
-    case Edit::Kind::kDrag:
-      for (const auto& target : edit.path) DragStep(edit.component, target);
+    case Edit::Kind::kDrag: {
+      const Eigen::Vector3d start = design().position(edit.component);
+      for (size_t k = 0; k < edit.path.size(); ++k) DragStep(edit.component, edit.Target(k, start));
       if (edit.release) Release(edit.component);
       return Ok{};
+    }
     case Edit::Kind::kRemoveUserConstraint: {
       auto s = solver_->RemoveUserConstraint(edit.component);
       if (!s) return MakeError(edit.json_path + ": " + s.error().message);

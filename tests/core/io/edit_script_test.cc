@@ -26,6 +26,29 @@ TEST(EditScript, DragWithSubdividedPath) {
   EXPECT_EQ((*e)[2].slot, 2);
 }
 
+TEST(EditScript, ADragByOffsetsStartsWhereThePartIs) {
+  auto e = ParseEditScript(R"({"edits": [{"drag": "wheel_rr", "by": [0, 0, 5], "steps": 10},
+                                         {"drag": "gear_a", "by": [[1, 0, 0], [1, 2, 0]]}]})",
+                           "e.json", Drivetrain());
+  ASSERT_TRUE(e.ok()) << e.error().message;
+  const Edit& lift = (*e)[0];
+  EXPECT_TRUE(lift.relative);
+  ASSERT_EQ(lift.path.size(), 10u);  // the start itself is no step
+  const Eigen::Vector3d start(40, -20, 7);
+  for (size_t k = 0; k < lift.path.size(); ++k)
+    EXPECT_NEAR((lift.Target(k, start) - (start + Eigen::Vector3d(0, 0, 0.5 * (k + 1)))).norm(), 0, 1e-12) << k;
+  const Edit& corner = (*e)[1];
+  ASSERT_EQ(corner.path.size(), 2u);
+  EXPECT_NEAR((corner.Target(1, start) - Eigen::Vector3d(41, -18, 7)).norm(), 0, 1e-12);
+  auto both = ParseEditScript(R"({"edits": [{"drag": "wheel_rr", "to": [1, 2, 3], "by": [0, 0, 1]}]})", "e.json", Drivetrain());
+  ASSERT_FALSE(both.ok());
+  EXPECT_NE(both.error().message.find("e.json: edits[0]: a drag has either \"to\""), std::string::npos) << both.error().message;
+  auto empty = ParseEditScript(R"({"edits": [{"drag": "wheel_rr", "by": []}]})", "e.json", Drivetrain());
+  ASSERT_FALSE(empty.ok());
+  EXPECT_NE(empty.error().message.find("edits[0].by: expected a list of [dx, dy, dz] offsets"), std::string::npos)
+      << empty.error().message;
+}
+
 TEST(EditScript, ErrorsNameThePath) {
   auto t = Drivetrain();
   auto unknown = ParseEditScript(R"({"edits": [{"drag": "wheel_xx", "to": [1, 2, 3]}]})", "e.json", t);

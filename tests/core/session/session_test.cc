@@ -34,6 +34,25 @@ TEST(Session, GearTrainInTheGearboxStaysInsideByEmbree) {
   EXPECT_EQ(j["components"].size(), 8u);
 }
 
+TEST(Session, ADragByOffsetsIsTheDragToTheTargetsTheyMake) {
+  auto absolute = Session::Open(Source("templates/gear_train.json"), Source("assets/gearbox.obj"), testing::WithSharedGridCache());
+  auto offset = Session::Open(Source("templates/gear_train.json"), Source("assets/gearbox.obj"), testing::WithSharedGridCache());
+  ASSERT_TRUE(absolute.ok() && offset.ok());
+  int out = (*absolute)->mechanism().IndexOf("axle_out");
+  Eigen::Vector3d start = (*absolute)->design().position(out);
+  ASSERT_TRUE((*absolute)->Apply({Edit::Kind::kDrag, out, {start + Eigen::Vector3d(0, 0, 3), start + Eigen::Vector3d(1, 0, 6)}, true}).ok());
+  Edit by{Edit::Kind::kDrag, out, {Eigen::Vector3d(0, 0, 3), Eigen::Vector3d(1, 0, 6)}, true};
+  by.relative = true;
+  ASSERT_TRUE((*offset)->Apply(by).ok());
+  ASSERT_EQ((*absolute)->log().size(), (*offset)->log().size());
+  for (size_t i = 0; i < (*absolute)->design().parts.size(); ++i)
+    for (int k = 0; k < 3; ++k) {
+      EXPECT_EQ((*absolute)->design().parts[i].x[k], (*offset)->design().parts[i].x[k]);
+      EXPECT_EQ((*absolute)->design().parts[i].s[k], (*offset)->design().parts[i].s[k]);
+    }
+  EXPECT_GT(((*offset)->design().position(out) - start).norm(), 1.0);  // it moved
+}
+
 TEST(Session, RoundTeethLeavesWholeTeethAndAValidMechanism) {
   auto s = Session::Open(Source("templates/gear_train.json"), Source("assets/gearbox.obj"), testing::WithSharedGridCache());
   ASSERT_TRUE(s.ok()) << s.error().message;
