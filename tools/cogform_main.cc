@@ -442,6 +442,14 @@ int Profile(int argc, char** argv) {
     medians[m] = drag["median_ms"].get<double>();
     out[ProjectionMethodName(m)] = {{"drag_steps", drag}, {"releases", rel}, {"max_hard_residual", max_hard},
                                     {"containment_ok", check.is_ok}, {"min_containment_margin", check.min_margin_mm}};
+    if (m == ProjectionMethod::kFast) {
+      const double limit = s.solver().NewtonLimitMilliseconds();
+      std::printf("      Newton limit (one Jacobian and one sparse Cholesky of the hard problem at the final state): %.3f ms; "
+                  "the median drag step is %.1fx it\n",
+                  limit, medians[m] / limit);
+      out["newton_limit_ms"] = limit;
+      out["median_step_over_newton_limit"] = medians[m] / limit;
+    }
   }
   if (medians.size() == 2 && medians[ProjectionMethod::kFast] > 0) {
     double ratio = medians[ProjectionMethod::kPaper] / medians[ProjectionMethod::kFast];

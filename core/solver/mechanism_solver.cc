@@ -4,6 +4,8 @@
 #include <ceres/gradient_problem.h>
 #include <ceres/gradient_problem_solver.h>
 
+#include <Eigen/SparseCholesky>
+
 #include <algorithm>
 #include <cstdio>
 #include <cstdlib>
@@ -402,6 +404,28 @@ double MechanismSolver::ExtraCollisionGap(int a, int b) const {
   const int n = static_cast<int>(template_->components.size());
   if (a < 0 || b < 0 || a >= n || b >= n || pair_index_[a * n + b] < 0) return 0;
   return collision_extra_[pair_index_[a * n + b]];
+}
+
+double MechanismSolver::NewtonLimitMilliseconds() {
+  work_.parts = valid_.parts;
+  UpdateCollisionSet();
+  std::vector<double> ms;
+  for (int round = 0; round < 5; ++round) {
+    const double start = NowSeconds();
+    double cost = 0;
+    ceres::CRSMatrix crs;
+    problems_->hard.Evaluate(ceres::Problem::EvaluateOptions(), &cost, nullptr, nullptr, &crs);
+    const Eigen::Map<const Eigen::SparseMatrix<double, Eigen::RowMajor>> jacobian(
+        crs.num_rows, crs.num_cols, static_cast<int>(crs.values.size()), crs.rows.data(), crs.cols.data(), crs.values.data());
+    Eigen::SparseMatrix<double> normal = jacobian.transpose() * jacobian;
+    Eigen::SparseMatrix<double> damping(crs.num_cols, crs.num_cols);
+    damping.setIdentity();
+    normal += 1e-9 * damping;  // a column no residual sees (a block held constant) stays factorable
+    Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>> factor(normal);
+    ms.push_back((NowSeconds() - start) * 1e3);
+  }
+  std::sort(ms.begin(), ms.end());
+  return ms[ms.size() / 2];
 }
 
 int MechanismSolver::active_collision_pairs() const {

@@ -136,7 +136,11 @@ class MechanismSolver {
   // violated, when given, gets the terms beyond the tolerance as "name (off by v)", worst first.
   double MaxHardResidual(std::vector<Violation>* violated = nullptr) const;
   const std::vector<ConstraintTerm>& hard_terms() const { return hard_; }
-  int active_collision_pairs() const;  // in samples with residuals
+  int active_collision_pairs() const;
+  // The least a projection iteration can cost at the valid state (issue 15's Newton limit): the
+  // hard problem's Jacobian evaluated once and its normal matrix factored once by sparse Cholesky,
+  // the median of five, ms. Leaves the state as it was.
+  double NewtonLimitMilliseconds();  // in samples with residuals
   // E of Eq. 6 at the current valid state, and its containment part without lambda.
   double Energy() const { return UserEnergy(valid_, -1) + options_.containment_weight * ContainmentEnergy(valid_); }
   double ContainmentEnergy() const { return ContainmentEnergy(valid_); }

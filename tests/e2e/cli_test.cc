@@ -163,6 +163,11 @@ TEST(Cli, ProfileComparesBothMethodsOnTheSameSteps) {
   EXPECT_GT(p["fast"]["drag_steps"]["count"].get<int>(), 0);
   EXPECT_LE(p["fast"]["max_hard_residual"].get<double>(), 1e-6);
   EXPECT_TRUE(p.contains("median_ratio_paper_over_fast"));
+  // The Newton limit the suite divides by: measured, finite, and the fast step's multiple of it.
+  ASSERT_TRUE(p.contains("newton_limit_ms")) << p.dump();
+  EXPECT_GT(p["newton_limit_ms"].get<double>(), 0);
+  EXPECT_NEAR(p["median_step_over_newton_limit"].get<double>(),
+              p["fast"]["drag_steps"]["median_ms"].get<double>() / p["newton_limit_ms"].get<double>(), 1e-9);
 }
 
 // Each kind of broken input: a non-zero exit code and one line that says what and where.

@@ -192,6 +192,23 @@ TEST_F(DrivetrainSolver, ASolveDeadlineEndsTheFullSolveEarlyWithAValidState) {
   EXPECT_LT(unhurried->Energy(), hurried->Energy());
 }
 
+// The Newton limit is measured at the valid state and changes nothing: the next drag step is
+// the one a solver that never measured it makes, bit for bit.
+TEST_F(DrivetrainSolver, MeasuringTheNewtonLimitLeavesTheSolverAsItWas) {
+  Design d = Design::FromTemplate(template_);
+  auto measured = Make(d), untouched = Make(d);
+  const double limit = measured->NewtonLimitMilliseconds();
+  EXPECT_TRUE(std::isfinite(limit));
+  EXPECT_GT(limit, 0);
+  const int wheel = Index("wheel_rr");
+  const Eigen::Vector3d target = d.position(wheel) + Eigen::Vector3d(0.5, 0, 0.3);
+  StepReport a = measured->Drag(wheel, target), b = untouched->Drag(wheel, target);
+  EXPECT_EQ(a.is_accepted, b.is_accepted);
+  EXPECT_EQ(a.iterations, b.iterations);
+  for (size_t i = 0; i < d.parts.size(); ++i)
+    for (int k = 0; k < 3; ++k) EXPECT_EQ(measured->design().parts[i].x[k], untouched->design().parts[i].x[k]);
+}
+
 TEST(SolverOptions, ValidateThemselves) {
   SolverOptions o;
   EXPECT_TRUE(o.Validate().ok());
