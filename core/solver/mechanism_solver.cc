@@ -19,6 +19,7 @@
 #include "constraints/expand_template.h"
 #include "constraints/proximal_anchor.h"
 #include "solver/unit_axis_manifold.h"
+#include "util/statistics.h"
 
 namespace cogform {
 namespace {
@@ -424,8 +425,7 @@ double MechanismSolver::NewtonLimitMilliseconds() {
     Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>> factor(normal);
     ms.push_back((NowSeconds() - start) * 1e3);
   }
-  std::sort(ms.begin(), ms.end());
-  return ms[ms.size() / 2];
+  return Median(ms);
 }
 
 int MechanismSolver::active_collision_pairs() const {
