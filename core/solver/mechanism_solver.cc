@@ -4,8 +4,6 @@
 #include <ceres/gradient_problem.h>
 #include <ceres/gradient_problem_solver.h>
 
-#include <Eigen/SparseCholesky>
-
 #include <algorithm>
 #include <cstdio>
 #include <cstdlib>
@@ -19,7 +17,6 @@
 #include "constraints/expand_template.h"
 #include "constraints/proximal_anchor.h"
 #include "solver/unit_axis_manifold.h"
-#include "util/statistics.h"
 
 namespace cogform {
 namespace {
@@ -410,22 +407,26 @@ double MechanismSolver::ExtraCollisionGap(int a, int b) const {
 double MechanismSolver::NewtonLimitMilliseconds() {
   work_.parts = valid_.parts;
   UpdateCollisionSet();
-  std::vector<double> ms;
-  for (int round = 0; round < 5; ++round) {
-    const double start = NowSeconds();
-    double cost = 0;
-    ceres::CRSMatrix crs;
-    problems_->hard.Evaluate(ceres::Problem::EvaluateOptions(), &cost, nullptr, nullptr, &crs);
-    const Eigen::Map<const Eigen::SparseMatrix<double, Eigen::RowMajor>> jacobian(
-        crs.num_rows, crs.num_cols, static_cast<int>(crs.values.size()), crs.rows.data(), crs.cols.data(), crs.values.data());
-    Eigen::SparseMatrix<double> normal = jacobian.transpose() * jacobian;
-    Eigen::SparseMatrix<double> damping(crs.num_cols, crs.num_cols);
-    damping.setIdentity();
-    normal += 1e-9 * damping;  // a column no residual sees (a block held constant) stays factorable
-    Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>> factor(normal);
-    ms.push_back((NowSeconds() - start) * 1e3);
-  }
-  return Median(ms);
+  anchor_.parts = work_.parts;
+  // The projection's own solver, made to iterate at the valid state (no tolerance stops it), and
+  // its own clocks: what one Jacobian evaluation and one linear solve (the sparse Cholesky of the
+  // normal equations, its symbolic analysis reused as between iterations) cost inside it.
+  ceres::Solver::Options o;
+  o.linear_solver_type = ceres::SPARSE_NORMAL_CHOLESKY;
+  o.trust_region_strategy_type = ceres::DOGLEG;
+  o.max_num_iterations = 6;
+  o.function_tolerance = 0;
+  o.gradient_tolerance = 0;
+  o.parameter_tolerance = 0;
+  o.num_threads = 1;
+  o.logging_type = ceres::SILENT;
+  ceres::Solver::Summary summary;
+  ceres::Solve(o, &problems_->hard, &summary);
+  work_.parts = valid_.parts;
+  anchor_.parts = work_.parts;
+  if (summary.num_jacobian_evaluations <= 0 || summary.num_linear_solves <= 0) return 0;
+  return 1e3 * (summary.jacobian_evaluation_time_in_seconds / summary.num_jacobian_evaluations +
+                summary.linear_solver_time_in_seconds / summary.num_linear_solves);
 }
 
 int MechanismSolver::active_collision_pairs() const {

@@ -138,8 +138,9 @@ class MechanismSolver {
   const std::vector<ConstraintTerm>& hard_terms() const { return hard_; }
   int active_collision_pairs() const;
   // The least a projection iteration can cost at the valid state (issue 15's Newton limit): the
-  // hard problem's Jacobian evaluated once and its normal matrix factored once by sparse Cholesky,
-  // the median of five, ms. Leaves the state as it was.
+  // hard problem's Jacobian evaluated once and its normal equations solved once by sparse Cholesky,
+  // as Ceres times them inside the projection's own solver (the mean of a few iterations), ms; 0
+  // when the solver made none. Leaves the state as it was.
   double NewtonLimitMilliseconds();  // in samples with residuals
   // E of Eq. 6 at the current valid state, and its containment part without lambda.
   double Energy() const { return UserEnergy(valid_, -1) + options_.containment_weight * ContainmentEnergy(valid_); }
