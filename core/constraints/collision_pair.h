@@ -1,6 +1,7 @@
 #pragma once
 #include <algorithm>
 #include <cmath>
+#include <memory>
 #include <vector>
 
 #include "constraints/sample_hinge_cost.h"
@@ -13,13 +14,20 @@ namespace cogform {
 // b's proxy and every sample ball of b of a's proxy (paper 5.2.2).
 //   r_i = min(dist_b(l_i) - rho_i - d_gap, 0)   l, rho: sample centre and ball radius (mm)
 // blocks: x_a (3), d_a (3), s_a (4), x_b (3), d_b (3), s_b (4); one residual per sample.
+// One part's samples, shared by every pair it is in (a 500-part template has 125,000 pairs, and
+// each pair's term holds two measures: copies were 2.2 GB).
+using SampleSet = std::shared_ptr<const std::vector<SampleCoefficients>>;
+inline SampleSet ShareSamples(std::vector<SampleCoefficients> samples) {
+  return std::make_shared<const std::vector<SampleCoefficients>>(std::move(samples));
+}
+
 struct CollisionPair {
   static constexpr int kNumBlocks = 6;
   static constexpr int kBlockSizes[kNumBlocks] = {3, 3, 4, 3, 3, 4};
   static constexpr int kParameters = 20;
 
   ComponentKind kind_a, kind_b;
-  std::vector<SampleCoefficients> samples_a, samples_b;
+  SampleSet samples_a, samples_b;  // never null
   double gap;  // d_gap, plus the solver slack when solving (see constraint_term.h)
   // Per residual, when not empty: the sample is held by a smoothed hinge of width w = kHoldWidth,
   //   r_i = s (s <= -w),  -(w - s)^2 / 4w (|s| < w),  0 (s >= w)     s: slack, C1 throughout
@@ -32,34 +40,38 @@ struct CollisionPair {
   std::vector<char> holds;
   static constexpr double kHoldWidth = 0.05;  // mm; 0.01 and 0.2 measured alike
 
-  int num_residuals() const { return static_cast<int>(samples_a.size() + samples_b.size()); }
+  const std::vector<SampleCoefficients>& a() const { return *samples_a; }
+  const std::vector<SampleCoefficients>& b() const { return *samples_b; }
+  int num_residuals() const { return static_cast<int>(a().size() + b().size()); }
 
   // Clearance of sample i beyond d_gap (mm, negative when it collides): the residual before the
   // hinge.
   template <typename T>
   T Slack(int i, T const* const* b) const {
     T p[3], rho;
-    int na = static_cast<int>(samples_a.size());
+    int na = static_cast<int>(a().size());
     if (i < na) {
-      SampleWorld(kind_a, samples_a[i], b[0], b[1], b[2], p, &rho);
+      SampleWorld(kind_a, a()[i], b[0], b[1], b[2], p, &rho);
       return ProxyDistance(kind_b, p, b[3], b[4], b[5]) - rho - gap;
     }
-    SampleWorld(kind_b, samples_b[i - na], b[3], b[4], b[5], p, &rho);
+    SampleWorld(kind_b, this->b()[i - na], b[3], b[4], b[5], p, &rho);
     return ProxyDistance(kind_a, p, b[0], b[1], b[2]) - rho - gap;
   }
   // Every sample's Slack at once (out: num_residuals() values), each part placed once: what the
   // broad phase and the validity checks need, several times per solver step.
   void Slacks(double const* const* b, double* out) const {
-    PlacedProxy a = PlaceProxy(kind_a, b[0], b[1], b[2]), o = PlaceProxy(kind_b, b[3], b[4], b[5]);
-    int na = static_cast<int>(samples_a.size());
+    PlacedProxy pa = PlaceProxy(kind_a, b[0], b[1], b[2]), pb = PlaceProxy(kind_b, b[3], b[4], b[5]);
+    const std::vector<SampleCoefficients>& sa = a();
+    const std::vector<SampleCoefficients>& sb = this->b();
+    const int na = static_cast<int>(sa.size());
     double p[3], rho;
     for (int i = 0; i < na; ++i) {
-      SampleWorld(a, samples_a[i], p, &rho);
-      out[i] = ProxyDistance(o, p) - rho - gap;
+      SampleWorld(pa, sa[i], p, &rho);
+      out[i] = ProxyDistance(pb, p) - rho - gap;
     }
-    for (size_t i = 0; i < samples_b.size(); ++i) {
-      SampleWorld(o, samples_b[i], p, &rho);
-      out[na + i] = ProxyDistance(a, p) - rho - gap;
+    for (size_t i = 0; i < sb.size(); ++i) {
+      SampleWorld(pb, sb[i], p, &rho);
+      out[na + i] = ProxyDistance(pa, p) - rho - gap;
     }
   }
   template <typename T>
@@ -74,9 +86,10 @@ struct CollisionPair {
   // The same pair restricted to some of its samples (indices as in Residual, ascending), holding
   // those whose held flag (one per index) is set.
   CollisionPair Subset(const std::vector<int>& indices, const std::vector<char>& held = {}) const {
-    CollisionPair p{kind_a, kind_b, {}, {}, gap, {}};
-    int na = static_cast<int>(samples_a.size());
-    for (int i : indices) (i < na ? p.samples_a : p.samples_b).push_back(i < na ? samples_a[i] : samples_b[i - na]);
+    std::vector<SampleCoefficients> sa, sb;
+    const int na = static_cast<int>(a().size());
+    for (int i : indices) (i < na ? sa : sb).push_back(i < na ? a()[i] : b()[i - na]);
+    CollisionPair p{kind_a, kind_b, ShareSamples(std::move(sa)), ShareSamples(std::move(sb)), gap, {}};
     if (std::find(held.begin(), held.end(), 1) != held.end()) p.holds = held;
     return p;
   }

@@ -392,20 +392,30 @@ std::vector<std::pair<int, int>> UnconnectedPairs(const MechanismTemplate& t) {
   return pairs;
 }
 
-CollisionPair MakeCollisionPair(const MechanismTemplate& t, const Design& design, int a, int b) {
-  auto samples = [&](int i) {
-    const auto& s = design.parts[i].s;
-    double r, h;
-    ProxyDimensions(t.components[i].kind, s, &r, &h);
-    return MakeSamples(t.components[i].kind, 2 * h, r);
-  };
-  return CollisionPair{t.components[a].kind, t.components[b].kind, samples(a), samples(b), t.fabrication.min_gap, {}};
+namespace {
+
+SampleSet CollisionSamplesOf(const MechanismTemplate& t, const Design& design, int i) {
+  double r, h;
+  ProxyDimensions(t.components[i].kind, design.parts[i].s, &r, &h);
+  return ShareSamples(MakeSamples(t.components[i].kind, 2 * h, r));
 }
 
-ConstraintTerm MakeCollisionTerm(const MechanismTemplate& t, const Design& design, int a, int b) {
+}  // namespace
+
+std::vector<SampleSet> CollisionSamples(const MechanismTemplate& t, const Design& design) {
+  std::vector<SampleSet> out;
+  for (size_t i = 0; i < t.components.size(); ++i) out.push_back(CollisionSamplesOf(t, design, static_cast<int>(i)));
+  return out;
+}
+
+CollisionPair MakeCollisionPair(const MechanismTemplate& t, int a, int b, const std::vector<SampleSet>& samples) {
+  return CollisionPair{t.components[a].kind, t.components[b].kind, samples[a], samples[b], t.fabrication.min_gap, {}};
+}
+
+ConstraintTerm MakeCollisionTerm(const MechanismTemplate& t, int a, int b, const std::vector<SampleSet>& samples) {
   // The ground has no samples of its own, so keep it second: a's samples face its half-space.
   if (t.components[a].kind == K::kGroundPlane) std::swap(a, b);
-  CollisionPair pair = MakeCollisionPair(t, design, a, b);
+  CollisionPair pair = MakeCollisionPair(t, a, b, samples);
   return HingeTerm("COLLISION " + t.components[a].id + " / " + t.components[b].id, "collision_pair",
                    ConstraintCategory::kCollision, {a, b},
                    [&](double sl) {

@@ -24,10 +24,14 @@ std::vector<std::pair<int, int>> UnconnectedPairs(const MechanismTemplate& t);
 // it sits on, so the pin through that end holds it too (and they are not checked for collision).
 std::vector<std::pair<int, int>> HandlesOnPins(const MechanismTemplate& t);
 
+// Every part's collision samples at the design's sizes, made once and shared by all the pairs a
+// part is in.
+std::vector<SampleSet> CollisionSamples(const MechanismTemplate& t, const Design& design);
 // The COLLISION measure of an unconnected pair, in the order given (blocks a, then b): the one
 // the solver holds and the motion check reads, so that a pose the solver keeps clear reads clear.
-CollisionPair MakeCollisionPair(const MechanismTemplate& t, const Design& design, int a, int b);
-ConstraintTerm MakeCollisionTerm(const MechanismTemplate& t, const Design& design, int a, int b);
+// The term puts a ground plane second.
+CollisionPair MakeCollisionPair(const MechanismTemplate& t, int a, int b, const std::vector<SampleSet>& samples);
+ConstraintTerm MakeCollisionTerm(const MechanismTemplate& t, int a, int b, const std::vector<SampleSet>& samples);
 // clearance: d_O + d_gap + safety margin (mm); weight: lambda of Eq. 6.
 ConstraintTerm MakeContainmentTerm(const MechanismTemplate& t, const Design& design, int i,
                                    const SdfGrid* grid, double clearance, double weight);

@@ -509,11 +509,12 @@ Result<SimulationResult> SimulateMechanism(const MechanismTemplate& t, const Des
   SimulationResult result;
   result.d_gap = t.fabrication.min_gap;
   std::vector<PairCheck> pairs;
+  const std::vector<SampleSet> samples = options.check_motion ? CollisionSamples(t, design) : std::vector<SampleSet>{};
   if (options.check_motion)
   for (auto [a, b] : UnconnectedPairs(t)) {
     // The solver's own measure, read without d_gap: the rest pose reads here what the solver
     // holds, with no sampling gap between them (issue 12, item 3).
-    CollisionPair pair = MakeCollisionPair(t, design, a, b);
+    CollisionPair pair = MakeCollisionPair(t, a, b, samples);
     pair.gap = 0;
     pairs.push_back({a, b, std::move(pair), SampleReach(t.components[a].kind, design.parts[a]),
                      SampleReach(t.components[b].kind, design.parts[b])});

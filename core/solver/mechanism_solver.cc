@@ -168,7 +168,8 @@ Result<std::unique_ptr<MechanismSolver>> MechanismSolver::Create(const Mechanism
                                   }),
                    s->hard_.end());
   }
-  for (auto [a, b] : UnconnectedPairs(t)) s->collisions_.push_back(MakeCollisionTerm(t, initial, a, b));
+  const std::vector<SampleSet> samples = CollisionSamples(t, initial);
+  for (auto [a, b] : UnconnectedPairs(t)) s->collisions_.push_back(MakeCollisionTerm(t, a, b, samples));
   s->collision_near_.assign(s->collisions_.size(), 0);
   s->collision_extra_.assign(s->collisions_.size(), 0);
   int n = static_cast<int>(t.components.size());

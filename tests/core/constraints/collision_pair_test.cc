@@ -14,7 +14,7 @@ using testing::Residuals;
 
 // Two 4 mm thick gears (addendum radius 11) on parallel axes along Y.
 CollisionPair Gears(double gap) {
-  auto samples = MakeSamples(ComponentKind::kSpurGear, 4, 11);
+  auto samples = ShareSamples(MakeSamples(ComponentKind::kSpurGear, 4, 11));
   return CollisionPair{ComponentKind::kSpurGear, ComponentKind::kSpurGear, samples, samples, gap, {}};
 }
 
@@ -48,7 +48,7 @@ TEST(CollisionPair, GradientMatchesFiniteDifferencesWhileOverlapping) {
 // (cylinder), and an axle's chain against the ground (half-space).
 TEST(CollisionPair, SlacksAtOnceAreEachSlackExactly) {
   auto gear = MakeSamples(ComponentKind::kSpurGear, 4, 11), bar = MakeSamples(ComponentKind::kBar, 30, 1.25);
-  CollisionPair pair{ComponentKind::kSpurGear, ComponentKind::kBar, gear, bar, 0.4, {}};
+  CollisionPair pair{ComponentKind::kSpurGear, ComponentKind::kBar, ShareSamples(gear), ShareSamples(bar), 0.4, {}};
   double xa[3] = {0.1, 0, 0.2}, da[3] = {0.0199960012, 0.9993001050, 0.0299940018}, sa[4] = {10, 4, 20, 1};
   double xb[3] = {3, 2.5, 9}, db[3] = {0.6, 0, 0.8}, sb[4] = {30, 2.5, 0, 0};
   const double* blocks[6] = {xa, da, sa, xb, db, sb};
@@ -56,7 +56,7 @@ TEST(CollisionPair, SlacksAtOnceAreEachSlackExactly) {
   pair.Slacks(blocks, all.data());
   for (int i = 0; i < pair.num_residuals(); ++i) EXPECT_EQ(all[i], pair.Slack(i, blocks)) << i;
   EXPECT_LT(*std::min_element(all.begin(), all.end()), 0);  // they overlap: some slack is negative
-  CollisionPair ground{ComponentKind::kAxle, ComponentKind::kGroundPlane, MakeSamples(ComponentKind::kAxle, 80, 1.5), {}, 0.4, {}};
+  CollisionPair ground{ComponentKind::kAxle, ComponentKind::kGroundPlane, ShareSamples(MakeSamples(ComponentKind::kAxle, 80, 1.5)), ShareSamples({}), 0.4, {}};
   double xg[3] = {0, 0, 0}, dg[3] = {0, 0, 1}, sg[4] = {0, 0, 0, 0}, xx[3] = {0, 0, 1.0}, dx[3] = {0, 0.6, 0.8},
          sx[4] = {1.5, 80, 0, 0};
   const double* gb[6] = {xx, dx, sx, xg, dg, sg};
@@ -67,7 +67,7 @@ TEST(CollisionPair, SlacksAtOnceAreEachSlackExactly) {
 
 TEST(CollisionPair, AxleBallChainAgainstTheGround) {
   auto chain = MakeSamples(ComponentKind::kAxle, 80, 1.5);
-  CollisionPair pair{ComponentKind::kAxle, ComponentKind::kGroundPlane, chain, {}, 0.4, {}};
+  CollisionPair pair{ComponentKind::kAxle, ComponentKind::kGroundPlane, ShareSamples(chain), ShareSamples({}), 0.4, {}};
   std::unique_ptr<ceres::CostFunction> f(CollisionPair::Create(pair));
   double xa[3] = {0, 0, 1.0}, da[3] = {0, 1, 0}, sa[4] = {1.5, 80, 0, 0};
   double xg[3] = {0, 0, 0}, dg[3] = {0, 0, 1}, sg[4] = {0, 0, 0, 0};
@@ -87,7 +87,7 @@ using testing::Residuals;
 // bottoms over the ground minus the gap, so each case sets the slack exactly.
 struct HeldChain {
   CollisionPair pair;
-  HeldChain() : pair{ComponentKind::kAxle, ComponentKind::kGroundPlane, MakeSamples(ComponentKind::kAxle, 80, 1.5), {}, 0.4, {}} {
+  HeldChain() : pair{ComponentKind::kAxle, ComponentKind::kGroundPlane, ShareSamples(MakeSamples(ComponentKind::kAxle, 80, 1.5)), ShareSamples({}), 0.4, {}} {
     std::vector<int> all;
     for (int i = 0; i < pair.num_residuals(); ++i) all.push_back(i);
     pair = pair.Subset(all, std::vector<char>(all.size(), 1));
@@ -116,7 +116,7 @@ TEST(CollisionPairHold, FollowsTheHingeInsideAndKeepsAGradientJustClear) {
 }
 
 TEST(CollisionPairHold, SubsetHoldsOnlyTheFlaggedSamplesAndTheGradientAgrees) {
-  CollisionPair pair{ComponentKind::kAxle, ComponentKind::kGroundPlane, MakeSamples(ComponentKind::kAxle, 80, 1.5), {}, 0.4, {}};
+  CollisionPair pair{ComponentKind::kAxle, ComponentKind::kGroundPlane, ShareSamples(MakeSamples(ComponentKind::kAxle, 80, 1.5)), ShareSamples({}), 0.4, {}};
   CollisionPair sub = pair.Subset({0, 1}, {1, 0});
   ASSERT_EQ(sub.num_residuals(), 2);
   std::unique_ptr<ceres::CostFunction> f(CollisionPair::Create(sub));
