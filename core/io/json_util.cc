@@ -13,20 +13,57 @@
 
 namespace cogform {
 
+namespace {
+
+// Where the text first nests arrays and objects deeper than kMaxJsonDepth, or npos. A linear scan
+// (strings and their escapes skipped): nlohmann parses a deep document, but copying or printing
+// one recurses once per level, and 100,000 levels overflow the stack (a session's design is
+// copied whole).
+constexpr int kMaxJsonDepth = 256;
+
+size_t TooDeepAt(const std::string& text) {
+  int depth = 0;
+  bool in_string = false;
+  for (size_t i = 0; i < text.size(); ++i) {
+    const char c = text[i];
+    if (in_string) {
+      if (c == '\\') ++i;
+      else if (c == '"') in_string = false;
+      continue;
+    }
+    if (c == '"') in_string = true;
+    else if (c == '[' || c == '{') {
+      if (++depth > kMaxJsonDepth) return i;
+    } else if (c == ']' || c == '}') {
+      --depth;
+    }
+  }
+  return std::string::npos;
+}
+
+std::string LineAndColumn(const std::string& text, size_t offset) {
+  int line = 1, column = 1;
+  for (size_t i = 0; i < offset && i < text.size(); ++i) {
+    if (text[i] == '\n') ++line, column = 1;
+    else ++column;
+  }
+  return std::to_string(line) + ":" + std::to_string(column);
+}
+
+}  // namespace
+
 Result<nlohmann::json> ParseJsonText(const std::string& text, const std::string& source) {
+  if (size_t at = TooDeepAt(text); at != std::string::npos)
+    return MakeError(source + ":" + LineAndColumn(text, at) + ": arrays and objects nested more than " +
+                     std::to_string(kMaxJsonDepth) + " deep (no cogform file needs more than a few)");
   try {
     return nlohmann::json::parse(text);
   } catch (const nlohmann::json::parse_error& e) {
     size_t offset = std::min(e.byte == 0 ? 0 : e.byte - 1, text.size());
-    int line = 1, column = 1;
-    for (size_t i = 0; i < offset; ++i) {
-      if (text[i] == '\n') ++line, column = 1;
-      else ++column;
-    }
     std::string what = e.what();
     auto pos = what.find("parse error");
-    return MakeError(source + ":" + std::to_string(line) + ":" + std::to_string(column) +
-                     ": invalid JSON (" + (pos == std::string::npos ? what : what.substr(pos)) + ")");
+    return MakeError(source + ":" + LineAndColumn(text, offset) + ": invalid JSON (" +
+                     (pos == std::string::npos ? what : what.substr(pos)) + ")");
   } catch (const nlohmann::json::exception& e) {
     // e.g. a number too large for a double ("1e999"): the parser gives no position for it.
     std::string what = e.what();

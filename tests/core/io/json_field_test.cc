@@ -10,6 +10,7 @@
 
 #include "io/design_reader.h"
 #include "io/edit_script.h"
+#include "io/json_util.h"
 #include "io/segmentation_json.h"
 #include "io/session_file_reader.h"
 #include "io/template_json.h"
@@ -162,7 +163,7 @@ SweepCounts SweepWrongTypes(const std::string& text, const std::string& source,
       ++counts.loads;
       if (error.empty()) continue;
       ++counts.refusals;
-      EXPECT_EQ(error.rfind(source + ": ", 0), 0u) << pointers[p].to_string() << ": " << error;
+      EXPECT_EQ(error.rfind(source + ":", 0), 0u) << pointers[p].to_string() << ": " << error;  // "f: path" or "f:line:col"
       EXPECT_EQ(error.find("json.exception"), std::string::npos) << pointers[p].to_string() << ": " << error;
     }
   return counts;
@@ -224,6 +225,21 @@ TEST(JsonLoaders, EveryValueOfAWrongTypeInASegmentationIsAnErrorWithItsPath) {
     return ErrorText(ParseSegmentation(text, "g.json", Template("windup.json"), box));
   });
   EXPECT_GT(c.refusals, 20);
+}
+
+// A document nested deeper than any cogform file is refused where it gets too deep, before any
+// value of it is copied or quoted (copying one 100,000 levels deep overflowed the stack under
+// AddressSanitizer: a session's design is copied whole).
+TEST(JsonLoaders, ADocumentNestedTooDeeplyIsRefusedWhereItGetsTooDeep) {
+  const std::string session = "{\"format\": \"cogform-session\", \"version\": 1,\n \"design\": {\"x\": " + NestedArrays(100000) + "}}";
+  auto s = ParseSessionFile(session, "s.json");
+  ASSERT_FALSE(s.ok());
+  EXPECT_EQ(s.error().message.rfind("s.json:2:", 0), 0u) << s.error().message;
+  EXPECT_NE(s.error().message.find("nested more than 256 deep"), std::string::npos) << s.error().message;
+  // 256 levels are allowed; brackets inside strings do not count.
+  auto fine = ParseJsonText("{\"a\": " + NestedArrays(255) + ", \"b\": \"" + std::string(1000, '[') + "\\\"[\"}", "f.json");
+  EXPECT_TRUE(fine.ok()) << fine.error().message;
+  EXPECT_FALSE(ParseJsonText(NestedArrays(257), "f.json").ok());
 }
 
 // The cases the issue found crashing, by their messages.
