@@ -56,8 +56,7 @@ Result<LoadedDesign> ParseDesignJson(const JsonField& root, const MechanismTempl
     ComponentState& s = out.design.parts[k];
     for (int a = 0; a < 3; ++a) s.x[a] = x[a], s.d[a] = axis[a];
     const JsonField params = c["parameters"];
-    if (params.has_value())
-      if (auto ok = params.Object("expected an object of the part's parameters"); !ok) return ok.error();
+    if (auto ok = params.ObjectIfGiven("expected an object of the part's parameters"); !ok) return ok.error();
     for (size_t p = 0; p < info.scalars.size(); ++p) {
       COGFORM_TRY_ASSIGN(s.s[p], params[info.scalars[p]].Number());
     }
@@ -78,8 +77,7 @@ Result<LoadedDesign> ParseDesignJson(const JsonField& root, const MechanismTempl
       }
 
   const JsonField user = root["user_constraints"];
-  if (user.has_value())
-    if (auto ok = user.Array("expected an array of {component, target, priority}"); !ok) return ok.error();
+  if (auto ok = user.ArrayIfGiven("expected an array of {component, target, priority}"); !ok) return ok.error();
   for (size_t i = 0; i < user.size(); ++i) {
     const JsonField u_json = user[i];
     if (auto ok = u_json.Object("a user constraint is {\"component\": ID, \"target\": [x, y, z]}"); !ok) return ok.error();
@@ -91,8 +89,7 @@ Result<LoadedDesign> ParseDesignJson(const JsonField& root, const MechanismTempl
     out.design.user.push_back(u);
   }
   const JsonField shape = root["shape"];
-  if (shape.has_value())
-    if (auto ok = shape.Object("expected an object with the shape's scale, translation and rotation"); !ok) return ok.error();
+  if (auto ok = shape.ObjectIfGiven("expected an object with the shape's scale, translation and rotation"); !ok) return ok.error();
   if (shape.contains("scale") && shape.contains("translation")) {
     COGFORM_TRY_ASSIGN(out.scale, shape["scale"].Number());
     COGFORM_TRY_ASSIGN(out.translation, shape["translation"].Vector3());
@@ -107,8 +104,7 @@ Result<LoadedDesign> ParseDesignJson(const JsonField& root, const MechanismTempl
     }
   }
   const JsonField fixed = root["fixed_parameters"];
-  if (fixed.has_value())
-    if (auto ok = fixed.Array("expected an array of {component, param, value}"); !ok) return ok.error();
+  if (auto ok = fixed.ArrayIfGiven("expected an array of {component, param, value}"); !ok) return ok.error();
   for (size_t i = 0; i < fixed.size(); ++i) {
     const JsonField f = fixed[i];
     if (auto ok = f.Object("a fixed parameter is {\"component\": ID, \"param\": NAME, \"value\": NUMBER}"); !ok) return ok.error();

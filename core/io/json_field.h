@@ -59,6 +59,9 @@ class JsonField {
   // Checks the type: an error saying `what` (e.g. "a component is an object with id, type, ...").
   Status Object(const std::string& what) const;
   Status Array(const std::string& what) const;
+  // The same for an optional member: a missing or null one passes.
+  Status ObjectIfGiven(const std::string& what) const { return has_value() ? Object(what) : Status(Ok{}); }
+  Status ArrayIfGiven(const std::string& what) const { return has_value() ? Array(what) : Status(Ok{}); }
 
   // The value itself, for code that keeps a subtree whole (a session's design); null when absent.
   const nlohmann::json& raw() const;

@@ -70,8 +70,7 @@ Result<ShapeSegmentation> ParseSegmentation(const std::string& text, const std::
     for (const std::string field : {"handles", "components"}) {
       bool handles = field == "handles";
       const JsonField list = p[field];
-      if (list.has_value())
-        if (auto ok = list.Array("expected an array of component ids"); !ok) return ok.error();
+      if (auto ok = list.ArrayIfGiven("expected an array of component ids"); !ok) return ok.error();
       for (size_t i = 0; i < list.size(); ++i) {
         COGFORM_TRY_ASSIGN(const std::string id, list[i].String());
         int c = t.IndexOf(id);
@@ -84,8 +83,7 @@ Result<ShapeSegmentation> ParseSegmentation(const std::string& text, const std::
     }
     if (part.handles.empty()) return p["handles"].Fail("a moving part must be held by at least one handle");
     const JsonField planes = p["planes"];
-    if (planes.has_value())
-      if (auto ok = planes.Array("expected an array of {point, normal}"); !ok) return ok.error();
+    if (auto ok = planes.ArrayIfGiven("expected an array of {point, normal}"); !ok) return ok.error();
     if (planes.size() == 0 && !labelled)
       return planes.Fail("give the part's cutting planes, or a \"face_labels\" file for all parts");
     for (size_t i = 0; i < planes.size(); ++i) {

@@ -40,8 +40,7 @@ Result<SessionFileContents> ParseSessionFile(const std::string& text, const std:
   out.shape_path = Resolve(shape_ref, path);
   SessionOptions& options = out.options;
   const JsonField so = root["shape_options"];
-  if (so.has_value())
-    if (auto ok = so.Object("expected an object"); !ok) return ok.error();
+  if (auto ok = so.ObjectIfGiven("expected an object"); !ok) return ok.error();
   if (so.contains("size_mm")) {
     COGFORM_TRY_ASSIGN(options.shape.size_mm, so["size_mm"].Number());
     // 0 is what a session without --shape-size writes: the file's own size. Below it, as for the CLI, is an error.

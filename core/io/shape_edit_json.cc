@@ -18,8 +18,7 @@ Result<ShapeEdit> ParseShapeEdit(const JsonField& j) {
     COGFORM_TRY_ASSIGN(edit.scale, j["scale"].Vector3());
   }
   const JsonField slabs = j["slabs"];
-  if (slabs.has_value())
-    if (auto ok = slabs.Array("expected an array of {axis, cut, amount}"); !ok) return ok.error();
+  if (auto ok = slabs.ArrayIfGiven("expected an array of {axis, cut, amount}"); !ok) return ok.error();
   for (size_t i = 0; i < slabs.size(); ++i) {
     const JsonField slab = slabs[i];
     if (auto ok = slab.Object("a slab stretch is an object with axis, cut and amount"); !ok) return ok.error();

@@ -170,8 +170,7 @@ Result<MechanismTemplate> ParseTemplate(const std::string& text, const std::stri
   if (grounds > 1) return comps.Fail("more than one ground_plane");
 
   const JsonField conns = root["connections"];
-  if (conns.has_value())
-    if (auto ok = conns.Array("expected an array"); !ok) return ok.error();
+  if (auto ok = conns.ArrayIfGiven("expected an array"); !ok) return ok.error();
   for (size_t i = 0; i < conns.size(); ++i) {
     const JsonField cj = conns[i];
     if (auto ok = cj.Object("a connection must be an object"); !ok) return ok.error();
@@ -196,8 +195,7 @@ Result<MechanismTemplate> ParseTemplate(const std::string& text, const std::stri
   }
 
   const JsonField funcs = root["functional"];
-  if (funcs.has_value())
-    if (auto ok = funcs.Array("expected an array"); !ok) return ok.error();
+  if (auto ok = funcs.ArrayIfGiven("expected an array"); !ok) return ok.error();
   for (size_t i = 0; i < funcs.size(); ++i) {
     const JsonField fj = funcs[i];
     if (auto ok = fj.Object("a functional constraint must be an object"); !ok) return ok.error();
@@ -272,8 +270,7 @@ Result<MechanismTemplate> ParseTemplate(const std::string& text, const std::stri
       }
       // Distances between parts that scale with the group: a linkage's ground links.
       const JsonField pairs = fj["axis_distances"];
-      if (pairs.has_value())
-        if (auto ok = pairs.Array("expected an array of [axis part, other part] pairs"); !ok) return ok.error();
+      if (auto ok = pairs.ArrayIfGiven("expected an array of [axis part, other part] pairs"); !ok) return ok.error();
       for (size_t k = 0; k < pairs.size(); ++k) {
         const JsonField pair = pairs[k];
         if (!pair.is_array() || pair.size() != 2) return pair.Fail("expected [axis part, other part]");
@@ -308,8 +305,7 @@ Result<MechanismTemplate> ParseTemplate(const std::string& text, const std::stri
   }
 
   const JsonField drivers = root["drivers"];
-  if (drivers.has_value())
-    if (auto ok = drivers.Array("expected an array"); !ok) return ok.error();
+  if (auto ok = drivers.ArrayIfGiven("expected an array"); !ok) return ok.error();
   for (size_t i = 0; i < drivers.size(); ++i) {
     const JsonField dj = drivers[i];
     if (auto ok = dj.Object("a driver is {\"component\": ID, \"role\": \"drive\" or \"steer\"}"); !ok) return ok.error();

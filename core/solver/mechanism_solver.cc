@@ -405,6 +405,32 @@ double MechanismSolver::ExtraCollisionGap(int a, int b) const {
   return collision_extra_[pair_index_[a * n + b]];
 }
 
+namespace {
+
+// The projection's Ceres options, shared by the projection and by the Newton limit's measure.
+ceres::Solver::Options ProjectionSolverOptions(int max_iterations) {
+  ceres::Solver::Options o;
+  o.linear_solver_type = ceres::SPARSE_NORMAL_CHOLESKY;
+  // Dogleg, measured on the DRIVETRAIN car script (28 drag steps, with the proximal anchor):
+  // 337 iterations in all and a 5.4 ms median step, against 2957 iterations and 46 ms for
+  // Levenberg-Marquardt, which crawled along the kinks of active hinges (bounds, spans, contacts).
+  o.trust_region_strategy_type = ceres::DOGLEG;
+  o.max_num_iterations = max_iterations;
+  // A projection starts near the manifold: a huge first trust region only sends the solver far
+  // away into other collision contacts before it shrinks back.
+  o.initial_trust_region_radius = 1.0;
+  // The anchored optimum has a small non-zero cost: stop there and let the next round (anchored
+  // at that point, so nearly free) take the residuals to zero.
+  o.function_tolerance = 1e-5;
+  o.gradient_tolerance = 1e-16;
+  o.parameter_tolerance = 1e-14;
+  o.num_threads = 1;
+  o.logging_type = ceres::SILENT;
+  return o;
+}
+
+}  // namespace
+
 double MechanismSolver::NewtonLimitMilliseconds() {
   work_.parts = valid_.parts;
   UpdateCollisionSet();
@@ -412,15 +438,10 @@ double MechanismSolver::NewtonLimitMilliseconds() {
   // The projection's own solver, made to iterate at the valid state (no tolerance stops it), and
   // its own clocks: what one Jacobian evaluation and one linear solve (the sparse Cholesky of the
   // normal equations, its symbolic analysis reused as between iterations) cost inside it.
-  ceres::Solver::Options o;
-  o.linear_solver_type = ceres::SPARSE_NORMAL_CHOLESKY;
-  o.trust_region_strategy_type = ceres::DOGLEG;
-  o.max_num_iterations = 6;
+  ceres::Solver::Options o = ProjectionSolverOptions(6);
   o.function_tolerance = 0;
   o.gradient_tolerance = 0;
   o.parameter_tolerance = 0;
-  o.num_threads = 1;
-  o.logging_type = ceres::SILENT;
   ceres::Solver::Summary summary;
   ceres::Solve(o, &problems_->hard, &summary);
   work_.parts = valid_.parts;
@@ -448,23 +469,7 @@ void MechanismSolver::Pin(int component, bool pinned) {
 
 int MechanismSolver::ProjectWithCeres() {
   anchor_.parts = work_.parts;
-  ceres::Solver::Options o;
-  o.linear_solver_type = ceres::SPARSE_NORMAL_CHOLESKY;
-  // Dogleg, measured on the DRIVETRAIN car script (28 drag steps, with the proximal anchor):
-  // 337 iterations in all and a 5.4 ms median step, against 2957 iterations and 46 ms for
-  // Levenberg-Marquardt, which crawled along the kinks of active hinges (bounds, spans, contacts).
-  o.trust_region_strategy_type = ceres::DOGLEG;
-  o.max_num_iterations = options_.max_iterations;
-  // A projection starts near the manifold: a huge first trust region only sends the solver far
-  // away into other collision contacts before it shrinks back.
-  o.initial_trust_region_radius = 1.0;
-  // The anchored optimum has a small non-zero cost: stop there and let the next round (anchored
-  // at that point, so nearly free) take the residuals to zero.
-  o.function_tolerance = 1e-5;
-  o.gradient_tolerance = 1e-16;
-  o.parameter_tolerance = 1e-14;
-  o.num_threads = 1;
-  o.logging_type = ceres::SILENT;
+  ceres::Solver::Options o = ProjectionSolverOptions(options_.max_iterations);
   if (std::getenv("COGFORM_TRACE")) o.minimizer_progress_to_stdout = true, o.logging_type = ceres::PER_MINIMIZER_ITERATION;
   double tol = 0.1 * options_.hard_tolerance_mm;
   StopWhenFeasible stop(0.5 * tol * tol, [this] { return IsValidNearSet(); });
