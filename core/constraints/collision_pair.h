@@ -1,6 +1,7 @@
 #pragma once
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <memory>
 #include <vector>
 
@@ -19,6 +20,29 @@ namespace cogform {
 using SampleSet = std::shared_ptr<const std::vector<SampleCoefficients>>;
 inline SampleSet ShareSamples(std::vector<SampleCoefficients> samples) {
   return std::make_shared<const std::vector<SampleCoefficients>>(std::move(samples));
+}
+
+// How far a part's samples and its proxy reach from its position, as multiples of the proxy's
+// half length h and radius r: every sample ball and the proxy itself (a cylinder or capsule of
+// radius r about a core of half length h) lie within along * |h| + across * |r| of it. The
+// broad phase's bound: two parts farther apart than their reaches plus the gap cannot collide.
+struct SampleReach {
+  double along = 1, across = 1;
+};
+inline SampleReach SampleReachOf(const std::vector<SampleCoefficients>& samples) {
+  SampleReach reach;
+  for (const auto& c : samples) {
+    reach.along = std::max(reach.along, std::abs(c.along));
+    reach.across = std::max(reach.across, std::abs(c.radial) + std::abs(c.ball));
+  }
+  return reach;
+}
+// That reach in mm for a part of the kind with scalars s (infinite for a half-space).
+inline double ReachDistance(ComponentKind kind, const SampleReach& reach, const double* s) {
+  if (KindInfo(kind).proxy == ProxyShape::kHalfSpace) return std::numeric_limits<double>::infinity();
+  double r, h;
+  ProxyDimensions(kind, s, &r, &h);
+  return reach.along * std::abs(h) + reach.across * std::abs(r);
 }
 
 struct CollisionPair {

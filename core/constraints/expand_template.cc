@@ -379,16 +379,21 @@ std::vector<std::pair<int, int>> HandlesOnPins(const MechanismTemplate& t) {
   return {pairs.begin(), pairs.end()};
 }
 
-std::vector<std::pair<int, int>> UnconnectedPairs(const MechanismTemplate& t) {
+std::vector<std::pair<int, int>> ConnectedPairs(const MechanismTemplate& t) {
   std::set<std::pair<int, int>> connected;
   for (const auto& c : t.connections)
     if (c.type != ConnectionType::kParallel) connected.insert({std::min(c.a, c.b), std::max(c.a, c.b)});
   for (auto [h, p] : HandlesOnPins(t)) connected.insert({std::min(h, p), std::max(h, p)});
+  return {connected.begin(), connected.end()};
+}
+
+std::vector<std::pair<int, int>> UnconnectedPairs(const MechanismTemplate& t) {
+  const std::vector<std::pair<int, int>> connected = ConnectedPairs(t);
   std::vector<std::pair<int, int>> pairs;
   int n = static_cast<int>(t.components.size());
   for (int a = 0; a < n; ++a)
     for (int b = a + 1; b < n; ++b)
-      if (!connected.count({a, b})) pairs.push_back({a, b});
+      if (!std::binary_search(connected.begin(), connected.end(), std::make_pair(a, b))) pairs.push_back({a, b});
   return pairs;
 }
 

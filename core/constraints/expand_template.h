@@ -17,7 +17,12 @@ namespace cogform {
 // Mechanical (unary and binary) and functional hard constraints.
 Result<std::vector<ConstraintTerm>> ExpandHardConstraints(const MechanismTemplate& t);
 
-// Pairs of components that are not connected, so COLLISION applies between them.
+// Pairs of components that are connected (a < b, sorted): no COLLISION between them. A connection
+// joins its two parts unless it only keeps their axes parallel; a handle joins the pin through
+// the link end it sits on.
+std::vector<std::pair<int, int>> ConnectedPairs(const MechanismTemplate& t);
+// Every other pair (a < b, in order), so COLLISION applies between them: n^2 / 2 of them, for the
+// motion check and the tests; the solver only makes the terms of pairs that come within reach.
 std::vector<std::pair<int, int>> UnconnectedPairs(const MechanismTemplate& t);
 
 // (handle, pin) pairs joined without a connection of their own: a handle is part of the link end

@@ -156,10 +156,12 @@ Result<MechanismTemplate> ParseTemplate(const std::string& text, const std::stri
 
   const JsonField comps = root["components"];
   if (!comps.is_array() || comps.size() == 0) return comps.Fail("expected a non-empty array of components");
-  // Every unconnected pair gets a collision term: 500 parts are 125000 pairs, 10000 would be 50M.
-  constexpr size_t kMaxComponents = 500;
+  // The solver makes collision terms only for pairs within reach, but the motion check and the
+  // fit still look at every part (and 20,000 parts are 200M unconnected pairs to count).
+  constexpr size_t kMaxComponents = 20000;
   if (comps.size() > kMaxComponents)
-    return comps.Fail("has " + std::to_string(comps.size()) + " components; a template may have at most 500");
+    return comps.Fail("has " + std::to_string(comps.size()) + " components; a template may have at most " +
+                      std::to_string(kMaxComponents));
   for (size_t i = 0; i < comps.size(); ++i) {
     COGFORM_TRY_ASSIGN(ComponentSpec c, ParseComponent(comps[i]));
     if (t.IndexOf(c.id) >= 0) return comps[i]["id"].Fail("duplicate id '" + c.id + "'");

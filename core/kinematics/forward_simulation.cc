@@ -431,17 +431,8 @@ Eigen::Vector3d ContactPoint(const ComponentState& s) {
 struct PairCheck {
   int a, b;
   CollisionPair pair;
-  double reach_a, reach_b;  // SampleReach of each part (its sizes do not change in a motion)
+  double reach_a, reach_b;  // ReachDistance of each part (its sizes do not change in a motion)
 };
-
-// How far a part's samples and their balls reach from its position: a ball chain's end ball
-// reaches its radius past the half length, so h + r bounds every kind (infinite for a half-space).
-double SampleReach(ComponentKind kind, const ComponentState& s) {
-  if (KindInfo(kind).proxy == ProxyShape::kHalfSpace) return 1e300;
-  double r, h;
-  ProxyDimensions(kind, s.s, &r, &h);
-  return r + h;
-}
 
 // The pair's clearance, or +infinity when it cannot be below `beat`: a proxy lies within the ball
 // of its reach, and a signed distance is at least the distance to that ball, so parts whose
@@ -516,8 +507,8 @@ Result<SimulationResult> SimulateMechanism(const MechanismTemplate& t, const Des
     // holds, with no sampling gap between them (issue 12, item 3).
     CollisionPair pair = MakeCollisionPair(t, a, b, samples);
     pair.gap = 0;
-    pairs.push_back({a, b, std::move(pair), SampleReach(t.components[a].kind, design.parts[a]),
-                     SampleReach(t.components[b].kind, design.parts[b])});
+    pairs.push_back({a, b, std::move(pair), ReachDistance(t.components[a].kind, SampleReachOf(*samples[a]), design.parts[a].s),
+                     ReachDistance(t.components[b].kind, SampleReachOf(*samples[b]), design.parts[b].s)});
   }
 
   for (size_t k = 0; k < t.drivers.size(); ++k) {

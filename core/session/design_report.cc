@@ -36,7 +36,6 @@ DesignReport MakeDesignReport(const Session& session) {
   for (const auto& v : session.solver().Evaluate()) {
     r.terms.push_back({v.term->name, v.term->functor, v.term->category, v.term->components, v.term->is_hard, v.max_abs_residual});
     if (v.term->is_hard) r.max_hard_residual = std::max(r.max_hard_residual, v.max_abs_residual);
-    if (v.term->category == ConstraintCategory::kCollision) r.counts.collision_pairs++;
     if (v.term->functor == "containment") contained.insert(v.term->components[0]);
   }
   r.energy = session.solver().Energy();
@@ -48,6 +47,7 @@ DesignReport MakeDesignReport(const Session& session) {
   r.wheel_speeds = session.WheelSpeeds();
   for (const auto& term : session.solver().hard_terms())
     (term.category == ConstraintCategory::kMechanical ? r.counts.mechanical_terms : r.counts.functional_terms)++;
+  r.counts.collision_pairs = session.solver().collision_pair_count();
   r.counts.components = static_cast<int>(t.components.size());
   r.counts.connections = static_cast<int>(t.connections.size());
   r.counts.handles_on_pins = static_cast<int>(HandlesOnPins(t).size());

@@ -34,7 +34,8 @@ struct TermResidual {
 // The paper's counts (Fig. 11) and the terms they expand to.
 struct DesignCounts {
   int components = 0, connections = 0, handles_on_pins = 0, functional_specs = 0, containment_components = 0;
-  int mechanical_terms = 0, functional_terms = 0, collision_pairs = 0;
+  int mechanical_terms = 0, functional_terms = 0;
+  long long collision_pairs = 0;  // every unconnected pair; terms lists only those within reach
 };
 
 enum class DesignVerdict { kValid, kViolatesHardConstraints, kNotContained, kOutsidePartInside, kNotInItsPart };

@@ -12,6 +12,7 @@
 #include <limits>
 #include <functional>
 #include <map>
+#include <optional>
 
 #include "constraints/collision_pair.h"
 #include "constraints/expand_template.h"
@@ -134,12 +135,24 @@ struct MechanismSolver::Problems {
   ceres::Problem full;  // Eq. 7 as penalties: weighted hard terms, containment, user terms
   std::unique_ptr<ceres::LossFunction> hard_weight;
   std::vector<std::unique_ptr<ceres::Manifold>> manifolds;
-  std::map<const ConstraintTerm*, std::pair<ceres::ResidualBlockId, ceres::ResidualBlockId>> collision_ids;
   std::vector<ceres::ResidualBlockId> soft_ids;
   std::vector<std::unique_ptr<ceres::CostFunction>> anchors;
   std::vector<FixedScalar> fixed;  // scalars the user fixed (integer teeth, ...), held in every solve
 };
 
+// An unconnected pair that came within reach: its term (check: every sample at the gap it is
+// held to; cost: the samples near contact) and what the projection holds of it.
+struct MechanismSolver::CollisionSlot {
+  ConstraintTerm term;
+  bool near = false;            // in the broad phase's near set at near_set_parts_
+  std::vector<int> samples;     // samples with residuals
+  std::vector<char> held;       // which of them are held at contact
+  double extra = 0;             // its gap beyond d_gap (mm), 0 for most
+  double worst = 0;             // its worst residual at near_set_parts_ (all samples), when near
+  ceres::ResidualBlockId hard_id = nullptr, full_id = nullptr;
+};
+
+MechanismSolver::MechanismSolver() : pairs_(std::make_unique<std::map<long long, CollisionSlot>>()) {}
 MechanismSolver::~MechanismSolver() = default;
 
 Result<std::unique_ptr<MechanismSolver>> MechanismSolver::Create(const MechanismTemplate& t, const Design& initial,
@@ -168,18 +181,14 @@ Result<std::unique_ptr<MechanismSolver>> MechanismSolver::Create(const Mechanism
                                   }),
                    s->hard_.end());
   }
-  const std::vector<SampleSet> samples = CollisionSamples(t, initial);
-  for (auto [a, b] : UnconnectedPairs(t)) s->collisions_.push_back(MakeCollisionTerm(t, a, b, samples));
-  s->collision_near_.assign(s->collisions_.size(), 0);
-  s->collision_extra_.assign(s->collisions_.size(), 0);
-  int n = static_cast<int>(t.components.size());
-  s->pair_index_.assign(n * n, -1);
-  for (size_t k = 0; k < s->collisions_.size(); ++k) {
-    int a = s->collisions_[k].components[0], b = s->collisions_[k].components[1];
-    s->pair_index_[a * n + b] = s->pair_index_[b * n + a] = static_cast<int>(k);
-  }
-  s->collision_samples_.assign(s->collisions_.size(), {});
-  s->collision_held_.assign(s->collisions_.size(), {});
+  const int n = static_cast<int>(t.components.size());
+  s->samples_ = CollisionSamples(t, initial);
+  for (const SampleSet& set : s->samples_) s->reach_.push_back(SampleReachOf(*set));
+  s->connected_.assign(n, {});
+  const auto connected = ConnectedPairs(t);
+  for (auto [a, b] : connected) s->connected_[a].push_back(b), s->connected_[b].push_back(a);
+  for (auto& list : s->connected_) std::sort(list.begin(), list.end());
+  s->unconnected_pairs_ = static_cast<long long>(n) * (n - 1) / 2 - static_cast<long long>(connected.size());
   const double clearance = InsideClearance(t, options);
   if (grid)
     for (size_t i = 0; i < t.components.size(); ++i)
@@ -267,6 +276,90 @@ void MechanismSolver::RebuildSoftTerms() {
     }
 }
 
+bool MechanismSolver::IsConnected(int a, int b) const {
+  const auto& list = connected_[a];
+  return std::binary_search(list.begin(), list.end(), b);
+}
+
+namespace {
+long long PairKey(int a, int b, int n) { return static_cast<long long>(std::min(a, b)) * n + std::max(a, b); }
+}  // namespace
+
+MechanismSolver::CollisionSlot* MechanismSolver::SlotOf(int a, int b) const {
+  if (a == b || IsConnected(a, b)) return nullptr;
+  const int n = static_cast<int>(template_->components.size());
+  auto [it, is_new] = pairs_->try_emplace(PairKey(a, b, n));
+  if (is_new) it->second.term = MakeCollisionTerm(*template_, std::min(a, b), std::max(a, b), samples_);
+  return &it->second;
+}
+
+const MechanismSolver::CollisionSlot* MechanismSolver::FindSlot(int a, int b) const {
+  auto it = pairs_->find(PairKey(a, b, static_cast<int>(template_->components.size())));
+  return it == pairs_->end() ? nullptr : &it->second;
+}
+
+namespace {
+
+// Sort and sweep along x over balls (centre, radius): calls visit(a, b) for every pair of parts
+// whose x-intervals come within reach of each other, so the work grows with the number of close
+// pairs, not with n^2. The order of the pairs is not defined.
+template <typename Visit>
+void SweepAndPrune(std::vector<int> parts, const std::vector<Eigen::Vector3d>& centre, const std::vector<double>& radius,
+                   double reach, Visit visit) {
+  std::sort(parts.begin(), parts.end(), [&](int a, int b) { return centre[a].x() - radius[a] < centre[b].x() - radius[b]; });
+  for (size_t p = 0; p < parts.size(); ++p) {
+    int a = parts[p];
+    for (size_t q = p + 1; q < parts.size(); ++q) {
+      int b = parts[q];
+      if (centre[b].x() - radius[b] > centre[a].x() + radius[a] + reach) break;
+      visit(a, b);
+    }
+  }
+}
+
+}  // namespace
+
+void MechanismSolver::ForEachPairWithinReach(const Design& d, double margin,
+                                             const std::function<void(int, int)>& visit) const {
+  const auto& comps = template_->components;
+  const int n = static_cast<int>(comps.size());
+  // 1e-6 mm against rounding in the bound; a pair farther out than it has every slack >= 0.
+  const double gap = template_->fabrication.min_gap + margin + 1e-6;
+  std::vector<Eigen::Vector3d> centre(n);
+  std::vector<double> reach(n, 0);
+  std::vector<int> bounded, unbounded, grounds;
+  for (int i = 0; i < n; ++i) {
+    centre[i] = d.position(i);
+    if (comps[i].kind == ComponentKind::kGroundPlane) {
+      grounds.push_back(i);
+      continue;
+    }
+    reach[i] = ReachDistance(comps[i].kind, reach_[i], d.parts[i].s);
+    // A part whose place or size is not finite may collide with anything (its residual is 1e300).
+    (std::isfinite(reach[i]) && centre[i].allFinite() ? bounded : unbounded).push_back(i);
+  }
+  auto consider = [&](int a, int b, double distance, double bound) {
+    if (IsConnected(a, b)) return;
+    const CollisionSlot* slot = FindSlot(a, b);
+    if (!(distance >= bound + (slot ? slot->extra : 0))) visit(std::min(a, b), std::max(a, b));
+  };
+  for (int g : grounds)
+    for (int j = 0; j < n; ++j) {
+      if (j == g) continue;
+      if (comps[j].kind == ComponentKind::kGroundPlane) {
+        if (j > g) consider(g, j, -1, 0);  // no samples to bound: always looked at
+        continue;
+      }
+      consider(g, j, (centre[j] - centre[g]).dot(d.axis(g)), reach[j] + gap);
+    }
+  SweepAndPrune(bounded, centre, reach, gap + most_extra_,
+                [&](int a, int b) { consider(a, b, (centre[a] - centre[b]).norm(), reach[a] + reach[b] + gap); });
+  for (size_t u = 0; u < unbounded.size(); ++u) {
+    for (int b : bounded) consider(unbounded[u], b, -1, 0);
+    for (size_t v = u + 1; v < unbounded.size(); ++v) consider(unbounded[u], unbounded[v], -1, 0);
+  }
+}
+
 // Broad phase, then a narrow one. Pairs whose bounding spheres are closer than d_gap plus the
 // margin are near: they are checked. Of a near pair, only the samples within the margin of
 // contact get residuals in the projection (most samples of most pairs are far from contact, and
@@ -280,55 +373,41 @@ void MechanismSolver::UpdateCollisionSet() {
   Problems& P = *problems_;
   const auto& comps = template_->components;
   const double margin = options_.broad_phase_margin_mm;
-  auto bounding = [&](int i, Eigen::Vector3d* centre) {
-    double r, h;
-    ProxyDimensions(comps[i].kind, work_.parts[i].s, &r, &h);
-    *centre = work_.position(i);
-    return std::sqrt(r * r + h * h);
-  };
-  // Sort and sweep along x: only pairs whose x-intervals overlap are looked at, so the work grows
-  // with the number of close pairs, not with n^2.
-  // A pair held apart beyond d_gap is near that much farther out.
-  const double reach = template_->fabrication.min_gap + margin;
-  const double most_extra = collision_extra_.empty() ? 0 : *std::max_element(collision_extra_.begin(), collision_extra_.end());
   const int n = static_cast<int>(comps.size());
   std::vector<Eigen::Vector3d> centre(n);
   std::vector<double> radius(n);
-  std::vector<int> order;
-  std::fill(collision_near_.begin(), collision_near_.end(), 0);
+  std::vector<int> parts, grounds;
   for (int i = 0; i < n; ++i) {
-    if (comps[i].kind == ComponentKind::kGroundPlane) {
-      for (int j = 0; j < n; ++j) {
-        int k = pair_index_[i * n + j];
-        if (k < 0) continue;
-        radius[j] = bounding(j, &centre[j]);
-        collision_near_[k] = (centre[j] - work_.position(i)).dot(work_.axis(i)) < radius[j] + reach + collision_extra_[k];
-      }
-      continue;
-    }
-    radius[i] = bounding(i, &centre[i]);
-    order.push_back(i);
+    double r, h;
+    ProxyDimensions(comps[i].kind, work_.parts[i].s, &r, &h);
+    centre[i] = work_.position(i);
+    radius[i] = std::sqrt(r * r + h * h);
+    (comps[i].kind == ComponentKind::kGroundPlane ? grounds : parts).push_back(i);
   }
-  std::sort(order.begin(), order.end(), [&](int a, int b) { return centre[a].x() - radius[a] < centre[b].x() - radius[b]; });
-  for (size_t p = 0; p < order.size(); ++p) {
-    int a = order[p];
-    for (size_t q = p + 1; q < order.size(); ++q) {
-      int b = order[q];
-      if (centre[b].x() - radius[b] > centre[a].x() + radius[a] + reach + most_extra) break;
-      int k = pair_index_[a * n + b];
-      if (k >= 0) collision_near_[k] = (centre[a] - centre[b]).norm() < radius[a] + radius[b] + reach + collision_extra_[k];
-    }
-  }
+  // A pair held apart beyond d_gap is near that much farther out.
+  const double reach = template_->fabrication.min_gap + margin;
+  for (auto& [key, slot] : *pairs_) slot.near = false;
+  auto mark = [&](int a, int b, double distance, double bound) {
+    if (IsConnected(a, b)) return;
+    const CollisionSlot* found = FindSlot(a, b);
+    if (distance < bound + (found ? found->extra : 0)) SlotOf(a, b)->near = true;
+  };
+  for (int g : grounds)
+    for (int j = 0; j < n; ++j)
+      if (j != g) mark(g, j, (centre[j] - work_.position(g)).dot(work_.axis(g)), radius[j] + reach);
+  SweepAndPrune(parts, centre, radius, reach + most_extra_,
+                [&](int a, int b) { mark(a, b, (centre[a] - centre[b]).norm(), radius[a] + radius[b] + reach); });
   std::vector<int> wanted;
   std::vector<char> held;
-  collision_worst_.assign(collisions_.size(), 0);
-  for (size_t k = 0; k < collisions_.size(); ++k) {
-    ConstraintTerm& term = collisions_[k];
+  for (auto& [key, slot] : *pairs_) {
+    ConstraintTerm& term = slot.term;
+    const int a = term.components[0], b = term.components[1];
     wanted.clear();
     held.clear();
-    if (collision_near_[k]) {
-      const bool is_dragged_pair = pinned_ >= 0 && (term.components[0] == pinned_ || term.components[1] == pinned_);
-      collision_worst_[k] = CollisionResidual(k, work_);  // and the slacks, in slack_scratch_
+    slot.worst = 0;
+    if (slot.near) {
+      const bool is_dragged_pair = pinned_ >= 0 && (a == pinned_ || b == pinned_);
+      slot.worst = CollisionResidual(a, b, work_);  // and the slacks, in slack_scratch_
       for (size_t i = 0; i < slack_scratch_.size(); ++i) {
         double slack = slack_scratch_[i];
         if (slack >= margin) continue;
@@ -337,15 +416,14 @@ void MechanismSolver::UpdateCollisionSet() {
         held.push_back(slack < 0 && is_dragged_pair);
       }
     }
-    if (wanted == collision_samples_[k] && held == collision_held_[k]) continue;
-    auto it = P.collision_ids.find(&term);
-    if (it != P.collision_ids.end()) {
-      P.hard.RemoveResidualBlock(it->second.first);
-      P.full.RemoveResidualBlock(it->second.second);
-      P.collision_ids.erase(it);
+    if (wanted == slot.samples && held == slot.held) continue;
+    if (slot.hard_id) {
+      P.hard.RemoveResidualBlock(slot.hard_id);
+      P.full.RemoveResidualBlock(slot.full_id);
+      slot.hard_id = slot.full_id = nullptr;
     }
-    collision_samples_[k] = wanted;
-    collision_held_[k] = held;
+    slot.samples = wanted;
+    slot.held = held;
     if (wanted.empty()) continue;
     const auto& check = static_cast<const SampleHingeCost<CollisionPair>&>(*term.check).functor();
     CollisionPair subset = check.Subset(wanted, held);
@@ -353,25 +431,26 @@ void MechanismSolver::UpdateCollisionSet() {
     term.cost.reset(CollisionPair::Create(std::move(subset)));
     std::vector<double*> blocks;
     for (const auto& bl : term.blocks) blocks.push_back(BlockPointer(&work_, bl));
-    auto h = P.hard.AddResidualBlock(term.cost.get(), nullptr, blocks);
-    auto f = P.full.AddResidualBlock(term.cost.get(), P.hard_weight.get(), blocks);
-    P.collision_ids[&term] = {h, f};
+    slot.hard_id = P.hard.AddResidualBlock(term.cost.get(), nullptr, blocks);
+    slot.full_id = P.full.AddResidualBlock(term.cost.get(), P.hard_weight.get(), blocks);
   }
 }
 
 bool MechanismSolver::SetExtraCollisionGap(int a, int b, double extra_mm) {
   const int n = static_cast<int>(template_->components.size());
   if (a < 0 || b < 0 || a >= n || b >= n || !(extra_mm >= 0) || !std::isfinite(extra_mm)) return false;
-  const int k = pair_index_[a * n + b];
-  if (k < 0) return false;
-  ConstraintTerm& term = collisions_[k];
+  CollisionSlot* slot = SlotOf(a, b);
+  if (!slot) return false;
+  ConstraintTerm& term = slot->term;
   CollisionPair wider = static_cast<const SampleHingeCost<CollisionPair>&>(*term.check).functor();
   wider.gap = template_->fabrication.min_gap + extra_mm;
   term.check.reset(CollisionPair::Create(std::move(wider)));
-  collision_extra_[k] = extra_mm;
+  slot->extra = extra_mm;
+  most_extra_ = 0;
+  for (const auto& [key, other] : *pairs_) most_extra_ = std::max(most_extra_, other.extra);
   // The near set and the last projection were found with the old gap: both are found again
   // (no sample list equals {-1}, so the pair's residual block is rebuilt).
-  collision_samples_[k] = {-1};
+  slot->samples = {-1};
   near_set_parts_.clear();
   last_projection_parts_.clear();
   UpdateCollisionSet();
@@ -401,8 +480,9 @@ double MechanismSolver::ExtraContainmentClearance(int component) const {
 
 double MechanismSolver::ExtraCollisionGap(int a, int b) const {
   const int n = static_cast<int>(template_->components.size());
-  if (a < 0 || b < 0 || a >= n || b >= n || pair_index_[a * n + b] < 0) return 0;
-  return collision_extra_[pair_index_[a * n + b]];
+  if (a < 0 || b < 0 || a >= n || b >= n) return 0;
+  const CollisionSlot* slot = FindSlot(a, b);
+  return slot ? slot->extra : 0;
 }
 
 namespace {
@@ -453,7 +533,7 @@ double MechanismSolver::NewtonLimitMilliseconds() {
 
 int MechanismSolver::active_collision_pairs() const {
   int n = 0;
-  for (const auto& samples : collision_samples_) n += static_cast<int>(samples.size());
+  for (const auto& [key, slot] : *pairs_) n += static_cast<int>(slot.samples.size());
   return n;  // samples with residuals: it grows when new contacts come near
 }
 
@@ -479,11 +559,12 @@ int MechanismSolver::ProjectWithCeres() {
   ceres::Solve(o, &problems_->hard, &summary);
   if (std::getenv("COGFORM_DEBUG")) {
     std::fprintf(stderr, "projection: %s\n", summary.BriefReport().c_str());
-    for (auto* terms : {&hard_, &collisions_})
-      for (const auto& t : *terms) {
-        double m = TermMaxAbs(t, work_);
-        if (m > 1e-7) std::fprintf(stderr, "   %-60s %.3g\n", t.name.c_str(), m);
-      }
+    auto show = [&](const ConstraintTerm& t) {
+      double m = TermMaxAbs(t, work_);
+      if (m > 1e-7) std::fprintf(stderr, "   %-60s %.3g\n", t.name.c_str(), m);
+    };
+    for (const auto& t : hard_) show(t);
+    for (const auto& [key, slot] : *pairs_) show(slot.term);
   }
   return static_cast<int>(summary.iterations.size());
 }
@@ -510,8 +591,8 @@ int MechanismSolver::ProjectWithBfgs() {
   }
   std::vector<const ConstraintTerm*> terms;
   for (const auto& t : hard_) terms.push_back(&t);
-  for (size_t k = 0; k < collisions_.size(); ++k)
-    if (!collision_samples_[k].empty()) terms.push_back(&collisions_[k]);
+  for (const auto& [key, slot] : *pairs_)
+    if (!slot.samples.empty()) terms.push_back(&slot.term);
 
   class Objective : public ceres::FirstOrderFunction {
    public:
@@ -629,23 +710,33 @@ int MechanismSolver::SolveFullWork() {
 bool MechanismSolver::IsValidNearSet() const {
   for (const auto& t : hard_)
     if (TermMaxAbs(t, work_) > options_.hard_tolerance_mm) return false;
-  for (size_t k = 0; k < collisions_.size(); ++k)
-    if (collision_near_[k] && CollisionResidual(k, work_) > options_.hard_tolerance_mm) return false;
+  for (const auto& [key, slot] : *pairs_)
+    if (slot.near && CollisionResidual(slot.term.components[0], slot.term.components[1], work_) > options_.hard_tolerance_mm)
+      return false;
   return true;
 }
 
-double MechanismSolver::CollisionResidual(size_t k, const Design& d) const {
-  const double least = LeastCollisionSlack(k, d);
+double MechanismSolver::CollisionResidual(int a, int b, const Design& d) const {
+  const double least = LeastCollisionSlack(a, b, d);
   return std::isfinite(least) ? std::max(0.0, -least) : 1e300;
 }
 
-double MechanismSolver::LeastCollisionSlack(size_t k, const Design& d) const {
-  const ConstraintTerm& term = collisions_[k];
-  const auto& check = static_cast<const SampleHingeCost<CollisionPair>&>(*term.check).functor();
-  const double* blocks[6];
-  for (int i = 0; i < 6; ++i) blocks[i] = BlockPointer(d, term.blocks[i]);
-  slack_scratch_.resize(check.num_residuals());
-  check.Slacks(blocks, slack_scratch_.data());
+double MechanismSolver::LeastCollisionSlack(int a, int b, const Design& d) const {
+  // The slot's measure (its gap may be wider), or for a pair without one the same measure made
+  // here: blocks in the term's order, a ground plane second.
+  std::optional<CollisionPair> made;
+  const CollisionPair* check;
+  if (const CollisionSlot* slot = FindSlot(a, b)) {
+    check = &static_cast<const SampleHingeCost<CollisionPair>&>(*slot->term.check).functor();
+    a = slot->term.components[0], b = slot->term.components[1];
+  } else {
+    if (template_->components[a].kind == ComponentKind::kGroundPlane) std::swap(a, b);
+    made = MakeCollisionPair(*template_, a, b, samples_);
+    check = &*made;
+  }
+  const double* blocks[6] = {d.parts[a].x, d.parts[a].d, d.parts[a].s, d.parts[b].x, d.parts[b].d, d.parts[b].s};
+  slack_scratch_.resize(check->num_residuals());
+  check->Slacks(blocks, slack_scratch_.data());
   double least = 1e300;
   for (double slack : slack_scratch_) {
     if (!std::isfinite(slack)) return std::numeric_limits<double>::quiet_NaN();
@@ -656,8 +747,8 @@ double MechanismSolver::LeastCollisionSlack(size_t k, const Design& d) const {
 
 double MechanismSolver::CollisionSlack(int a, int b) const {
   const int n = static_cast<int>(template_->components.size());
-  if (a < 0 || b < 0 || a >= n || b >= n || pair_index_[a * n + b] < 0) return 1e300;
-  return LeastCollisionSlack(pair_index_[a * n + b], work_);
+  if (a < 0 || b < 0 || a >= n || b >= n || a == b || IsConnected(a, b)) return 1e300;
+  return LeastCollisionSlack(a, b, work_);
 }
 
 double MechanismSolver::MaxHardResidual(const Design& d, std::vector<Violation>* violated) const {
@@ -669,15 +760,28 @@ double MechanismSolver::MaxHardResidual(const Design& d, std::vector<Violation>*
     if (m > options_.hard_tolerance_mm) bad.push_back({t.name, t.components, m, t.json_path});
   };
   for (const auto& t : hard_) visit(t);
-  // Pairs outside the near set are farther apart (bounding spheres) than d_gap plus the
-  // broad-phase margin, so they cannot collide; the set is current after every projection, and
-  // when it was found at this very state its pass over the samples already gave each pair's worst.
-  const bool is_near_set_state = &d == &work_ && SameStates(near_set_parts_, work_.parts);
-  for (size_t k = 0; k < collisions_.size(); ++k) {
-    if (!collision_near_[k] && &d == &work_) continue;
-    double m = is_near_set_state ? collision_worst_[k] : CollisionResidual(k, d);
+  auto visit_pair = [&](int a, int b, double m) {
     worst = std::max(worst, m);
-    if (m > options_.hard_tolerance_mm) bad.push_back({collisions_[k].name, collisions_[k].components, m});
+    if (m <= options_.hard_tolerance_mm) return;
+    if (const CollisionSlot* slot = FindSlot(a, b)) {
+      bad.push_back({slot->term.name, slot->term.components, m, ""});
+    } else {
+      ConstraintTerm term = MakeCollisionTerm(*template_, a, b, samples_);  // a violation: rare
+      bad.push_back({term.name, term.components, m, ""});
+    }
+  };
+  if (&d == &work_) {
+    // Pairs outside the near set are farther apart (bounding spheres) than d_gap plus the
+    // broad-phase margin, so they cannot collide; the set is current after every projection, and
+    // when it was found at this very state its pass over the samples already gave each pair's worst.
+    const bool is_near_set_state = SameStates(near_set_parts_, work_.parts);
+    for (const auto& [key, slot] : *pairs_) {
+      if (!slot.near) continue;
+      const int a = slot.term.components[0], b = slot.term.components[1];
+      visit_pair(a, b, is_near_set_state ? slot.worst : CollisionResidual(a, b, d));
+    }
+  } else {
+    ForEachPairWithinReach(d, 0, [&](int a, int b) { visit_pair(a, b, CollisionResidual(a, b, d)); });
   }
   for (const auto& f : problems_->fixed) {
     double off = std::abs(d.parts[f.component].s[f.slot] - f.value);
@@ -1078,7 +1182,15 @@ double MechanismSolver::MaxHardResidual(std::vector<Violation>* violated) const 
 
 std::vector<TermValue> MechanismSolver::Evaluate() const {
   std::vector<TermValue> out;
-  for (auto* terms : {&hard_, &collisions_, &containment_, &user_terms_})
+  for (const auto& t : hard_) out.push_back({&t, TermMaxAbs(t, valid_)});
+  std::vector<std::pair<int, int>> near;
+  ForEachPairWithinReach(valid_, options_.broad_phase_margin_mm, [&](int a, int b) { near.push_back({a, b}); });
+  std::sort(near.begin(), near.end());
+  for (auto [a, b] : near) {
+    const ConstraintTerm& term = SlotOf(a, b)->term;
+    out.push_back({&term, TermMaxAbs(term, valid_)});
+  }
+  for (auto* terms : {&containment_, &user_terms_})
     for (const auto& t : *terms) out.push_back({&t, TermMaxAbs(t, valid_)});
   return out;
 }

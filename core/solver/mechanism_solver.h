@@ -6,10 +6,12 @@
 
 #include <functional>
 #include <limits>
+#include <map>
 #include <memory>
 #include <string>
 #include <vector>
 
+#include "constraints/collision_pair.h"
 #include "constraints/constraint_term.h"
 #include "geometry/sdf_grid.h"
 #include "geometry/shape_segmentation.h"
@@ -130,13 +132,22 @@ class MechanismSolver {
   // the optimisation is paused; the next SolveFully honours them).
   void SetUserTarget(int component, const Eigen::Vector3d& target);
 
-  // Every term with its current residual, including all collision pairs (not only near ones).
+  // Every term with its current residual at the valid state: the hard terms, the collision pairs
+  // within reach (d_gap plus the broad-phase margin; every other pair is clear, residual 0), the
+  // containment and the user terms.
   std::vector<TermValue> Evaluate() const;
   // The largest residual of a hard term at the valid state (what "solved" is judged by), mm;
   // violated, when given, gets the terms beyond the tolerance as "name (off by v)", worst first.
   double MaxHardResidual(std::vector<Violation>* violated = nullptr) const;
   const std::vector<ConstraintTerm>& hard_terms() const { return hard_; }
   int active_collision_pairs() const;
+  // Calls visit(a, b), a < b, for every unconnected pair that may come within d_gap plus its
+  // extra gap plus margin at d: those whose parts' balls (all samples and the proxy within
+  // ReachDistance of the position) are that close. Any other pair is clear by the triangle
+  // inequality, so its residual is exactly 0.
+  void ForEachPairWithinReach(const Design& d, double margin, const std::function<void(int, int)>& visit) const;
+  // How many pairs COLLISION applies to: the unconnected ones (paper Fig. 11's count).
+  long long collision_pair_count() const { return unconnected_pairs_; }
   // The least a projection iteration can cost at the valid state (issue 15's Newton limit): the
   // hard problem's Jacobian evaluated once and its normal equations solved once by sparse Cholesky,
   // as Ceres times them inside the projection's own solver (the mean of a few iterations), ms; 0
@@ -154,8 +165,9 @@ class MechanismSolver {
   double MaxHardResidualAt(const Design& d) const { return MaxHardResidual(d, nullptr); }
 
  private:
-  MechanismSolver() = default;
+  MechanismSolver();
   struct Problems;
+  struct CollisionSlot;
 
   void RebuildSoftTerms();
   void UpdateCollisionSet();
@@ -164,11 +176,16 @@ class MechanismSolver {
   int ProjectWithBfgs();
   int SolveFullWork();
   double MaxHardResidual(const Design& d, std::vector<Violation>* violated) const;
-  // A collision pair's worst residual at d (its largest penetration past d_gap, 0 when clear);
-  // leaves every sample's slack in slack_scratch_.
-  double CollisionResidual(size_t k, const Design& d) const;
-  // Its least sample slack beyond the gap it is held to (NaN when one is not finite).
-  double LeastCollisionSlack(size_t k, const Design& d) const;
+  bool IsConnected(int a, int b) const;
+  // The slot of an unconnected pair, made the first time it is asked for (a cache: it changes
+  // no solve); null for a connected pair.
+  CollisionSlot* SlotOf(int a, int b) const;
+  const CollisionSlot* FindSlot(int a, int b) const;
+  // A pair's least sample slack beyond the gap it is held to, at d (NaN when one is not finite);
+  // leaves every sample's slack in slack_scratch_. The residual: its largest penetration, 0 when
+  // clear, 1e300 when not finite.
+  double LeastCollisionSlack(int a, int b, const Design& d) const;
+  double CollisionResidual(int a, int b, const Design& d) const;
   // The hard terms and the near collision pairs hold at work_ (what one projection can see).
   bool IsValidNearSet() const;
   double ContainmentEnergy(const Design& d) const;
@@ -185,16 +202,18 @@ class MechanismSolver {
   Design valid_;  // last state that satisfied every hard constraint
   Design anchor_; // where the current projection started (ProximalAnchor reads it)
   std::vector<ConstraintTerm> hard_;         // mechanical + functional
-  std::vector<ConstraintTerm> collisions_;   // every unconnected pair
   std::vector<ConstraintTerm> containment_;  // one per inside component
   std::vector<ConstraintTerm> user_terms_;
-  std::vector<int> pair_index_;                    // a * n + b -> collision term, -1 if connected
-  std::vector<char> collision_near_;               // bounding spheres within reach
-  std::vector<std::vector<int>> collision_samples_;  // samples with residuals, per pair
-  std::vector<std::vector<char>> collision_held_;    // which of them are held at contact
-  std::vector<double> collision_extra_;              // per pair: its gap beyond d_gap (mm), 0 for most
-  std::vector<double> containment_extra_;            // per component: its clearance beyond d_O + d_gap (mm)
-  std::vector<double> collision_worst_;              // per near pair at near_set_parts_ (all samples)
+  // COLLISION is every unconnected pair's (paper 5.2.2), but a pair gets its term, its slot, only
+  // once it comes within reach: a 10,000-part template has 50M unconnected pairs, and a drag meets
+  // a few per part. Slots are kept in pair order (the order their residual blocks are added in).
+  std::unique_ptr<std::map<long long, CollisionSlot>> pairs_;
+  std::vector<SampleSet> samples_;                     // per part, shared by every pair it is in
+  std::vector<SampleReach> reach_;                     // per part: how far its samples reach
+  std::vector<std::vector<int>> connected_;            // per part: the parts it is connected to, sorted
+  long long unconnected_pairs_ = 0;
+  double most_extra_ = 0;                              // the widest gap beyond d_gap of any pair
+  std::vector<double> containment_extra_;              // per part: its clearance beyond d_O + d_gap (mm)
   int pinned_ = -1;
   double solve_deadline_ = std::numeric_limits<double>::infinity();
   // The states the near set and the worst residual were last found for: both depend on the state

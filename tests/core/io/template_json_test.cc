@@ -292,12 +292,12 @@ namespace {
 // at once instead of filling the memory.
 TEST(TemplateJson, TooManyComponentsAreRefusedWithTheCount) {
   std::string text = R"({"name": "MANY", "components": [)";
-  for (int i = 0; i < 501; ++i)
+  for (int i = 0; i < 20001; ++i)
     text += std::string(i ? ", " : "") + R"({"id": "a)" + std::to_string(i) +
             R"(", "type": "axle", "position": [0, 0, 0], "axis": [0, 0, 1], "radius": 1, "length": 5})";
   text += R"(], "connections": [], "functional": [], "drivers": []})";
   std::string e = ErrorOf(text);
-  EXPECT_NE(e.find("components: has 501 components; a template may have at most 500"), std::string::npos) << e;
+  EXPECT_NE(e.find("components: has 20001 components; a template may have at most 20000"), std::string::npos) << e;
 }
 
 }  // namespace

@@ -4,6 +4,7 @@
 
 #include <random>
 
+#include "constraints/expand_template.h"
 #include "io/template_json.h"
 
 namespace cogform {
@@ -134,8 +135,13 @@ TEST_F(DrivetrainSolver, DraggingOnePartIntoAnotherKeepsThemTheGapApart) {
       worst_collision = std::max(worst_collision, v.max_abs_residual);
       ++pairs;
     }
-  EXPECT_EQ(pairs, 134);  // every unconnected pair is checked, near or not
+  // COLLISION holds for all 134 unconnected pairs; Evaluate lists those within reach, and every
+  // other pair is clear.
+  EXPECT_EQ(s->collision_pair_count(), 134);
+  EXPECT_GT(pairs, 0);
+  EXPECT_LT(pairs, 134);
   EXPECT_LE(worst_collision, 1e-6);
+  for (auto [a, b] : UnconnectedPairs(template_)) EXPECT_GE(s->CollisionSlack(a, b), -1e-6);
   // The wheel got as close as the gear and the gap allow: gear face at |y| >= 2 + 0.4 from it.
   const auto& p = s->design();
   double gap = std::abs(p.position(wheel).y() - p.position(Index("gear_rear")).y()) - 5 - 2;
