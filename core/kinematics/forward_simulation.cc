@@ -21,6 +21,7 @@
 #include "constraints/rod_through_board.h"
 #include "constraints/expand_template.h"
 #include "geometry/containment_check.h"
+#include "geometry/sweep_and_prune.h"
 #include "solver/unit_axis_manifold.h"
 #include "util/vec3.h"
 
@@ -427,28 +428,64 @@ Eigen::Vector3d ContactPoint(const ComponentState& s) {
   return x + s.s[slot::kRadius] * down.normalized();
 }
 
-// Sample-ball clearance of an unconnected pair (mm, the solver's COLLISION measure without d_gap).
-struct PairCheck {
-  int a, b;
-  CollisionPair pair;
-  double reach_a, reach_b;  // ReachDistance of each part (its sizes do not change in a motion)
-};
+// The unconnected pairs whose clearance the motion check measures (the solver's COLLISION measure
+// without d_gap), found per pose by a broad phase: a 10,000-part template has 50M pairs.
+class MotionPairs {
+ public:
+  MotionPairs(const MechanismTemplate& t, const Design& design)
+      : t_(t), samples_(CollisionSamples(t, design)), connected_(ConnectedPairs(t)) {
+    const int n = static_cast<int>(t.components.size());
+    reach_.resize(n);
+    for (int i = 0; i < n; ++i) {
+      // Its sizes do not change in a motion.
+      reach_[i] = ReachDistance(t.components[i].kind, SampleReachOf(*samples_[i]), design.parts[i].s);
+      (std::isfinite(reach_[i]) ? bounded_ : unbounded_).push_back(i);
+    }
+  }
 
-// The pair's clearance, or +infinity when it cannot be below `beat`: a proxy lies within the ball
-// of its reach, and a signed distance is at least the distance to that ball, so parts whose
-// balls are more than `beat` apart are not measured. The least clearance over many poses, its
-// pair and its sample are then the ones measuring every pair gives.
-double Clearance(const PairCheck& p, const Design& d, double beat, std::vector<double>* slacks) {
-  const ComponentState &A = d.parts[p.a], &B = d.parts[p.b];
-  const double apart = (d.position(p.a) - d.position(p.b)).norm() - p.reach_a - p.reach_b;
-  if (apart > beat) return std::numeric_limits<double>::infinity();
-  const double* blocks[6] = {A.x, A.d, A.s, B.x, B.d, B.s};
-  slacks->resize(p.pair.num_residuals());
-  p.pair.Slacks(blocks, slacks->data());
-  double worst = 1e300;
-  for (double v : *slacks) worst = std::min(worst, v);
-  return worst;
-}
+  // Every unconnected pair (a < b, in order) whose reach balls at d are at most `beat` apart: a
+  // proxy lies within the ball of its reach and a signed distance is at least the distance to
+  // that ball, so no other pair's clearance is below beat. Half-spaces are never far.
+  std::vector<std::pair<int, int>> Within(const Design& d, double beat) const {
+    const int n = static_cast<int>(t_.components.size());
+    std::vector<Eigen::Vector3d> centre(n);
+    for (int i = 0; i < n; ++i) centre[i] = d.position(i);
+    std::vector<std::pair<int, int>> out;
+    auto add = [&](int a, int b) {
+      std::pair<int, int> p(std::min(a, b), std::max(a, b));
+      if (!std::binary_search(connected_.begin(), connected_.end(), p)) out.push_back(p);
+    };
+    SweepAndPrune(bounded_, centre, reach_, beat, [&](int a, int b) {
+      if (!((centre[a] - centre[b]).norm() - reach_[a] - reach_[b] > beat)) add(a, b);
+    });
+    for (size_t u = 0; u < unbounded_.size(); ++u) {
+      for (int b : bounded_) add(unbounded_[u], b);
+      for (size_t v = u + 1; v < unbounded_.size(); ++v) add(unbounded_[u], unbounded_[v]);
+    }
+    std::sort(out.begin(), out.end());
+    return out;
+  }
+
+  // The pair's clearance at d (mm); slacks: every sample's.
+  double Clearance(int a, int b, const Design& d, std::vector<double>* slacks) const {
+    CollisionPair pair = MakeCollisionPair(t_, a, b, samples_);
+    pair.gap = 0;
+    const ComponentState &A = d.parts[a], &B = d.parts[b];
+    const double* blocks[6] = {A.x, A.d, A.s, B.x, B.d, B.s};
+    slacks->resize(pair.num_residuals());
+    pair.Slacks(blocks, slacks->data());
+    double worst = 1e300;
+    for (double v : *slacks) worst = std::min(worst, v);
+    return worst;
+  }
+
+ private:
+  const MechanismTemplate& t_;
+  std::vector<SampleSet> samples_;
+  std::vector<std::pair<int, int>> connected_;
+  std::vector<double> reach_;
+  std::vector<int> bounded_, unbounded_;
+};
 
 // The link a handle is FIXed to (-1: none).
 int LinkOfHandle(const MechanismTemplate& t, int handle) {
@@ -499,17 +536,11 @@ Result<SimulationResult> SimulateMechanism(const MechanismTemplate& t, const Des
   if (t.drivers.empty()) return MakeError(t.source + ": the template has no drivers to simulate");
   SimulationResult result;
   result.d_gap = t.fabrication.min_gap;
-  std::vector<PairCheck> pairs;
-  const std::vector<SampleSet> samples = options.check_motion ? CollisionSamples(t, design) : std::vector<SampleSet>{};
-  if (options.check_motion)
-  for (auto [a, b] : UnconnectedPairs(t)) {
-    // The solver's own measure, read without d_gap: the rest pose reads here what the solver
-    // holds, with no sampling gap between them (issue 12, item 3).
-    CollisionPair pair = MakeCollisionPair(t, a, b, samples);
-    pair.gap = 0;
-    pairs.push_back({a, b, std::move(pair), ReachDistance(t.components[a].kind, SampleReachOf(*samples[a]), design.parts[a].s),
-                     ReachDistance(t.components[b].kind, SampleReachOf(*samples[b]), design.parts[b].s)});
-  }
+  std::optional<MotionPairs> pairs;
+  if (options.check_motion) pairs.emplace(t, design);
+  // Measuring every pair (skip_far_pairs off) is the tests' reference for the broad phase.
+  const std::vector<std::pair<int, int>> every_pair =
+      options.check_motion && !options.skip_far_pairs ? UnconnectedPairs(t) : std::vector<std::pair<int, int>>{};
 
   for (size_t k = 0; k < t.drivers.size(); ++k) {
     const Driver& driver = t.drivers[k];
@@ -648,12 +679,28 @@ Result<SimulationResult> SimulateMechanism(const MechanismTemplate& t, const Des
       // Spinning parts are round, so their clearances only change when something is carried;
       // and a pair of which neither part is carried keeps its first clearance.
       if (!options.check_motion || (!poses_change && s > 0)) continue;
-      for (const auto& p : pairs) {
-        if (s > 0 && !carried[p.a] && !carried[p.b]) continue;
-        double c = Clearance(p, posed, options.skip_far_pairs ? run.worst_clearance_mm : 1e300, &slacks);
-        if (c < run.worst_clearance_mm)
-          run.worst_clearance_mm = c, run.worst_sample = static_cast<int>(s), run.worst_a = t.components[p.a].id,
-          run.worst_b = t.components[p.b].id;
+      // The pairs that may beat the least clearance so far. Before any was measured, the pairs
+      // within a first guess, doubled until one of them is measured below it: then none farther
+      // out can be less, and every pair as close as the least is among them, in pair order.
+      auto measure = [&](const std::vector<std::pair<int, int>>& candidates) {
+        for (auto [a, b] : candidates) {
+          if (s > 0 && !carried[a] && !carried[b]) continue;
+          double c = pairs->Clearance(a, b, posed, &slacks);
+          if (c < run.worst_clearance_mm)
+            run.worst_clearance_mm = c, run.worst_sample = static_cast<int>(s), run.worst_a = t.components[a].id,
+            run.worst_b = t.components[b].id;
+        }
+      };
+      if (!options.skip_far_pairs) {
+        measure(every_pair);
+      } else if (run.worst_clearance_mm < 1e299) {
+        measure(pairs->Within(posed, run.worst_clearance_mm));
+      } else {
+        for (double guess = 16 + result.d_gap;; guess *= 4) {
+          run.worst_clearance_mm = 1e300;
+          measure(pairs->Within(posed, guess));
+          if (run.worst_clearance_mm <= guess || guess > 1e12) break;
+        }
       }
       if (containment && poses_change && containment->Check(posed))
         run.worst_containment_margin_mm = containment->min_margin_mm(), run.worst_containment_sample = static_cast<int>(s),

@@ -17,6 +17,7 @@
 #include "constraints/collision_pair.h"
 #include "constraints/expand_template.h"
 #include "constraints/proximal_anchor.h"
+#include "geometry/sweep_and_prune.h"
 #include "solver/unit_axis_manifold.h"
 
 namespace cogform {
@@ -297,27 +298,6 @@ const MechanismSolver::CollisionSlot* MechanismSolver::FindSlot(int a, int b) co
   auto it = pairs_->find(PairKey(a, b, static_cast<int>(template_->components.size())));
   return it == pairs_->end() ? nullptr : &it->second;
 }
-
-namespace {
-
-// Sort and sweep along x over balls (centre, radius): calls visit(a, b) for every pair of parts
-// whose x-intervals come within reach of each other, so the work grows with the number of close
-// pairs, not with n^2. The order of the pairs is not defined.
-template <typename Visit>
-void SweepAndPrune(std::vector<int> parts, const std::vector<Eigen::Vector3d>& centre, const std::vector<double>& radius,
-                   double reach, Visit visit) {
-  std::sort(parts.begin(), parts.end(), [&](int a, int b) { return centre[a].x() - radius[a] < centre[b].x() - radius[b]; });
-  for (size_t p = 0; p < parts.size(); ++p) {
-    int a = parts[p];
-    for (size_t q = p + 1; q < parts.size(); ++q) {
-      int b = parts[q];
-      if (centre[b].x() - radius[b] > centre[a].x() + radius[a] + reach) break;
-      visit(a, b);
-    }
-  }
-}
-
-}  // namespace
 
 void MechanismSolver::ForEachPairWithinReach(const Design& d, double margin,
                                              const std::function<void(int, int)>& visit) const {
