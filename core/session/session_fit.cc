@@ -279,6 +279,7 @@ FitReport Session::Fit(const FitOptions& options) {
   // that the solve with whole teeth may bring it inside (the only contained one may be the one
   // whose teeth cannot round: DRIVETRAIN in the scorpion at scale 1.15; 0.1 mm short at 1.00).
   constexpr double kNearMissMm = 0.5;
+  constexpr double kAfterBudget = 1.05;
   int chosen_index = -1, tries = 0;
   for (size_t k : order) {
     FitAttempt& a = ranked[k];
@@ -287,6 +288,10 @@ FitReport Session::Fit(const FitOptions& options) {
     // Past the budget only the first is rounded and checked (each check simulates the motion).
     if (tries > 0 && Now() - start > options.seconds) break;
     if (!keep(k)) continue;
+    // Rounding and the motion check solve fully several times (TAPPING in the scorpion: 3.4 s
+    // for one candidate's teeth): past the budget they end where they got to, as the fit's own
+    // solves do, so that the whole fit ends within kAfterBudget times it.
+    if (timed) solver_->SetSolveDeadline(start + kAfterBudget * options.seconds);
     ++tries;
     progress("rounding to whole teeth (" + a.placement.Describe() + ")", 0.8 + 0.05 * tries);
     RoundTeeth();
@@ -351,6 +356,7 @@ FitReport Session::Fit(const FitOptions& options) {
         break;
       }
   if (chosen_index < 0) Reset(initial_);
+  solver_->SetSolveDeadline(std::numeric_limits<double>::infinity());  // edits after the fit take their time
 
   // 5. The report, in the order the attempts ranked.
   std::vector<FitAttempt> attempts;

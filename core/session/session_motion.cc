@@ -48,7 +48,9 @@ MotionCheck Session::KeepMotionClear(double seconds) {
     return kind == MotionVerdict::Kind::kCollides || kind == MotionVerdict::Kind::kLeavesTheShape;
   };
   for (int round = 0; round < kRounds && out.simulation && mendable(); ++round) {
-    if (round > 0 && elapsed() > seconds) {
+    // The first round runs even when the fit has used its time, unless its solves could not
+    // (a timed fit's deadline, SetSolveDeadline, is past: they would end at once).
+    if ((round > 0 && elapsed() > seconds) || solver_->IsPastSolveDeadline()) {
       out.out_of_time = true;
       break;
     }

@@ -208,7 +208,8 @@ void Session::RoundTeeth() {
   const Candidate* chosen = nullptr;
   size_t tried = 0;
   for (const auto& cand : ranked) {
-    if (tried >= kSolved) break;
+    // Past the solver's deadline (a timed fit's) no more are tried once one is valid.
+    if (tried >= kSolved || (chosen && solver_->IsPastSolveDeadline())) break;
     ++tried;
     solver_->Restore(before);
     if (hold(cand)) {

@@ -511,6 +511,8 @@ double MechanismSolver::NewtonLimitMilliseconds() {
                 summary.linear_solver_time_in_seconds / summary.num_linear_solves);
 }
 
+bool MechanismSolver::IsPastSolveDeadline() const { return NowSeconds() > solve_deadline_; }
+
 int MechanismSolver::active_collision_pairs() const {
   int n = 0;
   for (const auto& [key, slot] : *pairs_) n += static_cast<int>(slot.samples.size());

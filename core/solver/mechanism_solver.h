@@ -92,6 +92,8 @@ class MechanismSolver {
   // ends where it got to and no more descent steps start. Every state kept is still valid (each
   // was projected whole). Infinity, the default: no limit.
   void SetSolveDeadline(double steady_seconds) { solve_deadline_ = steady_seconds; }
+  double solve_deadline() const { return solve_deadline_; }
+  bool IsPastSolveDeadline() const;
   // More full solves, each from where the last stopped: one stops after its descent steps, and a
   // state far from its fit still gains from more (penguin: containment energy 25000 -> 2400). At
   // most `more`, while the containment energy is above zero, the solve before cut it by a tenth,

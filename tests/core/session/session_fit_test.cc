@@ -100,6 +100,30 @@ TEST(SessionFit, CancelledAtOnceItKeepsAValidStateAndSaysSo) {
   EXPECT_LE(WorstHard(**s), (*s)->solver().options().hard_tolerance_mm);
 }
 
+TEST(SessionFit, ATimedFitRoundsWithinItsDeadlineAndLeavesLaterEditsUnbounded) {
+  auto s = Session::Open(Source("templates/drivetrain.json"), BodyOnLegs(), testing::WithSharedGridCache());
+  ASSERT_TRUE(s.ok()) << s.error().message;
+  FitOptions fo;
+  fo.seconds = 0.2;  // spent before the rounding starts: its solves end at once
+  FitReport r = (*s)->Fit(fo);
+  ASSERT_GE(r.chosen, 0) << r.message;
+  EXPECT_LE(WorstHard(**s), (*s)->solver().options().hard_tolerance_mm);
+  // Past the deadline the rounding stops at its first valid combination, where it solves six
+  // without one. Which is first valid depends on how far the fit's cut-short solves got.
+  bool rounded = false;
+  for (const auto& step : (*s)->log())
+    if (step.action == "round teeth" && step.report.message.rfind("whole teeth:", 0) == 0) {
+      rounded = true;
+      const std::string& m = step.report.message;
+      const size_t open = m.rfind(" (");
+      ASSERT_NE(open, std::string::npos) << m;
+      EXPECT_LT(std::stoi(m.substr(open + 2)), 6) << m;
+    }
+  EXPECT_TRUE(rounded);
+  // The deadline was the fit's: a drag or a release after it solves as long as it needs.
+  EXPECT_FALSE(std::isfinite((*s)->solver().solve_deadline()));
+}
+
 TEST(SessionFit, WhenNothingFitsTheReportNamesThePartAndWhatHoldsIt) {
   // The drivetrain cannot fit a 60 mm sphere: the report says which part is short and which
   // parameters sit at their bounds, in the template's terms.
