@@ -48,8 +48,10 @@ void Editor::StepScript() {
         s.frames_in_phase = 0;
         return;
       }
-      Command c{Command::Kind::kEdit};
+      // A shape edit goes the way the shape panel's does (the viewport redraws the new shape).
+      Command c{e.kind == Edit::Kind::kShape ? Command::Kind::kShapeEdit : Command::Kind::kEdit};
       c.edit = e;
+      c.shape_edit = e.shape;
       worker_->Post(c);
       s.next++;
       return;

@@ -10,6 +10,10 @@
 #  3. Scaling: generated gear trains (tools/make_gear_train.py) of 11, 101 and 1001 components,
 #     fast only, with the growth exponent of the median step between sizes and the peak memory;
 #     with LARGE=1 also the 10,001-component one (its release alone takes minutes).
+#  4. The editor (build/gui/cogform-gui under xvfb-run) on each documented script: its median
+#     frame interval and work during drags, and its worker's drag step against the CLI's.
+#  5. Shape edits to a valid state on car_sports and on a 586k-triangle subdivision of it.
+# (Printed in the order 1, 2, 4, 5, 3.)
 # Medians are over the steps of one run; the machine is shared, so compare builds in one run of
 # each, side by side. Needs a Release build (tools/build.sh) and python3. The shared meshes
 # (../shared/meshes) are used when present; rows whose mesh is absent are skipped.
@@ -77,6 +81,74 @@ for entry in "${cases[@]}"; do
     echo "| $name, generated drags | failed: $(tail -1 "$work/$key.gen.log" | cut -c1-150) |"
   fi
 done
+
+# 4. The editor on the same documented scripts, under Xvfb (llvmpipe): its median frame interval
+#    and frame work during drags, and its worker's drag step against the CLI's median above.
+gui=$root/build/gui/cogform-gui
+if [[ -x $gui ]] && command -v xvfb-run > /dev/null; then
+  echo
+  echo "| editor (Xvfb, llvmpipe) | frames during drags | median frame interval ms | median frame work ms | worker drag step median ms | CLI fast median ms | worker / CLI |"
+  echo "|---|---|---|---|---|---|---|"
+  for entry in "${cases[@]}"; do
+    IFS='|' read -r name template mesh options script <<< "$entry"
+    [[ -f $mesh ]] || continue
+    read -r -a opts <<< "$options"
+    key=$(echo "$name" | tr ' ' '_')
+    log=$work/$key.gui.log
+    if xvfb-run -a -s "-screen 0 1280x800x24" "$gui" --template "$root/templates/$template.json" --shape "$mesh" "${opts[@]}" \
+        --script "$root/templates/edits/$script.json" --exit --cache none > "$log" 2>&1; then
+      python3 - "$name" "$log" "$work/$key.doc.json" << 'EOF'
+import json, os, re, sys
+name, log, cli = sys.argv[1:4]
+m = re.search(r"during drags (\d+) frames, median interval ([0-9.]+) ms, work ([0-9.]+) ms; (\d+) solver drag steps "
+              r"\(worker thread\), median ([0-9.]+) ms", open(log).read())
+if not m:
+    print("| %s | no figures in the editor's output |" % name)
+    sys.exit()
+frames, interval, work, steps, worker = m.groups()
+fast = json.load(open(cli))["fast"]["drag_steps"]["median_ms"] if os.path.exists(cli) else None
+ratio = "%.2fx" % (float(worker) / fast) if fast else "-"
+print("| %s | %s | %s | %s | %s | %s | %s |" % (name, frames, interval, work, worker, "%.2f" % fast if fast else "-", ratio))
+EOF
+    else
+      echo "| $name | failed: $(tail -1 "$log" | cut -c1-150) |"
+    fi
+  done
+else
+  echo "bench: skipping the editor rows (no build/gui/cogform-gui or no xvfb-run)" >&2
+fi
+
+# 5. Shape edits (paper 6.2) to a valid state: each of a scale, a second scale, a slab stretch
+#    and back, as an edit script's "shape" steps; the time from the edit to a valid state
+#    (edited mesh, its distance grid and Embree scene, the solve), on car_sports (97k triangles)
+#    and on a copy with every triangle split in six (tools/subdivide_mesh.py, 586k).
+if [[ -f $meshes/car_sports.obj ]]; then
+  echo
+  echo "| shape edit, DRIVETRAIN | triangles | edits | median ms to a valid state | rejected |"
+  echo "|---|---|---|---|---|"
+  cat > "$work/shape_edits.json" << 'EOF'
+{"note": "tools/bench.sh: shape edits of the loaded shape",
+ "edits": [{"shape": {"scale": [1.1, 1, 1]}}, {"shape": {"scale": [1.1, 1.1, 1]}},
+           {"shape": {"scale": [1.1, 1.1, 1], "slabs": [{"axis": "x", "cut": 0, "amount": 10}]}},
+           {"shape": {"scale": [1, 1, 1]}}]}
+EOF
+  python3 "$root/tools/subdivide_mesh.py" "$meshes/car_sports.obj" "$work/car_sports_x6.obj" 2> /dev/null
+  for mesh in "$meshes/car_sports.obj" "$work/car_sports_x6.obj"; do
+    key=$(basename "$mesh" .obj)
+    if "$cli" profile --template "$root/templates/drivetrain.json" --shape "$mesh" --shape-size 200 --shape-up y \
+        --edits "$work/shape_edits.json" --json "$work/$key.shape.json" > "$work/$key.shape.log" 2>&1; then
+      python3 - "$key" "$mesh" "$work/$key.shape.json" << 'EOF'
+import json, sys
+key, mesh, path = sys.argv[1:4]
+triangles = sum(1 for line in open(mesh) if line.startswith("f "))
+s = json.load(open(path))["fast"]["shape_edits"]
+print("| %s | %d | %d | %.0f | %d |" % (key, triangles, s["count"], s["median_ms"], s["rejected"]))
+EOF
+    else
+      echo "| $key | failed: $(tail -1 "$work/$key.shape.log" | cut -c1-150) |"
+    fi
+  done
+fi
 
 echo
 echo "| gear train | components | drag steps | fast median ms | growth exponent from the row above | peak memory MB |"

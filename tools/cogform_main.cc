@@ -424,6 +424,11 @@ int Profile(int argc, char** argv) {
   nlohmann::json out = nlohmann::json::object();
   std::map<ProjectionMethod, double> medians;
   for (ProjectionMethod m : methods) {
+    // A script's shape edit is of the loaded shape: each method starts from that shape again.
+    if (!s.shape_edit().is_identity()) {
+      auto unedited = s.EditShape(ShapeEdit{});
+      if (!unedited) return Fail(kBadInput, unedited.error().message);
+    }
     auto reset = s.Reset(start);
     if (!reset) return Fail(kBadInput, reset.error().message);
     s.solver().set_method(m);
@@ -442,6 +447,14 @@ int Profile(int argc, char** argv) {
     medians[m] = drag["median_ms"].get<double>();
     out[ProjectionMethodName(m)] = {{"drag_steps", drag}, {"releases", rel}, {"max_hard_residual", max_hard},
                                     {"containment_ok", check.is_ok}, {"min_containment_margin", check.min_margin_mm}};
+    // A shape edit's time: the edited mesh, its distance grid and Embree scene, and the solve
+    // that makes the design valid and contained in it again.
+    const StepStatistics shape = StatisticsOf(s.log(), "edit shape");
+    if (shape.count > 0) {
+      std::printf("      shape edit to a valid state: median %.1f ms over %d edits (%d rejected)\n", shape.median_ms, shape.count,
+                  shape.rejected);
+      out[ProjectionMethodName(m)]["shape_edits"] = StepStatisticsToJson(shape);
+    }
     if (m == ProjectionMethod::kFast) {
       const double limit = s.solver().NewtonLimitMilliseconds();
       std::printf("      Newton limit (one Jacobian and one sparse Cholesky of the hard problem at the final state): %.3f ms; "

@@ -2,6 +2,7 @@
 
 #include "io/component_ref.h"
 #include "io/json_util.h"
+#include "io/shape_edit_json.h"
 
 namespace cogform {
 
@@ -82,8 +83,11 @@ Result<std::vector<Edit>> ParseEditScript(const std::string& text, const std::st
       edit.kind = Edit::Kind::kSolve;
     } else if (e.contains("round_teeth")) {
       edit.kind = Edit::Kind::kRoundTeeth;
+    } else if (e.contains("shape")) {
+      edit.kind = Edit::Kind::kShape;
+      COGFORM_TRY_ASSIGN(edit.shape, ParseShapeEdit(e["shape"]));
     } else {
-      return e.Fail("unknown edit (drag, remove_user_constraint, set, priority, solve, round_teeth)");
+      return e.Fail("unknown edit (drag, remove_user_constraint, set, priority, solve, round_teeth, shape)");
     }
     edits.push_back(edit);
   }

@@ -6,13 +6,14 @@
 #include <string>
 #include <vector>
 
+#include "geometry/shape_edit.h"
 #include "model/mechanism_template.h"
 #include "util/result.h"
 
 namespace cogform {
 
 struct Edit {
-  enum class Kind { kDrag, kRemoveUserConstraint, kSet, kPriority, kSolve, kRoundTeeth };
+  enum class Kind { kDrag, kRemoveUserConstraint, kSet, kPriority, kSolve, kRoundTeeth, kShape };
   Kind kind;
   int component = -1;
   std::vector<Eigen::Vector3d> path;  // drag: the targets of successive drag steps (mm)
@@ -22,6 +23,7 @@ struct Edit {
   double value = 0;                   // set: the new value; priority: the weight
   std::string json_path;
   bool relative = false;  // drag ("by"): path holds offsets from where the part is when the edit starts
+  ShapeEdit shape;        // shape: the edit of the loaded shape it makes (not one on top of the last)
 
   // The drag's target at a step, for a part that was at `start` when the edit began.
   Eigen::Vector3d Target(size_t step, const Eigen::Vector3d& start) const {

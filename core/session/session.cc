@@ -1,6 +1,7 @@
 #include "session/session.h"
 
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <optional>
@@ -184,6 +185,7 @@ Result<std::unique_ptr<MechanismSolver>> Session::MakeSolver(const TargetShape& 
 
 Status Session::EditShape(const ShapeEdit& edit) {
   if (edit == shape_edit_) return Ok{};
+  const auto start = std::chrono::steady_clock::now();
   auto mesh = ApplyShapeEdit(loaded_mesh_, edit);
   if (!mesh) return mesh.error();
   auto shape = ReshapeTarget(*shape_, std::move(*mesh), options_.shape.grid);
@@ -194,7 +196,10 @@ Status Session::EditShape(const ShapeEdit& edit) {
   solver_ = std::move(*solver);
   shape_ = std::move(*shape);
   shape_edit_ = edit;
-  Record("edit shape", solver_->SolveFully());
+  StepReport r = solver_->SolveFully();
+  // The step's time is the edit's: the edited mesh, its grid and Embree scene, and the solve.
+  r.milliseconds = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+  Record("edit shape", r);
   return Ok{};
 }
 
@@ -312,7 +317,7 @@ StepReport Session::SolveFully(const std::string& action) {
 
 Status Session::Apply(const Edit& edit) {
   int n = static_cast<int>(template_->components.size());
-  bool whole_design = edit.kind == Edit::Kind::kSolve || edit.kind == Edit::Kind::kRoundTeeth;
+  bool whole_design = edit.kind == Edit::Kind::kSolve || edit.kind == Edit::Kind::kRoundTeeth || edit.kind == Edit::Kind::kShape;
   if (!whole_design && (edit.component < 0 || edit.component >= n))
     return MakeError(edit.json_path + ": the edit names no component of the template");
   const std::string id = whole_design ? "" : template_->components[edit.component].id;
@@ -358,6 +363,11 @@ Status Session::Apply(const Edit& edit) {
     case Edit::Kind::kSolve:
       SolveFully("solve");
       return Ok{};
+    case Edit::Kind::kShape: {
+      auto edited = EditShape(edit.shape);
+      if (!edited) return MakeError((edit.json_path.empty() ? "" : edit.json_path + ": ") + edited.error().message);
+      return Ok{};
+    }
   }
   return Ok{};
 }

@@ -49,6 +49,23 @@ TEST(EditScript, ADragByOffsetsStartsWhereThePartIs) {
       << empty.error().message;
 }
 
+TEST(EditScript, AShapeStepEditsTheLoadedShapeAndABadOneNamesItsPath) {
+  auto e = ParseEditScript(R"({"edits": [{"shape": {"scale": [1.1, 1, 1.2], "slabs": [{"axis": "x", "cut": 0, "amount": 10}]}},
+                                         {"shape": {}}]})",
+                           "e.json", Drivetrain());
+  ASSERT_TRUE(e.ok()) << e.error().message;
+  ASSERT_EQ(e->size(), 2u);
+  const Edit& stretch = (*e)[0];
+  EXPECT_EQ(stretch.kind, Edit::Kind::kShape);
+  EXPECT_EQ(stretch.shape.scale, Eigen::Vector3d(1.1, 1, 1.2));
+  ASSERT_EQ(stretch.shape.slabs.size(), 1u);
+  EXPECT_EQ(stretch.shape.slabs[0].amount_mm, 10);
+  EXPECT_TRUE((*e)[1].shape.is_identity());  // back to the shape as loaded
+  auto bad = ParseEditScript(R"({"edits": [{"shape": {"scale": "large"}}]})", "e.json", Drivetrain());
+  ASSERT_FALSE(bad.ok());
+  EXPECT_NE(bad.error().message.find("e.json: edits[0].shape.scale"), std::string::npos) << bad.error().message;
+}
+
 TEST(EditScript, ErrorsNameThePath) {
   auto t = Drivetrain();
   auto unknown = ParseEditScript(R"({"edits": [{"drag": "wheel_xx", "to": [1, 2, 3]}]})", "e.json", t);

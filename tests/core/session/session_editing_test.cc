@@ -69,6 +69,32 @@ TEST(SessionEditing, ShapeEditRebuildsContainmentAndKeepsTheMechanismValid) {
   EXPECT_LT(s->shape().grid->Distance(q), 0);
 }
 
+TEST(SessionEditing, AScriptsShapeStepIsTheShapeEditTimedToItsValidState) {
+  auto by_script = OpenGearbox(), by_call = OpenGearbox();
+  ASSERT_TRUE(by_script && by_call);
+  Edit step{Edit::Kind::kShape};
+  step.shape.scale = {1.1, 1.0, 1.2};
+  step.shape.slabs.push_back({0, 0, 10});
+  ASSERT_TRUE(by_script->Apply(step).ok());
+  ASSERT_TRUE(by_call->EditShape(step.shape).ok());
+  EXPECT_EQ(by_script->shape_edit(), step.shape);
+  ExpectSameDesign(by_script->design(), by_call->design());
+  ASSERT_FALSE(by_script->log().empty());
+  const StepRecord& r = by_script->log().back();
+  EXPECT_EQ(r.action, "edit shape");
+  EXPECT_TRUE(r.report.is_accepted);
+  // Timed from the edit to its valid state (profile reports it; tests never judge the time).
+  EXPECT_GT(r.report.milliseconds, 0);
+  // One that cannot be applied is an error with the step's path, and changes nothing.
+  Edit outside{Edit::Kind::kShape};
+  outside.shape.slabs.push_back({0, 1e4, 5});
+  outside.json_path = "edits[3]";
+  auto refused = by_script->Apply(outside);
+  ASSERT_FALSE(refused.ok());
+  EXPECT_NE(refused.error().message.find("edits[3]: "), std::string::npos) << refused.error().message;
+  EXPECT_EQ(by_script->shape_edit(), step.shape);
+}
+
 TEST(SessionEditing, AnEditThatCannotBeAppliedLeavesTheSessionAsItWas) {
   auto s = OpenGearbox();
   ASSERT_TRUE(s);
