@@ -46,6 +46,8 @@ std::vector<Declaration> TemplateDeclarations(const MechanismTemplate& t) {
 SolverOptions ConflictTestOptions(const SolverOptions& base) {
   SolverOptions o = base;
   o.min_step_mm = o.initial_step_mm;  // the step is tried once, not again at half its length
+  // ... and a projection that plateaus far from the manifold is taken as refused at once.
+  o.stall_iterations = 20;
   return o;
 }
 

@@ -85,19 +85,31 @@ bool IsScalarFree(const ComponentSpec& c, int k) {
 // is below the tolerance, or the check terms (without the solver's slack) all hold.
 class StopWhenFeasible : public ceres::IterationCallback {
  public:
-  StopWhenFeasible(double cost, std::function<bool()> is_valid) : cost_(cost), is_valid_(std::move(is_valid)) {}
+  StopWhenFeasible(double cost, std::function<bool()> is_valid, const SolverOptions& o)
+      : cost_(cost), is_valid_(std::move(is_valid)), stall_(o.stall_iterations), stall_share_(o.stall_share),
+        stall_cost_(o.stall_cost) {}
   ceres::CallbackReturnType operator()(const ceres::IterationSummary& s) override {
     if (s.cost < cost_) return ceres::SOLVER_TERMINATE_SUCCESSFULLY;
     // Check validity once the solver has (nearly) settled: the proximal anchor leaves a small
     // cost even at a valid state, and a check costs about as much as an evaluation.
     bool settled = s.cost < 1e-6 || s.cost_change < 1e-3 * s.cost;
     if (s.step_is_successful && s.iteration > 0 && settled && is_valid_()) return ceres::SOLVER_TERMINATE_SUCCESSFULLY;
+    // Stalled far from the manifold (SolverOptions::stall_iterations): the caller finds it
+    // invalid, as at the iteration cap.
+    costs_.push_back(s.cost);
+    if (stall_ > 0 && costs_.size() > static_cast<size_t>(stall_)) {
+      const double before = costs_[costs_.size() - 1 - stall_];
+      if (s.cost > stall_cost_ && s.cost > (1 - stall_share_) * before) return ceres::SOLVER_TERMINATE_SUCCESSFULLY;
+    }
     return ceres::SOLVER_CONTINUE;
   }
 
  private:
   double cost_;
   std::function<bool()> is_valid_;
+  int stall_;
+  double stall_share_, stall_cost_;
+  std::vector<double> costs_;
 };
 
 // Worst first, and by name where two are off by as much.
@@ -534,7 +546,7 @@ int MechanismSolver::ProjectWithCeres() {
   ceres::Solver::Options o = ProjectionSolverOptions(options_.max_iterations);
   if (std::getenv("COGFORM_TRACE")) o.minimizer_progress_to_stdout = true, o.logging_type = ceres::PER_MINIMIZER_ITERATION;
   double tol = 0.1 * options_.hard_tolerance_mm;
-  StopWhenFeasible stop(0.5 * tol * tol, [this] { return IsValidNearSet(); });
+  StopWhenFeasible stop(0.5 * tol * tol, [this] { return IsValidNearSet(); }, options_);
   o.callbacks.push_back(&stop);
   o.update_state_every_iteration = true;
   ceres::Solver::Summary summary;

@@ -12,6 +12,8 @@ Status SolverOptions::Validate() const {
   if (!(initial_step_mm >= min_step_mm && min_step_mm > 0))
     return MakeError("solver: need initial_step_mm >= min_step_mm > 0");
   if (max_iterations < 1) return MakeError("solver: max_iterations must be at least 1");
+  if (stall_iterations < 0 || !(stall_share >= 0 && stall_share < 1) || !(stall_cost >= 0))
+    return MakeError("solver: need stall_iterations >= 0, 0 <= stall_share < 1 and stall_cost >= 0");
   if (broad_phase_margin_mm < 0) return MakeError("solver: broad_phase_margin_mm must not be negative");
   return Ok{};
 }

@@ -22,6 +22,14 @@ struct SolverOptions {
   double initial_step_mm = 0.5;        // Delta: the largest move of the containment step
   double min_step_mm = 0.125;          // halving stops below this
   int max_iterations = 200;            // per Ceres solve
+  // A projection that stops gaining while far from the manifold ends early (0: never): once its
+  // cost is above stall_cost and fell by less than stall_share over the last stall_iterations
+  // iterations. A refused step's projection plateaus (WIND-UP's far drag: at 8e3 from iteration
+  // 40 of 200) while one that is met falls by orders of magnitude; off for edits, on for the
+  // tests a conflict's explanation makes (ConflictTestOptions).
+  int stall_iterations = 0;
+  double stall_share = 0.05;
+  double stall_cost = 1;
   double broad_phase_margin_mm = 3;    // pairs closer than this (bounding spheres) get residuals
   // Pull towards the projection's start (0: none). It only has to pin the directions no hard term
   // sees, and its bias on the hard residuals grows with its square: at 1e-3 it left about 2e-5 mm,

@@ -148,6 +148,35 @@ TEST_F(DrivetrainSolver, DraggingOnePartIntoAnotherKeepsThemTheGapApart) {
   EXPECT_GE(gap, 0.4 - 1e-6);
 }
 
+TEST_F(DrivetrainSolver, AProjectionThatStallsFarFromTheManifoldEndsEarlyWithTheSameVerdict) {
+  // gear_b dragged 400 mm up, away from the gear it meshes with: no projection can meet it.
+  const int gear = Index("gear_b");
+  auto refused = [&](int stall_iterations) {
+    SolverOptions o;
+    o.stall_iterations = stall_iterations;
+    o.min_step_mm = o.initial_step_mm;  // one attempt, as a conflict's test makes it
+    auto s = MechanismSolver::Create(template_, Design::FromTemplate(template_), nullptr, o);
+    EXPECT_TRUE(s.ok());
+    EXPECT_TRUE((*s)->Project().is_accepted);
+    const Eigen::Vector3d target = (*s)->design().position(gear) + Eigen::Vector3d(0, 0, 400);
+    return (*s)->Drag(gear, target);
+  };
+  const StepReport full = refused(0), stalled = refused(20);
+  EXPECT_FALSE(full.is_accepted);
+  EXPECT_FALSE(stalled.is_accepted);
+  EXPECT_LT(stalled.iterations, full.iterations / 2) << full.iterations << " iterations without the stall rule";
+  // A step that can be met is met as before: the stall rule only ends projections that plateau.
+  for (int stall : {0, 20}) {
+    SolverOptions o;
+    o.stall_iterations = stall;
+    auto s = MechanismSolver::Create(template_, Design::FromTemplate(template_), nullptr, o);
+    ASSERT_TRUE(s.ok());
+    ASSERT_TRUE((*s)->Project().is_accepted);
+    const int wheel = Index("wheel_rr");
+    EXPECT_TRUE((*s)->Drag(wheel, (*s)->design().position(wheel) + Eigen::Vector3d(0, -4, 0)).is_accepted) << stall;
+  }
+}
+
 TEST_F(DrivetrainSolver, AnExtraGapForOnePairHoldsItFartherApartInEverySolveAndCheck) {
   auto s = Make(Design::FromTemplate(template_));
   ASSERT_TRUE(s->Project().is_accepted);
