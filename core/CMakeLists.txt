@@ -48,7 +48,8 @@ add_library(cogform_core STATIC
   io/png_image.cc
   io/template_json.cc
   model/component_kind.cc
-  model/connection_rules.cc
+  model/connection_catalogue.cc
+  model/catalogue_tables.cc
   model/design.cc
   model/gear_module_series.cc
   model/mechanism_template.cc

@@ -26,6 +26,7 @@
 #include "io/simulation_json.h"
 #include "kinematics/forward_simulation.h"
 #include "kinematics/motion_verdict.h"
+#include "model/catalogue_tables.h"
 #include "io/template_json.h"
 #include "session/session.h"
 
@@ -48,6 +49,7 @@ const char* kUsage =
     "                   [--segmentation SEG.json] [--voxel MM] [--solid] [--split-plane X,Y,Z[:NX,NY,NZ]]\n"
     "                   [--assembly print-in-place|separate] [--chord MM] [--backlash MM] [--adaptivity A]\n"
     "                   [--cache DIR|none]\n"
+    "  cogform catalogue  prints the component types and connections a template may use (FORMAT.md's tables)\n"
     "shape options: [--shape-size MM] [--shape-up x|y|z|auto] [--shape-yaw DEG] [--offset X,Y,Z] [--cache DIR|none]\n"
     "  --cache: where the shape's distance field (and the export's shell) are kept between runs;\n"
     "  default $XDG_CACHE_HOME/cogform or ~/.cache/cogform, at most 2 GiB\n";
@@ -614,6 +616,12 @@ int main(int argc, char** argv) {
     if (command == "profile") return Profile(argc, argv);
     if (command == "simulate") return Simulate(argc, argv);
     if (command == "export") return Export(argc, argv);
+    if (command == "catalogue") {
+      if (argc > 2) return Fail(kBadUsage, std::string("catalogue takes no options, not '") + argv[2] + "'");
+      std::printf("## component types\n\n%s\n## connections\n\n%s", ComponentTableMarkdown().c_str(),
+                  ConnectionTableMarkdown().c_str());
+      return 0;
+    }
   } catch (const nlohmann::json::exception& e) {
     // The readers check every value's type by its JSON path (io/json_field.h): reaching here is a bug.
     return Fail(kBadInput, std::string("internal error reading an input file (") + e.what() +

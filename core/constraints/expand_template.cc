@@ -31,6 +31,7 @@
 #include "constraints/exclusion.h"
 #include "constraints/user_placement.h"
 #include "constraints/wheel_on_ground.h"
+#include "model/connection_catalogue.h"
 
 namespace cogform {
 namespace {
@@ -93,7 +94,8 @@ Result<std::vector<std::pair<int, int>>> FindGearTrain(const MechanismTemplate& 
     queue.pop_front();
     if (axle == goal) break;
     for (const auto& c : t.connections) {
-      if (c.type != ConnectionType::kTouch || !IsGear(t.components[c.a].kind)) continue;
+      const ConnectionRule* rule = RuleOf(t, c);
+      if (!rule || (rule->turn != TurnTransfer::kSpurRatio && rule->turn != TurnTransfer::kBevelRatio)) continue;
       for (auto [g1, g2] : {std::pair{c.a, c.b}, std::pair{c.b, c.a}}) {
         if (AxleOf(t, g1) != axle) continue;
         int next = AxleOf(t, g2);
@@ -155,9 +157,7 @@ Result<std::vector<ConstraintTerm>> ExpandHardConstraints(const MechanismTemplat
     std::vector<int> mounted;
     for (const auto& c : t.connections)
       if (c.b == static_cast<int>(i) && (c.type == ConnectionType::kFix || c.type == ConnectionType::kSlide) &&
-          (IsGear(t.components[c.a].kind) || t.components[c.a].kind == K::kWheel ||
-           t.components[c.a].kind == K::kPropeller || t.components[c.a].kind == K::kDrivingDisk ||
-           t.components[c.a].kind == K::kEllipticGear))
+          MountsOnAxle(t.components[c.a].kind))
         mounted.push_back(c.a);
     if (mounted.size() < 2) continue;
     int ai = static_cast<int>(i);
@@ -170,93 +170,92 @@ Result<std::vector<ConstraintTerm>> ExpandHardConstraints(const MechanismTemplat
                             mech, comps, [&](double sl) { return AxleCapacity::Create(n, gap, sl); }, blocks,
                             t.components[i].json_path));
   }
-  // Binary: the connections.
+  // Binary: the connections, each as its entry of the catalogue says.
   for (const auto& c : t.connections) {
     const auto& a = t.components[c.a];
     const auto& b = t.components[c.b];
+    const ConnectionRule* rule = RuleOf(t, c);
+    if (!rule) return MakeError(c.json_path + ": " + ConnectionProblem(c.type, a.kind, b.kind, c.at));
     std::string name = std::string(ConnectionTypeName(c.type)) + " " + a.id + " / " + b.id;
-    if (c.type == ConnectionType::kParallel) {
-      out.push_back(Term(name + ": the linkage's pins stay parallel", "parallel_axes", mech, {c.a, c.b},
-                         ParallelAxes::Create(), {D(c.a), D(c.b)}, c.json_path));
-      continue;
-    }
-    if (c.type == ConnectionType::kTouch) {
-      if (a.kind == K::kSpurGear)
-        out.push_back(Term(name + ": gears mesh", "gear_mesh", mech, {c.a, c.b}, GearMesh::Create(),
-                           {X(c.a), D(c.a), S(c.a), X(c.b), D(c.b), S(c.b)}, c.json_path));
-      else if (a.kind == K::kEllipticGear)
-        out.push_back(Term(name + ": elliptic gears roll about their foci", "elliptic_gear_mesh", mech, {c.a, c.b},
-                           EllipticGearMesh::Create(), {X(c.a), D(c.a), S(c.a), X(c.b), D(c.b), S(c.b)}, c.json_path));
-      else if (a.kind == K::kBevelGear)
-        out.push_back(Term(name + ": bevel gears mesh at a shared apex", "bevel_gear_mesh", mech, {c.a, c.b},
-                           BevelGearMesh::Create(), {X(c.a), D(c.a), S(c.a), X(c.b), D(c.b), S(c.b)}, c.json_path));
-      else
-        out.push_back(Term(name + ": wheel on the ground", "wheel_on_ground", mech, {c.a, c.b}, WheelOnGround::Create(),
-                           {X(c.a), D(c.a), S(c.a), X(c.b), D(c.b)}, c.json_path));
-      continue;
-    }
-    if (a.kind == K::kPin && b.kind == K::kDrivingDisk) {
-      out.push_back(HingeTerm(name + ": on the crank", "crank_pin", mech, {c.b, c.a},
-                              [&](double sl) { return CrankPin::Create(sl); },
-                              {X(c.b), D(c.b), S(c.b), X(c.a), D(c.a), S(c.a)}, c.json_path));
-      continue;
-    }
-    if (a.kind == K::kHandle && IsLink(b.kind)) {
-      double end = c.at == "end+" ? 1 : -1;
-      out.push_back(Term(name + ": at the " + c.at, "handle_at_end", mech, {c.b, c.a}, HandleAtEnd::Create(end),
-                         {X(c.b), D(c.b), S(c.b), X(c.a)}, c.json_path));
-      continue;
-    }
-    if (c.type == ConnectionType::kSlide && a.kind == K::kRod && b.kind == K::kSplitBoard) {
-      out.push_back(HingeTerm(name + ": slides through the board", "rod_through_board", mech, {c.b, c.a},
-                              [&](double sl) { return RodThroughBoard::Create(sl); },
-                              {X(c.b), D(c.b), S(c.b), X(c.a), D(c.a), S(c.a)}, c.json_path));
-      continue;
-    }
-    if (IsLink(a.kind) && b.kind == K::kPin) {
-      double end = c.at == "end+" ? 1 : -1;
-      out.push_back(HingeTerm(name + ": " + c.at + " on the pin", "bar_on_pin", mech, {c.b, c.a},
-                              [&](double sl) { return BarOnPin::Create(end, sl); },
-                              {X(c.b), D(c.b), S(c.b), X(c.a), D(c.a), S(c.a)}, c.json_path));
-      continue;
-    }
-    // FIX and SLIDE: b is the axle.
+    const double end = c.at == "end+" ? 1 : -1;
     auto on_axis = [&](double k, int length_slot, double margin, const std::string& what) {
       out.push_back(HingeTerm(name + ": " + what, "point_on_axis", mech, {c.b, c.a},
                               [&](double sl) { return PointOnAxis::Create(k, length_slot, margin, sl); },
                               {X(c.b), D(c.b), S(c.b), X(c.a), D(c.a), S(c.a)}, c.json_path));
     };
-    auto parallel = [&]() {
-      out.push_back(Term(name + ": axes parallel", "parallel_axes", mech, {c.a, c.b}, ParallelAxes::Create(),
+    auto parallel = [&](const std::string& what) {
+      out.push_back(Term(name + ": " + what, "parallel_axes", mech, {c.a, c.b}, ParallelAxes::Create(),
                          {D(c.a), D(c.b)}, c.json_path));
     };
-    if (IsGear(a.kind) || a.kind == K::kEllipticGear || a.kind == K::kWheel || a.kind == K::kPropeller ||
-        a.kind == K::kDrivingDisk) {
-      parallel();
-      // Flush with an end already places the part within the axle; a span hinge on top would
-      // sit exactly at its bound.
-      bool flush = c.at == "end+" || c.at == "end-";
-      if (flush)
-        out.push_back(Term(name + ": on the axle's line", "point_on_line", mech, {c.b, c.a},
-                           PointOnLine::Create(0, slot::kLength), {X(c.b), D(c.b), X(c.a), D(c.a), S(c.a)},
-                           c.json_path));
-      else
-        on_axis(0, slot::kLength, 1, "on the axle, within its length");
-      if (flush)
-        out.push_back(Term(name + ": flush with the axle's " + c.at, "at_axle_end", mech, {c.b, c.a},
-                           AtAxleEnd::Create(c.at == "end+" ? 1 : -1), {X(c.b), D(c.b), S(c.b), X(c.a), S(c.a)}, c.json_path));
-    } else if (a.kind == K::kMotor) {
-      parallel();
-      on_axis(1, slot::kLength, 0, "shaft leaves the motor's face");
-    } else if (a.kind == K::kSteering) {
-      if (c.at == "center") {
-        out.push_back(Term(name + ": beam across the shaft", "perpendicular_axes", mech, {c.a, c.b},
-                           PerpendicularAxes::Create(), {D(c.a), D(c.b)}, c.json_path));
-        on_axis(0, slot::kBeamLength, 0, "beam centre on the shaft");
-      } else {
-        parallel();
-        on_axis(c.at == "end+" ? 1 : -1, slot::kBeamLength, 0, "beam end carries the axle");
+    switch (rule->joint) {
+      case Joint::kPinsParallel:
+        parallel("the linkage's pins stay parallel");
+        break;
+      case Joint::kSpurMesh:
+        out.push_back(Term(name + ": gears mesh", "gear_mesh", mech, {c.a, c.b}, GearMesh::Create(),
+                           {X(c.a), D(c.a), S(c.a), X(c.b), D(c.b), S(c.b)}, c.json_path));
+        break;
+      case Joint::kEllipticMesh:
+        out.push_back(Term(name + ": elliptic gears roll about their foci", "elliptic_gear_mesh", mech, {c.a, c.b},
+                           EllipticGearMesh::Create(), {X(c.a), D(c.a), S(c.a), X(c.b), D(c.b), S(c.b)}, c.json_path));
+        break;
+      case Joint::kBevelMesh:
+        out.push_back(Term(name + ": bevel gears mesh at a shared apex", "bevel_gear_mesh", mech, {c.a, c.b},
+                           BevelGearMesh::Create(), {X(c.a), D(c.a), S(c.a), X(c.b), D(c.b), S(c.b)}, c.json_path));
+        break;
+      case Joint::kWheelOnGround:
+        out.push_back(Term(name + ": wheel on the ground", "wheel_on_ground", mech, {c.a, c.b}, WheelOnGround::Create(),
+                           {X(c.a), D(c.a), S(c.a), X(c.b), D(c.b)}, c.json_path));
+        break;
+      case Joint::kPinOnCrank:
+        out.push_back(HingeTerm(name + ": on the crank", "crank_pin", mech, {c.b, c.a},
+                                [&](double sl) { return CrankPin::Create(sl); },
+                                {X(c.b), D(c.b), S(c.b), X(c.a), D(c.a), S(c.a)}, c.json_path));
+        break;
+      case Joint::kHandleAtEnd:
+        out.push_back(Term(name + ": at the " + c.at, "handle_at_end", mech, {c.b, c.a}, HandleAtEnd::Create(end),
+                           {X(c.b), D(c.b), S(c.b), X(c.a)}, c.json_path));
+        break;
+      case Joint::kRodThroughBoard:
+        out.push_back(HingeTerm(name + ": slides through the board", "rod_through_board", mech, {c.b, c.a},
+                                [&](double sl) { return RodThroughBoard::Create(sl); },
+                                {X(c.b), D(c.b), S(c.b), X(c.a), D(c.a), S(c.a)}, c.json_path));
+        break;
+      case Joint::kLinkOnPin:
+        out.push_back(HingeTerm(name + ": " + c.at + " on the pin", "bar_on_pin", mech, {c.b, c.a},
+                                [&](double sl) { return BarOnPin::Create(end, sl); },
+                                {X(c.b), D(c.b), S(c.b), X(c.a), D(c.a), S(c.a)}, c.json_path));
+        break;
+      case Joint::kFixOnAxle:
+      case Joint::kSlideOnAxle: {
+        parallel("axes parallel");
+        // Flush with an end already places the part within the axle; a span hinge on top would
+        // sit exactly at its bound.
+        if (c.at == "end+" || c.at == "end-") {
+          out.push_back(Term(name + ": on the axle's line", "point_on_line", mech, {c.b, c.a},
+                             PointOnLine::Create(0, slot::kLength), {X(c.b), D(c.b), X(c.a), D(c.a), S(c.a)},
+                             c.json_path));
+          out.push_back(Term(name + ": flush with the axle's " + c.at, "at_axle_end", mech, {c.b, c.a},
+                             AtAxleEnd::Create(end), {X(c.b), D(c.b), S(c.b), X(c.a), S(c.a)}, c.json_path));
+        } else {
+          on_axis(0, slot::kLength, 1, "on the axle, within its length");
+        }
+        break;
       }
+      case Joint::kMotorOnShaft:
+        parallel("axes parallel");
+        on_axis(1, slot::kLength, 0, "shaft leaves the motor's face");
+        break;
+      case Joint::kSteeringOnShaft:
+        if (c.at == "center") {
+          out.push_back(Term(name + ": beam across the shaft", "perpendicular_axes", mech, {c.a, c.b},
+                             PerpendicularAxes::Create(), {D(c.a), D(c.b)}, c.json_path));
+          on_axis(0, slot::kBeamLength, 0, "beam centre on the shaft");
+        } else {
+          parallel("axes parallel");
+          on_axis(end, slot::kBeamLength, 0, "beam end carries the axle");
+        }
+        break;
     }
   }
   // Functional.
@@ -371,18 +370,19 @@ Result<std::vector<ConstraintTerm>> ExpandHardConstraints(const MechanismTemplat
 std::vector<std::pair<int, int>> HandlesOnPins(const MechanismTemplate& t) {
   std::set<std::pair<int, int>> pairs;
   for (const auto& h : t.connections) {
-    if (h.type != ConnectionType::kFix || t.components[h.a].kind != ComponentKind::kHandle) continue;
+    if (!IsJoint(t, h, Joint::kHandleAtEnd)) continue;
     for (const auto& c : t.connections)
-      if (c.type == ConnectionType::kFix && c.a == h.b && c.at == h.at && t.components[c.b].kind == ComponentKind::kPin)
-        pairs.insert({h.a, c.b});
+      if (c.a == h.b && c.at == h.at && IsJoint(t, c, Joint::kLinkOnPin)) pairs.insert({h.a, c.b});
   }
   return {pairs.begin(), pairs.end()};
 }
 
 std::vector<std::pair<int, int>> ConnectedPairs(const MechanismTemplate& t) {
   std::set<std::pair<int, int>> connected;
-  for (const auto& c : t.connections)
-    if (c.type != ConnectionType::kParallel) connected.insert({std::min(c.a, c.b), std::max(c.a, c.b)});
+  for (const auto& c : t.connections) {
+    const ConnectionRule* rule = RuleOf(t, c);
+    if (!rule || rule->joins) connected.insert({std::min(c.a, c.b), std::max(c.a, c.b)});
+  }
   for (auto [h, p] : HandlesOnPins(t)) connected.insert({std::min(h, p), std::max(h, p)});
   return {connected.begin(), connected.end()};
 }

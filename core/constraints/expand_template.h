@@ -18,8 +18,8 @@ namespace cogform {
 Result<std::vector<ConstraintTerm>> ExpandHardConstraints(const MechanismTemplate& t);
 
 // Pairs of components that are connected (a < b, sorted): no COLLISION between them. A connection
-// joins its two parts unless it only keeps their axes parallel; a handle joins the pin through
-// the link end it sits on.
+// joins its two parts unless its catalogue entry says it does not (PARALLEL only keeps axes
+// parallel); a handle joins the pin through the link end it sits on.
 std::vector<std::pair<int, int>> ConnectedPairs(const MechanismTemplate& t);
 // Every other pair (a < b, in order), so COLLISION applies between them: n^2 / 2 of them, for the
 // motion check and the tests; the solver only makes the terms of pairs that come within reach.

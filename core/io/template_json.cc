@@ -8,7 +8,7 @@
 #include "geometry/surface_samples.h"
 #include "io/json_field.h"
 #include "io/json_util.h"
-#include "model/connection_rules.h"
+#include "model/connection_catalogue.h"
 
 namespace cogform {
 namespace {

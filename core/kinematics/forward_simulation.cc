@@ -22,6 +22,7 @@
 #include "constraints/expand_template.h"
 #include "geometry/containment_check.h"
 #include "geometry/sweep_and_prune.h"
+#include "model/connection_catalogue.h"
 #include "solver/unit_axis_manifold.h"
 #include "util/vec3.h"
 
@@ -44,11 +45,6 @@ int DrivenAxle(const MechanismTemplate& t, int motor) {
       if (t.components[other].kind == ComponentKind::kAxle) return other;
     }
   return -1;
-}
-
-bool IsCoaxialMount(ComponentKind k) {
-  return IsGear(k) || k == ComponentKind::kEllipticGear || k == ComponentKind::kWheel || k == ComponentKind::kPropeller ||
-         k == ComponentKind::kAxle || k == ComponentKind::kDrivingDisk;
 }
 
 // Holds a point's coordinate along a fixed direction at its design value. Links and joint pins
@@ -87,18 +83,14 @@ class LinkageClosure {
     // in the frame (the plates of a doubled rocker all lead to its other pin).
     std::vector<std::set<int>> leads_to(n);
     for (const auto& c : t.connections) {
-      if (c.type != ConnectionType::kFix || !IsLink(t.components[c.a].kind) || t.components[c.b].kind != ComponentKind::kPin)
-        continue;
+      if (!IsJoint(t, c, cogform::Joint::kLinkOnPin)) continue;
       for (const auto& o : t.connections) {
         if (o.a != c.a || &o == &c) continue;
-        if (o.type == ConnectionType::kFix && t.components[o.b].kind == ComponentKind::kPin) leads_to[c.b].insert(o.b);
-        if (o.type == ConnectionType::kSlide) leads_to[c.b].insert(o.b);
+        if (IsJoint(t, o, cogform::Joint::kLinkOnPin) || IsJoint(t, o, cogform::Joint::kRodThroughBoard)) leads_to[c.b].insert(o.b);
       }
     }
     for (const auto& c : t.connections) {
-      if (c.type != ConnectionType::kFix) continue;
-      if (t.components[c.a].kind == ComponentKind::kPin && t.components[c.b].kind == ComponentKind::kDrivingDisk &&
-          rates[c.b] != 0)
+      if (IsJoint(t, c, cogform::Joint::kPinOnCrank) && rates[c.b] != 0)
         cranks_.push_back({c.a, c.b, d.parts[c.b].s[slot::kPhase], (d.position(c.a) - d.position(c.b)).dot(d.axis(c.b))});
     }
     std::vector<char> moving(n, 0);
@@ -107,7 +99,7 @@ class LinkageClosure {
     for (bool grew = true; grew;) {
       grew = false;
       for (const auto& c : t.connections) {
-        if (c.type != ConnectionType::kFix || !IsLink(t.components[c.a].kind)) continue;
+        if (!IsJoint(t, c, cogform::Joint::kLinkOnPin)) continue;
         bool pin_moves = moving[c.b] || (leads_to[c.b].size() >= 2 && moving[c.a]);
         if (pin_moves && !moving[c.b]) moving[c.b] = 1, grew = true;
         if (moving[c.b] && !moving[c.a]) moving[c.a] = 1, grew = true;
@@ -115,15 +107,15 @@ class LinkageClosure {
     }
     // Handles ride on the ends of moving links.
     for (const auto& c : t.connections)
-      if (c.type == ConnectionType::kFix && t.components[c.a].kind == ComponentKind::kHandle && moving[c.b])
+      if (IsJoint(t, c, cogform::Joint::kHandleAtEnd) && moving[c.b])
         moving[c.a] = 1, handles_.push_back({c.a, c.b, c.at == "end+" ? 1.0 : -1.0});
     for (int i = 0; i < n; ++i)
       if (moving[i]) parts_.push_back(i);
     for (const auto& c : t.connections) {
       std::string name = t.components[c.a].id + " " + c.at + " on " + t.components[c.b].id;
-      if (c.type == ConnectionType::kFix && IsLink(t.components[c.a].kind) && moving[c.a])
+      if (IsJoint(t, c, cogform::Joint::kLinkOnPin) && moving[c.a])
         joints_.push_back({c.a, c.b, c.at == "end+" ? 1.0 : -1.0, name});
-      if (c.type == ConnectionType::kSlide && t.components[c.a].kind == ComponentKind::kRod && moving[c.a])
+      if (IsJoint(t, c, cogform::Joint::kRodThroughBoard) && moving[c.a])
         sliders_.push_back({c.a, c.b, t.components[c.a].id + " through " + t.components[c.b].id, nullptr});
     }
     anchor_ = state_;
@@ -325,18 +317,17 @@ std::vector<double> PropagateTurns(const MechanismTemplate& t, const Design& d, 
     for (const auto& c : t.connections) {
       if (c.a != i && c.b != i) continue;
       int j = c.a == i ? c.b : c.a;
-      ComponentKind ki = t.components[i].kind, kj = t.components[j].kind;
+      const ConnectionRule* rule = RuleOf(t, c);
+      if (!rule) continue;
       double same_way = d.axis(i).dot(d.axis(j)) < 0 ? -1 : 1;
-      if (c.type == ConnectionType::kFix && IsCoaxialMount(ki) && IsCoaxialMount(kj) &&
-          (ki == ComponentKind::kAxle || kj == ComponentKind::kAxle))
-        set(j, same_way * turn[i]);
-      if (c.type != ConnectionType::kTouch || ki != kj) continue;
-      if (ki == ComponentKind::kSpurGear || ki == ComponentKind::kBevelGear) {
+      const TurnTransfer how = rule->turn;
+      if (how == TurnTransfer::kWithAxle) set(j, same_way * turn[i]);
+      if (how == TurnTransfer::kSpurRatio || how == TurnTransfer::kBevelRatio) {
         double ratio = d.parts[i].s[slot::kTeeth] / d.parts[j].s[slot::kTeeth];
-        set(j, (ki == ComponentKind::kSpurGear ? -same_way : -1) * turn[i] * ratio);
+        set(j, (how == TurnTransfer::kSpurRatio ? -same_way : -1) * turn[i] * ratio);
       }
-      if (ki == ComponentKind::kEllipticGear && !exact_elliptic) set(j, -same_way * turn[i]);
-      if (ki == ComponentKind::kEllipticGear && exact_elliptic) {
+      if (how == TurnTransfer::kEllipticRoll && !exact_elliptic) set(j, -same_way * turn[i]);
+      if (how == TurnTransfer::kEllipticRoll && exact_elliptic) {
         const ComponentState &A = d.parts[i], &B = d.parts[j];
         double alpha0, beta0;
         EllipticContactAngles(A.x, A.d, A.s, B.x, B.d, B.s, &alpha0, &beta0);
@@ -373,9 +364,9 @@ std::vector<double> SpinRates(const MechanismTemplate& t, const Design& d, int a
     if (t.components[i].kind == ComponentKind::kWheel && known[i] && rate[i] != 0) sign = rate[i] > 0 ? 1 : -1;
   if (ground >= 0 && speed > 0)
     for (const auto& c : t.connections) {
-      if (c.type != ConnectionType::kTouch || (c.a != ground && c.b != ground)) continue;
-      int w = c.a == ground ? c.b : c.a;
-      if (t.components[w].kind != ComponentKind::kWheel || known[w]) continue;
+      if (c.b != ground || !IsJoint(t, c, cogform::Joint::kWheelOnGround)) continue;
+      int w = c.a;
+      if (known[w]) continue;
       set(w, sign * speed / d.parts[w].s[slot::kRadius]);
     }
   return rate;
@@ -490,7 +481,7 @@ class MotionPairs {
 // The link a handle is FIXed to (-1: none).
 int LinkOfHandle(const MechanismTemplate& t, int handle) {
   for (const auto& c : t.connections)
-    if (c.type == ConnectionType::kFix && c.a == handle && IsLink(t.components[c.b].kind)) return c.b;
+    if (c.a == handle && IsJoint(t, c, cogform::Joint::kHandleAtEnd)) return c.b;
   return -1;
 }
 

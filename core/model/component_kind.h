@@ -30,11 +30,15 @@ inline bool HasPhase(ComponentKind k) { return k == ComponentKind::kDrivingDisk 
 // The collision and containment proxy of a kind.
 enum class ProxyShape { kCylinder, kCapsule, kHalfSpace };
 
+// The catalogue of kinds: one entry per kind, FORMAT.md's table made from it (catalogue_tables.h).
 struct ComponentKindInfo {
   ComponentKind kind;
   const char* name;
   std::vector<const char*> scalars;  // names of the used scalars, in slot order
   ProxyShape proxy;
+  const char* scalar_notes = "";     // what the scalars mean where their names do not say
+  const char* proxy_words = "";      // the proxy for collision and containment, in words
+  const char* notes = "";            // what a template author must know: how it connects, where it sits
 };
 
 const ComponentKindInfo& KindInfo(ComponentKind kind);

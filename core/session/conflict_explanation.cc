@@ -5,6 +5,7 @@
 #include <cstdio>
 
 #include "model/component_kind.h"
+#include "model/connection_catalogue.h"
 
 namespace cogform {
 namespace {
@@ -56,16 +57,8 @@ std::string DescribeDeclaration(const MechanismTemplate& t, const std::string& j
   for (const auto& c : t.connections) {
     if (c.json_path != json_path) continue;
     if (components) components->insert(components->end(), {c.a, c.b});
-    std::string words;
-    switch (c.type) {
-      case ConnectionType::kFix: words = id(c.a) + " fixed on " + id(c.b); break;
-      case ConnectionType::kSlide: words = id(c.a) + " turning on " + id(c.b); break;
-      case ConnectionType::kTouch:
-        words = id(c.a) + (IsGear(t.components[c.a].kind) ? " meshing with " : " touching ") + id(c.b);
-        break;
-      case ConnectionType::kParallel: words = id(c.a) + " parallel to " + id(c.b); break;
-    }
-    return words + " (" + json_path + ")";
+    const ConnectionRule* rule = RuleOf(t, c);
+    return id(c.a) + " " + (rule ? rule->verb : ConnectionTypeName(c.type)) + " " + id(c.b) + " (" + json_path + ")";
   }
   for (const auto& f : t.functionals) {
     if (f.json_path != json_path) continue;

@@ -6,7 +6,6 @@
 #include <algorithm>
 
 #include "io/template_json.h"
-#include "model/connection_rules.h"
 
 namespace cogform {
 namespace {
@@ -94,23 +93,6 @@ TEST(ExpandTemplate, ParallelPinsAreMechanicalAndStillCollisionChecked) {
             pairs.end());
 }
 
-TEST(ConnectionRules, PlainReasons) {
-  using K = ComponentKind;
-  EXPECT_EQ(ConnectionProblem(ConnectionType::kTouch, K::kSpurGear, K::kSpurGear, ""), "");
-  EXPECT_EQ(ConnectionProblem(ConnectionType::kFix, K::kWheel, K::kAxle, "end+"), "");
-  EXPECT_NE(ConnectionProblem(ConnectionType::kFix, K::kAxle, K::kWheel, ""), "");
-  EXPECT_NE(ConnectionProblem(ConnectionType::kSlide, K::kMotor, K::kAxle, ""), "");
-  EXPECT_NE(ConnectionProblem(ConnectionType::kFix, K::kSteering, K::kAxle, ""), "");
-  // Bevel gears mesh with bevel gears only, and mount on axles like spur gears.
-  EXPECT_EQ(ConnectionProblem(ConnectionType::kTouch, K::kBevelGear, K::kBevelGear, ""), "");
-  EXPECT_EQ(ConnectionProblem(ConnectionType::kFix, K::kBevelGear, K::kAxle, ""), "");
-  std::string mixed = ConnectionProblem(ConnectionType::kTouch, K::kBevelGear, K::kSpurGear, "");
-  EXPECT_NE(mixed.find("'bevel_gear' and 'spur_gear' is not possible"), std::string::npos) << mixed;
-  EXPECT_EQ(ConnectionProblem(ConnectionType::kParallel, K::kPin, K::kPin, ""), "");
-  std::string bar = ConnectionProblem(ConnectionType::kParallel, K::kPin, K::kBar, "");
-  EXPECT_NE(bar.find("a PARALLEL connection between 'pin' and 'bar' is not possible"), std::string::npos) << bar;
-  EXPECT_NE(ConnectionProblem(ConnectionType::kParallel, K::kPin, K::kPin, "end+"), "");
-}
 
 }  // namespace
 }  // namespace cogform

@@ -1,0 +1,50 @@
+#include "model/catalogue_tables.h"
+
+#include "model/component_kind.h"
+#include "model/connection_catalogue.h"
+
+namespace cogform {
+namespace {
+
+std::string Code(const std::string& s) { return "`" + s + "`"; }
+
+template <typename List, typename Name>
+std::string Listed(const List& items, Name name) {
+  std::string out;
+  for (size_t k = 0; k < items.size(); ++k) out += (k ? ", " : "") + Code(name(items[k]));
+  return out;
+}
+
+std::string AtColumn(const std::vector<std::string>& at) {
+  std::string given;
+  bool none = false;
+  for (const auto& v : at) {
+    if (v.empty()) none = true;
+    else given += (given.empty() ? "" : ", ") + Code(v);
+  }
+  if (given.empty()) return "none";
+  return given + (none ? ", or none" : "");
+}
+
+}  // namespace
+
+std::string ComponentTableMarkdown() {
+  std::string out = "| type | scalars | proxy for collision and containment | notes |\n|---|---|---|---|\n";
+  for (const auto& k : AllKinds()) {
+    std::string scalars = k.scalars.empty() ? "none" : Listed(k.scalars, [](const char* s) { return std::string(s); });
+    if (*k.scalar_notes) scalars += std::string(" (") + k.scalar_notes + ")";
+    out += "| " + Code(k.name) + " | " + scalars + " | " + k.proxy_words + " | " + k.notes + " |\n";
+  }
+  return out;
+}
+
+std::string ConnectionTableMarkdown() {
+  std::string out = "| type | a | b | `at` | constraints | motion |\n|---|---|---|---|---|---|\n";
+  auto kind = [](ComponentKind k) { return std::string(KindInfo(k).name); };
+  for (const auto& r : ConnectionRules())
+    out += std::string("| ") + ConnectionTypeName(r.type) + " | " + Listed(r.a, kind) + " | " + Listed(r.b, kind) + " | " +
+           AtColumn(r.at) + " | " + r.constraints + " | " + TurnTransferWords(r.turn) + " |\n";
+  return out;
+}
+
+}  // namespace cogform

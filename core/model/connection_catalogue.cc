@@ -1,0 +1,153 @@
+#include "model/connection_catalogue.h"
+
+#include <algorithm>
+
+namespace cogform {
+namespace {
+
+using K = ComponentKind;
+using T = ConnectionType;
+using J = Joint;
+using Turn = TurnTransfer;
+
+const std::vector<ComponentKind> kMounts = {K::kSpurGear, K::kBevelGear,  K::kEllipticGear,
+                                            K::kWheel,    K::kPropeller, K::kDrivingDisk};
+const std::vector<ComponentKind> kLinks = {K::kBar, K::kRod};
+
+constexpr int kTypeCount = 4;
+int KindCount() { return static_cast<int>(AllKinds().size()); }
+
+// Rule indices by (type, a, b); -1 where no rule is.
+const std::vector<int>& RuleIndex() {
+  static const std::vector<int> index = [] {
+    const int n = KindCount();
+    std::vector<int> out(kTypeCount * n * n, -1);
+    const auto& rules = ConnectionRules();
+    for (size_t r = 0; r < rules.size(); ++r)
+      for (ComponentKind a : rules[r].a)
+        for (ComponentKind b : rules[r].b)
+          out[(static_cast<int>(rules[r].type) * n + static_cast<int>(a)) * n + static_cast<int>(b)] = static_cast<int>(r);
+    return out;
+  }();
+  return index;
+}
+
+std::string Quoted(ComponentKind k) { return std::string("'") + KindInfo(k).name + "'"; }
+
+// "'spur_gear', 'wheel' or 'propeller'"
+std::string KindList(const std::vector<ComponentKind>& kinds) {
+  std::string out;
+  for (size_t k = 0; k < kinds.size(); ++k)
+    out += (k == 0 ? "" : k + 1 == kinds.size() ? " or " : ", ") + Quoted(kinds[k]);
+  return out;
+}
+
+// What a rule's `at` may be, as the end of a sentence: "takes at = \"end+\" or \"end-\", or none".
+std::string AtWords(const std::vector<std::string>& at) {
+  std::vector<std::string> given;
+  bool none = false;
+  for (const auto& v : at) {
+    if (v.empty()) none = true;
+    else given.push_back(v);
+  }
+  if (given.empty()) return "takes no 'at'";
+  std::string out = "takes at = ";
+  for (size_t k = 0; k < given.size(); ++k)
+    out += (k == 0 ? "" : k + 1 == given.size() ? " or " : ", ") + ("\"" + given[k] + "\"");
+  return out + (none ? ", or none" : "");
+}
+
+}  // namespace
+
+const std::vector<ConnectionRule>& ConnectionRules() {
+  static const std::vector<ConnectionRule> rules = {
+      {J::kFixOnAxle, T::kFix, kMounts, {K::kAxle}, {"", "end+", "end-"}, true, Turn::kWithAxle, "fixed on",
+       "axes parallel; centre on the axle's line, whole thickness within its length; `\"at\": \"end+\"` / `\"end-\"` "
+       "makes it flush with that end instead"},
+      {J::kMotorOnShaft, T::kFix, {K::kMotor}, {K::kAxle}, {""}, true, Turn::kNone, "fixed on",
+       "axes parallel; the motor's shaft face on the axle's line, within its length"},
+      {J::kSteeringOnShaft, T::kFix, {K::kSteering}, {K::kAxle}, {"center", "end+", "end-"}, true, Turn::kNone, "fixed on",
+       "`\"at\": \"center\"`: beam across the shaft, its centre on the shaft; `\"end+\"`/`\"end-\"`: the beam's end "
+       "carries the axle (parallel, on its line)"},
+      {J::kSlideOnAxle, T::kSlide, kMounts, {K::kAxle}, {""}, true, Turn::kNone, "sliding on",
+       "as FIX without `at`: the part may slide along the axle"},
+      {J::kSpurMesh, T::kTouch, {K::kSpurGear}, {K::kSpurGear}, {""}, true, Turn::kSpurRatio, "meshing with",
+       "axes parallel, coplanar, centre distance = sum of pitch radii, same module"},
+      {J::kBevelMesh, T::kTouch, {K::kBevelGear}, {K::kBevelGear}, {""}, true, Turn::kBevelRatio, "meshing with",
+       "axes at right angles, each pointing to the shared apex of the pitch cones (each centre the other's pitch "
+       "radius short of it), same module"},
+      {J::kEllipticMesh, T::kTouch, {K::kEllipticGear}, {K::kEllipticGear}, {""}, true, Turn::kEllipticRoll, "meshing with",
+       "axes parallel, coplanar, foci a major axis (2a) apart, the same a and e, and in phase: a's contact angle "
+       "alpha from its periapsis and b's beta from its apoapsis satisfy tan(beta/2) = -k tan(alpha/2), "
+       "k = (1 - e)/(1 + e)"},
+      {J::kPinOnCrank, T::kFix, {K::kPin}, {K::kDrivingDisk}, {"crank"}, true, Turn::kLinkage, "fixed on",
+       "`\"at\": \"crank\"`: the pin parallel to the disk's axis, through its crank point (crank radius and phase), "
+       "and reaching the disk's mid-plane; it may stick out on one side only"},
+      {J::kHandleAtEnd, T::kFix, {K::kHandle}, kLinks, {"end+", "end-"}, true, Turn::kLinkage, "fixed on",
+       "`\"at\": \"end+\"` / `\"end-\"`: the handle's centre at that end; a pin through that end counts as connected "
+       "to the handle (they are not checked for collision)"},
+      {J::kRodThroughBoard, T::kSlide, {K::kRod}, {K::kSplitBoard}, {""}, true, Turn::kLinkage, "sliding through",
+       "a slider: the rod along the board's normal, its line through the plate inside the rim (less half the "
+       "rod's width), the rod still spanning the plate"},
+      {J::kLinkOnPin, T::kFix, kLinks, {K::kPin}, {"end+", "end-"}, true, Turn::kLinkage, "fixed on",
+       "`\"at\": \"end+\"` / `\"end-\"`: that end of the bar on the pin's axis, within its length, the bar normal to "
+       "the pin"},
+      {J::kWheelOnGround, T::kTouch, {K::kWheel}, {K::kGroundPlane}, {""}, true, Turn::kRollsOnGround, "touching",
+       "the axle parallel to the ground, the rim resting on it"},
+      {J::kPinsParallel, T::kParallel, {K::kPin}, {K::kPin}, {""}, false, Turn::kNone, "parallel to",
+       "the two pins stay parallel: the pins of one planar linkage (a pin between two links that lie parallel "
+       "could otherwise tilt about them, and the motion would leave the plane)"},
+  };
+  return rules;
+}
+
+const char* TurnTransferWords(TurnTransfer turn) {
+  switch (turn) {
+    case Turn::kNone: return "none";
+    case Turn::kWithAxle: return "turns with the axle";
+    case Turn::kSpurRatio: return "b turns the other way, by teeth a / teeth b";
+    case Turn::kBevelRatio: return "b turns by teeth a / teeth b";
+    case Turn::kEllipticRoll: return "b follows the rolling law: one turn for one turn on average";
+    case Turn::kRollsOnGround: return "the wheel rolls at the driven wheels' ground speed";
+    case Turn::kLinkage: return "moved by the linkage as its crank turns";
+  }
+  return "";
+}
+
+const ConnectionRule* FindConnectionRule(ConnectionType type, ComponentKind a, ComponentKind b) {
+  const int n = KindCount();
+  const int r = RuleIndex()[(static_cast<int>(type) * n + static_cast<int>(a)) * n + static_cast<int>(b)];
+  return r < 0 ? nullptr : &ConnectionRules()[r];
+}
+
+const ConnectionRule* RuleOf(const MechanismTemplate& t, const Connection& c) {
+  const int n = static_cast<int>(t.components.size());
+  if (c.a < 0 || c.b < 0 || c.a >= n || c.b >= n) return nullptr;
+  return FindConnectionRule(c.type, t.components[c.a].kind, t.components[c.b].kind);
+}
+
+bool IsJoint(const MechanismTemplate& t, const Connection& c, Joint joint) {
+  const ConnectionRule* rule = RuleOf(t, c);
+  return rule && rule->joint == joint;
+}
+
+std::string ConnectionProblem(ConnectionType type, ComponentKind a, ComponentKind b, const std::string& at) {
+  const std::string name = ConnectionTypeName(type);
+  const ConnectionRule* rule = FindConnectionRule(type, a, b);
+  if (!rule) {
+    std::string why = "a " + name + " connection between " + Quoted(a) + " and " + Quoted(b) + " is not possible";
+    if (FindConnectionRule(type, b, a))
+      return why + " in this order: make " + Quoted(b) + " a and " + Quoted(a) + " b";
+    std::string joins;
+    for (const auto& r : ConnectionRules())
+      if (r.type == type) joins += (joins.empty() ? "" : "; ") + KindList(r.a) + " to " + KindList(r.b);
+    return why + " (" + name + " joins " + joins + ")";
+  }
+  if (std::find(rule->at.begin(), rule->at.end(), at) != rule->at.end()) return "";
+  return name + " of a " + Quoted(a) + " to a " + Quoted(b) + " " + AtWords(rule->at) +
+         (at.empty() ? "" : ", not \"" + at + "\"");
+}
+
+bool MountsOnAxle(ComponentKind kind) { return std::find(kMounts.begin(), kMounts.end(), kind) != kMounts.end(); }
+
+}  // namespace cogform
