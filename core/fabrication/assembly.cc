@@ -13,6 +13,7 @@
 #include "fabrication/polygon2d.h"
 #include "fabrication/swept_cutaway.h"
 #include "util/parallel_for.h"
+#include "model/connection_catalogue.h"
 
 namespace cogform {
 namespace {
@@ -886,8 +887,7 @@ Result<Fabrication> Fabricate(const FabInput& in, const Progress& progress) {
 
   // Pairs in contact by design.
   for (const auto& c : t.connections)
-    if (c.type == ConnectionType::kTouch && IsGear(t.components[c.a].kind) == IsGear(t.components[c.b].kind) &&
-        (IsGear(t.components[c.a].kind) || t.components[c.a].kind == K::kEllipticGear)) {
+    if (const ConnectionRule* rule = RuleOf(t, c); rule && IsGearMesh(*rule)) {
       int pa = plan.part_of[c.a], pb = plan.part_of[c.b];
       if (pa >= 0 && pb >= 0 && pa != pb) f.meshing.push_back({std::min(pa, pb), std::max(pa, pb)});
     }

@@ -4,6 +4,8 @@
 #include <cmath>
 #include <numeric>
 
+#include "model/connection_catalogue.h"
+
 namespace cogform {
 namespace {
 
@@ -122,19 +124,19 @@ PartPlan PlanParts(const MechanismTemplate& t, const Design& d, const std::vecto
   // In kSeparate mode only the handles and the joint pins are fused; the rest is pressed together.
   std::vector<std::pair<int, int>> pairs[3];
   for (const auto& c : t.connections) {
-    if (c.type != ConnectionType::kFix || !printed[c.a] || !printed[c.b]) continue;
-    K ka = t.components[c.a].kind, kb = t.components[c.b].kind;
+    const ConnectionRule* rule = RuleOf(t, c);
+    if (!rule || c.type != ConnectionType::kFix || !printed[c.a] || !printed[c.b]) continue;
     bool separate = options.assembly == AssemblyMode::kSeparate;
-    if (IsLink(ka) && kb == K::kPin) {
+    if (rule->joint == Joint::kLinkOnPin) {
       pairs[2].push_back({c.a, c.b});
       continue;
     }
-    if (ka == K::kHandle) {
+    if (rule->joint == Joint::kHandleAtEnd) {
       pairs[0].push_back({c.a, c.b});
       continue;
     }
     if (separate) continue;
-    bool mount_on_axle = kb == K::kAxle && ka != K::kSteering;
+    bool mount_on_axle = rule->joint == Joint::kFixOnAxle || rule->joint == Joint::kMotorOnShaft;
     if (mount_on_axle && spins[c.a]) pairs[1].push_back({c.a, c.b});
     else pairs[0].push_back({c.a, c.b});
   }
@@ -244,14 +246,10 @@ PartPlan PlanParts(const MechanismTemplate& t, const Design& d, const std::vecto
   // Joints: where a part turns, slides or is pressed on a shaft of another part (or a bought
   // shaft), the part around it gets the shaft's bore.
   for (const auto& c : t.connections) {
-    if (c.type != ConnectionType::kFix && c.type != ConnectionType::kSlide) continue;
-    K ka = t.components[c.a].kind, kb = t.components[c.b].kind;
-    int shaft = -1, mount = -1;
-    if (kb == K::kAxle && ka != K::kMotor) shaft = c.b, mount = c.a;  // mounts, steering on its shaft
-    else if (ka == K::kPin && kb == K::kDrivingDisk) shaft = c.a, mount = c.b;
-    else if (IsLink(ka) && kb == K::kPin) shaft = c.b, mount = c.a;
-    else if (c.type == ConnectionType::kSlide && ka == K::kRod && kb == K::kSplitBoard) shaft = c.a, mount = c.b;
-    if (shaft < 0 || !printed[mount]) continue;
+    const ConnectionRule* rule = RuleOf(t, c);
+    if (!rule || rule->shaft == ShaftSide::kNone) continue;
+    const int shaft = rule->shaft == ShaftSide::kA ? c.a : c.b, mount = rule->shaft == ShaftSide::kA ? c.b : c.a;
+    if (!printed[mount]) continue;
     int part = plan.part_of[mount];
     if (printed[shaft] && plan.part_of[shaft] == part) continue;
     const MotionTrack& shaft_motion = printed[shaft] ? plan.parts[plan.part_of[shaft]].motion : tracks.components[shaft];
@@ -265,7 +263,7 @@ PartPlan PlanParts(const MechanismTemplate& t, const Design& d, const std::vecto
     const std::string &sid = t.components[shaft].id, &mid = t.components[mount].id;
     if (!printed[shaft]) j.why = mid + " is pressed on " + solids[shaft].not_printed.substr(8);
     else if (rigid) j.why = mid + " is pressed on " + sid;
-    else if (c.type == ConnectionType::kSlide && ka == K::kRod) j.why = sid + " slides through " + mid;
+    else if (rule->joint == Joint::kRodThroughBoard) j.why = sid + " slides through " + mid;
     else j.why = mid + " turns on " + sid;
     plan.joints.push_back(j);
   }

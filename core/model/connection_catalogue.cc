@@ -61,40 +61,45 @@ std::string AtWords(const std::vector<std::string>& at) {
 
 const std::vector<ConnectionRule>& ConnectionRules() {
   static const std::vector<ConnectionRule> rules = {
-      {J::kFixOnAxle, T::kFix, kMounts, {K::kAxle}, {"", "end+", "end-"}, true, Turn::kWithAxle, "fixed on",
+      {J::kFixOnAxle, T::kFix, kMounts, {K::kAxle}, {"", "end+", "end-"}, true, Turn::kWithAxle, ShaftSide::kB, "fixed on",
        "axes parallel; centre on the axle's line, whole thickness within its length; `\"at\": \"end+\"` / `\"end-\"` "
        "makes it flush with that end instead"},
-      {J::kMotorOnShaft, T::kFix, {K::kMotor}, {K::kAxle}, {""}, true, Turn::kNone, "fixed on",
+      {J::kMotorOnShaft, T::kFix, {K::kMotor}, {K::kAxle}, {""}, true, Turn::kNone, ShaftSide::kNone, "fixed on",
        "axes parallel; the motor's shaft face on the axle's line, within its length"},
-      {J::kSteeringOnShaft, T::kFix, {K::kSteering}, {K::kAxle}, {"center", "end+", "end-"}, true, Turn::kNone, "fixed on",
+      {J::kSteeringOnShaft, T::kFix, {K::kSteering}, {K::kAxle}, {"center", "end+", "end-"}, true, Turn::kNone,
+       ShaftSide::kB, "fixed on",
        "`\"at\": \"center\"`: beam across the shaft, its centre on the shaft; `\"end+\"`/`\"end-\"`: the beam's end "
        "carries the axle (parallel, on its line)"},
-      {J::kSlideOnAxle, T::kSlide, kMounts, {K::kAxle}, {""}, true, Turn::kNone, "sliding on",
+      {J::kSlideOnAxle, T::kSlide, kMounts, {K::kAxle}, {""}, true, Turn::kNone, ShaftSide::kB, "sliding on",
        "as FIX without `at`: the part may slide along the axle"},
-      {J::kSpurMesh, T::kTouch, {K::kSpurGear}, {K::kSpurGear}, {""}, true, Turn::kSpurRatio, "meshing with",
+      {J::kSpurMesh, T::kTouch, {K::kSpurGear}, {K::kSpurGear}, {""}, true, Turn::kSpurRatio, ShaftSide::kNone, "meshing with",
        "axes parallel, coplanar, centre distance = sum of pitch radii, same module"},
-      {J::kBevelMesh, T::kTouch, {K::kBevelGear}, {K::kBevelGear}, {""}, true, Turn::kBevelRatio, "meshing with",
+      {J::kBevelMesh, T::kTouch, {K::kBevelGear}, {K::kBevelGear}, {""}, true, Turn::kBevelRatio, ShaftSide::kNone,
+       "meshing with",
        "axes at right angles, each pointing to the shared apex of the pitch cones (each centre the other's pitch "
        "radius short of it), same module"},
-      {J::kEllipticMesh, T::kTouch, {K::kEllipticGear}, {K::kEllipticGear}, {""}, true, Turn::kEllipticRoll, "meshing with",
+      {J::kEllipticMesh, T::kTouch, {K::kEllipticGear}, {K::kEllipticGear}, {""}, true, Turn::kEllipticRoll,
+       ShaftSide::kNone, "meshing with",
        "axes parallel, coplanar, foci a major axis (2a) apart, the same a and e, and in phase: a's contact angle "
        "alpha from its periapsis and b's beta from its apoapsis satisfy tan(beta/2) = -k tan(alpha/2), "
        "k = (1 - e)/(1 + e)"},
-      {J::kPinOnCrank, T::kFix, {K::kPin}, {K::kDrivingDisk}, {"crank"}, true, Turn::kLinkage, "fixed on",
+      {J::kPinOnCrank, T::kFix, {K::kPin}, {K::kDrivingDisk}, {"crank"}, true, Turn::kLinkage, ShaftSide::kA, "fixed on",
        "`\"at\": \"crank\"`: the pin parallel to the disk's axis, through its crank point (crank radius and phase), "
        "and reaching the disk's mid-plane; it may stick out on one side only"},
-      {J::kHandleAtEnd, T::kFix, {K::kHandle}, kLinks, {"end+", "end-"}, true, Turn::kLinkage, "fixed on",
+      {J::kHandleAtEnd, T::kFix, {K::kHandle}, kLinks, {"end+", "end-"}, true, Turn::kLinkage, ShaftSide::kNone, "fixed on",
        "`\"at\": \"end+\"` / `\"end-\"`: the handle's centre at that end; a pin through that end counts as connected "
        "to the handle (they are not checked for collision)"},
-      {J::kRodThroughBoard, T::kSlide, {K::kRod}, {K::kSplitBoard}, {""}, true, Turn::kLinkage, "sliding through",
+      {J::kRodThroughBoard, T::kSlide, {K::kRod}, {K::kSplitBoard}, {""}, true, Turn::kLinkage, ShaftSide::kA,
+       "sliding through",
        "a slider: the rod along the board's normal, its line through the plate inside the rim (less half the "
        "rod's width), the rod still spanning the plate"},
-      {J::kLinkOnPin, T::kFix, kLinks, {K::kPin}, {"end+", "end-"}, true, Turn::kLinkage, "fixed on",
+      {J::kLinkOnPin, T::kFix, kLinks, {K::kPin}, {"end+", "end-"}, true, Turn::kLinkage, ShaftSide::kB, "fixed on",
        "`\"at\": \"end+\"` / `\"end-\"`: that end of the bar on the pin's axis, within its length, the bar normal to "
        "the pin"},
-      {J::kWheelOnGround, T::kTouch, {K::kWheel}, {K::kGroundPlane}, {""}, true, Turn::kRollsOnGround, "touching",
+      {J::kWheelOnGround, T::kTouch, {K::kWheel}, {K::kGroundPlane}, {""}, true, Turn::kRollsOnGround, ShaftSide::kNone,
+       "touching",
        "the axle parallel to the ground, the rim resting on it"},
-      {J::kPinsParallel, T::kParallel, {K::kPin}, {K::kPin}, {""}, false, Turn::kNone, "parallel to",
+      {J::kPinsParallel, T::kParallel, {K::kPin}, {K::kPin}, {""}, false, Turn::kNone, ShaftSide::kNone, "parallel to",
        "the two pins stay parallel: the pins of one planar linkage (a pin between two links that lie parallel "
        "could otherwise tilt about them, and the motion would leave the plane)"},
   };
@@ -146,6 +151,10 @@ std::string ConnectionProblem(ConnectionType type, ComponentKind a, ComponentKin
   if (std::find(rule->at.begin(), rule->at.end(), at) != rule->at.end()) return "";
   return name + " of a " + Quoted(a) + " to a " + Quoted(b) + " " + AtWords(rule->at) +
          (at.empty() ? "" : ", not \"" + at + "\"");
+}
+
+bool IsGearMesh(const ConnectionRule& rule) {
+  return rule.turn == Turn::kSpurRatio || rule.turn == Turn::kBevelRatio || rule.turn == Turn::kEllipticRoll;
 }
 
 bool MountsOnAxle(ComponentKind kind) { return std::find(kMounts.begin(), kMounts.end(), kind) != kMounts.end(); }

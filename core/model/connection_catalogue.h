@@ -32,6 +32,9 @@ enum class TurnTransfer {
 // In words, for FORMAT.md: "turns with the axle".
 const char* TurnTransferWords(TurnTransfer turn);
 
+// Which side of a joint is the shaft the other part turns or slides on (its bore is cut round it).
+enum class ShaftSide { kNone, kA, kB };
+
 struct ConnectionRule {
   Joint joint;
   ConnectionType type;
@@ -39,6 +42,7 @@ struct ConnectionRule {
   std::vector<std::string> at;  // the values `at` takes; "" stands for none given
   bool joins = true;            // false: an orientation constraint; the parts still keep d_gap apart
   TurnTransfer turn = TurnTransfer::kNone;
+  ShaftSide shaft = ShaftSide::kNone;
   const char* verb;             // "a <verb> b" in messages: "fixed on", "meshing with"
   const char* constraints;      // what it holds, in words (FORMAT.md)
 };
@@ -54,6 +58,8 @@ const ConnectionRule* RuleOf(const MechanismTemplate& t, const Connection& c);
 bool IsJoint(const MechanismTemplate& t, const Connection& c, Joint joint);
 // Empty when the connection is possible, otherwise the reason in plain words.
 std::string ConnectionProblem(ConnectionType type, ComponentKind a, ComponentKind b, const std::string& at);
+// Gears in mesh: printed in contact by design.
+bool IsGearMesh(const ConnectionRule& rule);
 // Parts FIX or SLIDE on an axle like a wheel (gears, wheels, propellers, disks): they share
 // its length (axle capacity) and, FIXed, turn with it.
 bool MountsOnAxle(ComponentKind kind);
