@@ -338,7 +338,7 @@ Status Session::Apply(const Edit& edit) {
       // A refused set is an error, not a quiet line in the log: the state stays as it was.
       const std::string what = id + "." + KindInfo(template_->components[edit.component].kind).scalars[edit.slot];
       StepReport r = solver_->SetScalar(edit.component, edit.slot, edit.value, edit.keep_fixed);
-      if (!r.is_accepted && r.message.rfind("rejected", 0) == 0) {  // not a value refused before any solve
+      if (!r.is_accepted && !IsRefusedBeforeSolving(r.outcome)) {
         ConflictRequest request;
         request.values = {{edit.component, edit.slot, edit.value}};
         request.keep_fixed = edit.keep_fixed;

@@ -222,7 +222,7 @@ FitReport Session::Fit(const FitOptions& options) {
       size_t k = polish[i];
       double t0 = Now();
       StepReport first;  // the solve of step 2 left it valid with this containment energy
-      first.is_accepted = true;
+      first.Conclude(StepOutcome::kSolved);
       first.containment_energy = ranked[k].containment_energy;
       solvers[k]->SolveFullyWhileGaining(first, options.max_solves_per_placement - 1,
                                          [&]() { return Now() - start > 0.85 * options.seconds; });
@@ -266,7 +266,7 @@ FitReport Session::Fit(const FitOptions& options) {
     if (fallback_in_session) fallback_solver = std::move(old->solver), fallback_log = std::move(old->log);
     fallback_in_session = false;
     StepReport r;
-    r.is_accepted = true;
+    r.Conclude(StepOutcome::kSolved);
     r.message = "fitted: " + ranked[k].placement.Describe();
     r.max_hard_residual = solver_->MaxHardResidual();
     r.energy = solver_->Energy();

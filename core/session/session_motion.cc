@@ -94,7 +94,7 @@ MotionCheck Session::KeepMotionClear(double seconds) {
     StepReport r;
     if (leaves) {
       // Containment is soft: the full solve below moves the part deeper.
-      r.is_accepted = hold(had + beyond + added);
+      r.Conclude(hold(had + beyond + added) ? StepOutcome::kProjected : StepOutcome::kRejected);
     } else {
       // The state it had breaks the wider gap: projected onto it, then solved. The gap widens at
       // once, or when that projection stalls, a millimetre at a time, each projected from the
@@ -103,11 +103,11 @@ MotionCheck Session::KeepMotionClear(double seconds) {
       // in a crawl near a contact's kink with it 14 mm away).
       auto widen = [&](double step) {
         StepReport w;
-        w.is_accepted = true;
+        w.Conclude(StepOutcome::kProjected);
         for (double gap = had + beyond; w.is_accepted && gap < had + beyond + added;) {
           gap = std::min(had + beyond + added, gap + step);
           if (!hold(gap)) {
-            w.is_accepted = false;
+            w.Conclude(StepOutcome::kRejected, false, "the gap cannot be held");
             break;
           }
           w = solver_->Project();

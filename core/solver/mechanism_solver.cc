@@ -860,6 +860,41 @@ void MechanismSolver::EnergyGradientStep(double step_mm, int pinned, bool with_u
         work_.parts[i].s[k] = std::clamp(work_.parts[i].s[k], comps[i].bounds[k].lo, comps[i].bounds[k].hi);
 }
 
+bool IsAccepted(StepOutcome o) {
+  return o == StepOutcome::kMoved || o == StepOutcome::kSolved || o == StepOutcome::kProjected ||
+         o == StepOutcome::kSet || o == StepOutcome::kFixed;
+}
+
+bool IsRefusedBeforeSolving(StepOutcome o) {
+  return o == StepOutcome::kNotDraggable || o == StepOutcome::kTargetNotFinite || o == StepOutcome::kParameterFixed ||
+         o == StepOutcome::kOutOfBounds;
+}
+
+std::string OutcomeWords(StepOutcome o, bool pokes_out) {
+  const std::string poking = pokes_out ? "; some parts still poke out of the shape" : "";
+  switch (o) {
+    case StepOutcome::kMoved: return "moved" + poking;
+    case StepOutcome::kSolved: return "solved" + poking;
+    case StepOutcome::kProjected: return "projected onto the constraints";
+    case StepOutcome::kSet: return "set; the mechanism re-solved around it";
+    case StepOutcome::kFixed: return "fixed; the mechanism re-solved around it";
+    case StepOutcome::kRejected: return "rejected";
+    case StepOutcome::kNotDraggable: return "this component cannot be dragged";
+    case StepOutcome::kTargetNotFinite: return "the drag target is not a finite point";
+    case StepOutcome::kParameterFixed: return "this parameter is fixed by the template";
+    case StepOutcome::kOutOfBounds: return "outside its bounds";
+  }
+  return "";
+}
+
+void StepReport::Conclude(StepOutcome o, bool pokes_out, const std::string& detail) {
+  outcome = o;
+  is_accepted = IsAccepted(o);
+  // "rejected: the mechanism cannot follow this drag"; "outside its bounds [8, 60] (components[3])".
+  const char* join = o == StepOutcome::kRejected ? ": " : " ";
+  message = OutcomeWords(o, pokes_out) + (detail.empty() ? "" : join + detail);
+}
+
 StepReport MechanismSolver::Finish(StepReport r, double start) {
   // The working memory goes back to the kept state (a no-op when the step was accepted), so the
   // figures are measured on it with the near set that is current for it.
@@ -879,12 +914,11 @@ StepReport MechanismSolver::Project() {
   StepReport r;
   r.iterations = ProjectWork();
   double worst = MaxHardResidual(work_, &r.violated);
-  r.is_accepted = worst <= options_.hard_tolerance_mm;
-  if (r.is_accepted) {
+  if (worst <= options_.hard_tolerance_mm) {
     valid_.parts = work_.parts;
-    r.message = "projected onto the constraints";
+    r.Conclude(StepOutcome::kProjected);
   } else {
-    r.message = "the hard constraints cannot all be met from this state";
+    r.Conclude(StepOutcome::kRejected, false, "the hard constraints cannot all be met from this state");
   }
   return Finish(r, start);
 }
@@ -894,11 +928,11 @@ StepReport MechanismSolver::Drag(int component, const Eigen::Vector3d& target) {
   StepReport r;
   if (component < 0 || component >= static_cast<int>(work_.parts.size()) ||
       template_->components[component].kind == ComponentKind::kGroundPlane) {
-    r.message = "this component cannot be dragged";
+    r.Conclude(StepOutcome::kNotDraggable);
     return Finish(r, start);
   }
   if (!target.allFinite()) {
-    r.message = "the drag target is not a finite point";
+    r.Conclude(StepOutcome::kTargetNotFinite);
     return Finish(r, start);
   }
   if (pinned_ != component) {
@@ -935,11 +969,10 @@ StepReport MechanismSolver::Drag(int component, const Eigen::Vector3d& target) {
   }
   if (found) {
     valid_.parts = best.parts;
-    r.is_accepted = true;
-    r.message = best_energy > 1e-12 ? "moved; some parts still poke out of the shape" : "moved";
+    r.Conclude(StepOutcome::kMoved, best_energy > 1e-12);
   } else {
     r.violated = violated;
-    r.message = "rejected: the mechanism cannot follow this drag";
+    r.Conclude(StepOutcome::kRejected, false, "the mechanism cannot follow this drag");
   }
   return Finish(r, start);
 }
@@ -1007,8 +1040,8 @@ StepReport MechanismSolver::SolveFully() {
     }
   }
   work_.parts = valid_.parts;
-  r.is_accepted = true;  // valid_ satisfied the hard constraints before and after
-  r.message = ContainmentEnergy(valid_) > 1e-12 ? "solved; some parts still poke out of the shape" : "solved";
+  // valid_ satisfied the hard constraints before and after.
+  r.Conclude(StepOutcome::kSolved, ContainmentEnergy(valid_) > 1e-12);
   return Finish(r, start);
 }
 
@@ -1022,15 +1055,14 @@ StepReport MechanismSolver::SetScalars(const std::vector<FixedScalar>& values, b
   for (const auto& v : values) {
     if (v.component < 0 || v.component >= static_cast<int>(work_.parts.size()) || v.slot < 0 || v.slot >= kScalarCount ||
         !IsScalarFree(template_->components[v.component], v.slot)) {
-      r.message = "this parameter is fixed by the template";
+      r.Conclude(StepOutcome::kParameterFixed);
       return Finish(r, start);
     }
     const auto& c = template_->components[v.component];
     if (!std::isfinite(v.value) || v.value < c.bounds[v.slot].lo || v.value > c.bounds[v.slot].hi) {
       char buf[200];
-      std::snprintf(buf, sizeof buf, "outside its bounds [%g, %g] (%s)", c.bounds[v.slot].lo, c.bounds[v.slot].hi,
-                    c.json_path.c_str());
-      r.message = buf;
+      std::snprintf(buf, sizeof buf, "[%g, %g] (%s)", c.bounds[v.slot].lo, c.bounds[v.slot].hi, c.json_path.c_str());
+      r.Conclude(StepOutcome::kOutOfBounds, false, buf);
       return Finish(r, start);
     }
   }
@@ -1061,13 +1093,13 @@ StepReport MechanismSolver::SetScalars(const std::vector<FixedScalar>& values, b
     if (last_projection_worst_ > options_.hard_tolerance_mm) break;
   }
   double worst = MaxHardResidual(work_, &r.violated);
-  r.is_accepted = worst <= options_.hard_tolerance_mm;
-  for (const auto& v : values) r.is_accepted = r.is_accepted && work_.parts[v.component].s[v.slot] == v.value;
-  if (r.is_accepted) {
+  bool met = worst <= options_.hard_tolerance_mm;
+  for (const auto& v : values) met = met && work_.parts[v.component].s[v.slot] == v.value;
+  if (met) {
     valid_.parts = work_.parts;
-    r.message = keep_fixed ? "fixed; the mechanism re-solved around it" : "set; the mechanism re-solved around it";
+    r.Conclude(keep_fixed ? StepOutcome::kFixed : StepOutcome::kSet);
   } else {
-    r.message = "rejected: no valid mechanism with that value";
+    r.Conclude(StepOutcome::kRejected, false, "no valid mechanism with that value");
   }
   if (!r.is_accepted || !keep_fixed) fixed.erase(fixed.begin() + first, fixed.end());
   for (const auto& v : values) HoldScalars(v.component, -1);

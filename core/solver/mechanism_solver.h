@@ -42,8 +42,30 @@ struct ConflictMember {
   std::string json_path;        // the template declaration, when it is one
 };
 
+// What a step came to, as a value: callers decide on it, and StepReport::message is made from it
+// (OutcomeWords) for the CLI and the GUI.
+enum class StepOutcome {
+  kMoved,            // a drag was followed
+  kSolved,           // a release or a full solve ended at a valid state
+  kProjected,        // the state was projected onto the hard constraints
+  kSet,              // scalars set; the mechanism re-solved around them
+  kFixed,            // ... and held from then on
+  kRejected,         // the solver found no valid state; the kept state is as it was
+  kNotDraggable,     // refused before any solve: no such component, or the ground
+  kTargetNotFinite,  // refused before any solve
+  kParameterFixed,   // refused before any solve: the template fixes the parameter
+  kOutOfBounds,      // refused before any solve: the value is outside the parameter's bounds
+};
+bool IsAccepted(StepOutcome outcome);
+// Refused by the request alone: no solve was made, so there is no conflict to explain.
+bool IsRefusedBeforeSolving(StepOutcome outcome);
+// "moved", "rejected: the mechanism cannot follow this drag", ...; a step that ended with parts
+// poking out of the shape says so.
+std::string OutcomeWords(StepOutcome outcome, bool pokes_out);
+
 struct StepReport {
-  bool is_accepted = false;
+  StepOutcome outcome = StepOutcome::kRejected;
+  bool is_accepted = false;            // IsAccepted(outcome), set with it by Conclude
   std::string message;                 // plain words, for the CLI and the GUI
   std::vector<Violation> violated;     // hard constraints above the tolerance, worst first
   std::vector<ConflictMember> conflict;  // refused: the smallest set found that cannot all hold
@@ -53,6 +75,8 @@ struct StepReport {
   int iterations = 0;                  // solver iterations over all attempts
   int halvings = 0;                    // times Delta was halved
   double milliseconds = 0;
+  // Sets outcome, is_accepted and message together; detail is added to the words (bounds, paths).
+  void Conclude(StepOutcome o, bool pokes_out = false, const std::string& detail = "");
 };
 
 struct FixedScalar {

@@ -113,6 +113,46 @@ TEST_F(DrivetrainSolver, TeethChangeKeepsTheLinearSpeed) {
   EXPECT_FALSE(s->SetScalar(gear, slot::kModule, 2).is_accepted);  // fixed by the template
 }
 
+// Callers decide on the outcome, never on the words: each kind of step says what it came to, and
+// the refusals made before any solve are told apart from the solver's own.
+TEST_F(DrivetrainSolver, EachStepSaysWhatItCameToAsAValue) {
+  auto s = Make(Design::FromTemplate(template_));
+  StepReport r = s->Project();
+  EXPECT_EQ(r.outcome, StepOutcome::kProjected);
+  int wheel = Index("wheel_rr"), gear = Index("gear_a");
+  r = s->Drag(wheel, s->design().position(wheel) + Eigen::Vector3d(2, 0, 1));
+  EXPECT_EQ(r.outcome, StepOutcome::kMoved) << r.message;
+  EXPECT_TRUE(r.is_accepted);
+  EXPECT_EQ(r.message, "moved");
+  r = s->Release(wheel);
+  EXPECT_EQ(r.outcome, StepOutcome::kSolved) << r.message;
+  r = s->SetScalar(gear, slot::kTeeth, 22, true);
+  EXPECT_EQ(r.outcome, StepOutcome::kFixed) << r.message;
+  // The solver's refusal: the kept state is the last valid one.
+  r = s->Drag(wheel, s->design().position(wheel) + Eigen::Vector3d(0, 0, 400));
+  EXPECT_EQ(r.outcome, StepOutcome::kRejected);
+  EXPECT_FALSE(r.is_accepted);
+  EXPECT_FALSE(IsRefusedBeforeSolving(r.outcome));
+  EXPECT_EQ(r.message, "rejected: the mechanism cannot follow this drag");
+  // Refused by the request alone.
+  const struct {
+    StepReport report;
+    StepOutcome outcome;
+    const char* words;
+  } refused[] = {
+      {s->Drag(template_.ground(), Eigen::Vector3d::Zero()), StepOutcome::kNotDraggable, "cannot be dragged"},
+      {s->Drag(wheel, Eigen::Vector3d(NAN, 0, 0)), StepOutcome::kTargetNotFinite, "not a finite point"},
+      {s->SetScalar(gear, slot::kTeeth, 80), StepOutcome::kOutOfBounds, "outside its bounds [10, 50]"},
+      {s->SetScalar(Index("motor_drive"), slot::kRadius, 7), StepOutcome::kParameterFixed, "fixed by the template"},
+  };
+  for (const auto& c : refused) {
+    EXPECT_EQ(c.report.outcome, c.outcome) << c.report.message;
+    EXPECT_FALSE(c.report.is_accepted);
+    EXPECT_TRUE(IsRefusedBeforeSolving(c.report.outcome));
+    EXPECT_NE(c.report.message.find(c.words), std::string::npos) << c.report.message;
+  }
+}
+
 TEST_F(DrivetrainSolver, ThePapersBfgsProjectionIsABaselineThatAlsoWorks) {
   Design d = Design::FromTemplate(template_);
   for (size_t i = 1; i < d.parts.size(); ++i) d.parts[i].x[0] += 0.05 * static_cast<double>(i % 3);
