@@ -1,6 +1,7 @@
 # cogform_core: no OpenGL, no ImGui, no GLFW, ever (the GUI depends on core, never the reverse).
 add_library(cogform_core STATIC
   constraints/constraint_term.cc
+  constraints/connected_set.cc
   constraints/expand_template.cc
   fabrication/assembly.cc
   fabrication/component_solid.cc

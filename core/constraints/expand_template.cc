@@ -5,10 +5,12 @@
 #include <deque>
 #include <map>
 #include <set>
+#include <tuple>
 
 #include "constraints/at_axle_end.h"
 #include "constraints/axle_capacity.h"
 #include "constraints/collision_pair.h"
+#include "constraints/connected_set.h"
 #include "constraints/containment.h"
 #include "constraints/bar_on_pin.h"
 #include "constraints/bevel_gear_mesh.h"
@@ -388,12 +390,12 @@ std::vector<std::pair<int, int>> ConnectedPairs(const MechanismTemplate& t) {
 }
 
 std::vector<std::pair<int, int>> UnconnectedPairs(const MechanismTemplate& t) {
-  const std::vector<std::pair<int, int>> connected = ConnectedPairs(t);
+  const ConnectedSet connected(t);
   std::vector<std::pair<int, int>> pairs;
   int n = static_cast<int>(t.components.size());
   for (int a = 0; a < n; ++a)
     for (int b = a + 1; b < n; ++b)
-      if (!std::binary_search(connected.begin(), connected.end(), std::make_pair(a, b))) pairs.push_back({a, b});
+      if (!connected.Contains(a, b)) pairs.push_back({a, b});
   return pairs;
 }
 
@@ -417,9 +419,13 @@ CollisionPair MakeCollisionPair(const MechanismTemplate& t, int a, int b, const 
   return CollisionPair{t.components[a].kind, t.components[b].kind, samples[a], samples[b], t.fabrication.min_gap, {}};
 }
 
+std::pair<int, int> CollisionTermOrder(const MechanismTemplate& t, int a, int b) {
+  if (t.components[a].kind == K::kGroundPlane) return {b, a};
+  return {a, b};
+}
+
 ConstraintTerm MakeCollisionTerm(const MechanismTemplate& t, int a, int b, const std::vector<SampleSet>& samples) {
-  // The ground has no samples of its own, so keep it second: a's samples face its half-space.
-  if (t.components[a].kind == K::kGroundPlane) std::swap(a, b);
+  std::tie(a, b) = CollisionTermOrder(t, a, b);
   CollisionPair pair = MakeCollisionPair(t, a, b, samples);
   return HingeTerm("COLLISION " + t.components[a].id + " / " + t.components[b].id, "collision_pair",
                    ConstraintCategory::kCollision, {a, b},

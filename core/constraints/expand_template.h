@@ -36,6 +36,9 @@ std::vector<SampleSet> CollisionSamples(const MechanismTemplate& t, const Design
 // the solver holds and the motion check reads, so that a pose the solver keeps clear reads clear.
 // The term puts a ground plane second.
 CollisionPair MakeCollisionPair(const MechanismTemplate& t, int a, int b, const std::vector<SampleSet>& samples);
+// The order a pair's term takes its blocks in: a ground plane second (it has no samples of its
+// own, so a's samples face its half-space). Anything that reads a term's residuals by index uses it.
+std::pair<int, int> CollisionTermOrder(const MechanismTemplate& t, int a, int b);
 ConstraintTerm MakeCollisionTerm(const MechanismTemplate& t, int a, int b, const std::vector<SampleSet>& samples);
 // clearance: d_O + d_gap + safety margin (mm); weight: lambda of Eq. 6.
 ConstraintTerm MakeContainmentTerm(const MechanismTemplate& t, const Design& design, int i,

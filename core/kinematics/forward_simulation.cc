@@ -13,6 +13,7 @@
 
 #include "constraints/bar_on_pin.h"
 #include "constraints/collision_pair.h"
+#include "constraints/connected_set.h"
 #include "constraints/crank_pin.h"
 #include "constraints/elliptic_gear_mesh.h"
 #include "constraints/parallel_axes.h"
@@ -424,7 +425,7 @@ Eigen::Vector3d ContactPoint(const ComponentState& s) {
 class MotionPairs {
  public:
   MotionPairs(const MechanismTemplate& t, const Design& design)
-      : t_(t), samples_(CollisionSamples(t, design)), connected_(ConnectedPairs(t)) {
+      : t_(t), samples_(CollisionSamples(t, design)), connected_(t) {
     const int n = static_cast<int>(t.components.size());
     reach_.resize(n);
     for (int i = 0; i < n; ++i) {
@@ -443,8 +444,7 @@ class MotionPairs {
     for (int i = 0; i < n; ++i) centre[i] = d.position(i);
     std::vector<std::pair<int, int>> out;
     auto add = [&](int a, int b) {
-      std::pair<int, int> p(std::min(a, b), std::max(a, b));
-      if (!std::binary_search(connected_.begin(), connected_.end(), p)) out.push_back(p);
+      if (!connected_.Contains(a, b)) out.push_back({std::min(a, b), std::max(a, b)});
     };
     SweepAndPrune(bounded_, centre, reach_, beat, [&](int a, int b) {
       if (!((centre[a] - centre[b]).norm() - reach_[a] - reach_[b] > beat)) add(a, b);
@@ -473,7 +473,7 @@ class MotionPairs {
  private:
   const MechanismTemplate& t_;
   std::vector<SampleSet> samples_;
-  std::vector<std::pair<int, int>> connected_;
+  ConnectedSet connected_;
   std::vector<double> reach_;
   std::vector<int> bounded_, unbounded_;
 };

@@ -13,6 +13,7 @@
 #include <functional>
 #include <map>
 #include <optional>
+#include <tuple>
 
 #include "constraints/collision_pair.h"
 #include "constraints/expand_template.h"
@@ -197,11 +198,7 @@ Result<std::unique_ptr<MechanismSolver>> MechanismSolver::Create(const Mechanism
   const int n = static_cast<int>(t.components.size());
   s->samples_ = CollisionSamples(t, initial);
   for (const SampleSet& set : s->samples_) s->reach_.push_back(SampleReachOf(*set));
-  s->connected_.assign(n, {});
-  const auto connected = ConnectedPairs(t);
-  for (auto [a, b] : connected) s->connected_[a].push_back(b), s->connected_[b].push_back(a);
-  for (auto& list : s->connected_) std::sort(list.begin(), list.end());
-  s->unconnected_pairs_ = static_cast<long long>(n) * (n - 1) / 2 - static_cast<long long>(connected.size());
+  s->connected_ = ConnectedSet(t);
   const double clearance = InsideClearance(t, options);
   if (grid)
     for (size_t i = 0; i < t.components.size(); ++i)
@@ -289,10 +286,7 @@ void MechanismSolver::RebuildSoftTerms() {
     }
 }
 
-bool MechanismSolver::IsConnected(int a, int b) const {
-  const auto& list = connected_[a];
-  return std::binary_search(list.begin(), list.end(), b);
-}
+bool MechanismSolver::IsConnected(int a, int b) const { return connected_.Contains(a, b); }
 
 namespace {
 long long PairKey(int a, int b, int n) { return static_cast<long long>(std::min(a, b)) * n + std::max(a, b); }
@@ -332,8 +326,7 @@ void MechanismSolver::ForEachPairWithinReach(const Design& d, double margin,
   }
   auto consider = [&](int a, int b, double distance, double bound) {
     if (IsConnected(a, b)) return;
-    const CollisionSlot* slot = FindSlot(a, b);
-    if (!(distance >= bound + (slot ? slot->extra : 0))) visit(std::min(a, b), std::max(a, b));
+    if (!(distance >= bound + ExtraCollisionGap(a, b))) visit(std::min(a, b), std::max(a, b));
   };
   for (int g : grounds)
     for (int j = 0; j < n; ++j) {
@@ -381,8 +374,7 @@ void MechanismSolver::UpdateCollisionSet() {
   for (auto& [key, slot] : *pairs_) slot.near = false;
   auto mark = [&](int a, int b, double distance, double bound) {
     if (IsConnected(a, b)) return;
-    const CollisionSlot* found = FindSlot(a, b);
-    if (distance < bound + (found ? found->extra : 0)) SlotOf(a, b)->near = true;
+    if (distance < bound + ExtraCollisionGap(a, b)) SlotOf(a, b)->near = true;
   };
   for (int g : grounds)
     for (int j = 0; j < n; ++j)
@@ -724,7 +716,7 @@ double MechanismSolver::LeastCollisionSlack(int a, int b, const Design& d) const
     check = &static_cast<const SampleHingeCost<CollisionPair>&>(*slot->term.check).functor();
     a = slot->term.components[0], b = slot->term.components[1];
   } else {
-    if (template_->components[a].kind == ComponentKind::kGroundPlane) std::swap(a, b);
+    std::tie(a, b) = CollisionTermOrder(*template_, a, b);
     made = MakeCollisionPair(*template_, a, b, samples_);
     check = &*made;
   }

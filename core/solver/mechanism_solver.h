@@ -11,6 +11,7 @@
 #include <string>
 #include <vector>
 
+#include "constraints/connected_set.h"
 #include "constraints/collision_pair.h"
 #include "constraints/constraint_term.h"
 #include "geometry/sdf_grid.h"
@@ -173,7 +174,7 @@ class MechanismSolver {
   // inequality, so its residual is exactly 0.
   void ForEachPairWithinReach(const Design& d, double margin, const std::function<void(int, int)>& visit) const;
   // How many pairs COLLISION applies to: the unconnected ones (paper Fig. 11's count).
-  long long collision_pair_count() const { return unconnected_pairs_; }
+  long long collision_pair_count() const { return connected_.unconnected_count(); }
   // The least a projection iteration can cost at the valid state (issue 15's Newton limit): the
   // hard problem's Jacobian evaluated once and its normal equations solved once by sparse Cholesky,
   // as Ceres times them inside the projection's own solver (the mean of a few iterations), ms; 0
@@ -236,8 +237,7 @@ class MechanismSolver {
   std::unique_ptr<std::map<long long, CollisionSlot>> pairs_;
   std::vector<SampleSet> samples_;                     // per part, shared by every pair it is in
   std::vector<SampleReach> reach_;                     // per part: how far its samples reach
-  std::vector<std::vector<int>> connected_;            // per part: the parts it is connected to, sorted
-  long long unconnected_pairs_ = 0;
+  ConnectedSet connected_;
   double most_extra_ = 0;                              // the widest gap beyond d_gap of any pair
   std::vector<double> containment_extra_;              // per part: its clearance beyond d_O + d_gap (mm)
   int pinned_ = -1;

@@ -4,6 +4,7 @@
 
 #include <random>
 #include <set>
+#include <tuple>
 
 #include "constraints/expand_template.h"
 #include "io/template_json.h"
@@ -14,7 +15,7 @@ namespace {
 
 // The least sample slack of a pair, measured the slow way: the solver's measure, every sample.
 double LeastSlack(const MechanismTemplate& t, const std::vector<SampleSet>& samples, int a, int b, const Design& d) {
-  if (t.components[a].kind == ComponentKind::kGroundPlane) std::swap(a, b);
+  std::tie(a, b) = CollisionTermOrder(t, a, b);
   CollisionPair pair = MakeCollisionPair(t, a, b, samples);
   const double* blocks[6] = {d.parts[a].x, d.parts[a].d, d.parts[a].s, d.parts[b].x, d.parts[b].d, d.parts[b].s};
   std::vector<double> slacks(pair.num_residuals());
