@@ -70,15 +70,6 @@ ConstraintTerm HingeTerm(std::string name, std::string functor, ConstraintCatego
   return t;
 }
 
-// Axle the component is mounted on by FIX or SLIDE, -1 when none.
-int AxleOf(const MechanismTemplate& t, int part) {
-  for (const auto& c : t.connections)
-    if ((c.type == ConnectionType::kFix || c.type == ConnectionType::kSlide) && c.a == part &&
-        t.components[c.b].kind == K::kAxle)
-      return c.b;
-  return -1;
-}
-
 }  // namespace
 
 Result<std::vector<std::pair<int, int>>> FindGearTrain(const MechanismTemplate& t, int motor, int wheel) {

@@ -12,8 +12,8 @@
 #include "fabrication/fab_check.h"
 #include "fabrication/polygon2d.h"
 #include "fabrication/swept_cutaway.h"
-#include "util/parallel_for.h"
 #include "model/connection_catalogue.h"
+#include "util/parallel_for.h"
 
 namespace cogform {
 namespace {

@@ -10,6 +10,7 @@
 
 #include "fabrication/gear_profile.h"
 #include "fabrication/polygon2d.h"
+#include "model/connection_catalogue.h"
 #include "util/vec3.h"
 
 namespace cogform {
@@ -55,15 +56,6 @@ Mesh BoxMesh(const Eigen::Isometry3d& frame, const Eigen::Vector3d& half) {
 }
 
 int Other(const Connection& c, int i) { return c.a == i ? c.b : c.a; }
-
-// The axle a part is mounted on (FIX or SLIDE), -1 when none.
-int MountAxle(const MechanismTemplate& t, int i) {
-  for (const auto& c : t.connections)
-    if ((c.type == ConnectionType::kFix || c.type == ConnectionType::kSlide) && c.a == i &&
-        t.components[c.b].kind == K::kAxle)
-      return c.b;
-  return -1;
-}
 
 // Identical elliptic outlines are generated once (TAPPING has five of them).
 struct OutlineCache {
@@ -114,7 +106,7 @@ Result<std::vector<SolidPlan>> PlanSolids(const MechanismTemplate& t, const Desi
         break;
       case K::kAxle:
         for (const auto& cn : t.connections)
-          if (cn.type == ConnectionType::kFix && cn.b == i && t.components[cn.a].kind == K::kMotor)
+          if (cn.b == i && IsJoint(t, cn, Joint::kMotorOnShaft))
             p.is_printed = false, p.not_printed = "bought: the shaft of motor '" + t.components[cn.a].id + "'";
         break;
       case K::kSpurGear:
@@ -145,7 +137,7 @@ Result<std::vector<SolidPlan>> PlanSolids(const MechanismTemplate& t, const Desi
         p.eye_radius = {0, 0};
         bool has_normal = false;
         for (const auto& cn : t.connections) {
-          if (cn.type != ConnectionType::kFix || cn.a != i || t.components[cn.b].kind != K::kPin) continue;
+          if (cn.a != i || !IsJoint(t, cn, Joint::kLinkOnPin)) continue;
           int end = cn.at == "end+" ? 1 : 0;
           p.eye_radius[end] = std::max(0.5 * w, d.parts[cn.b].s[slot::kRadius] + d_gap + kEyeWall);
           if (!has_normal) p.plate_normal = d.axis(cn.b).normalized(), has_normal = true;
@@ -160,7 +152,7 @@ Result<std::vector<SolidPlan>> PlanSolids(const MechanismTemplate& t, const Desi
       case K::kSteering:
         p.shaft_axis = Eigen::Vector3d::UnitZ();
         for (const auto& cn : t.connections)
-          if (cn.type == ConnectionType::kFix && cn.a == i && cn.at == "center") p.shaft_axis = d.axis(cn.b).normalized();
+          if (cn.a == i && cn.at == "center" && IsJoint(t, cn, Joint::kSteeringOnShaft)) p.shaft_axis = d.axis(cn.b).normalized();
         break;
       default:
         break;
@@ -181,9 +173,8 @@ Result<std::vector<SolidPlan>> PlanSolids(const MechanismTemplate& t, const Desi
       open.pop();
       members.push_back(g);
       for (const auto& cn : t.connections) {
-        if (cn.type != ConnectionType::kTouch || (cn.a != g && cn.b != g)) continue;
+        if ((cn.a != g && cn.b != g) || !IsJoint(t, cn, Joint::kSpurMesh)) continue;
         int o = Other(cn, g);
-        if (t.components[o].kind != K::kSpurGear) continue;
         if (colour[o] < 0) colour[o] = 1 - colour[g], open.push(o);
         else if (colour[o] == colour[g]) bipartite = false;
       }
@@ -206,9 +197,7 @@ Result<std::vector<SolidPlan>> PlanSolids(const MechanismTemplate& t, const Desi
 
   // Bevel gears: the pitch cone of each pair (axes at right angles, each pointing at the apex).
   for (const auto& cn : t.connections) {
-    if (cn.type != ConnectionType::kTouch || t.components[cn.a].kind != K::kBevelGear ||
-        t.components[cn.b].kind != K::kBevelGear)
-      continue;
+    if (!IsJoint(t, cn, Joint::kBevelMesh)) continue;
     for (int side = 0; side < 2; ++side) {
       int g = side ? cn.b : cn.a, o = side ? cn.a : cn.b;
       double r = d.parts[g].s[slot::kRadius], ro = d.parts[o].s[slot::kRadius];
@@ -234,9 +223,9 @@ Result<std::vector<SolidPlan>> PlanSolids(const MechanismTemplate& t, const Desi
       int a = open.front();
       open.pop();
       for (const auto& cn : t.connections) {
-        if (cn.type != ConnectionType::kTouch || (cn.a != a && cn.b != a)) continue;
+        if ((cn.a != a && cn.b != a) || !(IsJoint(t, cn, Joint::kSpurMesh) || IsJoint(t, cn, Joint::kBevelMesh))) continue;
         int b = Other(cn, a);
-        if (!IsGear(t.components[b].kind) || phased[b]) continue;
+        if (phased[b]) continue;
         Eigen::Vector3d ca = d.position(a), cb = d.position(b), da = d.axis(a).normalized(), db = d.axis(b).normalized();
         Eigen::Vector3d toward = (cb - ca) - (cb - ca).dot(da) * da;
         if (toward.norm() < 1e-9) continue;
@@ -391,7 +380,7 @@ Result<ComponentSolid> BuildSolid(const MechanismTemplate& t, const Design& d, i
     }
     case K::kWheel: {
       double R = s[slot::kRadius], w = s[slot::kLength];
-      int axle = MountAxle(t, i);
+      int axle = AxleOf(t, i);
       double bore = axle >= 0 ? d.parts[axle].s[slot::kRadius] : 1.5;
       double rim = std::clamp(0.15 * R, 1.5, 4.0), web = std::max(1.5, 0.3 * w);
       double hub = std::min(std::max(bore + options.wall_mm + 1.5, 0.3 * R), R - rim - 1.0);
@@ -408,7 +397,7 @@ Result<ComponentSolid> BuildSolid(const MechanismTemplate& t, const Design& d, i
     }
     case K::kPropeller: {
       double R = s[slot::kRadius], h = s[slot::kLength];
-      int axle = MountAxle(t, i);
+      int axle = AxleOf(t, i);
       double bore = axle >= 0 ? d.parts[axle].s[slot::kRadius] : 1.5;
       double hub = std::min(std::max(bore + options.wall_mm + 0.8, 0.15 * R), 0.5 * R);
       st = named(solid.AddCylinder(frame, hub, -0.5 * h, 0.5 * h));

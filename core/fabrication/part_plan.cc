@@ -37,21 +37,6 @@ bool Spins(const MotionTrack& track, const Eigen::Vector3d& axis) {
   return false;
 }
 
-// Which member names a part: shafts first, then gears, wheels, ...
-int KindRank(K k) {
-  switch (k) {
-    case K::kAxle: return 0;
-    case K::kSpurGear: case K::kBevelGear: case K::kEllipticGear: return 1;
-    case K::kWheel: return 2;
-    case K::kDrivingDisk: return 3;
-    case K::kSteering: return 4;
-    case K::kBar: case K::kRod: return 5;
-    case K::kPropeller: return 6;
-    case K::kSplitBoard: return 7;
-    case K::kPin: return 8;
-    default: return 9;
-  }
-}
 
 }  // namespace
 
@@ -239,7 +224,7 @@ PartPlan PlanParts(const MechanismTemplate& t, const Design& d, const std::vecto
     }
     int best = p.components.front();
     for (int c : p.components)
-      if (KindRank(t.components[c].kind) < KindRank(t.components[best].kind)) best = c;
+      if (KindInfo(t.components[c].kind).name_rank < KindInfo(t.components[best].kind).name_rank) best = c;
     p.name = t.components[best].id;
   }
 

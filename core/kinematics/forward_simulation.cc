@@ -577,27 +577,18 @@ Result<SimulationResult> SimulateMechanism(const MechanismTemplate& t, const Des
         bool in_linkage = std::count(linkage->parts().begin(), linkage->parts().end(), static_cast<int>(i)) > 0;
         if (in_linkage) {
           run.moved.push_back(static_cast<int>(i));
-          if (IsLink(t.components[i].kind)) run.trajectories.push_back({t.components[i].id, "end+", {}, false});
-          if (t.components[i].kind == ComponentKind::kHandle)
-            run.trajectories.push_back({t.components[i].id, "centre", {}, false});
+          if (const char* traced = KindInfo(t.components[i].kind).linkage_trace; *traced)
+            run.trajectories.push_back({t.components[i].id, traced, {}, false});
           continue;
         }
         if (run.spin_rates[i] == 0) continue;
         run.moved.push_back(static_cast<int>(i));
-        if (t.components[i].kind == ComponentKind::kWheel || IsGear(t.components[i].kind) ||
-            t.components[i].kind == ComponentKind::kEllipticGear)
-          run.trajectories.push_back({t.components[i].id, "rim", {}, false});
-        if (t.components[i].kind == ComponentKind::kPropeller)
-          run.trajectories.push_back({t.components[i].id, "tip", {}, false});
+        if (const char* traced = KindInfo(t.components[i].kind).spin_trace; *traced)
+          run.trajectories.push_back({t.components[i].id, traced, {}, false});
       }
     }
     for (int i : run.moved)
-      if (t.components[i].kind != ComponentKind::kWheel && !IsGear(t.components[i].kind) &&
-          t.components[i].kind != ComponentKind::kEllipticGear &&
-          t.components[i].kind != ComponentKind::kPropeller && t.components[i].kind != ComponentKind::kDrivingDisk &&
-          !IsLink(t.components[i].kind) && t.components[i].kind != ComponentKind::kPin &&
-          t.components[i].kind != ComponentKind::kHandle &&
-          t.components[i].kind != ComponentKind::kAxle && t.components[i].kind != ComponentKind::kSteering)
+      if (!KindInfo(t.components[i].kind).simulated)
         return MakeError(t.source + ": driver '" + run.component + "' moves '" + t.components[i].id +
                          "', a part this build cannot simulate yet");
 

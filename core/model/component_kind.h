@@ -39,6 +39,10 @@ struct ComponentKindInfo {
   const char* scalar_notes = "";     // what the scalars mean where their names do not say
   const char* proxy_words = "";      // the proxy for collision and containment, in words
   const char* notes = "";            // what a template author must know: how it connects, where it sits
+  int name_rank = 9;                 // a printed part is named after its member of the lowest rank (shafts first)
+  bool simulated = false;            // the forward simulation can move it
+  const char* spin_trace = "";       // the point traced while it spins ("rim", "tip"), "" for none
+  const char* linkage_trace = "";    // the point traced while a linkage carries it ("end+", "centre")
 };
 
 const ComponentKindInfo& KindInfo(ComponentKind kind);

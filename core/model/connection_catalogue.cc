@@ -153,6 +153,17 @@ std::string ConnectionProblem(ConnectionType type, ComponentKind a, ComponentKin
          (at.empty() ? "" : ", not \"" + at + "\"");
 }
 
+int AxleOf(const MechanismTemplate& t, int part) {
+  for (const auto& c : t.connections) {
+    if (c.a != part) continue;
+    const ConnectionRule* rule = RuleOf(t, c);
+    if (rule && (rule->joint == J::kFixOnAxle || rule->joint == J::kSlideOnAxle || rule->joint == J::kMotorOnShaft ||
+                 rule->joint == J::kSteeringOnShaft))
+      return c.b;
+  }
+  return -1;
+}
+
 bool IsGearMesh(const ConnectionRule& rule) {
   return rule.turn == Turn::kSpurRatio || rule.turn == Turn::kBevelRatio || rule.turn == Turn::kEllipticRoll;
 }

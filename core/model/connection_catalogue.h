@@ -60,6 +60,8 @@ bool IsJoint(const MechanismTemplate& t, const Connection& c, Joint joint);
 std::string ConnectionProblem(ConnectionType type, ComponentKind a, ComponentKind b, const std::string& at);
 // Gears in mesh: printed in contact by design.
 bool IsGearMesh(const ConnectionRule& rule);
+// The axle a part is FIX or SLIDE on (a mount, a motor's shaft, a steering beam), -1 when none.
+int AxleOf(const MechanismTemplate& t, int part);
 // Parts FIX or SLIDE on an axle like a wheel (gears, wheels, propellers, disks): they share
 // its length (axle capacity) and, FIXed, turn with it.
 bool MountsOnAxle(ComponentKind kind);
