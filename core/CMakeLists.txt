@@ -47,6 +47,7 @@ add_library(cogform_core STATIC
   io/mesh_3mf.cc
   io/mesh_io.cc
   io/png_image.cc
+  io/shape_file.cc
   io/template_json.cc
   model/component_kind.cc
   model/connection_catalogue.cc

@@ -4,7 +4,6 @@
 #include <algorithm>
 #include <cmath>
 
-#include "io/mesh_io.h"
 #include "util/text_format.h"
 
 namespace cogform {
@@ -131,13 +130,6 @@ Result<std::unique_ptr<TargetShape>> ReshapeTarget(const TargetShape& placed, Me
   auto queries = BuildShapeQueries(shape.get(), options);
   if (!queries) return queries.error();
   return shape;
-}
-
-Result<std::unique_ptr<TargetShape>> LoadTargetShape(const std::string& path, const ShapeOptions& options,
-                                                     const Eigen::Vector3d& extent) {
-  auto mesh = ReadMesh(path);
-  if (!mesh) return mesh.error();
-  return PrepareTargetShape(*mesh, path, options, extent);
 }
 
 }  // namespace cogform

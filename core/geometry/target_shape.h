@@ -54,7 +54,5 @@ Result<std::unique_ptr<TargetShape>> PrepareTargetShape(const Mesh& mesh, const 
 // are kept, the grid and the exact queries are rebuilt.
 Result<std::unique_ptr<TargetShape>> ReshapeTarget(const TargetShape& placed, Mesh edited,
                                                    const SdfGridOptions& grid_options);
-Result<std::unique_ptr<TargetShape>> LoadTargetShape(const std::string& path, const ShapeOptions& options,
-                                                     const Eigen::Vector3d& extent);
 
 }  // namespace cogform

@@ -10,6 +10,7 @@
 #include "geometry/surface_samples.h"
 #include "io/design_reader.h"
 #include "io/segmentation_json.h"
+#include "io/shape_file.h"
 #include "io/template_json.h"
 
 namespace cogform {

@@ -7,6 +7,7 @@
 #include "geometry/containment_check.h"
 #include "io/template_json.h"
 #include "io/file_cache.h"
+#include "io/shape_file.h"
 #include "model/mechanism_template.h"
 
 namespace cogform {
