@@ -15,6 +15,7 @@
 #include "fabrication/surface_mask.h"
 #include "fabrication/turn_clearance.h"
 #include "util/parallel_for.h"
+#include "util/text_format.h"
 
 namespace cogform {
 namespace {
@@ -84,17 +85,9 @@ bool InBox(const Box3& b, const Eigen::Vector3d& p) {
   return (p.array() >= b.min.array()).all() && (p.array() <= b.max.array()).all();
 }
 
-std::string At(const Eigen::Vector3d& p) {
-  char buf[96];
-  std::snprintf(buf, sizeof buf, "(%.1f, %.1f, %.1f)", p.x(), p.y(), p.z());
-  return buf;
-}
+std::string At(const Eigen::Vector3d& p) { return Printf("(%.1f, %.1f, %.1f)", p.x(), p.y(), p.z()); }
 
-std::string Mm(double v) {
-  char buf[32];
-  std::snprintf(buf, sizeof buf, "%.3f mm", v);
-  return buf;
-}
+std::string Mm(double v) { return Printf("%.3f mm", v); }
 
 }  // namespace
 

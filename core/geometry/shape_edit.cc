@@ -3,16 +3,14 @@
 #include <cmath>
 #include <string>
 
+#include "util/text_format.h"
+
 namespace cogform {
 namespace {
 
 const char* AxisName(int axis) { return axis == 0 ? "x" : axis == 1 ? "y" : "z"; }
 
-std::string Mm(double v) {
-  char buf[32];
-  std::snprintf(buf, sizeof buf, "%.1f mm", v);
-  return buf;
-}
+std::string Mm(double v) { return Printf("%.1f mm", v); }
 
 }  // namespace
 

@@ -6,17 +6,14 @@
 
 #include "model/component_kind.h"
 #include "model/connection_catalogue.h"
+#include "util/text_format.h"
 
 namespace cogform {
 namespace {
 
 double Now() { return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now().time_since_epoch()).count(); }
 
-std::string Number(double v) {
-  char buf[32];
-  std::snprintf(buf, sizeof buf, "%g", v);
-  return buf;
-}
+std::string Number(double v) { return Printf("%g", v); }
 
 std::string ScalarName(const MechanismTemplate& t, int component, int slot) {
   const auto& scalars = KindInfo(t.components[component].kind).scalars;

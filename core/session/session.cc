@@ -12,6 +12,7 @@
 #include "io/segmentation_json.h"
 #include "io/shape_file.h"
 #include "io/template_json.h"
+#include "util/text_format.h"
 
 namespace cogform {
 namespace {
@@ -29,11 +30,7 @@ Box3 InsideBox(const MechanismTemplate& t, bool inside_only) {
   return box;
 }
 
-std::string Mm(double v) {
-  char buf[32];
-  std::snprintf(buf, sizeof buf, "%.0f", v);
-  return buf;
-}
+std::string Mm(double v) { return Printf("%.0f", v); }
 
 }  // namespace
 
