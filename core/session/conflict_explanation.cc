@@ -4,6 +4,7 @@
 #include <chrono>
 #include <cstdio>
 
+#include "constraints/expand_template.h"
 #include "model/component_kind.h"
 #include "model/connection_catalogue.h"
 #include "util/text_format.h"
@@ -38,6 +39,13 @@ std::vector<Declaration> TemplateDeclarations(const MechanismTemplate& t) {
   for (const auto& c : t.connections) declare(c.json_path, {c.a, c.b});
   for (const auto& f : t.functionals) declare(f.json_path, f.parts);
   for (size_t i = 0; i < t.components.size(); ++i) declare(t.components[i].json_path, {static_cast<int>(i)});
+  // ... and every part its terms take: a wheel speed spec names the wheels, its terms the gears too.
+  if (auto terms = ExpandHardConstraints(t))
+    for (const auto& term : *terms)
+      for (auto& d : out)
+        if (d.json_path == term.json_path)
+          for (int i : term.components)
+            if (std::find(d.components.begin(), d.components.end(), i) == d.components.end()) d.components.push_back(i);
   return out;
 }
 
@@ -59,11 +67,15 @@ std::string DescribeDeclaration(const MechanismTemplate& t, const std::string& j
   }
   for (const auto& f : t.functionals) {
     if (f.json_path != json_path) continue;
+    // Each part once; a group of many (a proportional scale) by its first three and a count.
+    std::vector<int> listed;
+    for (int i : f.parts)
+      if (std::find(listed.begin(), listed.end(), i) == listed.end()) listed.push_back(i);
+    if (components) components->insert(components->end(), listed.begin(), listed.end());
     std::string parts;
-    for (size_t k = 0; k < f.parts.size(); ++k) {
-      parts += (k == 0 ? "" : k + 1 == f.parts.size() ? " and " : ", ") + id(f.parts[k]);
-      if (components) components->push_back(f.parts[k]);
-    }
+    const size_t shown = listed.size() > 4 ? 3 : listed.size();
+    for (size_t k = 0; k < shown; ++k) parts += (k == 0 ? "" : k + 1 == listed.size() ? " and " : ", ") + id(listed[k]);
+    if (shown < listed.size()) parts += Printf(" and %zu more parts", listed.size() - shown);
     std::string what = FunctionalTypeName(f.type);
     std::replace(what.begin(), what.end(), '_', ' ');
     return what + " of " + parts + " (" + json_path + ")";
@@ -111,13 +123,27 @@ ConflictExplanation ExplainConflict(const ConflictInput& in, const ConflictReque
   // The refused step made by a solver that knows only the candidates marked on (every other
   // declaration left out); one attempt, no halving of the step.
   const SolverOptions options = ConflictTestOptions(in.options);
+  const int n = static_cast<int>(t.components.size());
+  std::vector<int> asked_parts;
+  if (request.dragged >= 0) asked_parts.push_back(request.dragged);
+  for (const auto& v : request.values) asked_parts.push_back(v.component);
   auto met = [&](const std::vector<char>& on) {
     SolverOptions o = options;
-    for (const auto& d : declarations) {
+    // Only the parts the set names take part: the others are not asked anything by it, and a
+    // test of a few declarations solves a few parts (WIND-UP has 69).
+    std::vector<char> named_part(n, 0);
+    for (int i : asked_parts) named_part[i] = 1;
+    for (size_t d = 0; d < declarations.size(); ++d) {
       bool kept = false;
-      for (size_t k = 0; k < candidates.size(); ++k) kept = kept || (on[k] && candidates[k].json_path == d);
-      if (!kept) o.without_declarations.push_back(d);
+      for (size_t k = 0; k < candidates.size(); ++k) kept = kept || (on[k] && candidates[k].json_path == declarations[d]);
+      if (!kept) o.without_declarations.push_back(declarations[d]);
+      else
+        for (int i : named[d]) named_part[i] = 1;
     }
+    for (size_t k = 0; k < candidates.size(); ++k)
+      if (on[k] && candidates[k].is_held) named_part[candidates[k].held.component] = 1;
+    for (int i = 0; i < n; ++i)
+      if (named_part[i]) o.only_components.push_back(i);
     auto solver = MechanismSolver::Create(t, *in.valid, in.grid, o, in.segmentation);
     ++out.solves;
     if (!solver) return true;  // cannot be built without them: counted as met, so they stay
@@ -129,33 +155,80 @@ ConflictExplanation ExplainConflict(const ConflictInput& in, const ConflictReque
   };
   auto over_budget = [&] { return Now() - start > in.budget_ms; };
 
-  // 1. Grow the set along the template's connections until it alone refuses the step: the
-  //    declarations naming a component that one already in the set names.
-  std::vector<char> on(candidates.size(), 1);
-  while (met(on)) {
-    std::vector<int> reached;
-    if (request.dragged >= 0) reached.push_back(request.dragged);
-    for (const auto& v : request.values) reached.push_back(v.component);
-    for (const auto& c : candidates) {
-      if (c.is_held) reached.push_back(c.held.component);
-      for (size_t d = 0; d < declarations.size(); ++d)
-        if (declarations[d] == c.json_path) reached.insert(reached.end(), named[d].begin(), named[d].end());
+  // 1. The candidates nearest the request first (by how many declarations away from the parts it
+  //    asks of their parts are): a conflict is a few declarations round the request. Prefixes of
+  //    that order are tried with lengths 1, 2, 4, ... until one refuses the step, then the
+  //    shortest refusing prefix is searched for between the last two: a few tests, each of a
+  //    few parts.
+  {
+    std::vector<int> depth(n, n + 1);
+    std::vector<int> frontier;
+    for (int i : asked_parts) depth[i] = 0, frontier.push_back(i);
+    for (int level = 1; !frontier.empty(); ++level) {
+      std::vector<int> next;
+      for (int i : frontier)
+        for (const auto& parts : named)
+          if (std::find(parts.begin(), parts.end(), i) != parts.end())
+            for (int j : parts)
+              if (depth[j] > level) depth[j] = level, next.push_back(j);
+      frontier = std::move(next);
     }
-    bool added = false;
-    for (size_t d = 0; d < declarations.size(); ++d) {
-      if (has(declarations[d])) continue;
-      bool touches = std::any_of(named[d].begin(), named[d].end(),
-                                 [&](int i) { return std::find(reached.begin(), reached.end(), i) != reached.end(); });
-      if (touches) candidates.push_back({false, {}, declarations[d]}), added = true;
-    }
-    on.assign(candidates.size(), 1);
-    if (!added || over_budget()) return out;  // nothing refuses it alone (or no time): no set to name
+    auto distance = [&](const Candidate& c) {
+      if (c.is_held) return depth[c.held.component];
+      int d = n + 1;
+      for (size_t k = 0; k < declarations.size(); ++k)
+        if (declarations[k] == c.json_path)
+          for (int i : named[k]) d = std::min(d, depth[i]);
+      return d;
+    };
+    std::stable_sort(candidates.begin(), candidates.end(),
+                     [&](const Candidate& x, const Candidate& y) { return distance(x) < distance(y); });
   }
-  // 2. Deletion filtering. A conflict is a few members among many candidates (WIND-UP: 2 of
-  //    about 80), so candidates are first taken out in blocks, halving the block each pass: a
-  //    block the rest still refuse without stays out. The blocks go from the last grown towards
-  //    the terms the refused step violated, which are the likeliest members and are tried last.
-  //    Then each candidate out in turn, kept out while the rest still refuse. The solver's answers are those of a local solve, not always
+  auto prefix = [&](size_t length) {
+    std::vector<char> on(candidates.size(), 0);
+    std::fill(on.begin(), on.begin() + static_cast<long>(std::min(length, on.size())), 1);
+    return on;
+  };
+  size_t met_length = 0, refused_length = 0;
+  for (size_t step = 1; refused_length == 0 && met_length < candidates.size() && !over_budget(); step *= 2) {
+    const size_t length = std::min(candidates.size(), met_length + step);
+    if (met(prefix(length))) met_length = length;
+    else refused_length = length;
+  }
+  while (refused_length > met_length + 1 && !over_budget()) {
+    const size_t mid = (met_length + refused_length) / 2;
+    if (met(prefix(mid))) met_length = mid;
+    else refused_length = mid;
+  }
+  if (refused_length == 0 && met_length < candidates.size()) return out;  // out of time before any refused
+  std::vector<char> on = prefix(refused_length);
+  // Every candidate together still lets the step pass: grow the set along the template's
+  // connections until it alone refuses it, with the declarations naming a component that one
+  // already in the set names.
+  if (refused_length == 0) {
+    on.assign(candidates.size(), 1);
+    while (met(on)) {
+      std::vector<int> reached = asked_parts;
+      for (const auto& c : candidates) {
+        if (c.is_held) reached.push_back(c.held.component);
+        for (size_t d = 0; d < declarations.size(); ++d)
+          if (declarations[d] == c.json_path) reached.insert(reached.end(), named[d].begin(), named[d].end());
+      }
+      bool added = false;
+      for (size_t d = 0; d < declarations.size(); ++d) {
+        if (has(declarations[d])) continue;
+        bool touches = std::any_of(named[d].begin(), named[d].end(),
+                                   [&](int i) { return std::find(reached.begin(), reached.end(), i) != reached.end(); });
+        if (touches) candidates.push_back({false, {}, declarations[d]}), added = true;
+      }
+      on.assign(candidates.size(), 1);
+      if (!added || over_budget()) return out;  // nothing refuses it alone (or no time): no set to name
+    }
+  }
+  // 2. Deletion filtering. A large set (one grown along the connections) is first taken out in
+  //    blocks, halving the block each pass, from the farthest candidates towards the request: a
+  //    block the rest still refuse without stays out. Then each candidate out in turn, kept out
+  //    while the rest still refuse. The solver's answers are those of a local solve, not always
   //    monotone (a member that was needed beside others may not be once they are out): the
   //    single passes repeat until every member that stays was found needed against the final set.
   auto on_indices = [&]() {

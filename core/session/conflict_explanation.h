@@ -2,11 +2,12 @@
 // the user holds and the template's declarations (connections, functional specs, a component's
 // own constraints) that cannot all hold, in the template's words. "Cannot all hold" is meant of
 // the set alone: with every other declaration taken out the step is still refused, and without
-// any one member the rest let it pass. Found in two steps: from the holds and the declarations of
-// the terms the refused step left violated, the set grows along the template's connections until
-// it alone refuses the step; then deletion filtering takes each member out in turn and keeps it
-// out while the rest still refuse. Each test is the refused step made again by a solver built
-// with only the set's declarations.
+// any one member the rest let it pass. Found in two steps: the holds and the declarations of the
+// terms the refused step left violated, nearest the request first, are taken in growing prefixes
+// until one alone refuses the step (grown along the template's connections when even all of them
+// do not); then deletion filtering takes each member out in turn and keeps it out while the rest
+// still refuse. Each test is the refused step made again by a solver built with only the set's
+// declarations, on the parts they name.
 #pragma once
 
 #include <string>
@@ -50,7 +51,7 @@ struct ConflictInput {
 
 ConflictExplanation ExplainConflict(const ConflictInput& in, const ConflictRequest& request);
 // Every declaration of the template (connections, functional specs, components) by JSON path,
-// with the components each names: the set a conflict is drawn from.
+// with the components it names and those its terms take: the set a conflict is drawn from.
 struct Declaration {
   std::string json_path;
   std::vector<int> components;

@@ -199,20 +199,28 @@ Result<std::unique_ptr<MechanismSolver>> MechanismSolver::Create(const Mechanism
   s->samples_ = CollisionSamples(t, initial);
   for (const SampleSet& set : s->samples_) s->reach_.push_back(SampleReachOf(*set));
   s->connected_ = ConnectedSet(t);
+  if (!options.only_components.empty()) {
+    s->left_out_.assign(n, 1);
+    for (int i : options.only_components) {
+      if (i < 0 || i >= n) return MakeError("solver: only_components names component " + std::to_string(i) + " of " + std::to_string(n));
+      s->left_out_[i] = 0;
+    }
+  }
+  auto takes_part = [&](size_t i) { return s->left_out_.empty() || !s->left_out_[i]; };
   const double clearance = InsideClearance(t, options);
   if (grid)
     for (size_t i = 0; i < t.components.size(); ++i)
-      if (t.components[i].is_inside)
+      if (t.components[i].is_inside && takes_part(i))
         s->containment_.push_back(MakeContainmentTerm(t, initial, static_cast<int>(i), grid, clearance,
                                                       options.containment_weight));
   // Parts kept outside: their outer half d_gap clear of the shape, in the same soft energy.
   if (grid)
     for (size_t i = 0; i < t.components.size(); ++i)
-      if (t.components[i].is_outside)
+      if (t.components[i].is_outside && takes_part(i))
         s->containment_.push_back(MakeExclusionTerm(t, initial, static_cast<int>(i), grid,
                                                     t.fabrication.min_gap + options.containment_safety_mm,
                                                     options.containment_weight));
-  if (segmentation)
+  if (segmentation && s->left_out_.empty())
     for (auto& term : MakePartContainmentTerms(t, initial, *segmentation, grid, options.containment_safety_mm,
                                                options.containment_weight))
       s->containment_.push_back(std::move(term));
@@ -238,11 +246,11 @@ Result<std::unique_ptr<MechanismSolver>> MechanismSolver::Create(const Mechanism
       problem->AddParameterBlock(p.x, 3);
       problem->AddParameterBlock(p.d, 3, sphere);
       problem->AddParameterBlock(p.s, kScalarCount, scalar_manifold);
-      if (c.kind == ComponentKind::kGroundPlane) {
+      if (c.kind == ComponentKind::kGroundPlane || !takes_part(i)) {
         problem->SetParameterBlockConstant(p.x);
         problem->SetParameterBlockConstant(p.d);
       }
-      if (constant.size() == kScalarCount) problem->SetParameterBlockConstant(p.s);
+      if (constant.size() == kScalarCount || !takes_part(i)) problem->SetParameterBlockConstant(p.s);
     }
   }
   // The proximal anchors of the projection problem: every block is pulled weakly to the
@@ -286,7 +294,9 @@ void MechanismSolver::RebuildSoftTerms() {
     }
 }
 
-bool MechanismSolver::IsConnected(int a, int b) const { return connected_.Contains(a, b); }
+bool MechanismSolver::IsConnected(int a, int b) const {
+  return connected_.Contains(a, b) || (!left_out_.empty() && (left_out_[a] || left_out_[b]));
+}
 
 namespace {
 long long PairKey(int a, int b, int n) { return static_cast<long long>(std::min(a, b)) * n + std::max(a, b); }

@@ -203,6 +203,7 @@ class MechanismSolver {
   int ProjectWithBfgs();
   int SolveFullWork();
   double MaxHardResidual(const Design& d, std::vector<Violation>* violated) const;
+  // Connected, or one of them left out (SolverOptions::only_components): no COLLISION between them.
   bool IsConnected(int a, int b) const;
   // The slot of an unconnected pair, made the first time it is asked for (a cache: it changes
   // no solve); null for a connected pair.
@@ -238,6 +239,7 @@ class MechanismSolver {
   std::vector<SampleSet> samples_;                     // per part, shared by every pair it is in
   std::vector<SampleReach> reach_;                     // per part: how far its samples reach
   ConnectedSet connected_;
+  std::vector<char> left_out_;  // per part, when SolverOptions::only_components is given
   double most_extra_ = 0;                              // the widest gap beyond d_gap of any pair
   std::vector<double> containment_extra_;              // per part: its clearance beyond d_O + d_gap (mm)
   int pinned_ = -1;

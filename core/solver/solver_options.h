@@ -43,6 +43,10 @@ struct SolverOptions {
   // out, as if the template did not declare them; their pairs stay exempt from collision. Used to
   // find which declarations a refused edit conflicts with (session/conflict_explanation.h).
   std::vector<std::string> without_declarations;
+  // When not empty, only these components take part: the others hold still, are in no collision
+  // pair and no containment term. With without_declarations, a set of declarations is tried on
+  // the parts it names alone (the fast method; the ones left out must be named by no term kept).
+  std::vector<int> only_components;
 
   Status Validate() const;
 };

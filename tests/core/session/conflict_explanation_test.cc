@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cstdio>
+#include <set>
 
 #include "io/template_json.h"
 #include "session/conflict_explanation.h"
@@ -42,12 +43,20 @@ std::vector<std::string> AllDeclarations(const MechanismTemplate& t) {
 }
 
 // The request made again (one attempt, as the explanation makes it) with the given holds and only
-// the given declarations of the template.
+// the given declarations of the template, on the parts they, the holds and the request name: the
+// set alone, as conflict_explanation.h means it.
 bool Met(const Mechanism& s, const ConflictRequest& request, const std::vector<FixedScalar>& held,
          const std::vector<std::string>& only) {
   SolverOptions o = ConflictTestOptions(SolverOptions{});
-  for (const auto& d : AllDeclarations(s.t))
-    if (std::find(only.begin(), only.end(), d) == only.end()) o.without_declarations.push_back(d);
+  std::set<int> parts;
+  if (request.dragged >= 0) parts.insert(request.dragged);
+  for (const auto& v : request.values) parts.insert(v.component);
+  for (const auto& h : held) parts.insert(h.component);
+  for (const auto& d : TemplateDeclarations(s.t)) {
+    if (std::find(only.begin(), only.end(), d.json_path) == only.end()) o.without_declarations.push_back(d.json_path);
+    else parts.insert(d.components.begin(), d.components.end());
+  }
+  o.only_components.assign(parts.begin(), parts.end());
   auto solver = MechanismSolver::Create(s.t, s.valid, nullptr, o);
   EXPECT_TRUE(solver.ok());
   if (!solver.ok()) return false;

@@ -188,6 +188,38 @@ TEST_F(DrivetrainSolver, DraggingOnePartIntoAnotherKeepsThemTheGapApart) {
   EXPECT_GE(gap, 0.4 - 1e-6);
 }
 
+// A conflict's test solves only the parts its declarations name: the others hold still and are
+// in no collision pair. The same wheel pull as above then goes into the rear gear, which is left out.
+TEST_F(DrivetrainSolver, PartsLeftOutHoldStillAndCollideWithNothing) {
+  auto full = Make(Design::FromTemplate(template_));
+  ASSERT_TRUE(full->Project().is_accepted);
+  const Design start = full->design();
+  const int wheel = Index("wheel_rr"), axle = Index("axle_rear"), gear = Index("gear_rear");
+  SolverOptions o;
+  o.only_components = {wheel, axle};
+  // Kept: the two parts' own declarations and the wheel on its axle; every other one names others.
+  for (const auto& c : template_.connections)
+    if (!(c.a == wheel && c.b == axle)) o.without_declarations.push_back(c.json_path);
+  for (const auto& f : template_.functionals) o.without_declarations.push_back(f.json_path);
+  for (size_t i = 0; i < template_.components.size(); ++i)
+    if (static_cast<int>(i) != wheel && static_cast<int>(i) != axle) o.without_declarations.push_back(template_.components[i].json_path);
+  auto s = MechanismSolver::Create(template_, start, nullptr, o);
+  ASSERT_TRUE(s.ok()) << s.error().message;
+  for (double y = 33; y >= 5; y -= 2) ASSERT_TRUE((*s)->Drag(wheel, Eigen::Vector3d(55, y, 20)).is_accepted) << y;
+  const Design& d = (*s)->design();
+  EXPECT_NEAR(d.position(wheel).y(), 5, 1e-9);  // into the gear's place: nothing stops it
+  EXPECT_GT((*s)->CollisionSlack(wheel, gear), 1e299);  // no pair with a part left out
+  for (size_t i = 0; i < d.parts.size(); ++i) {
+    if (static_cast<int>(i) == wheel || static_cast<int>(i) == axle) continue;
+    for (int k = 0; k < 3; ++k) EXPECT_EQ(d.parts[i].x[k], start.parts[i].x[k]) << template_.components[i].id;
+    for (int k = 0; k < kScalarCount; ++k) EXPECT_EQ(d.parts[i].s[k], start.parts[i].s[k]) << template_.components[i].id;
+  }
+  o.only_components = {static_cast<int>(template_.components.size())};
+  auto bad = MechanismSolver::Create(template_, start, nullptr, o);
+  ASSERT_FALSE(bad.ok());
+  EXPECT_NE(bad.error().message.find("only_components"), std::string::npos) << bad.error().message;
+}
+
 TEST_F(DrivetrainSolver, AProjectionThatStallsFarFromTheManifoldEndsEarlyWithTheSameVerdict) {
   // gear_b dragged 400 mm up, away from the gear it meshes with: no projection can meet it.
   const int gear = Index("gear_b");
