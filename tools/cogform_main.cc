@@ -22,6 +22,7 @@
 #include "fabrication/fab_export.h"
 #include "io/file_cache.h"
 #include "io/design_json.h"
+#include "io/edit_script.h"
 #include "io/json_util.h"
 #include "io/simulation_json.h"
 #include "kinematics/forward_simulation.h"
