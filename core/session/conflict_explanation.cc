@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
+#include <unordered_map>
 
 #include "constraints/expand_template.h"
 #include "model/component_kind.h"
@@ -26,14 +27,16 @@ struct Candidate {
   bool is_held = false;
   FixedScalar held{};
   std::string json_path;
+  int declaration = -1;  // its index among the template's declarations
 };
 
 }  // namespace
 
 std::vector<Declaration> TemplateDeclarations(const MechanismTemplate& t) {
   std::vector<Declaration> out;
+  std::unordered_map<std::string, size_t> index;  // a 20,000-part template has 40,000 declarations
   auto declare = [&](const std::string& path, std::vector<int> components) {
-    if (path.empty() || std::any_of(out.begin(), out.end(), [&](const Declaration& d) { return d.json_path == path; })) return;
+    if (path.empty() || !index.emplace(path, out.size()).second) return;
     out.push_back({path, std::move(components)});
   };
   for (const auto& c : t.connections) declare(c.json_path, {c.a, c.b});
@@ -41,11 +44,13 @@ std::vector<Declaration> TemplateDeclarations(const MechanismTemplate& t) {
   for (size_t i = 0; i < t.components.size(); ++i) declare(t.components[i].json_path, {static_cast<int>(i)});
   // ... and every part its terms take: a wheel speed spec names the wheels, its terms the gears too.
   if (auto terms = ExpandHardConstraints(t))
-    for (const auto& term : *terms)
-      for (auto& d : out)
-        if (d.json_path == term.json_path)
-          for (int i : term.components)
-            if (std::find(d.components.begin(), d.components.end(), i) == d.components.end()) d.components.push_back(i);
+    for (const auto& term : *terms) {
+      auto it = index.find(term.json_path);
+      if (it == index.end()) continue;
+      auto& parts = out[it->second].components;
+      for (int i : term.components)
+        if (std::find(parts.begin(), parts.end(), i) == parts.end()) parts.push_back(i);
+    }
   return out;
 }
 
@@ -105,20 +110,28 @@ ConflictExplanation ExplainConflict(const ConflictInput& in, const ConflictReque
   ConflictExplanation out;
   std::vector<std::string> declarations;
   std::vector<std::vector<int>> named;
-  for (auto& d : TemplateDeclarations(t)) declarations.push_back(d.json_path), named.push_back(std::move(d.components));
+  std::unordered_map<std::string, int> index_of;
+  for (auto& d : TemplateDeclarations(t)) {
+    index_of.emplace(d.json_path, static_cast<int>(declarations.size()));
+    declarations.push_back(d.json_path), named.push_back(std::move(d.components));
+  }
+  std::vector<char> is_candidate(declarations.size(), 0);
 
   // The candidates: the user's holds (but the ones the set itself asks for), then declarations.
   std::vector<Candidate> candidates;
   for (const auto& h : in.held) {
     bool asked = std::any_of(request.values.begin(), request.values.end(),
                              [&](const FixedScalar& v) { return v.component == h.component && v.slot == h.slot; });
-    if (!asked) candidates.push_back({true, h, ""});
+    if (!asked) candidates.push_back({true, h, "", -1});
   }
-  auto has = [&](const std::string& path) {
-    return std::any_of(candidates.begin(), candidates.end(), [&](const Candidate& c) { return c.json_path == path; });
+  auto add_declaration = [&](int d) {
+    if (is_candidate[d]) return false;
+    is_candidate[d] = 1;
+    candidates.push_back({false, {}, declarations[d], d});
+    return true;
   };
   for (const auto& v : in.violated)
-    if (!v.declaration.empty() && !has(v.declaration)) candidates.push_back({false, {}, v.declaration});
+    if (auto it = index_of.find(v.declaration); it != index_of.end()) add_declaration(it->second);
 
   // The refused step made by a solver that knows only the candidates marked on (every other
   // declaration left out); one attempt, no halving of the step.
@@ -130,18 +143,19 @@ ConflictExplanation ExplainConflict(const ConflictInput& in, const ConflictReque
   auto met = [&](const std::vector<char>& on) {
     SolverOptions o = options;
     // Only the parts the set names take part: the others are not asked anything by it, and a
-    // test of a few declarations solves a few parts (WIND-UP has 69).
-    std::vector<char> named_part(n, 0);
+    // test of a few declarations solves a few parts of the many.
+    std::vector<char> named_part(n, 0), kept(declarations.size(), 0);
     for (int i : asked_parts) named_part[i] = 1;
+    for (size_t k = 0; k < candidates.size(); ++k) {
+      if (!on[k]) continue;
+      if (candidates[k].is_held) named_part[candidates[k].held.component] = 1;
+      else kept[candidates[k].declaration] = 1;
+    }
     for (size_t d = 0; d < declarations.size(); ++d) {
-      bool kept = false;
-      for (size_t k = 0; k < candidates.size(); ++k) kept = kept || (on[k] && candidates[k].json_path == declarations[d]);
-      if (!kept) o.without_declarations.push_back(declarations[d]);
+      if (!kept[d]) o.without_declarations.push_back(declarations[d]);
       else
         for (int i : named[d]) named_part[i] = 1;
     }
-    for (size_t k = 0; k < candidates.size(); ++k)
-      if (on[k] && candidates[k].is_held) named_part[candidates[k].held.component] = 1;
     for (int i = 0; i < n; ++i)
       if (named_part[i]) o.only_components.push_back(i);
     auto solver = MechanismSolver::Create(t, *in.valid, in.grid, o, in.segmentation);
@@ -161,28 +175,34 @@ ConflictExplanation ExplainConflict(const ConflictInput& in, const ConflictReque
   //    shortest refusing prefix is searched for between the last two: a few tests, each of a
   //    few parts.
   {
+    std::vector<std::vector<int>> declarations_of(n);
+    for (size_t d = 0; d < named.size(); ++d)
+      for (int i : named[d]) declarations_of[i].push_back(static_cast<int>(d));
     std::vector<int> depth(n, n + 1);
     std::vector<int> frontier;
     for (int i : asked_parts) depth[i] = 0, frontier.push_back(i);
     for (int level = 1; !frontier.empty(); ++level) {
       std::vector<int> next;
       for (int i : frontier)
-        for (const auto& parts : named)
-          if (std::find(parts.begin(), parts.end(), i) != parts.end())
-            for (int j : parts)
-              if (depth[j] > level) depth[j] = level, next.push_back(j);
+        for (int d : declarations_of[i])
+          for (int j : named[d])
+            if (depth[j] > level) depth[j] = level, next.push_back(j);
       frontier = std::move(next);
     }
-    auto distance = [&](const Candidate& c) {
-      if (c.is_held) return depth[c.held.component];
+    std::vector<std::pair<int, size_t>> order;  // (distance, index)
+    for (size_t k = 0; k < candidates.size(); ++k) {
+      const Candidate& c = candidates[k];
       int d = n + 1;
-      for (size_t k = 0; k < declarations.size(); ++k)
-        if (declarations[k] == c.json_path)
-          for (int i : named[k]) d = std::min(d, depth[i]);
-      return d;
-    };
-    std::stable_sort(candidates.begin(), candidates.end(),
-                     [&](const Candidate& x, const Candidate& y) { return distance(x) < distance(y); });
+      if (c.is_held) d = depth[c.held.component];
+      else
+        for (int i : named[c.declaration]) d = std::min(d, depth[i]);
+      order.push_back({d, k});
+    }
+    std::stable_sort(order.begin(), order.end(),
+                     [](const auto& x, const auto& y) { return x.first < y.first; });
+    std::vector<Candidate> sorted;
+    for (const auto& [d, k] : order) sorted.push_back(candidates[k]);
+    candidates = std::move(sorted);
   }
   auto prefix = [&](size_t length) {
     std::vector<char> on(candidates.size(), 0);
@@ -208,18 +228,18 @@ ConflictExplanation ExplainConflict(const ConflictInput& in, const ConflictReque
   if (refused_length == 0) {
     on.assign(candidates.size(), 1);
     while (met(on)) {
-      std::vector<int> reached = asked_parts;
+      std::vector<char> reached(n, 0);
+      for (int i : asked_parts) reached[i] = 1;
       for (const auto& c : candidates) {
-        if (c.is_held) reached.push_back(c.held.component);
-        for (size_t d = 0; d < declarations.size(); ++d)
-          if (declarations[d] == c.json_path) reached.insert(reached.end(), named[d].begin(), named[d].end());
+        if (c.is_held) reached[c.held.component] = 1;
+        else
+          for (int i : named[c.declaration]) reached[i] = 1;
       }
       bool added = false;
       for (size_t d = 0; d < declarations.size(); ++d) {
-        if (has(declarations[d])) continue;
-        bool touches = std::any_of(named[d].begin(), named[d].end(),
-                                   [&](int i) { return std::find(reached.begin(), reached.end(), i) != reached.end(); });
-        if (touches) candidates.push_back({false, {}, declarations[d]}), added = true;
+        if (is_candidate[d]) continue;
+        if (std::any_of(named[d].begin(), named[d].end(), [&](int i) { return reached[i] != 0; }))
+          added = add_declaration(static_cast<int>(d)) || added;
       }
       on.assign(candidates.size(), 1);
       if (!added || over_budget()) return out;  // nothing refuses it alone (or no time): no set to name

@@ -14,6 +14,7 @@
 #include <map>
 #include <optional>
 #include <tuple>
+#include <unordered_set>
 
 #include "constraints/collision_pair.h"
 #include "constraints/expand_template.h"
@@ -187,12 +188,9 @@ Result<std::unique_ptr<MechanismSolver>> MechanismSolver::Create(const Mechanism
   s->valid_ = initial;
   s->hard_ = std::move(*hard);
   if (!options.without_declarations.empty()) {
-    const auto& left_out = options.without_declarations;
+    const std::unordered_set<std::string> left_out(options.without_declarations.begin(), options.without_declarations.end());
     s->hard_.erase(std::remove_if(s->hard_.begin(), s->hard_.end(),
-                                  [&](const ConstraintTerm& term) {
-                                    return !term.json_path.empty() &&
-                                           std::find(left_out.begin(), left_out.end(), term.json_path) != left_out.end();
-                                  }),
+                                  [&](const ConstraintTerm& term) { return left_out.count(term.json_path) > 0; }),
                    s->hard_.end());
   }
   const int n = static_cast<int>(t.components.size());
