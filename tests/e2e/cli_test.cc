@@ -7,6 +7,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <iterator>
 #include <nlohmann/json.hpp>
 
 #include "e2e/cli_run.h"
@@ -150,6 +151,22 @@ TEST(Cli, TheShapesDistanceFieldIsKeptInTheCacheAndGivesTheSameDesign) {
   else unsetenv("XDG_CACHE_HOME");
   ASSERT_EQ(c.code, 0) << c.output;
   EXPECT_FALSE(fs::exists(none)) << "--cache none writes no cache";
+}
+
+// The catalogue a template author reads: both tables, as FORMAT.md has them, and bad usage refused.
+TEST(Cli, CataloguePrintsTheKindsAndConnectionsOfFormatMd) {
+  CliRun r = Cli("catalogue");
+  ASSERT_EQ(r.code, 0) << r.output;
+  EXPECT_NE(r.output.find("## component types"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("| `driving_disk` | `radius`, `thickness`, `crank_radius`, `phase`"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("| TOUCH | `spur_gear` | `spur_gear` | none |"), std::string::npos) << r.output;
+  std::ifstream in(Source("templates/FORMAT.md"));
+  std::string format((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  const std::string connections = r.output.substr(r.output.find("| type | a | b |"));
+  EXPECT_NE(format.find(connections), std::string::npos) << "FORMAT.md's connection table is not what the CLI prints";
+  CliRun bad = Cli("catalogue --json");
+  EXPECT_EQ(bad.code, 2) << bad.output;
+  EXPECT_NE(bad.output.find("catalogue takes no options, not '--json'"), std::string::npos) << bad.output;
 }
 
 TEST(Cli, ProfileComparesBothMethodsOnTheSameSteps) {
