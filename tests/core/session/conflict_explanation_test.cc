@@ -8,6 +8,7 @@
 
 #include "io/template_json.h"
 #include "session/conflict_explanation.h"
+#include "util/text_format.h"
 
 namespace cogform {
 namespace {
@@ -127,6 +128,20 @@ TEST(ConflictExplanation, AFarDragNamesAMinimalSetInEachTemplate) {
     request.target = s.valid.position(i) + Eigen::Vector3d(0, 0, 400);
     ExpectMinimalConflict(s, request, std::string(c.file) + " " + c.component);
   }
+}
+
+// A group of many parts is named by three of them and a count, each part once.
+TEST(ConflictExplanation, AGroupOfManyPartsIsDescribedShortly) {
+  Mechanism s = Open("windup.json");
+  std::vector<int> components;
+  std::string words = DescribeDeclaration(s.t, "functional[0]", &components);
+  std::set<int> once(components.begin(), components.end());
+  EXPECT_EQ(once.size(), components.size()) << words;
+  EXPECT_GT(components.size(), 10u);
+  EXPECT_NE(words.find(Printf(" and %zu more parts (functional[0])", components.size() - 3)), std::string::npos) << words;
+  EXPECT_LT(words.size(), 120u) << words;
+  // A declaration of two parts names both.
+  EXPECT_EQ(DescribeDeclaration(s.t, "connections[3]", nullptr), "thigh_front_l fixed on knee_l (connections[3])");
 }
 
 // DRIVETRAIN's wheels must roll 5.56 mm per motor radian: with the wheels' radii and the other
