@@ -35,11 +35,11 @@ struct Candidate {
 std::vector<Declaration> TemplateDeclarations(const MechanismTemplate& t) {
   std::vector<Declaration> out;
   std::unordered_map<std::string, size_t> index;  // a 20,000-part template has 40,000 declarations
-  auto declare = [&](const std::string& path, std::vector<int> components) {
+  auto declare = [&](const std::string& path, std::vector<int> components, std::vector<int> placed = {}) {
     if (path.empty() || !index.emplace(path, out.size()).second) return;
-    out.push_back({path, std::move(components)});
+    out.push_back({path, std::move(components), std::move(placed)});
   };
-  for (const auto& c : t.connections) declare(c.json_path, {c.a, c.b});
+  for (const auto& c : t.connections) declare(c.json_path, {c.a, c.b}, {c.a, c.b});
   for (const auto& f : t.functionals) declare(f.json_path, f.parts);
   for (size_t i = 0; i < t.components.size(); ++i) declare(t.components[i].json_path, {static_cast<int>(i)});
   // ... and every part its terms take: a wheel speed spec names the wheels, its terms the gears too.
@@ -50,6 +50,10 @@ std::vector<Declaration> TemplateDeclarations(const MechanismTemplate& t) {
       auto& parts = out[it->second].components;
       for (int i : term.components)
         if (std::find(parts.begin(), parts.end(), i) == parts.end()) parts.push_back(i);
+      auto& placed = out[it->second].placed;
+      for (const BlockRef& b : term.blocks)
+        if (b.block != Block::kScalars && std::find(placed.begin(), placed.end(), b.component) == placed.end())
+          placed.push_back(b.component);
     }
   return out;
 }
@@ -109,11 +113,11 @@ ConflictExplanation ExplainConflict(const ConflictInput& in, const ConflictReque
   const MechanismTemplate& t = *in.mechanism;
   ConflictExplanation out;
   std::vector<std::string> declarations;
-  std::vector<std::vector<int>> named;
+  std::vector<std::vector<int>> named, placed;
   std::unordered_map<std::string, int> index_of;
   for (auto& d : TemplateDeclarations(t)) {
     index_of.emplace(d.json_path, static_cast<int>(declarations.size()));
-    declarations.push_back(d.json_path), named.push_back(std::move(d.components));
+    declarations.push_back(d.json_path), named.push_back(std::move(d.components)), placed.push_back(std::move(d.placed));
   }
   std::vector<char> is_candidate(declarations.size(), 0);
 
@@ -144,20 +148,27 @@ ConflictExplanation ExplainConflict(const ConflictInput& in, const ConflictReque
     SolverOptions o = options;
     // Only the parts the set names take part: the others are not asked anything by it, and a
     // test of a few declarations solves a few parts of the many.
-    std::vector<char> named_part(n, 0), kept(declarations.size(), 0);
-    for (int i : asked_parts) named_part[i] = 1;
+    // A part the set reads only by its sizes (a scale group's member no joint of it names) takes
+    // part by them alone: no collisions, its place held.
+    std::vector<char> named_part(n, 0), placed_part(n, 0), kept(declarations.size(), 0);
+    for (int i : asked_parts) named_part[i] = placed_part[i] = 1;
     for (size_t k = 0; k < candidates.size(); ++k) {
       if (!on[k]) continue;
       if (candidates[k].is_held) named_part[candidates[k].held.component] = 1;
       else kept[candidates[k].declaration] = 1;
     }
     for (size_t d = 0; d < declarations.size(); ++d) {
-      if (!kept[d]) o.without_declarations.push_back(declarations[d]);
-      else
-        for (int i : named[d]) named_part[i] = 1;
+      if (!kept[d]) {
+        o.without_declarations.push_back(declarations[d]);
+        continue;
+      }
+      for (int i : named[d]) named_part[i] = 1;
+      for (int i : placed[d]) placed_part[i] = 1;
     }
-    for (int i = 0; i < n; ++i)
+    for (int i = 0; i < n; ++i) {
       if (named_part[i]) o.only_components.push_back(i);
+      if (named_part[i] && !placed_part[i]) o.sizes_only.push_back(i);
+    }
     auto solver = MechanismSolver::Create(t, *in.valid, in.grid, o, in.segmentation);
     ++out.solves;
     if (!solver) return true;  // cannot be built without them: counted as met, so they stay

@@ -55,6 +55,7 @@ ConflictExplanation ExplainConflict(const ConflictInput& in, const ConflictReque
 struct Declaration {
   std::string json_path;
   std::vector<int> components;
+  std::vector<int> placed;  // of them, those whose place or axis its terms read (the rest only by their sizes)
 };
 std::vector<Declaration> TemplateDeclarations(const MechanismTemplate& t);
 // The options of the solver each test is made with: the session's, with the step tried once.

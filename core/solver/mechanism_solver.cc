@@ -203,8 +203,14 @@ Result<std::unique_ptr<MechanismSolver>> MechanismSolver::Create(const Mechanism
       if (i < 0 || i >= n) return MakeError("solver: only_components names component " + std::to_string(i) + " of " + std::to_string(n));
       s->left_out_[i] = 0;
     }
+    for (int i : options.sizes_only) {
+      if (i < 0 || i >= n || s->left_out_[i] == 1)
+        return MakeError("solver: sizes_only names component " + std::to_string(i) + ", which is not among only_components");
+      s->left_out_[i] = 2;
+    }
   }
   auto takes_part = [&](size_t i) { return s->left_out_.empty() || !s->left_out_[i]; };
+  auto keeps_sizes = [&](size_t i) { return s->left_out_.empty() || s->left_out_[i] != 1; };
   const double clearance = InsideClearance(t, options);
   if (grid)
     for (size_t i = 0; i < t.components.size(); ++i)
@@ -248,7 +254,7 @@ Result<std::unique_ptr<MechanismSolver>> MechanismSolver::Create(const Mechanism
         problem->SetParameterBlockConstant(p.x);
         problem->SetParameterBlockConstant(p.d);
       }
-      if (constant.size() == kScalarCount || !takes_part(i)) problem->SetParameterBlockConstant(p.s);
+      if (constant.size() == kScalarCount || !keeps_sizes(i)) problem->SetParameterBlockConstant(p.s);
     }
   }
   // The proximal anchors of the projection problem: every block is pulled weakly to the

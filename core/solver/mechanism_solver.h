@@ -239,7 +239,9 @@ class MechanismSolver {
   std::vector<SampleSet> samples_;                     // per part, shared by every pair it is in
   std::vector<SampleReach> reach_;                     // per part: how far its samples reach
   ConnectedSet connected_;
-  std::vector<char> left_out_;  // per part, when SolverOptions::only_components is given
+  // Per part, when SolverOptions::only_components is given: 0 takes part, 1 left out (held
+  // still), 2 by its sizes only (place and axis held); 1 and 2 are in no collision pair.
+  std::vector<char> left_out_;
   double most_extra_ = 0;                              // the widest gap beyond d_gap of any pair
   std::vector<double> containment_extra_;              // per part: its clearance beyond d_O + d_gap (mm)
   int pinned_ = -1;

@@ -47,6 +47,9 @@ struct SolverOptions {
   // pair and no containment term. With without_declarations, a set of declarations is tried on
   // the parts it names alone (the fast method; the ones left out must be named by no term kept).
   std::vector<int> only_components;
+  // Of those, the ones a set reads only by their sizes: their place and axis hold still and they
+  // are in no collision pair (a scale group's members that no joint of the set names).
+  std::vector<int> sizes_only;
 
   Status Validate() const;
 };

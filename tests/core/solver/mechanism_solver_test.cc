@@ -214,10 +214,29 @@ TEST_F(DrivetrainSolver, PartsLeftOutHoldStillAndCollideWithNothing) {
     for (int k = 0; k < 3; ++k) EXPECT_EQ(d.parts[i].x[k], start.parts[i].x[k]) << template_.components[i].id;
     for (int k = 0; k < kScalarCount; ++k) EXPECT_EQ(d.parts[i].s[k], start.parts[i].s[k]) << template_.components[i].id;
   }
+  // A part taken by its sizes only holds its place and is in no collision pair either.
+  o.only_components = {wheel, axle, gear};
+  o.sizes_only = {gear};
+  auto sized = MechanismSolver::Create(template_, start, nullptr, o);
+  ASSERT_TRUE(sized.ok()) << sized.error().message;
+  for (double y = 33; y >= 5; y -= 2) ASSERT_TRUE((*sized)->Drag(wheel, Eigen::Vector3d(55, y, 20)).is_accepted) << y;
+  EXPECT_NEAR((*sized)->design().position(wheel).y(), 5, 1e-9);
+  EXPECT_GT((*sized)->CollisionSlack(wheel, gear), 1e299);
+  for (int k = 0; k < 3; ++k) {
+    EXPECT_EQ((*sized)->design().parts[gear].x[k], start.parts[gear].x[k]);
+    EXPECT_EQ((*sized)->design().parts[gear].d[k], start.parts[gear].d[k]);
+  }
+  // Bad lists are refused with the option's name.
   o.only_components = {static_cast<int>(template_.components.size())};
+  o.sizes_only.clear();
   auto bad = MechanismSolver::Create(template_, start, nullptr, o);
   ASSERT_FALSE(bad.ok());
   EXPECT_NE(bad.error().message.find("only_components"), std::string::npos) << bad.error().message;
+  o.only_components = {wheel, axle};
+  o.sizes_only = {gear};
+  auto not_among = MechanismSolver::Create(template_, start, nullptr, o);
+  ASSERT_FALSE(not_among.ok());
+  EXPECT_NE(not_among.error().message.find("sizes_only"), std::string::npos) << not_among.error().message;
 }
 
 TEST_F(DrivetrainSolver, AProjectionThatStallsFarFromTheManifoldEndsEarlyWithTheSameVerdict) {
