@@ -7,7 +7,8 @@
 // until one alone refuses the step (grown along the template's connections when even all of them
 // do not); then deletion filtering takes each member out in turn and keeps it out while the rest
 // still refuse. Each test is the refused step made again by a solver built with only the set's
-// declarations, on the parts they name.
+// declarations, on the parts they name; a part they read only by its sizes (a scale group's
+// member that no joint of the set names) keeps its place and is in no collision pair.
 #pragma once
 
 #include <string>
