@@ -121,6 +121,8 @@ const char* TurnTransferWords(TurnTransfer turn) {
 
 const ConnectionRule* FindConnectionRule(ConnectionType type, ComponentKind a, ComponentKind b) {
   const int n = KindCount();
+  // A kind without its entry in AllKinds (a new enum value half added) is in no rule.
+  if (static_cast<int>(a) >= n || static_cast<int>(b) >= n || static_cast<int>(type) >= kTypeCount) return nullptr;
   const int r = RuleIndex()[(static_cast<int>(type) * n + static_cast<int>(a)) * n + static_cast<int>(b)];
   return r < 0 ? nullptr : &ConnectionRules()[r];
 }
