@@ -2,28 +2,25 @@
 
 #include "model/component_kind.h"
 #include "model/connection_catalogue.h"
+#include "util/text_format.h"
 
 namespace cogform {
 namespace {
 
 std::string Code(const std::string& s) { return "`" + s + "`"; }
 
+// Each name in code style, joined with ", ".
 template <typename List, typename Name>
 std::string Listed(const List& items, Name name) {
-  std::string out;
-  for (size_t k = 0; k < items.size(); ++k) out += (k ? ", " : "") + Code(name(items[k]));
-  return out;
+  std::vector<std::string> names;
+  for (const auto& item : items) names.push_back(Code(name(item)));
+  return JoinWords(names);
 }
 
-std::string AtColumn(const std::vector<std::string>& at) {
-  std::string given;
-  bool none = false;
-  for (const auto& v : at) {
-    if (v.empty()) none = true;
-    else given += (given.empty() ? "" : ", ") + Code(v);
-  }
-  if (given.empty()) return "none";
-  return given + (none ? ", or none" : "");
+std::string AtColumn(const ConnectionRule& rule) {
+  AtValues at = AtValuesOf(rule);
+  if (at.given.empty()) return "none";
+  return Listed(at.given, [](const std::string& v) { return v; }) + (at.none ? ", or none" : "");
 }
 
 }  // namespace
@@ -43,7 +40,7 @@ std::string ConnectionTableMarkdown() {
   auto kind = [](ComponentKind k) { return std::string(KindInfo(k).name); };
   for (const auto& r : ConnectionRules())
     out += std::string("| ") + ConnectionTypeName(r.type) + " | " + Listed(r.a, kind) + " | " + Listed(r.b, kind) + " | " +
-           AtColumn(r.at) + " | " + r.constraints + " | " + TurnTransferWords(r.turn) + " |\n";
+           AtColumn(r) + " | " + r.constraints + " | " + TurnTransferWords(r.turn) + " |\n";
   return out;
 }
 

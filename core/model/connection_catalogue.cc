@@ -2,6 +2,8 @@
 
 #include <algorithm>
 
+#include "util/text_format.h"
+
 namespace cogform {
 namespace {
 
@@ -36,25 +38,17 @@ std::string Quoted(ComponentKind k) { return std::string("'") + KindInfo(k).name
 
 // "'spur_gear', 'wheel' or 'propeller'"
 std::string KindList(const std::vector<ComponentKind>& kinds) {
-  std::string out;
-  for (size_t k = 0; k < kinds.size(); ++k)
-    out += (k == 0 ? "" : k + 1 == kinds.size() ? " or " : ", ") + Quoted(kinds[k]);
-  return out;
+  std::vector<std::string> names;
+  for (ComponentKind k : kinds) names.push_back(Quoted(k));
+  return JoinWords(names, " or ");
 }
 
 // What a rule's `at` may be, as the end of a sentence: "takes at = \"end+\" or \"end-\", or none".
-std::string AtWords(const std::vector<std::string>& at) {
-  std::vector<std::string> given;
-  bool none = false;
-  for (const auto& v : at) {
-    if (v.empty()) none = true;
-    else given.push_back(v);
-  }
-  if (given.empty()) return "takes no 'at'";
-  std::string out = "takes at = ";
-  for (size_t k = 0; k < given.size(); ++k)
-    out += (k == 0 ? "" : k + 1 == given.size() ? " or " : ", ") + ("\"" + given[k] + "\"");
-  return out + (none ? ", or none" : "");
+std::string AtWords(const ConnectionRule& rule) {
+  AtValues at = AtValuesOf(rule);
+  if (at.given.empty()) return "takes no 'at'";
+  for (auto& v : at.given) v = "\"" + v + "\"";
+  return "takes at = " + JoinWords(at.given, " or ") + (at.none ? ", or none" : "");
 }
 
 }  // namespace
@@ -151,7 +145,7 @@ std::string ConnectionProblem(ConnectionType type, ComponentKind a, ComponentKin
     return why + " (" + name + " joins " + joins + ")";
   }
   if (std::find(rule->at.begin(), rule->at.end(), at) != rule->at.end()) return "";
-  return name + " of a " + Quoted(a) + " to a " + Quoted(b) + " " + AtWords(rule->at) +
+  return name + " of a " + Quoted(a) + " to a " + Quoted(b) + " " + AtWords(*rule) +
          (at.empty() ? "" : ", not \"" + at + "\"");
 }
 
@@ -166,10 +160,27 @@ int AxleOf(const MechanismTemplate& t, int part) {
   return -1;
 }
 
+AtValues AtValuesOf(const ConnectionRule& rule) {
+  AtValues out;
+  for (const auto& v : rule.at) {
+    if (v.empty()) out.none = true;
+    else out.given.push_back(v);
+  }
+  return out;
+}
+
 bool IsGearMesh(const ConnectionRule& rule) {
   return rule.turn == Turn::kSpurRatio || rule.turn == Turn::kBevelRatio || rule.turn == Turn::kEllipticRoll;
 }
 
-bool MountsOnAxle(ComponentKind kind) { return std::find(kMounts.begin(), kMounts.end(), kind) != kMounts.end(); }
+bool MountsOnAxle(ComponentKind kind) {
+  // The kinds the fix-on-axle entry takes: the one list a new kind that mounts is added to.
+  static const std::vector<ComponentKind>& mounts = [] () -> const std::vector<ComponentKind>& {
+    for (const auto& r : ConnectionRules())
+      if (r.joint == J::kFixOnAxle) return r.a;
+    return kMounts;
+  }();
+  return std::find(mounts.begin(), mounts.end(), kind) != mounts.end();
+}
 
 }  // namespace cogform

@@ -47,6 +47,13 @@ struct ConnectionRule {
   const char* constraints;      // what it holds, in words (FORMAT.md)
 };
 
+// A rule's `at` values: the ones it takes by name, and whether it also takes none.
+struct AtValues {
+  std::vector<std::string> given;
+  bool none = false;
+};
+AtValues AtValuesOf(const ConnectionRule& rule);
+
 // In FORMAT.md's order.
 const std::vector<ConnectionRule>& ConnectionRules();
 // The entry a connection of this type between kinds a and b (in this order) is, or null.
