@@ -251,7 +251,7 @@ void SolverWorker::Execute(const Command& c) {
       if (!applied) {
         Fail(applied.error().message);
         // A refused set: its conflict is tinted like a refused drag's.
-        if (session_->log().size() > before && !session_->log().back().report.is_accepted) {
+        if (session_->log().size() > before && !session_->log().back().report.accepted()) {
           std::lock_guard<std::mutex> lock(mutex_);
           view_.rejected_by = session_->log().back().report.violated;
           view_.conflict = session_->log().back().report.conflict;
@@ -400,7 +400,7 @@ void SolverWorker::Publish(const std::string& action, const StepReport* report) 
   v.conflict.clear();
   if (report) {
     v.last_report = *report;
-    if (!report->is_accepted) {
+    if (!report->accepted()) {
       v.message = action + ": rejected, " + report->message;
       v.message_is_error = true;
       v.rejected_by = report->violated;

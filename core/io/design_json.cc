@@ -84,7 +84,7 @@ json DesignToJson(const Session& session, const DesignReport& report) {
   for (auto& [id, v] : report.wheel_speeds) speeds[id] = v;
   json steps = json::array();
   for (const auto& s : session.log())
-    steps.push_back({{"action", s.action}, {"accepted", s.report.is_accepted}, {"ms", s.report.milliseconds},
+    steps.push_back({{"action", s.action}, {"accepted", s.report.accepted()}, {"ms", s.report.milliseconds},
                      {"iterations", s.report.iterations}, {"halvings", s.report.halvings},
                      {"max_hard_residual", s.report.max_hard_residual}, {"message", s.report.message},
                      {"violated", ViolationNames(s.report.violated)}});

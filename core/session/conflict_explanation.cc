@@ -176,7 +176,7 @@ ConflictExplanation ExplainConflict(const ConflictInput& in, const ConflictReque
       if (on[k] && candidates[k].is_held) (*solver)->HoldScalar(candidates[k].held.component, candidates[k].held.slot);
     StepReport r = request.dragged >= 0 ? (*solver)->Drag(request.dragged, request.target)
                                         : (*solver)->SetScalars(request.values, request.keep_fixed);
-    return r.is_accepted;
+    return r.accepted();
   };
   auto over_budget = [&] { return Now() - start > in.budget_ms; };
 

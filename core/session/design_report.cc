@@ -17,7 +17,7 @@ StepStatistics StatisticsOf(const std::vector<StepRecord>& log, const std::strin
     ms.push_back(r.report.milliseconds);
     s.iterations += r.report.iterations;
     s.halvings += r.report.halvings;
-    s.rejected += !r.report.is_accepted;
+    s.rejected += !r.report.accepted();
   }
   s.count = static_cast<int>(ms.size());
   s.median_ms = Median(ms);

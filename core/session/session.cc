@@ -135,7 +135,7 @@ Result<std::unique_ptr<Session>> Session::Open(MechanismTemplate t, const std::s
   // All together: scalars a constraint ties (the modules of meshing gears) cannot move one at a time.
   if (!fixed.empty()) {
     StepReport r = s->solver_->SetScalars(fixed, true);
-    if (!r.is_accepted) {
+    if (!r.accepted()) {
       std::string which;
       for (const auto& f : fixed)
         which += (which.empty() ? "" : ", ") + mech.components[f.component].id + "'s " + KindInfo(mech.components[f.component].kind).scalars[f.slot];
@@ -213,7 +213,7 @@ Status Session::SetFabrication(const FabricationParameters& f) {
     return solver.error();
   }
   StepReport projected = (*solver)->Project();
-  if (!projected.is_accepted) {
+  if (!projected.accepted()) {
     template_->fabrication = before;
     std::string names = Describe(projected.violated, 3);
     return MakeError("no valid mechanism with these fabrication parameters (" + names + "); kept the previous ones");
@@ -268,7 +268,7 @@ void Session::ExplainRefusal(const ConflictRequest& request, StepReport* r) cons
 
 StepReport Session::DragStep(int component, const Eigen::Vector3d& target) {
   StepReport r = solver_->Drag(component, target);
-  if (!r.is_accepted && component >= 0 && component < static_cast<int>(template_->components.size())) {
+  if (!r.accepted() && component >= 0 && component < static_cast<int>(template_->components.size())) {
     if (explained_drag_ != component) {
       ConflictRequest request;
       request.dragged = component, request.target = target;
@@ -303,7 +303,7 @@ Result<double> Session::RepairOrRefuse(const std::string& what) {
   if (before <= solver_->options().hard_tolerance_mm) return 0.0;
   StepReport r = solver_->Project();
   Record("repair " + what, r);
-  if (!r.is_accepted) return MakeError(what + " violates hard constraints that a projection cannot repair: " + Describe(wrong, 5));
+  if (!r.accepted()) return MakeError(what + " violates hard constraints that a projection cannot repair: " + Describe(wrong, 5));
   return before;
 }
 
@@ -336,14 +336,14 @@ Status Session::Apply(const Edit& edit) {
       // A refused set is an error, not a quiet line in the log: the state stays as it was.
       const std::string what = id + "." + KindInfo(template_->components[edit.component].kind).scalars[edit.slot];
       StepReport r = solver_->SetScalar(edit.component, edit.slot, edit.value, edit.keep_fixed);
-      if (!r.is_accepted && !IsRefusedBeforeSolving(r.outcome)) {
+      if (!r.accepted() && !IsRefusedBeforeSolving(r.outcome)) {
         ConflictRequest request;
         request.values = {{edit.component, edit.slot, edit.value}};
         request.keep_fixed = edit.keep_fixed;
         ExplainRefusal(request, &r);
       }
       Record("set " + what, r);
-      if (!r.is_accepted) {
+      if (!r.accepted()) {
         char value[32];
         std::snprintf(value, sizeof value, "%g", edit.value);
         return MakeError((edit.json_path.empty() ? "" : edit.json_path + ": ") + what + " cannot be set to " + value +

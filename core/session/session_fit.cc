@@ -170,7 +170,7 @@ FitReport Session::Fit(const FitOptions& options) {
       if (solver && timed) (*solver)->SetSolveDeadline(start + 0.85 * options.seconds);
       if (!solver) {
         a.note = solver.error().message;
-      } else if (!(*solver)->Project().is_accepted) {
+      } else if (!(*solver)->Project().accepted()) {
         a.note = "the constraints cannot be met from this placement";
       } else {
         ++projected_ok;

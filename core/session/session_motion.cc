@@ -104,7 +104,7 @@ MotionCheck Session::KeepMotionClear(double seconds) {
       auto widen = [&](double step) {
         StepReport w;
         w.Conclude(StepOutcome::kProjected);
-        for (double gap = had + beyond; w.is_accepted && gap < had + beyond + added;) {
+        for (double gap = had + beyond; w.accepted() && gap < had + beyond + added;) {
           gap = std::min(had + beyond + added, gap + step);
           if (!hold(gap)) {
             w.Conclude(StepOutcome::kRejected, false, "the gap cannot be held");
@@ -115,7 +115,7 @@ MotionCheck Session::KeepMotionClear(double seconds) {
         return w;
       };
       r = widen(added);
-      if (!r.is_accepted) {
+      if (!r.accepted()) {
         solver_->Restore(before);
         r = widen(kGapStepMm);
       }
@@ -124,7 +124,7 @@ MotionCheck Session::KeepMotionClear(double seconds) {
     // descent steps, and a few more (as the fit's polish does) while it still gains and the
     // state is not inside yet (Embree's check, once per state).
     bool inside = false;
-    if (r.is_accepted)
+    if (r.accepted())
       r = solver_->SolveFullyWhileGaining(solver_->SolveFully(), kMoreSolves, [&]() {
         inside = CheckInsideAndOutside(t, *shape_, design()).is_ok;
         return inside;

@@ -194,7 +194,7 @@ void Session::RoundTeeth() {
       if (snaps[k])
         for (int g : trains[k]) values.push_back({g, slot::kModule, cand.modules[k]});
     for (size_t k = 0; k < gears.size(); ++k) values.push_back({gears[k], slot::kTeeth, cand.teeth[k]});
-    return solver_->SetScalars(values, true).is_accepted;
+    return solver_->SetScalars(values, true).accepted();
   };
   auto release = [&]() {
     for (size_t k = 0; k < trains.size(); ++k)
@@ -214,7 +214,7 @@ void Session::RoundTeeth() {
     solver_->Restore(before);
     if (hold(cand)) {
       StepReport solved = solver_->SolveFully();
-      bool ok = solved.is_accepted || solver_->MaxHardResidual() <= solver_->options().hard_tolerance_mm;
+      bool ok = solved.accepted() || solver_->MaxHardResidual() <= solver_->options().hard_tolerance_mm;
       // Fitting inside the shape comes first, by the exact check and then by the grid's energy
       // (which can miss by a fraction of a voxel); the user's placements second.
       const bool inside = ok && CheckInsideAndOutside(t, *shape_, design()).is_ok;

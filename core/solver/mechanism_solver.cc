@@ -895,7 +895,6 @@ std::string OutcomeWords(StepOutcome o, bool pokes_out) {
 
 void StepReport::Conclude(StepOutcome o, bool pokes_out, const std::string& detail) {
   outcome = o;
-  is_accepted = IsAccepted(o);
   // "rejected: the mechanism cannot follow this drag"; "outside its bounds [8, 60] (components[3])".
   const char* join = o == StepOutcome::kRejected ? ": " : " ";
   message = OutcomeWords(o, pokes_out) + (detail.empty() ? "" : join + detail);
@@ -1001,9 +1000,9 @@ StepReport MechanismSolver::Release(int component) {
 
 StepReport MechanismSolver::SolveFullyWhileGaining(StepReport last, int more, const std::function<bool()>& stop) {
   bool stopped = stop();
-  for (int k = 0; k < more && !stopped && last.is_accepted && last.containment_energy > 1e-12; ++k) {
+  for (int k = 0; k < more && !stopped && last.accepted() && last.containment_energy > 1e-12; ++k) {
     StepReport again = SolveFully();
-    const bool gained = again.is_accepted && again.containment_energy <= 0.9 * last.containment_energy;
+    const bool gained = again.accepted() && again.containment_energy <= 0.9 * last.containment_energy;
     last = again;
     stopped = stop();
     if (!gained) break;
@@ -1107,7 +1106,7 @@ StepReport MechanismSolver::SetScalars(const std::vector<FixedScalar>& values, b
   } else {
     r.Conclude(StepOutcome::kRejected, false, "no valid mechanism with that value");
   }
-  if (!r.is_accepted || !keep_fixed) fixed.erase(fixed.begin() + first, fixed.end());
+  if (!r.accepted() || !keep_fixed) fixed.erase(fixed.begin() + first, fixed.end());
   for (const auto& v : values) HoldScalars(v.component, -1);
   return Finish(r, start);
 }

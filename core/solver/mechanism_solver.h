@@ -66,7 +66,6 @@ std::string OutcomeWords(StepOutcome outcome, bool pokes_out);
 
 struct StepReport {
   StepOutcome outcome = StepOutcome::kRejected;
-  bool is_accepted = false;            // IsAccepted(outcome), set with it by Conclude
   std::string message;                 // plain words, for the CLI and the GUI
   std::vector<Violation> violated;     // hard constraints above the tolerance, worst first
   std::vector<ConflictMember> conflict;  // refused: the smallest set found that cannot all hold
@@ -76,7 +75,8 @@ struct StepReport {
   int iterations = 0;                  // solver iterations over all attempts
   int halvings = 0;                    // times Delta was halved
   double milliseconds = 0;
-  // Sets outcome, is_accepted and message together; detail is added to the words (bounds, paths).
+  bool accepted() const { return IsAccepted(outcome); }
+  // Sets outcome and message together; detail is added to the words (bounds, paths).
   void Conclude(StepOutcome o, bool pokes_out = false, const std::string& detail = "");
 };
 

@@ -32,7 +32,7 @@ Mechanism Open(const std::string& name) {
   auto solver = MechanismSolver::Create(s.t, Design::FromTemplate(s.t), nullptr, SolverOptions{});
   EXPECT_TRUE(solver.ok());
   if (!solver.ok()) return s;
-  EXPECT_TRUE((*solver)->Project().is_accepted);
+  EXPECT_TRUE((*solver)->Project().accepted());
   s.valid = (*solver)->design();
   return s;
 }
@@ -63,7 +63,7 @@ bool Met(const Mechanism& s, const ConflictRequest& request, const std::vector<F
   if (!solver.ok()) return false;
   for (const auto& h : held) (*solver)->HoldScalar(h.component, h.slot);
   StepReport r = request.dragged >= 0 ? (*solver)->Drag(request.dragged, request.target) : (*solver)->SetScalars(request.values);
-  return r.is_accepted;
+  return r.accepted();
 }
 
 // The refused request explained; then every member but the request taken out alone makes it pass.
@@ -74,7 +74,7 @@ void ExpectMinimalConflict(const Mechanism& s, const ConflictRequest& request, c
   ASSERT_TRUE(solver.ok());
   for (const auto& h : s.held) (*solver)->HoldScalar(h.component, h.slot);
   StepReport refused = request.dragged >= 0 ? (*solver)->Drag(request.dragged, request.target) : (*solver)->SetScalars(request.values);
-  ASSERT_FALSE(refused.is_accepted);
+  ASSERT_FALSE(refused.accepted());
   ConflictInput in;
   in.mechanism = &s.t, in.valid = &s.valid, in.held = s.held, in.options = o, in.violated = refused.violated;
   in.budget_ms = 1e9;  // the test checks the set, not the time

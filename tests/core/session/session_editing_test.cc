@@ -82,7 +82,7 @@ TEST(SessionEditing, AScriptsShapeStepIsTheShapeEditTimedToItsValidState) {
   ASSERT_FALSE(by_script->log().empty());
   const StepRecord& r = by_script->log().back();
   EXPECT_EQ(r.action, "edit shape");
-  EXPECT_TRUE(r.report.is_accepted);
+  EXPECT_TRUE(r.report.accepted());
   // Timed from the edit to its valid state (profile reports it; tests never judge the time).
   EXPECT_GT(r.report.milliseconds, 0);
   // One that cannot be applied is an error with the step's path, and changes nothing.

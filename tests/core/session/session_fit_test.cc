@@ -231,7 +231,7 @@ TEST(Placement, AProportionalMechanismScalesAsOneWithinItsRange) {
       auto solver = MechanismSolver::Create(*t, PlaceDesign(*t, d, pivot, p), nullptr, SolverOptions{});
       ASSERT_TRUE(solver.ok()) << solver.error().message;
       StepReport r = (*solver)->Project();
-      ASSERT_TRUE(r.is_accepted) << scale << ": " << Describe(r.violated, 3);
+      ASSERT_TRUE(r.accepted()) << scale << ": " << Describe(r.violated, 3);
       // One factor for every member, near the placement's (the projection may move it a little).
       const Design& solved = (*solver)->design();
       for (const auto& f : t->functionals) {

@@ -25,7 +25,7 @@ TEST(Session, GearTrainInTheGearboxStaysInsideByEmbree) {
   Eigen::Vector3d start = session.design().position(out);
   Edit drag{Edit::Kind::kDrag, out, {start + Eigen::Vector3d(0, 0, 3), start + Eigen::Vector3d(0, 0, 6)}, true};
   ASSERT_TRUE(session.Apply(drag).ok());
-  for (const auto& step : session.log()) EXPECT_TRUE(step.report.is_accepted) << step.action << ": " << step.report.message;
+  for (const auto& step : session.log()) EXPECT_TRUE(step.report.accepted()) << step.action << ": " << step.report.message;
   ContainmentCheck c = session.VerifyContainment();
   EXPECT_TRUE(c.is_ok) << c.worst_component << " " << c.min_margin_mm;
   nlohmann::json j = DesignToJson(session);

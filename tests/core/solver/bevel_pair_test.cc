@@ -33,10 +33,10 @@ TEST_F(BevelPair, TheTemplateMeshesAsWrittenAndStaysMeshedWhileAShaftIsDragged) 
   Eigen::Vector3d start = s.design().position(out), in_start = s.design().position(in);
   for (int k = 1; k <= 6; ++k) {
     StepReport r = s.Drag(out, start + Eigen::Vector3d(0.5 * k, 0, 0));
-    ASSERT_TRUE(r.is_accepted) << r.message;
+    ASSERT_TRUE(r.accepted()) << r.message;
   }
   StepReport r = s.Release(out);
-  EXPECT_TRUE(r.is_accepted) << r.message;
+  EXPECT_TRUE(r.accepted()) << r.message;
   EXPECT_LE(MaxHard(s), 1e-6);
   Eigen::Vector3d target = start + Eigen::Vector3d(3, 0, 0);
   EXPECT_LT((s.design().position(out) - target).norm(), 0.05) << s.design().position(out).transpose();

@@ -43,17 +43,17 @@ TEST_F(DrivetrainSolver, ProjectionRepairsAPerturbedState) {
   auto s = Make(d);
   EXPECT_GT(MaxHard(*s), 0.1);
   StepReport r = s->Project();
-  EXPECT_TRUE(r.is_accepted) << r.message;
+  EXPECT_TRUE(r.accepted()) << r.message;
   EXPECT_LE(MaxHard(*s), 1e-6);
 }
 
 TEST_F(DrivetrainSolver, DragPinsThePartAtTheTargetAndKeepsEveryHardConstraint) {
   auto s = Make(Design::FromTemplate(template_));
-  ASSERT_TRUE(s->Project().is_accepted);
+  ASSERT_TRUE(s->Project().accepted());
   int wheel = Index("wheel_rr");
   Eigen::Vector3d target = s->design().position(wheel) + Eigen::Vector3d(3, 1, 1);
   StepReport r = s->Drag(wheel, target);
-  ASSERT_TRUE(r.is_accepted) << r.message;
+  ASSERT_TRUE(r.accepted()) << r.message;
   EXPECT_LT((s->design().position(wheel) - target).norm(), 1e-12);
   EXPECT_LE(r.max_hard_residual, 1e-6);
   // The wheel stands on the ground with the new radius, and its twin follows on the axle.
@@ -63,12 +63,12 @@ TEST_F(DrivetrainSolver, DragPinsThePartAtTheTargetAndKeepsEveryHardConstraint) 
 
 TEST_F(DrivetrainSolver, InfeasibleDragIsRejectedWithTheConstraintsThatRefused) {
   auto s = Make(Design::FromTemplate(template_));
-  ASSERT_TRUE(s->Project().is_accepted);
+  ASSERT_TRUE(s->Project().accepted());
   int wheel = Index("wheel_rr");
   Design before = s->design();
   // A wheel centre 5 mm above the ground needs a 5 mm radius; the template allows 12 at least.
   StepReport r = s->Drag(wheel, Eigen::Vector3d(55, 35, 5));
-  EXPECT_FALSE(r.is_accepted);
+  EXPECT_FALSE(r.accepted());
   ASSERT_FALSE(r.violated.empty());
   bool names_the_radius_or_ground = false;
   for (const auto& v : r.violated) {
@@ -83,12 +83,12 @@ TEST_F(DrivetrainSolver, InfeasibleDragIsRejectedWithTheConstraintsThatRefused) 
 
 TEST_F(DrivetrainSolver, ReleaseKeepsAStickyUserConstraintThatCanBeRemoved) {
   auto s = Make(Design::FromTemplate(template_));
-  ASSERT_TRUE(s->Project().is_accepted);
+  ASSERT_TRUE(s->Project().accepted());
   int wheel = Index("wheel_fr");
   Eigen::Vector3d target = s->design().position(wheel) + Eigen::Vector3d(-2, 0, 0);
-  ASSERT_TRUE(s->Drag(wheel, target).is_accepted);
+  ASSERT_TRUE(s->Drag(wheel, target).accepted());
   StepReport r = s->Release(wheel);
-  EXPECT_TRUE(r.is_accepted) << r.message;
+  EXPECT_TRUE(r.accepted()) << r.message;
   ASSERT_EQ(s->design().user.size(), 1u);
   EXPECT_EQ(s->design().user[0].component, wheel);
   EXPECT_LE(r.max_hard_residual, 1e-6);
@@ -100,17 +100,17 @@ TEST_F(DrivetrainSolver, ReleaseKeepsAStickyUserConstraintThatCanBeRemoved) {
 
 TEST_F(DrivetrainSolver, TeethChangeKeepsTheLinearSpeed) {
   auto s = Make(Design::FromTemplate(template_));
-  ASSERT_TRUE(s->Project().is_accepted);
+  ASSERT_TRUE(s->Project().accepted());
   int gear = Index("gear_a");
   StepReport r = s->SetScalar(gear, slot::kTeeth, 24);
-  ASSERT_TRUE(r.is_accepted) << r.message;
+  ASSERT_TRUE(r.accepted()) << r.message;
   const auto& p = s->design().parts;
   double v = p[Index("wheel_rl")].s[slot::kRadius] * p[Index("pinion")].s[slot::kTeeth] / p[gear].s[slot::kTeeth] *
              p[Index("gear_b")].s[slot::kTeeth] / p[Index("gear_rear")].s[slot::kTeeth];
   EXPECT_NEAR(p[gear].s[slot::kTeeth], 24, 1e-6);
   EXPECT_NEAR(v, 5.5555555556, 1e-6);
-  EXPECT_FALSE(s->SetScalar(gear, slot::kTeeth, 80).is_accepted);  // outside [10, 50]
-  EXPECT_FALSE(s->SetScalar(gear, slot::kModule, 2).is_accepted);  // fixed by the template
+  EXPECT_FALSE(s->SetScalar(gear, slot::kTeeth, 80).accepted());  // outside [10, 50]
+  EXPECT_FALSE(s->SetScalar(gear, slot::kModule, 2).accepted());  // fixed by the template
 }
 
 // Callers decide on the outcome, never on the words: each kind of step says what it came to, and
@@ -122,7 +122,7 @@ TEST_F(DrivetrainSolver, EachStepSaysWhatItCameToAsAValue) {
   int wheel = Index("wheel_rr"), gear = Index("gear_a");
   r = s->Drag(wheel, s->design().position(wheel) + Eigen::Vector3d(2, 0, 1));
   EXPECT_EQ(r.outcome, StepOutcome::kMoved) << r.message;
-  EXPECT_TRUE(r.is_accepted);
+  EXPECT_TRUE(r.accepted());
   EXPECT_EQ(r.message, "moved");
   r = s->Release(wheel);
   EXPECT_EQ(r.outcome, StepOutcome::kSolved) << r.message;
@@ -131,7 +131,7 @@ TEST_F(DrivetrainSolver, EachStepSaysWhatItCameToAsAValue) {
   // The solver's refusal: the kept state is the last valid one.
   r = s->Drag(wheel, s->design().position(wheel) + Eigen::Vector3d(0, 0, 400));
   EXPECT_EQ(r.outcome, StepOutcome::kRejected);
-  EXPECT_FALSE(r.is_accepted);
+  EXPECT_FALSE(r.accepted());
   EXPECT_FALSE(IsRefusedBeforeSolving(r.outcome));
   EXPECT_EQ(r.message, "rejected: the mechanism cannot follow this drag");
   // Refused by the request alone.
@@ -147,7 +147,7 @@ TEST_F(DrivetrainSolver, EachStepSaysWhatItCameToAsAValue) {
   };
   for (const auto& c : refused) {
     EXPECT_EQ(c.report.outcome, c.outcome) << c.report.message;
-    EXPECT_FALSE(c.report.is_accepted);
+    EXPECT_FALSE(c.report.accepted());
     EXPECT_TRUE(IsRefusedBeforeSolving(c.report.outcome));
     EXPECT_NE(c.report.message.find(c.words), std::string::npos) << c.report.message;
   }
@@ -158,13 +158,13 @@ TEST_F(DrivetrainSolver, ThePapersBfgsProjectionIsABaselineThatAlsoWorks) {
   for (size_t i = 1; i < d.parts.size(); ++i) d.parts[i].x[0] += 0.05 * static_cast<double>(i % 3);
   auto s = Make(d, ProjectionMethod::kPaper);
   StepReport r = s->Project();
-  EXPECT_TRUE(r.is_accepted) << r.message;
+  EXPECT_TRUE(r.accepted()) << r.message;
   EXPECT_LE(MaxHard(*s), 1e-6);
 }
 
 TEST_F(DrivetrainSolver, DraggingOnePartIntoAnotherKeepsThemTheGapApart) {
   auto s = Make(Design::FromTemplate(template_));
-  ASSERT_TRUE(s->Project().is_accepted);
+  ASSERT_TRUE(s->Project().accepted());
   int wheel = Index("wheel_rr");
   // Pull the right rear wheel along its axle towards the rear gear, 2 mm a step.
   for (double y = 33; y >= 5; y -= 2) s->Drag(wheel, Eigen::Vector3d(55, y, 20));
@@ -192,7 +192,7 @@ TEST_F(DrivetrainSolver, DraggingOnePartIntoAnotherKeepsThemTheGapApart) {
 // in no collision pair. The same wheel pull as above then goes into the rear gear, which is left out.
 TEST_F(DrivetrainSolver, PartsLeftOutHoldStillAndCollideWithNothing) {
   auto full = Make(Design::FromTemplate(template_));
-  ASSERT_TRUE(full->Project().is_accepted);
+  ASSERT_TRUE(full->Project().accepted());
   const Design start = full->design();
   const int wheel = Index("wheel_rr"), axle = Index("axle_rear"), gear = Index("gear_rear");
   SolverOptions o;
@@ -205,7 +205,7 @@ TEST_F(DrivetrainSolver, PartsLeftOutHoldStillAndCollideWithNothing) {
     if (static_cast<int>(i) != wheel && static_cast<int>(i) != axle) o.without_declarations.push_back(template_.components[i].json_path);
   auto s = MechanismSolver::Create(template_, start, nullptr, o);
   ASSERT_TRUE(s.ok()) << s.error().message;
-  for (double y = 33; y >= 5; y -= 2) ASSERT_TRUE((*s)->Drag(wheel, Eigen::Vector3d(55, y, 20)).is_accepted) << y;
+  for (double y = 33; y >= 5; y -= 2) ASSERT_TRUE((*s)->Drag(wheel, Eigen::Vector3d(55, y, 20)).accepted()) << y;
   const Design& d = (*s)->design();
   EXPECT_NEAR(d.position(wheel).y(), 5, 1e-9);  // into the gear's place: nothing stops it
   EXPECT_GT((*s)->CollisionSlack(wheel, gear), 1e299);  // no pair with a part left out
@@ -219,7 +219,7 @@ TEST_F(DrivetrainSolver, PartsLeftOutHoldStillAndCollideWithNothing) {
   o.sizes_only = {gear};
   auto sized = MechanismSolver::Create(template_, start, nullptr, o);
   ASSERT_TRUE(sized.ok()) << sized.error().message;
-  for (double y = 33; y >= 5; y -= 2) ASSERT_TRUE((*sized)->Drag(wheel, Eigen::Vector3d(55, y, 20)).is_accepted) << y;
+  for (double y = 33; y >= 5; y -= 2) ASSERT_TRUE((*sized)->Drag(wheel, Eigen::Vector3d(55, y, 20)).accepted()) << y;
   EXPECT_NEAR((*sized)->design().position(wheel).y(), 5, 1e-9);
   EXPECT_GT((*sized)->CollisionSlack(wheel, gear), 1e299);
   for (int k = 0; k < 3; ++k) {
@@ -248,13 +248,13 @@ TEST_F(DrivetrainSolver, AProjectionThatStallsFarFromTheManifoldEndsEarlyWithThe
     o.min_step_mm = o.initial_step_mm;  // one attempt, as a conflict's test makes it
     auto s = MechanismSolver::Create(template_, Design::FromTemplate(template_), nullptr, o);
     EXPECT_TRUE(s.ok());
-    EXPECT_TRUE((*s)->Project().is_accepted);
+    EXPECT_TRUE((*s)->Project().accepted());
     const Eigen::Vector3d target = (*s)->design().position(gear) + Eigen::Vector3d(0, 0, 400);
     return (*s)->Drag(gear, target);
   };
   const StepReport full = refused(0), stalled = refused(20);
-  EXPECT_FALSE(full.is_accepted);
-  EXPECT_FALSE(stalled.is_accepted);
+  EXPECT_FALSE(full.accepted());
+  EXPECT_FALSE(stalled.accepted());
   EXPECT_LT(stalled.iterations, full.iterations / 2) << full.iterations << " iterations without the stall rule";
   // A step that can be met is met as before: the stall rule only ends projections that plateau.
   for (int stall : {0, 20}) {
@@ -262,15 +262,15 @@ TEST_F(DrivetrainSolver, AProjectionThatStallsFarFromTheManifoldEndsEarlyWithThe
     o.stall_iterations = stall;
     auto s = MechanismSolver::Create(template_, Design::FromTemplate(template_), nullptr, o);
     ASSERT_TRUE(s.ok());
-    ASSERT_TRUE((*s)->Project().is_accepted);
+    ASSERT_TRUE((*s)->Project().accepted());
     const int wheel = Index("wheel_rr");
-    EXPECT_TRUE((*s)->Drag(wheel, (*s)->design().position(wheel) + Eigen::Vector3d(0, -4, 0)).is_accepted) << stall;
+    EXPECT_TRUE((*s)->Drag(wheel, (*s)->design().position(wheel) + Eigen::Vector3d(0, -4, 0)).accepted()) << stall;
   }
 }
 
 TEST_F(DrivetrainSolver, AnExtraGapForOnePairHoldsItFartherApartInEverySolveAndCheck) {
   auto s = Make(Design::FromTemplate(template_));
-  ASSERT_TRUE(s->Project().is_accepted);
+  ASSERT_TRUE(s->Project().accepted());
   const int wheel = Index("wheel_rr"), gear = Index("gear_rear");
   EXPECT_FALSE(s->SetExtraCollisionGap(gear, Index("axle_rear"), 1));  // connected: no collision term
   EXPECT_FALSE(s->SetExtraCollisionGap(wheel, gear, -1));
@@ -285,11 +285,11 @@ TEST_F(DrivetrainSolver, AnExtraGapForOnePairHoldsItFartherApartInEverySolveAndC
   EXPECT_NEAR(s->ExtraCollisionGap(wheel, gear), extra, 1e-12);
   std::vector<Violation> violated;
   EXPECT_NEAR(s->MaxHardResidual(&violated), 1, 1e-3) << Describe(violated, 2);
-  ASSERT_TRUE(s->Project().is_accepted);
+  ASSERT_TRUE(s->Project().accepted());
   EXPECT_GE(face_gap(), 0.4 + extra - 1e-6);
   EXPECT_LE(s->MaxHardResidual(), 1e-6);
   // Held in later solves too.
-  ASSERT_TRUE(s->SolveFully().is_accepted);
+  ASSERT_TRUE(s->SolveFully().accepted());
   EXPECT_GE(face_gap(), 0.4 + extra - 1e-6);
   // Back to d_gap: nothing is violated, and the pair may come nearer again.
   ASSERT_TRUE(s->SetExtraCollisionGap(wheel, gear, 0));
@@ -311,7 +311,7 @@ TEST_F(DrivetrainSolver, ASolveDeadlineEndsTheFullSolveEarlyWithAValidState) {
   auto hurried = Make(d);
   hurried->SetSolveDeadline(0);
   StepReport b = hurried->SolveFully();
-  EXPECT_TRUE(b.is_accepted);
+  EXPECT_TRUE(b.accepted());
   EXPECT_LE(MaxHard(*hurried), hurried->options().hard_tolerance_mm);
   EXPECT_EQ(b.halvings, 0);
   EXPECT_LT(b.iterations, a.iterations);
@@ -329,7 +329,7 @@ TEST_F(DrivetrainSolver, MeasuringTheNewtonLimitLeavesTheSolverAsItWas) {
   const int wheel = Index("wheel_rr");
   const Eigen::Vector3d target = d.position(wheel) + Eigen::Vector3d(0.5, 0, 0.3);
   StepReport a = measured->Drag(wheel, target), b = untouched->Drag(wheel, target);
-  EXPECT_EQ(a.is_accepted, b.is_accepted);
+  EXPECT_EQ(a.accepted(), b.accepted());
   EXPECT_EQ(a.iterations, b.iterations);
   for (size_t i = 0; i < d.parts.size(); ++i)
     for (int k = 0; k < 3; ++k) EXPECT_EQ(measured->design().parts[i].x[k], untouched->design().parts[i].x[k]);
@@ -369,7 +369,7 @@ TEST(ProportionalGroup, ADragKeepsEveryMemberAtOneFactor) {
   const Eigen::Vector3d to = from + away.normalized();
   StepReport last;
   for (int k = 1; k <= 4; ++k) last = solver.Drag(shoulder, from + (to - from) * k / 4.0);
-  ASSERT_TRUE(last.is_accepted) << last.message << " " << Describe(last.violated, 3);
+  ASSERT_TRUE(last.accepted()) << last.message << " " << Describe(last.violated, 3);
   const Design& d = solver.design();
   const double factor = d.parts[group->parts[0]].s[group->slots[0]] / group->values[0];
   EXPECT_GT(factor, 1.003);  // it grew (the axle also moved some of the way)
@@ -378,7 +378,7 @@ TEST(ProportionalGroup, ADragKeepsEveryMemberAtOneFactor) {
         << t->components[group->parts[k]].id << "'s " << KindInfo(t->components[group->parts[k]].kind).scalars[group->slots[k]];
   // Three times the crank is past every member's bound (2.5 times the template's).
   const Design before = solver.design();
-  EXPECT_FALSE(solver.SetScalar(t->IndexOf("disk_l"), slot::kCrankRadius, 18).is_accepted);
+  EXPECT_FALSE(solver.SetScalar(t->IndexOf("disk_l"), slot::kCrankRadius, 18).accepted());
   EXPECT_EQ(solver.design().parts[t->IndexOf("disk_l")].s[slot::kCrankRadius], before.parts[t->IndexOf("disk_l")].s[slot::kCrankRadius]);
 }
 

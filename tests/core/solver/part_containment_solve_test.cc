@@ -44,7 +44,7 @@ TEST_F(SliderCrankWithArm, ALabelledPartIsHeldToItsBorderPlane) {
   EXPECT_EQ(terms[1].name, "hand inside part arm (its border)");
   auto solver = MechanismSolver::Create(t, Design::FromTemplate(t), nullptr, SolverOptions{}, &seg);
   ASSERT_TRUE(solver.ok()) << solver.error().message;
-  ASSERT_TRUE((*solver)->SolveFully().is_accepted);
+  ASSERT_TRUE((*solver)->SolveFully().accepted());
   EXPECT_GE((*solver)->design().position(t.IndexOf("hand")).x(), 92 + 2.5 * 0.5);
   seg.parts[0].border_plane.reset();  // a border far from one plane: checked only
   EXPECT_TRUE(MakePartContainmentTerms(t, Design::FromTemplate(t), seg, nullptr, 0.15, 100).empty());
@@ -56,7 +56,7 @@ TEST_F(SliderCrankWithArm, AFullSolveMovesTheHandIntoItsPart) {
   MechanismSolver& s = **solver;
   ASSERT_GT(s.ContainmentEnergy(), 0) << "the hand starts 2 mm short of its part";
   StepReport r = s.SolveFully();
-  ASSERT_TRUE(r.is_accepted) << r.message;
+  ASSERT_TRUE(r.accepted()) << r.message;
   EXPECT_LE(s.MaxHardResidual(), 1e-6);
   EXPECT_LT(s.ContainmentEnergy(), 1e-8);
   EXPECT_GE(s.design().position(t.IndexOf("hand")).x(), 92 + 2.5 * 0.5);  // past the cut with its half length
