@@ -31,6 +31,8 @@ add_library(cogform_core STATIC
   geometry/part_containment.cc
   geometry/sdf_grid.cc
   geometry/shape_edit.cc
+  geometry/axis_map.cc
+  geometry/background_sdf_grid.cc
   geometry/shape_segmentation.cc
   geometry/surface_samples.cc
   geometry/target_shape.cc

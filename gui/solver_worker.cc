@@ -1,5 +1,6 @@
 #include "gui/solver_worker.h"
 
+#include <chrono>
 #include <cstdio>
 #include <fstream>
 #include <optional>
@@ -52,7 +53,7 @@ WorkerView SolverWorker::View() const {
 
 void SolverWorker::WaitIdle() const {
   std::unique_lock<std::mutex> lock(mutex_);
-  idle_.wait(lock, [&] { return (queue_.empty() && !running_command_) || stop_; });
+  idle_.wait(lock, [&] { return (queue_.empty() && !running_command_ && !refining_shape_) || stop_; });
 }
 
 std::vector<double> SolverWorker::step_milliseconds() const {
@@ -65,8 +66,24 @@ void SolverWorker::Run() {
     std::optional<Command> next;
     {
       std::unique_lock<std::mutex> lock(mutex_);
-      wake_.wait(lock, [&] { return stop_ || !queue_.empty(); });
+      auto woken = [&] { return stop_ || !queue_.empty(); };
+      // While an edited shape's own field is built on its thread, look for it every 50 ms.
+      // (session_ is only ever touched on this thread.)
+      const bool refining = session_ && session_->is_refining_shape();
+      if (refining) wake_.wait_for(lock, std::chrono::milliseconds(50), woken);
+      else wake_.wait(lock, woken);
       if (stop_) break;
+      if (queue_.empty()) {
+        running_command_ = true;
+        lock.unlock();
+        TakeShapeField(false);
+        lock.lock();
+        running_command_ = false;
+        refining_shape_ = session_->is_refining_shape();
+        lock.unlock();
+        idle_.notify_all();
+        continue;
+      }
       next = std::move(queue_.front());
       queue_.pop_front();
       running_command_ = true;
@@ -75,11 +92,20 @@ void SolverWorker::Run() {
     {
       std::lock_guard<std::mutex> lock(mutex_);
       running_command_ = false;
+      refining_shape_ = session_ && session_->is_refining_shape();
       view_.is_busy = !queue_.empty();
     }
     idle_.notify_all();
   }
   idle_.notify_all();
+}
+
+void SolverWorker::TakeShapeField(bool wait) {
+  if (!session_ || !session_->RefineShape(wait)) return;
+  const StepRecord* last = session_->log().empty() ? nullptr : &session_->log().back();
+  const bool solved = last && last->action == "exact shape field";
+  if (solved) history_.Amend(session_->Snapshot());
+  Publish("the edited shape's own distance field", solved ? &last->report : nullptr);
 }
 
 void SolverWorker::Fail(const std::string& message) {
@@ -295,6 +321,7 @@ void SolverWorker::Execute(const Command& c) {
       return Publish((c.kind == K::kUndo ? "undo " : "redo ") + label, nullptr);
     }
     case K::kSimulate: {
+      TakeShapeField(true);
       SimulationOptions o;
       if (c.value > 0) o.samples = static_cast<int>(c.value);
       o.segmentation = session_->segmentation();  // its parts ride on their handles, as in the CLI
@@ -319,8 +346,11 @@ void SolverWorker::Execute(const Command& c) {
       return;
     }
     case K::kExport:
+      // Printed from the edited shape's own field, not the bound it had meanwhile.
+      TakeShapeField(true);
       return Export(c);
     case K::kFit:
+      TakeShapeField(true);
       return Fit();
     default:
       return;

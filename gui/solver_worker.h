@@ -152,12 +152,16 @@ class SolverWorker {
   void PushHistory(const std::string& label);
   void Fail(const std::string& message);
   void Export(const Command& c);
+  // The edited shape's own distance field, once its thread has built it (wait: waiting for it),
+  // re-solved in and shown; nothing when no field is being built.
+  void TakeShapeField(bool wait);
   void Fit();
 
   mutable std::mutex mutex_;
   mutable std::condition_variable wake_, idle_;
   std::deque<Command> queue_;
   bool running_command_ = false;
+  bool refining_shape_ = false;  // an edited shape's own field is being built (WaitIdle waits for it)
   bool stop_ = false;
   std::atomic<bool> cancel_export_{false};
   std::atomic<bool> cancel_fit_{false};

@@ -450,13 +450,21 @@ int Profile(int argc, char** argv) {
     medians[m] = drag["median_ms"].get<double>();
     out[ProjectionMethodName(m)] = {{"drag_steps", drag}, {"releases", rel}, {"max_hard_residual", max_hard},
                                     {"containment_ok", check.is_ok}, {"min_containment_margin", check.min_margin_mm}};
-    // A shape edit's time: the edited mesh, its distance grid and Embree scene, and the solve
-    // that makes the design valid and contained in it again.
+    // A shape edit's time: the edited mesh, its Embree scene and the loaded field read through
+    // the edit, and the solve that makes the design valid and contained in it again.
     const StepStatistics shape = StatisticsOf(s.log(), "edit shape");
     if (shape.count > 0) {
       std::printf("      shape edit to a valid state: median %.1f ms over %d edits (%d rejected)\n", shape.median_ms, shape.count,
                   shape.rejected);
       out[ProjectionMethodName(m)]["shape_edits"] = StepStatisticsToJson(shape);
+      // The edited mesh's own distance field, built on the side, and the re-solve in it: what
+      // each edit cost before it started from the loaded field read through the edit.
+      const StepStatistics own = StatisticsOf(s.log(), "exact shape field");
+      if (own.count > 0) {
+        std::printf("      the edited shape's own distance field and the re-solve in it: median %.1f ms after the edit over %d "
+                    "(%d rejected)\n", own.median_ms, own.count, own.rejected);
+        out[ProjectionMethodName(m)]["shape_own_fields"] = StepStatisticsToJson(own);
+      }
     }
     if (m == ProjectionMethod::kFast) {
       const double limit = s.solver().NewtonLimitMilliseconds();

@@ -17,7 +17,45 @@ namespace {
 constexpr char kBytesMagic[8] = {'c', 'o', 'g', 's', 'd', 'f', '0', '1'};
 constexpr size_t kHeaderBytes = sizeof kBytesMagic + 4 * sizeof(double) + 3 * sizeof(int32_t);
 
+// OpenVDB asks this between the stages of a mesh-to-level-set; a true answer stops it.
+class CancelFlag : public openvdb::util::NullInterrupter {
+ public:
+  explicit CancelFlag(const std::atomic<bool>* flag) : flag_(flag) {}
+  bool wasInterrupted(int = -1) override { return flag_ && flag_->load(std::memory_order_relaxed); }
+
+ private:
+  const std::atomic<bool>* flag_;
+};
+
 }  // namespace
+
+const char* const kCancelledBuild = "the distance field's build was cancelled";
+
+SdfGrid SdfGrid::Warped(const std::array<AxisMap, 3>& maps) const {
+  SdfGrid g = *this;
+  if (maps[0].is_identity() && maps[1].is_identity() && maps[2].is_identity()) return g;
+  auto warp = std::make_shared<Warp>();
+  warp->least_slope = std::min({maps[0].min_slope(), maps[1].min_slope(), maps[2].min_slope()});
+  warp->largest_slope = std::max({maps[0].max_slope(), maps[1].max_slope(), maps[2].max_slope()});
+  // A warp of a warp reads the first field through both maps.
+  for (int k = 0; k < 3; ++k) warp->inverse[k] = warp_ ? maps[k].Inverse().Then(warp_->inverse[k]) : maps[k].Inverse();
+  if (warp_) warp->least_slope *= warp_->least_slope, warp->largest_slope *= warp_->largest_slope;
+  g.warp_ = std::move(warp);
+  return g;
+}
+
+bool SdfGrid::WarpIsExact(const std::array<AxisMap, 3>& maps) {
+  const double least = std::min({maps[0].min_slope(), maps[1].min_slope(), maps[2].min_slope()});
+  const double largest = std::max({maps[0].max_slope(), maps[1].max_slope(), maps[2].max_slope()});
+  return least == largest;
+}
+
+double SdfGrid::DistanceBound(const double p[3]) const {
+  if (!warp_) return std::abs(Sampled(p)) + 2 * voxel_;
+  double q[3];
+  for (int k = 0; k < 3; ++k) q[k] = warp_->inverse[k](p[k]);
+  return warp_->largest_slope * (std::abs(Sampled(q)) + 2 * voxel_);
+}
 
 std::string SdfGrid::StoreKey(const Mesh& mesh, const SdfGridOptions& options) {
   Fingerprint f;
@@ -30,7 +68,9 @@ std::string SdfGrid::StoreKey(const Mesh& mesh, const SdfGridOptions& options) {
 }
 
 std::string SdfGrid::ToBytes() const {
-  std::string out(kHeaderBytes + data_.size() * sizeof(float), '\0');
+  // (Only built fields are stored: a warp is made again from its field in a moment.)
+  const std::vector<float>& data = *values_;
+  std::string out(kHeaderBytes + data.size() * sizeof(float), '\0');
   char* p = out.data();
   auto put = [&p](const void* v, size_t n) { std::memcpy(p, v, n), p += n; };
   put(kBytesMagic, sizeof kBytesMagic);
@@ -38,7 +78,7 @@ std::string SdfGrid::ToBytes() const {
   put(numbers, sizeof numbers);
   int32_t dims[3] = {dims_[0], dims_[1], dims_[2]};
   put(dims, sizeof dims);
-  put(data_.data(), data_.size() * sizeof(float));
+  put(data.data(), data.size() * sizeof(float));
   return out;
 }
 
@@ -60,8 +100,10 @@ Result<SdfGrid> SdfGrid::FromBytes(const std::string& bytes) {
   if (bytes.size() != kHeaderBytes + count * sizeof(float)) return MakeError("a stored distance field of the wrong size");
   g.voxel_ = numbers[0];
   g.origin_ = Eigen::Vector3d(numbers[1], numbers[2], numbers[3]);
-  g.data_.resize(count);
-  std::memcpy(g.data_.data(), p, count * sizeof(float));
+  auto values = std::make_shared<std::vector<float>>(count);
+  std::memcpy(values->data(), p, count * sizeof(float));
+  g.data_ = values->data();
+  g.values_ = std::move(values);
   return g;
 }
 
@@ -97,15 +139,18 @@ Result<SdfGrid> SdfGrid::Build(const Mesh& mesh, const SdfGridOptions& options) 
     double pad = std::min({options.exterior_margin_mm, 0.25 * box.size().maxCoeff(), 32 * voxel});
     float exterior = static_cast<float>(pad / voxel + 2);
     float interior = std::numeric_limits<float>::max();  // true distances all the way in
+    CancelFlag cancel(options.cancel.get());
     auto vdb = openvdb::tools::meshToSignedDistanceField<openvdb::FloatGrid>(
-        *xform, points, triangles, quads, exterior, interior);
+        cancel, *xform, points, triangles, quads, exterior, interior);
+    if (cancel.wasInterrupted()) return MakeError(kCancelledBuild);
 
     // Dense copy over the bounding box grown by the exterior margin.
     openvdb::Coord lo = xform->worldToIndexCellCentered(openvdb::Vec3d(box.min.x() - pad, box.min.y() - pad, box.min.z() - pad));
     openvdb::Coord hi = xform->worldToIndexCellCentered(openvdb::Vec3d(box.max.x() + pad, box.max.y() + pad, box.max.z() + pad));
     for (int k = 0; k < 3; ++k) grid.dims_[k] = hi[k] - lo[k] + 1;
     grid.origin_ = Eigen::Vector3d(lo.x(), lo.y(), lo.z()) * voxel;
-    grid.data_.resize(static_cast<size_t>(grid.dims_[0]) * grid.dims_[1] * grid.dims_[2]);
+    auto values = std::make_shared<std::vector<float>>(static_cast<size_t>(grid.dims_[0]) * grid.dims_[1] * grid.dims_[2]);
+    std::vector<float>& data = *values;
     auto accessor = vdb->getConstAccessor();
     float background = vdb->background();
     size_t n = 0;
@@ -117,8 +162,10 @@ Result<SdfGrid> SdfGrid::Build(const Mesh& mesh, const SdfGridOptions& options) 
           // deep. Inactive ones read +/- background: the sign is right, the magnitude a bound.
           if (!accessor.probeValue(openvdb::Coord(lo.x() + x, lo.y() + y, lo.z() + z), v))
             v = v < 0 ? -background : background;
-          grid.data_[n++] = v;
+          data[n++] = v;
         }
+    grid.data_ = data.data();
+    grid.values_ = std::move(values);
   } catch (const std::exception& e) {
     return MakeError(std::string("OpenVDB failed to build the distance field: ") + e.what());
   }

@@ -3,11 +3,14 @@
 // plain narrow band, the interior holds true distances all the way to the medial axis.
 #pragma once
 
+#include <array>
+#include <atomic>
 #include <memory>
 #include <optional>
 #include <string>
 #include <vector>
 
+#include "geometry/axis_map.h"
 #include "geometry/mesh.h"
 #include "util/result.h"
 #include "util/scalar.h"
@@ -22,7 +25,12 @@ struct SdfGridOptions {
   double exterior_margin_mm = 12;   // true distances are kept this far outside (at most 32 voxels)
   // Where fields built before are kept (io/file_cache.h keeps them in files); none: always built.
   std::shared_ptr<const SdfGridStore> store;
+  // Set to stop a build under way (it then fails with kCancelledBuild); not part of the field.
+  std::shared_ptr<const std::atomic<bool>> cancel;
 };
+
+// The message of a build stopped through SdfGridOptions::cancel.
+extern const char* const kCancelledBuild;
 
 class SdfGrid {
  public:
@@ -37,14 +45,44 @@ class SdfGrid {
   std::string ToBytes() const;
   static Result<SdfGrid> FromBytes(const std::string& bytes);
 
+  // The field of a shape edited by `maps` (one increasing map per axis, geometry/axis_map.h),
+  // read through this one at once, sharing its values: at p it is s * (this field at the inverse
+  // of the maps at p), s the least slope of any map. Each map stretches lengths by at least s, so
+  // a point's distance to the edited surface is at least s times its preimage's distance to this
+  // one: the warped field has the true field's sign and at most its magnitude, which is the safe
+  // side both for parts kept inside (more room is never claimed) and for parts kept outside.
+  // It equals the rebuilt field when every slope is the same (a uniform scale); otherwise it is
+  // a bound until the edited mesh's own field is built.
+  SdfGrid Warped(const std::array<AxisMap, 3>& maps) const;
+  bool is_warped() const { return warp_ != nullptr; }
+  // True when Warped(maps) is the edited shape's field itself: every slope is the same.
+  static bool WarpIsExact(const std::array<AxisMap, 3>& maps);
+
   double voxel_size() const { return voxel_; }
   const Eigen::Vector3d& origin() const { return origin_; }
   const int* dims() const { return dims_; }
+  // Where an exact search for the nearest surface at p may start: the field's magnitude and two
+  // voxels, through a warp's largest stretch. An upper bound of the distance inside and within
+  // the band kept outside; beyond it the field only holds a lower bound (the search then runs on).
+  double DistanceBound(const double p[3]) const;
 
   // Trilinear interpolation of the distance at p (mm); on Jets the derivative is the exact
   // gradient of the interpolant. Outside the stored box the field is linearly extrapolated.
   template <typename T>
   T Distance(const T p[3]) const {
+    if (!warp_) return Sampled(p);
+    T q[3];
+    for (int k = 0; k < 3; ++k) q[k] = warp_->inverse[k](p[k]);
+    return T(warp_->least_slope) * Sampled(q);
+  }
+
+ private:
+  struct Warp {
+    std::array<AxisMap, 3> inverse;  // edited coordinates -> this field's
+    double least_slope = 1, largest_slope = 1;
+  };
+  template <typename T>
+  T Sampled(const T p[3]) const {
     T g[3];
     int i[3];
     for (int k = 0; k < 3; ++k) {
@@ -66,11 +104,13 @@ class SdfGrid {
     return c0 * (T(1) - fz) + c1 * fz;
   }
 
- private:
   double voxel_ = 1;
   Eigen::Vector3d origin_ = Eigen::Vector3d::Zero();  // world position of voxel (0,0,0)
   int dims_[3] = {0, 0, 0};
-  std::vector<float> data_;
+  // The values, shared by copies and warps (a field is never changed once built).
+  std::shared_ptr<const std::vector<float>> values_;
+  const float* data_ = nullptr;
+  std::shared_ptr<const Warp> warp_;
 };
 
 // Keeps built distance fields between runs: Build asks it by key first and hands it what it built.

@@ -4,8 +4,10 @@
 #pragma once
 
 #include <Eigen/Core>
+#include <array>
 #include <vector>
 
+#include "geometry/axis_map.h"
 #include "geometry/mesh.h"
 #include "util/result.h"
 
@@ -32,8 +34,12 @@ struct ShapeEdit {
   bool operator!=(const ShapeEdit& o) const { return !(*this == o); }
 };
 
-// The edited copy of mesh; an error names the edit that cannot be applied (a scale outside
-// [0.1, 10], a cut outside the shape, a stretch that would fold the shape).
+// The edit as one map per axis (each coordinate of the edited shape depends on that coordinate
+// alone), for a shape whose bounding box is `box`; an error names the edit that cannot be applied
+// (a scale outside [0.1, 10], a cut outside the shape, a stretch that would fold the shape).
+Result<std::array<AxisMap, 3>> ShapeEditMaps(const Box3& box, const ShapeEdit& edit);
+// The edited copy of mesh, through ShapeEditMaps; an error as theirs.
 Result<Mesh> ApplyShapeEdit(const Mesh& mesh, const ShapeEdit& edit);
+Mesh MapMesh(const Mesh& mesh, const std::array<AxisMap, 3>& maps);
 
 }  // namespace cogform

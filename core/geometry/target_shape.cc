@@ -10,7 +10,7 @@ namespace cogform {
 
 double ExactSignedDistance(const TargetShape& shape, const Eigen::Vector3d& p) {
   double within = std::numeric_limits<double>::infinity();
-  if (shape.grid) within = std::abs(shape.grid->Distance(p.data())) + 2 * shape.grid->voxel_size();
+  if (shape.grid) within = shape.grid->DistanceBound(p.data());
   return shape.exact->SignedDistance(p, within);
 }
 
@@ -112,8 +112,8 @@ Result<std::unique_ptr<TargetShape>> PrepareTargetShape(const Mesh& input, const
   return shape;
 }
 
-Result<std::unique_ptr<TargetShape>> ReshapeTarget(const TargetShape& placed, Mesh edited,
-                                                   const SdfGridOptions& grid_options) {
+Result<std::unique_ptr<TargetShape>> WarpTarget(const TargetShape& placed, Mesh edited, const SdfGrid& loaded_grid,
+                                               const std::array<AxisMap, 3>& maps) {
   auto shape = std::make_unique<TargetShape>();
   shape->source = placed.source;
   shape->repairs = placed.repairs;
@@ -122,13 +122,14 @@ Result<std::unique_ptr<TargetShape>> ReshapeTarget(const TargetShape& placed, Me
   shape->scale = placed.scale;
   shape->translation = placed.translation;
   shape->mesh = std::move(edited);
-  shape->check = CheckMesh(shape->mesh);
-  // An edited shape is not kept in the store: an editor's slider makes a new mesh every step,
-  // each of which would write a field of megabytes that nothing reads again.
-  SdfGridOptions options = grid_options;
-  options.store = nullptr;
-  auto queries = BuildShapeQueries(shape.get(), options);
-  if (!queries) return queries.error();
+  // Increasing maps move no vertex past another along any axis: the edges, their sides and the
+  // faces' orientation are the placed mesh's, only the volume changes.
+  shape->check = placed.check;
+  shape->check.signed_volume = SignedVolume(shape->mesh);
+  shape->grid = std::make_unique<SdfGrid>(loaded_grid.Warped(maps));
+  auto exact = ExactShape::Build(shape->mesh);
+  if (!exact) return MakeError(shape->source + ": " + exact.error().message);
+  shape->exact = std::move(*exact);
   return shape;
 }
 

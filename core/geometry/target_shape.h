@@ -50,9 +50,11 @@ double ExactSignedDistance(const TargetShape& shape, const Eigen::Vector3d& p);
 Result<std::unique_ptr<TargetShape>> PrepareTargetShape(const Mesh& mesh, const std::string& source,
                                                         const ShapeOptions& options,
                                                         const Eigen::Vector3d& extent);
-// The same placed shape with an edited mesh (already in cogform's frame): placement and source
-// are kept, the grid and the exact queries are rebuilt.
-Result<std::unique_ptr<TargetShape>> ReshapeTarget(const TargetShape& placed, Mesh edited,
-                                                   const SdfGridOptions& grid_options);
+// The same placed shape edited by maps (ShapeEditMaps of the loaded shape), at once: the edited
+// mesh and its exact queries, and loaded_grid (the loaded shape's field) warped by the maps,
+// SdfGrid::Warped: a field that never claims more room than there is, until the edited mesh's
+// own is built (SdfGrid::Build, which takes seconds: the session runs it on a thread).
+Result<std::unique_ptr<TargetShape>> WarpTarget(const TargetShape& placed, Mesh edited, const SdfGrid& loaded_grid,
+                                               const std::array<AxisMap, 3>& maps);
 
 }  // namespace cogform

@@ -66,6 +66,8 @@ Result<std::unique_ptr<Session>> OpenSessionFile(const std::string& path, json* 
   if (!placed) return placed.error();
   auto restored = (*session)->RestoreSnapshot(*state);
   if (!restored) return MakeError(path + ": " + restored.error().message);
+  // The saved shape edit's own distance field, before anything is judged in it.
+  (*session)->RefineShape(true);
   // A hand-edited file may hold a state that breaks the mechanism: repair it or refuse it, never
   // show it as solved.
   auto repaired = (*session)->RepairOrRefuse("the saved design");

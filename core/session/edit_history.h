@@ -16,6 +16,10 @@ class EditHistory {
   // The state after an edit named label ("drag wheel_rl"); drops the states that were undone.
   void Push(SessionState after, std::string label);
 
+  // The current state came to something else without an edit of its own (an edited shape's own
+  // distance field arrived and the mechanism was re-solved in it): redo and undo now lead there.
+  void Amend(SessionState now) { entries_[cursor_].state = std::move(now); }
+
   bool can_undo() const { return cursor_ > 0; }
   bool can_redo() const { return cursor_ + 1 < entries_.size(); }
   // The state to go back to, or null when there is nothing to undo; label of the undone edit.

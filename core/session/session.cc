@@ -7,6 +7,7 @@
 #include <optional>
 
 #include "constraints/expand_template.h"
+#include "geometry/shape_edit.h"
 #include "geometry/surface_samples.h"
 #include "io/design_reader.h"
 #include "io/segmentation_json.h"
@@ -91,6 +92,7 @@ Result<std::unique_ptr<Session>> Session::Open(MechanismTemplate t, const std::s
   if (!design_up.empty()) (*shape)->up_why = "the file's " + design_up + " axis is put up, as in " + options.design_path;
   s->shape_ = std::move(*shape);
   s->loaded_mesh_ = s->shape_->mesh;
+  s->loaded_grid_ = *s->shape_->grid;
   if (!s->shape_->repairs.empty()) s->warnings_.push_back(shape_path + ": repaired: " + s->shape_->repairs);
   // Bounds given as shares of the shape are sized by the shape as loaded (a shape edit keeps them).
   auto resolved = ResolveShapeBounds(&mech, BoundingBox(s->shape_->mesh).size());
@@ -181,12 +183,33 @@ Result<std::unique_ptr<MechanismSolver>> Session::MakeSolver(const TargetShape& 
   return solver;
 }
 
+Result<std::unique_ptr<TargetShape>> Session::WarpedShape(const ShapeEdit& edit, bool* exact) const {
+  auto maps = ShapeEditMaps(BoundingBox(loaded_mesh_), edit);
+  if (!maps) return maps.error();
+  *exact = SdfGrid::WarpIsExact(*maps);
+  return WarpTarget(*shape_, MapMesh(loaded_mesh_, *maps), loaded_grid_, *maps);
+}
+
+void Session::BuildShapeFieldOnTheSide(bool exact, bool resolve) {
+  // A build for an earlier edit is of no use now; its thread ends at OpenVDB's next stage.
+  if (pending_field_) pending_field_->Cancel(), cancelled_fields_.push_back(std::move(pending_field_));
+  cancelled_fields_.erase(std::remove_if(cancelled_fields_.begin(), cancelled_fields_.end(),
+                                         [](const auto& f) { return f->ready(); }),
+                          cancelled_fields_.end());
+  if (exact) return;
+  // An edited shape is not kept in the store: an editor's slider makes a new mesh every step,
+  // each of which would write a field of megabytes that nothing reads again.
+  SdfGridOptions options = options_.shape.grid;
+  options.store = nullptr;
+  pending_field_ = std::make_unique<BackgroundSdfGrid>(shape_->mesh, options);
+  pending_resolves_ = resolve;
+}
+
 Status Session::EditShape(const ShapeEdit& edit) {
   if (edit == shape_edit_) return Ok{};
   const auto start = std::chrono::steady_clock::now();
-  auto mesh = ApplyShapeEdit(loaded_mesh_, edit);
-  if (!mesh) return mesh.error();
-  auto shape = ReshapeTarget(*shape_, std::move(*mesh), options_.shape.grid);
+  bool exact = false;
+  auto shape = WarpedShape(edit, &exact);
   if (!shape) return shape.error();
   auto solver = MakeSolver(**shape, design(), solver_->fixed_scalars());
   if (!solver) return solver.error();
@@ -195,10 +218,41 @@ Status Session::EditShape(const ShapeEdit& edit) {
   shape_ = std::move(*shape);
   shape_edit_ = edit;
   StepReport r = solver_->SolveFully();
-  // The step's time is the edit's: the edited mesh, its grid and Embree scene, and the solve.
+  // The step's time is the edit's: the edited mesh, its Embree scene and warped field, and the
+  // solve. The edited mesh's own field is started after it, so it does not share the cores.
   r.milliseconds = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
   Record("edit shape", r);
+  BuildShapeFieldOnTheSide(exact, true);
+  pending_since_ = start;
   return Ok{};
+}
+
+bool Session::RefineShape(bool wait) {
+  if (!pending_field_ || (!wait && !pending_field_->ready())) return false;
+  std::unique_ptr<BackgroundSdfGrid> pending = std::move(pending_field_);
+  auto grid = pending->Take();
+  if (!grid) {
+    warnings_.push_back("the edited shape's own distance field could not be built (" + grid.error().message +
+                        "); the mechanism is kept inside by the loaded shape's field read through the edit, which "
+                        "leaves it less room but never too much");
+    return false;
+  }
+  auto own = std::make_unique<SdfGrid>(std::move(*grid));
+  // The solver points into the warped field: it stays alive in `own` until the solver is replaced.
+  std::swap(shape_->grid, own);
+  auto solver = MakeSolver(*shape_, design(), solver_->fixed_scalars());
+  if (!solver) {
+    std::swap(shape_->grid, own);
+    warnings_.push_back("the edited shape's own distance field was not taken: " + solver.error().message);
+    return false;
+  }
+  solver_ = std::move(*solver);
+  if (pending_resolves_) {
+    StepReport r = solver_->SolveFully();
+    r.milliseconds = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - pending_since_).count();
+    Record("exact shape field", r);
+  }
+  return true;
 }
 
 Status Session::SetFabrication(const FabricationParameters& f) {
@@ -232,12 +286,11 @@ Status Session::RestoreSnapshot(const SessionState& state) {
     return MakeError("the saved state has " + std::to_string(state.design.parts.size()) + " components, the template " +
                      std::to_string(template_->components.size()));
   std::unique_ptr<TargetShape> shape;
+  bool exact = false;
   if (state.shape_edit != shape_edit_) {
-    auto mesh = ApplyShapeEdit(loaded_mesh_, state.shape_edit);
-    if (!mesh) return mesh.error();
-    auto reshaped = ReshapeTarget(*shape_, std::move(*mesh), options_.shape.grid);
-    if (!reshaped) return reshaped.error();
-    shape = std::move(*reshaped);
+    auto warped = WarpedShape(state.shape_edit, &exact);
+    if (!warped) return warped.error();
+    shape = std::move(*warped);
   }
   FabricationParameters before = template_->fabrication;
   template_->fabrication = state.fabrication;
@@ -247,7 +300,10 @@ Status Session::RestoreSnapshot(const SessionState& state) {
     return solver.error();
   }
   solver_ = std::move(*solver);
-  if (shape) shape_ = std::move(shape), shape_edit_ = state.shape_edit;
+  if (shape) {
+    shape_ = std::move(shape), shape_edit_ = state.shape_edit;
+    BuildShapeFieldOnTheSide(exact, false);
+  }
   return Ok{};
 }
 
@@ -364,6 +420,8 @@ Status Session::Apply(const Edit& edit) {
     case Edit::Kind::kShape: {
       auto edited = EditShape(edit.shape);
       if (!edited) return MakeError((edit.json_path.empty() ? "" : edit.json_path + ": ") + edited.error().message);
+      // A script's next step meets the same shape whatever the machine's speed.
+      RefineShape(true);
       return Ok{};
     }
   }

@@ -2,6 +2,7 @@
 // GUI and the tests all drive this one object.
 #pragma once
 
+#include <chrono>
 #include <functional>
 #include <limits>
 #include <memory>
@@ -9,6 +10,7 @@
 #include <string>
 #include <vector>
 
+#include "geometry/background_sdf_grid.h"
 #include "geometry/containment_check.h"
 #include "geometry/shape_segmentation.h"
 #include "geometry/target_shape.h"
@@ -152,15 +154,26 @@ class Session {
   // The moving parts of the shape (SessionOptions::segmentation_path), null without one.
   const ShapeSegmentation* segmentation() const { return segmentation_ ? &*segmentation_ : nullptr; }
 
-  // Shape editing (paper 6.2): edit is relative to the shape as loaded. The edited shape gets a
-  // new distance grid and exact queries, and the mechanism is re-solved inside it. An edit that
-  // cannot be applied leaves the session as it was and says why.
+  // Shape editing (paper 6.2): edit is relative to the shape as loaded. The edited shape gets its
+  // exact queries at once, and the loaded shape's distance field read through the edit's maps
+  // (SdfGrid::Warped: it never claims more room than the edited shape has), and the mechanism is
+  // re-solved inside it: a valid state within milliseconds. The edited mesh's own field is built
+  // on a thread meanwhile (a uniform scale needs none); RefineShape takes it. An edit that cannot
+  // be applied leaves the session as it was and says why. Edit scripts (Apply) wait for the field.
   Status EditShape(const ShapeEdit& edit);
   const ShapeEdit& shape_edit() const { return shape_edit_; }
+  // Whether the edited shape's own distance field is still being built.
+  bool is_refining_shape() const { return pending_field_ != nullptr; }
+  // Takes the edited shape's own field once it is built (wait: waits for it) and re-solves in it
+  // (logged as "exact shape field", timed from the edit: what the edit took before it had a
+  // warped field to start on); false when there was nothing to take. A field that could not
+  // be built leaves the warped one, which is safe, and a warning.
+  bool RefineShape(bool wait);
   // Fabrication parameters changed live (d_O, d_gap, minimum teeth): the constraints are rebuilt
   // and the mechanism re-solved; refused, with the session unchanged, when no valid state exists.
   Status SetFabrication(const FabricationParameters& fabrication);
-  // The state undo, redo and session files work with, and its exact restoration (no solve).
+  // The state undo, redo and session files work with, and its exact restoration (no solve; an
+  // edited shape's own field follows as for EditShape, taken by RefineShape without a solve).
   SessionState Snapshot() const;
   Status RestoreSnapshot(const SessionState& state);
   const SessionOptions& options() const { return options_; }
@@ -192,9 +205,20 @@ class Session {
                                                       const std::vector<FixedScalar>& fixed) const;
 
   std::unique_ptr<MechanismTemplate> template_;
+  // The shape edited by `edit` from the loaded one, on the warped field (EditShape); *exact: whether
+  // that field is already the edited shape's own.
+  Result<std::unique_ptr<TargetShape>> WarpedShape(const ShapeEdit& edit, bool* exact) const;
+  // Starts building the current shape's own field (none when exact), replacing one under way.
+  void BuildShapeFieldOnTheSide(bool exact, bool resolve);
+
   std::unique_ptr<TargetShape> shape_;
   Mesh loaded_mesh_;       // the placed shape before any shape edit
+  SdfGrid loaded_grid_;    // its distance field, which an edit's warp reads
   ShapeEdit shape_edit_;
+  std::unique_ptr<BackgroundSdfGrid> pending_field_;  // the current edited shape's own field, being built
+  bool pending_resolves_ = false;                     // re-solve when it is taken (not after a restore)
+  std::chrono::steady_clock::time_point pending_since_;  // the edit's start: the field's step is timed from it
+  std::vector<std::unique_ptr<BackgroundSdfGrid>> cancelled_fields_;  // stopping; dropped once done
   std::unique_ptr<MechanismSolver> solver_;
   std::optional<ShapeSegmentation> segmentation_;
   SessionOptions options_;

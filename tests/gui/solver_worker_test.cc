@@ -85,6 +85,29 @@ TEST_F(SolverWorkerTest, PausedDragsPlaceWithoutSolvingAndResumeSolves) {
   EXPECT_LE(v.max_hard_residual, 1e-6);
 }
 
+// A shape edit shows its valid state at once; the edited shape's own field follows from its
+// thread without a command, and WaitIdle waits for it. Undo then leads to the state it came to.
+TEST_F(SolverWorkerTest, AnEditedShapesOwnFieldArrivesOnItsOwnAndIsReSolvedIn) {
+  Command shape{Command::Kind::kShapeEdit};
+  shape.shape_edit.scale = {1.1, 1, 0.95};
+  worker.Post(shape);
+  worker.WaitIdle();
+  WorkerView v = worker.View();
+  ASSERT_FALSE(v.message_is_error) << v.message;
+  EXPECT_EQ(v.last_action, "the edited shape's own distance field");
+  EXPECT_TRUE(v.last_report.accepted());
+  EXPECT_LE(v.max_hard_residual, v.hard_tolerance_mm);
+  EXPECT_TRUE(v.containment_ok);
+  EXPECT_EQ(v.undo_label, "edit shape");
+  // Redo after undo gives the re-solved state, the one the window showed.
+  worker.Post({Command::Kind::kUndo});
+  worker.Post({Command::Kind::kRedo});
+  worker.WaitIdle();
+  WorkerView redone = worker.View();
+  for (size_t i = 0; i < v.design.parts.size(); ++i)
+    EXPECT_EQ(redone.design.position(static_cast<int>(i)), v.design.position(static_cast<int>(i))) << i;
+}
+
 TEST_F(SolverWorkerTest, UndoAndRedoCoverShapeAndFabricationEdits) {
   WorkerView opened = worker.View();
   Command shape{Command::Kind::kShapeEdit};

@@ -2,6 +2,12 @@
 
 #include <gtest/gtest.h>
 
+#include <random>
+
+#include "geometry/background_sdf_grid.h"
+#include "geometry/exact_shape.h"
+#include "geometry/shape_edit.h"
+#include "io/mesh_io.h"
 #include "support/shapes.h"
 
 namespace cogform {
@@ -34,6 +40,101 @@ TEST(SdfGrid, RefusesAnOpenMesh) {
   auto grid = SdfGrid::Build(m);
   ASSERT_FALSE(grid.ok());
   EXPECT_NE(grid.error().message.find("open"), std::string::npos);
+}
+
+Mesh ProjectCar() {
+  auto read = ReadMesh(std::string(COGFORM_SOURCE_DIR) + "/assets/car.obj");
+  EXPECT_TRUE(read.ok()) << read.error().message;
+  return read.ok() ? *read : Mesh{};
+}
+
+// The warped field of an edited shape, against the edited mesh's own field built at the same
+// voxel: never the other sign away from the surface, never more room than there is (up to the
+// two fields' interpolation, a voxel), and inside, the exact search's start bounds Embree's distance.
+TEST(SdfGrid, AWarpedFieldNeverClaimsMoreRoomThanTheEditedShapeHas) {
+  Mesh car = ProjectCar();
+  ASSERT_FALSE(car.triangles.empty());
+  SdfGridOptions o;
+  o.voxel_size_mm = 1.5;
+  auto grid = SdfGrid::Build(car, o);
+  ASSERT_TRUE(grid.ok()) << grid.error().message;
+  ShapeEdit e;
+  e.scale = {1.25, 0.85, 1.1};
+  e.slabs.push_back({0, 0.2 * BoundingBox(car).max.x(), 15});
+  auto maps = ShapeEditMaps(BoundingBox(car), e);
+  ASSERT_TRUE(maps.ok()) << maps.error().message;
+  EXPECT_FALSE(SdfGrid::WarpIsExact(*maps));
+  Mesh edited = MapMesh(car, *maps);
+  SdfGrid warped = grid->Warped(*maps);
+  EXPECT_TRUE(warped.is_warped());
+  auto own = SdfGrid::Build(edited, o);
+  ASSERT_TRUE(own.ok());
+  auto exact = ExactShape::Build(edited);
+  ASSERT_TRUE(exact.ok());
+  Box3 box = BoundingBox(edited);
+  std::mt19937 random(5);
+  std::uniform_real_distribution<double> unit(0, 1);
+  const double voxel = o.voxel_size_mm * maps->at(0).max_slope();
+  int inside = 0;
+  double worst_excess = -1e9, closest_to_truth = 1e9;
+  for (int k = 0; k < 3000; ++k) {
+    Eigen::Vector3d p;
+    for (int a = 0; a < 3; ++a) p[a] = box.min[a] - 5 + unit(random) * (box.size()[a] + 10);
+    const double truth = own->Distance(p.data()), bound = warped.Distance(p.data());
+    if (std::abs(truth) > 2 * voxel) EXPECT_EQ(truth < 0, bound < 0) << p.transpose() << " " << truth << " " << bound;
+    worst_excess = std::max(worst_excess, std::abs(bound) - std::abs(truth));
+    if (truth < 0) inside++, closest_to_truth = std::min(closest_to_truth, std::abs(bound - truth));
+    if (truth < 0) EXPECT_GE(warped.DistanceBound(p.data()), std::abs((*exact)->SignedDistance(p))) << p.transpose();
+  }
+  EXPECT_GT(inside, 300);
+  EXPECT_LE(worst_excess, voxel);
+  EXPECT_LT(closest_to_truth, 0.1 * voxel);  // a bound, not a constant
+}
+
+TEST(SdfGrid, AUniformScaleWarpIsTheScaledShapesOwnField) {
+  Mesh car = ProjectCar();
+  SdfGridOptions o;
+  o.max_voxels_per_side = 64;
+  auto grid = SdfGrid::Build(car, o);
+  ASSERT_TRUE(grid.ok());
+  ShapeEdit e;
+  e.scale = {1.3, 1.3, 1.3};
+  auto maps = ShapeEditMaps(BoundingBox(car), e);
+  ASSERT_TRUE(maps.ok());
+  EXPECT_TRUE(SdfGrid::WarpIsExact(*maps));
+  Mesh edited = MapMesh(car, *maps);
+  auto rebuilt = SdfGrid::Build(edited, o);
+  ASSERT_TRUE(rebuilt.ok());
+  SdfGrid warped = grid->Warped(*maps);
+  Box3 box = BoundingBox(edited);
+  for (double t = 0.05; t < 1; t += 0.05) {
+    Eigen::Vector3d p = box.min + t * box.size();
+    p.y() = 0;  // through the middle, where the car is
+    EXPECT_NEAR(warped.Distance(p.data()), rebuilt->Distance(p.data()), 1e-3 * box.size().maxCoeff()) << t;
+  }
+  // No edit at all is the field itself, unwarped.
+  EXPECT_FALSE(grid->Warped({AxisMap(), AxisMap(), AxisMap()}).is_warped());
+}
+
+TEST(SdfGrid, ABuildOnItsOwnThreadGivesTheSameFieldOrStopsWhenCancelled) {
+  Mesh car = ProjectCar();
+  SdfGridOptions o;
+  o.max_voxels_per_side = 64;
+  auto direct = SdfGrid::Build(car, o);
+  ASSERT_TRUE(direct.ok());
+  BackgroundSdfGrid side(car, o);
+  auto taken = side.Take();
+  ASSERT_TRUE(taken.ok()) << taken.error().message;
+  EXPECT_TRUE(side.ready());
+  EXPECT_EQ(taken->ToBytes(), direct->ToBytes());
+  EXPECT_FALSE(side.Take().ok());  // once only
+
+  o.max_voxels_per_side = 384;  // long enough to be stopped on the way
+  BackgroundSdfGrid stopped(car, o);
+  stopped.Cancel();
+  auto none = stopped.Take();
+  ASSERT_FALSE(none.ok());
+  EXPECT_EQ(none.error().message, kCancelledBuild);
 }
 
 }  // namespace

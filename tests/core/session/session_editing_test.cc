@@ -19,8 +19,12 @@ namespace {
 
 std::string Source(const std::string& p) { return std::string(COGFORM_SOURCE_DIR) + "/" + p; }
 
-std::unique_ptr<Session> OpenGearbox() {
-  auto s = Session::Open(Source("templates/gear_train.json"), Source("assets/gearbox.obj"), testing::WithSharedGridCache());
+// voxels: the distance field's voxels along the shape's longest side (fewer for tests that build
+// the fields of several edited shapes).
+std::unique_ptr<Session> OpenGearbox(int voxels = SdfGridOptions{}.max_voxels_per_side) {
+  SessionOptions o = testing::WithSharedGridCache();
+  o.shape.grid.max_voxels_per_side = voxels;
+  auto s = Session::Open(Source("templates/gear_train.json"), Source("assets/gearbox.obj"), o);
   EXPECT_TRUE(s.ok()) << s.error().message;
   return s.ok() ? std::move(*s) : nullptr;
 }
@@ -70,17 +74,21 @@ TEST(SessionEditing, ShapeEditRebuildsContainmentAndKeepsTheMechanismValid) {
 }
 
 TEST(SessionEditing, AScriptsShapeStepIsTheShapeEditTimedToItsValidState) {
-  auto by_script = OpenGearbox(), by_call = OpenGearbox();
+  auto by_script = OpenGearbox(96), by_call = OpenGearbox(96);
   ASSERT_TRUE(by_script && by_call);
   Edit step{Edit::Kind::kShape};
   step.shape.scale = {1.1, 1.0, 1.2};
   step.shape.slabs.push_back({0, 0, 10});
   ASSERT_TRUE(by_script->Apply(step).ok());
+  // A script waits for the edited shape's own field (the same on any machine).
+  EXPECT_FALSE(by_script->is_refining_shape());
   ASSERT_TRUE(by_call->EditShape(step.shape).ok());
+  ASSERT_TRUE(by_call->RefineShape(true));
   EXPECT_EQ(by_script->shape_edit(), step.shape);
   ExpectSameDesign(by_script->design(), by_call->design());
-  ASSERT_FALSE(by_script->log().empty());
-  const StepRecord& r = by_script->log().back();
+  ASSERT_GE(by_script->log().size(), 2u);
+  EXPECT_EQ(by_script->log().back().action, "exact shape field");
+  const StepRecord& r = by_script->log()[by_script->log().size() - 2];
   EXPECT_EQ(r.action, "edit shape");
   EXPECT_TRUE(r.report.accepted());
   // Timed from the edit to its valid state (profile reports it; tests never judge the time).
@@ -93,6 +101,49 @@ TEST(SessionEditing, AScriptsShapeStepIsTheShapeEditTimedToItsValidState) {
   ASSERT_FALSE(refused.ok());
   EXPECT_NE(refused.error().message.find("edits[3]: "), std::string::npos) << refused.error().message;
   EXPECT_EQ(by_script->shape_edit(), step.shape);
+}
+
+// The edit's valid state comes first, in the loaded field read through the edit; the edited
+// mesh's own field follows from its thread and the mechanism is re-solved in it. Both states are
+// valid and inside the edited shape by Embree's exact distance.
+TEST(SessionEditing, AShapeEditIsValidAtOnceAndTakesItsOwnFieldWhenBuilt) {
+  auto s = OpenGearbox(96);
+  ASSERT_TRUE(s);
+  ShapeEdit e;
+  e.scale = {0.95, 1.0, 1.1};
+  e.slabs.push_back({0, 5, -6});
+  ASSERT_TRUE(s->EditShape(e).ok());
+  EXPECT_TRUE(s->log().back().report.accepted());
+  EXPECT_TRUE(s->is_refining_shape());
+  EXPECT_TRUE(s->shape().grid->is_warped());
+  EXPECT_LE(MaxHard(*s), 1e-6);
+  ContainmentCheck at_once = s->VerifyContainment();
+  EXPECT_TRUE(at_once.is_ok) << at_once.worst_component << " " << at_once.min_margin_mm;
+  ASSERT_TRUE(s->RefineShape(true));
+  EXPECT_FALSE(s->is_refining_shape());
+  EXPECT_FALSE(s->shape().grid->is_warped());
+  EXPECT_EQ(s->log().back().action, "exact shape field");
+  EXPECT_TRUE(s->log().back().report.accepted());
+  EXPECT_LE(MaxHard(*s), 1e-6);
+  EXPECT_TRUE(s->VerifyContainment().is_ok);
+  EXPECT_FALSE(s->RefineShape(true));  // nothing more to take
+
+  // A uniform scale's warp is the scaled shape's own field: nothing is built on the side.
+  ShapeEdit grow;
+  grow.scale = {1.1, 1.1, 1.1};
+  ASSERT_TRUE(s->EditShape(grow).ok());
+  EXPECT_FALSE(s->is_refining_shape());
+  EXPECT_TRUE(s->VerifyContainment().is_ok);
+
+  // An edit made while a field is being built replaces it: the field taken is the newest edit's.
+  ASSERT_TRUE(s->EditShape(e).ok());
+  ShapeEdit other = e;
+  other.slabs[0].amount_mm = 4;
+  ASSERT_TRUE(s->EditShape(other).ok());
+  ASSERT_TRUE(s->RefineShape(true));
+  auto own = SdfGrid::Build(s->shape().mesh, s->options().shape.grid);
+  ASSERT_TRUE(own.ok());
+  EXPECT_EQ(s->shape().grid->ToBytes(), own->ToBytes());
 }
 
 TEST(SessionEditing, AnEditThatCannotBeAppliedLeavesTheSessionAsItWas) {
