@@ -98,7 +98,7 @@ Eigen::Vector3d ClosestPointOnTriangle(const Eigen::Vector3d& p, const Eigen::Ve
   return a + ab * (vb * denom) + ac * (vc * denom);
 }
 
-Result<std::unique_ptr<ExactShape>> ExactShape::Build(const Mesh& mesh) {
+Result<std::unique_ptr<ExactShape>> ExactShape::Build(const Mesh& mesh, Tree tree) {
   if (mesh.triangles.empty()) return MakeError("cannot build exact queries: the mesh is empty");
   std::unique_ptr<ExactShape> shape(new ExactShape);
   shape->impl_ = std::make_unique<Impl>();
@@ -111,6 +111,8 @@ Result<std::unique_ptr<ExactShape>> ExactShape::Build(const Mesh& mesh) {
   if (!impl.device) return MakeError("Embree could not create a device");
   impl.scene = rtcNewScene(impl.device);
   rtcSetSceneFlags(impl.scene, RTC_SCENE_FLAG_CONTEXT_FILTER_FUNCTION);  // IsInside counts crossings so
+  const RTCBuildQuality quality = tree == Tree::kForQueries ? RTC_BUILD_QUALITY_MEDIUM : RTC_BUILD_QUALITY_LOW;
+  rtcSetSceneBuildQuality(impl.scene, quality);
   RTCGeometry geom = rtcNewGeometry(impl.device, RTC_GEOMETRY_TYPE_TRIANGLE);
   auto* vb = static_cast<float*>(rtcSetNewGeometryBuffer(geom, RTC_BUFFER_TYPE_VERTEX, 0, RTC_FORMAT_FLOAT3,
                                                          3 * sizeof(float), mesh.vertices.size()));
@@ -121,6 +123,7 @@ Result<std::unique_ptr<ExactShape>> ExactShape::Build(const Mesh& mesh) {
   for (size_t i = 0; i < mesh.triangles.size(); ++i)
     for (int k = 0; k < 3; ++k) ib[3 * i + k] = static_cast<unsigned>(mesh.triangles[i][k]);
   rtcSetGeometryPointQueryFunction(geom, ClosestPointCallback);
+  rtcSetGeometryBuildQuality(geom, quality);
   rtcCommitGeometry(geom);
   rtcAttachGeometry(impl.scene, geom);
   rtcReleaseGeometry(geom);

@@ -13,7 +13,11 @@ namespace cogform {
 
 class ExactShape {
  public:
-  static Result<std::unique_ptr<ExactShape>> Build(const Mesh& mesh);
+  // How Embree builds its tree: for fast queries (the default), or for a fast build (a quarter
+  // of the time on car_sports' 97k triangles, for a shape edit's first answer, with queries about
+  // a fifth slower; they are exact either way).
+  enum class Tree { kForQueries, kForBuildSpeed };
+  static Result<std::unique_ptr<ExactShape>> Build(const Mesh& mesh, Tree tree = Tree::kForQueries);
   ~ExactShape();
   ExactShape(const ExactShape&) = delete;
   ExactShape& operator=(const ExactShape&) = delete;

@@ -127,7 +127,7 @@ Result<std::unique_ptr<TargetShape>> WarpTarget(const TargetShape& placed, Mesh 
   shape->check = placed.check;
   shape->check.signed_volume = SignedVolume(shape->mesh);
   shape->grid = std::make_unique<SdfGrid>(loaded_grid.Warped(maps));
-  auto exact = ExactShape::Build(shape->mesh);
+  auto exact = ExactShape::Build(shape->mesh, ExactShape::Tree::kForBuildSpeed);
   if (!exact) return MakeError(shape->source + ": " + exact.error().message);
   shape->exact = std::move(*exact);
   return shape;

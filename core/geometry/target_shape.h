@@ -51,7 +51,7 @@ Result<std::unique_ptr<TargetShape>> PrepareTargetShape(const Mesh& mesh, const 
                                                         const ShapeOptions& options,
                                                         const Eigen::Vector3d& extent);
 // The same placed shape edited by maps (ShapeEditMaps of the loaded shape), at once: the edited
-// mesh and its exact queries, and loaded_grid (the loaded shape's field) warped by the maps,
+// mesh and its exact queries (on a tree built for speed), and loaded_grid (the loaded shape's field) warped by the maps,
 // SdfGrid::Warped: a field that never claims more room than there is, until the edited mesh's
 // own is built (SdfGrid::Build, which takes seconds: the session runs it on a thread).
 Result<std::unique_ptr<TargetShape>> WarpTarget(const TargetShape& placed, Mesh edited, const SdfGrid& loaded_grid,

@@ -238,6 +238,9 @@ bool Session::RefineShape(bool wait) {
     return false;
   }
   auto own = std::make_unique<SdfGrid>(std::move(*grid));
+  // The exact queries on a tree built for them, now that there is time (the edit's own was built
+  // for speed; both answer the same).
+  if (auto exact = ExactShape::Build(shape_->mesh)) shape_->exact = std::move(*exact);
   // The solver points into the warped field: it stays alive in `own` until the solver is replaced.
   std::swap(shape_->grid, own);
   auto solver = MakeSolver(*shape_, design(), solver_->fixed_scalars());
