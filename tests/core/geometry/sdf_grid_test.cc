@@ -48,6 +48,12 @@ Mesh ProjectCar() {
   return read.ok() ? *read : Mesh{};
 }
 
+SdfGridOptions WithVoxels(int along_longest_side) {
+  SdfGridOptions o;
+  o.max_voxels_per_side = along_longest_side;
+  return o;
+}
+
 // The warped field of an edited shape, against the edited mesh's own field built at the same
 // voxel: never the other sign away from the surface, never more room than there is (up to the
 // two fields' interpolation, a voxel), and inside, the exact search's start bounds Embree's distance.
@@ -92,9 +98,8 @@ TEST(SdfGrid, AWarpedFieldNeverClaimsMoreRoomThanTheEditedShapeHas) {
 }
 
 TEST(SdfGrid, AUniformScaleWarpIsTheScaledShapesOwnField) {
-  Mesh car = ProjectCar();
-  SdfGridOptions o;
-  o.max_voxels_per_side = 64;
+  const Mesh car = ProjectCar();
+  const SdfGridOptions o = WithVoxels(64);
   auto grid = SdfGrid::Build(car, o);
   ASSERT_TRUE(grid.ok());
   ShapeEdit e;
@@ -117,20 +122,17 @@ TEST(SdfGrid, AUniformScaleWarpIsTheScaledShapesOwnField) {
 }
 
 TEST(SdfGrid, ABuildOnItsOwnThreadGivesTheSameFieldOrStopsWhenCancelled) {
-  Mesh car = ProjectCar();
-  SdfGridOptions o;
-  o.max_voxels_per_side = 64;
-  auto direct = SdfGrid::Build(car, o);
+  const Mesh car = ProjectCar();
+  auto direct = SdfGrid::Build(car, WithVoxels(64));
   ASSERT_TRUE(direct.ok());
-  BackgroundSdfGrid side(car, o);
+  BackgroundSdfGrid side(car, WithVoxels(64));
   auto taken = side.Take();
   ASSERT_TRUE(taken.ok()) << taken.error().message;
   EXPECT_TRUE(side.ready());
   EXPECT_EQ(taken->ToBytes(), direct->ToBytes());
   EXPECT_FALSE(side.Take().ok());  // once only
 
-  o.max_voxels_per_side = 384;  // long enough to be stopped on the way
-  BackgroundSdfGrid stopped(car, o);
+  BackgroundSdfGrid stopped(car, WithVoxels(384));  // long enough to be stopped on the way
   stopped.Cancel();
   auto none = stopped.Take();
   ASSERT_FALSE(none.ok());
