@@ -100,7 +100,11 @@ void Editor::DrawPanels() {
     if (!ImGui::IsAnyItemActive())  // follow undo, redo and loaded sessions
       for (int k = 0; k < 3; ++k) shape_scale_[k] = static_cast<float>(view_.shape_edit.scale[k]);
     ImGui::DragFloat3("scale x y z", shape_scale_, 0.005f, 0.1f, 10.f, "%.3f");
-    apply |= ImGui::IsItemDeactivatedAfterEdit();  // re-solve on mouse-up
+    // While the value moves, each change is solved as a preview (in the loaded shape's field read
+    // through the edit, milliseconds); mouse-up makes it an edit that undo knows, with its own field.
+    const bool released = ImGui::IsItemDeactivatedAfterEdit();
+    const bool preview = !released && ImGui::IsItemEdited() && ImGui::IsItemActive();
+    apply |= released || preview;
     const char* axes[] = {"x", "y", "z"};
     ImGui::Combo("stretch axis", &slab_axis_, axes, 3);
     ImGui::DragFloat("cut at (mm)", &slab_cut_, 0.5f);
@@ -130,6 +134,7 @@ void Editor::DrawPanels() {
       edit.scale = Eigen::Vector3d(shape_scale_[0], shape_scale_[1], shape_scale_[2]);
       Command c{Command::Kind::kShapeEdit};
       c.shape_edit = edit;
+      c.value = preview ? 1 : 0;
       worker_->Post(c);
     }
   }

@@ -38,6 +38,9 @@ void SolverWorker::Post(Command c) {
     if (c.kind == Command::Kind::kDragTo && !queue_.empty() && queue_.back().kind == Command::Kind::kDragTo &&
         queue_.back().component == c.component) {
       queue_.back().target = c.target;
+    } else if (c.kind == Command::Kind::kShapeEdit && !queue_.empty() && queue_.back().kind == Command::Kind::kShapeEdit &&
+               queue_.back().value != 0) {
+      queue_.back() = std::move(c);  // a preview not started yet gives way to the newer edit
     } else {
       queue_.push_back(std::move(c));
     }
@@ -297,8 +300,10 @@ void SolverWorker::Execute(const Command& c) {
       return Publish("fabrication parameters", &session_->log().back().report);
     }
     case K::kShapeEdit: {
-      auto edited = session_->EditShape(c.shape_edit);
+      const bool preview = c.value != 0;
+      auto edited = session_->EditShape(c.shape_edit, !preview);
       if (!edited) return Fail(edited.error().message);
+      if (preview) return Publish("edit shape (preview)", session_->log().empty() ? nullptr : &session_->log().back().report);
       PushHistory("edit shape");
       return Publish("edit shape", session_->log().empty() ? nullptr : &session_->log().back().report);
     }

@@ -107,7 +107,7 @@ struct Command {
     kRelease,       // component (+ target while paused): sticky user constraint, full solve
     kEdit,          // an edit-script edit: set, remove user constraint, priority, solve, round teeth
     kFabrication,   // fabrication
-    kShapeEdit,     // shape_edit
+    kShapeEdit,     // shape_edit; value != 0: a preview while the slider moves (no undo entry, no own field)
     kPause,         // value != 0 pauses the optimisation; resuming solves with what was placed
     kUndo,
     kRedo,

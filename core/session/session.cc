@@ -205,9 +205,17 @@ void Session::BuildShapeFieldOnTheSide(bool exact, bool resolve) {
   pending_resolves_ = resolve;
 }
 
-Status Session::EditShape(const ShapeEdit& edit) {
-  if (edit == shape_edit_) return Ok{};
+Status Session::EditShape(const ShapeEdit& edit, bool build_own_field) {
   const auto start = std::chrono::steady_clock::now();
+  if (edit == shape_edit_) {
+    // The end of a preview: the edit is in place, its own field is still to be built.
+    auto maps = ShapeEditMaps(BoundingBox(loaded_mesh_), edit);
+    if (build_own_field && !pending_field_ && shape_->grid->is_warped() && maps && !SdfGrid::WarpIsExact(*maps)) {
+      BuildShapeFieldOnTheSide(false, true);
+      pending_since_ = start;
+    }
+    return Ok{};
+  }
   bool exact = false;
   auto shape = WarpedShape(edit, &exact);
   if (!shape) return shape.error();
@@ -222,7 +230,8 @@ Status Session::EditShape(const ShapeEdit& edit) {
   // solve. The edited mesh's own field is started after it, so it does not share the cores.
   r.milliseconds = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
   Record("edit shape", r);
-  BuildShapeFieldOnTheSide(exact, true);
+  // A preview cancels the build of the edit before it and starts none.
+  BuildShapeFieldOnTheSide(exact || !build_own_field, true);
   pending_since_ = start;
   return Ok{};
 }

@@ -160,7 +160,9 @@ class Session {
   // re-solved inside it: a valid state within milliseconds. The edited mesh's own field is built
   // on a thread meanwhile (a uniform scale needs none); RefineShape takes it. An edit that cannot
   // be applied leaves the session as it was and says why. Edit scripts (Apply) wait for the field.
-  Status EditShape(const ShapeEdit& edit);
+  // build_own_field false: a preview (the editor's slider while it moves), solved in the warped
+  // field alone; an EditShape with true, of this edit or another, then builds the field.
+  Status EditShape(const ShapeEdit& edit, bool build_own_field = true);
   const ShapeEdit& shape_edit() const { return shape_edit_; }
   // Whether the edited shape's own distance field is still being built.
   bool is_refining_shape() const { return pending_field_ != nullptr; }

@@ -108,6 +108,36 @@ TEST_F(SolverWorkerTest, AnEditedShapesOwnFieldArrivesOnItsOwnAndIsReSolvedIn) {
     EXPECT_EQ(redone.design.position(static_cast<int>(i)), v.design.position(static_cast<int>(i))) << i;
 }
 
+// The shape panel's slider: while it moves each value is a preview, solved and shown with no
+// undo entry and no field built; its release is the edit, which undo knows and whose own field
+// follows.
+TEST_F(SolverWorkerTest, ASliderPreviewsTheShapeAndItsReleaseIsTheEdit) {
+  WorkerView opened = worker.View();
+  for (double z : {1.02, 1.04, 1.06}) {
+    Command preview{Command::Kind::kShapeEdit};
+    preview.shape_edit.scale = {1, 1, z};
+    preview.value = 1;
+    worker.Post(preview);
+  }
+  worker.WaitIdle();
+  WorkerView moving = worker.View();
+  ASSERT_FALSE(moving.message_is_error) << moving.message;
+  EXPECT_EQ(moving.shape_edit.scale.z(), 1.06);
+  EXPECT_EQ(moving.last_action, "edit shape (preview)");
+  EXPECT_FALSE(moving.can_undo);
+  EXPECT_LE(moving.max_hard_residual, moving.hard_tolerance_mm);
+  EXPECT_TRUE(moving.containment_ok);
+  Command release{Command::Kind::kShapeEdit};
+  release.shape_edit.scale = {1, 1, 1.06};
+  worker.Post(release);
+  worker.WaitIdle();
+  WorkerView released = worker.View();
+  EXPECT_EQ(released.undo_label, "edit shape");
+  EXPECT_EQ(released.last_action, "the edited shape's own distance field");
+  EXPECT_TRUE(released.containment_ok);
+  EXPECT_GT(released.shape_version, opened.shape_version);
+}
+
 TEST_F(SolverWorkerTest, UndoAndRedoCoverShapeAndFabricationEdits) {
   WorkerView opened = worker.View();
   Command shape{Command::Kind::kShapeEdit};

@@ -146,6 +146,27 @@ TEST(SessionEditing, AShapeEditIsValidAtOnceAndTakesItsOwnFieldWhenBuilt) {
   EXPECT_EQ(s->shape().grid->ToBytes(), own->ToBytes());
 }
 
+// A preview (the editor's slider while it moves) is solved in the warped field and builds no
+// field; the same edit made for good then builds it.
+TEST(SessionEditing, APreviewBuildsNoFieldUntilTheEditIsMadeForGood) {
+  auto s = OpenGearbox(96);
+  ASSERT_TRUE(s);
+  ShapeEdit e;
+  e.scale = {1.0, 1.05, 0.97};
+  ASSERT_TRUE(s->EditShape(e, false).ok());
+  EXPECT_FALSE(s->is_refining_shape());
+  EXPECT_TRUE(s->shape().grid->is_warped());
+  EXPECT_TRUE(s->VerifyContainment().is_ok);
+  const size_t steps = s->log().size();
+  ASSERT_TRUE(s->EditShape(e).ok());
+  EXPECT_EQ(s->log().size(), steps);  // nothing to solve again
+  EXPECT_TRUE(s->is_refining_shape());
+  ASSERT_TRUE(s->RefineShape(true));
+  EXPECT_FALSE(s->shape().grid->is_warped());
+  ASSERT_TRUE(s->EditShape(e).ok());  // in place with its own field: nothing to do
+  EXPECT_FALSE(s->is_refining_shape());
+}
+
 TEST(SessionEditing, AnEditThatCannotBeAppliedLeavesTheSessionAsItWas) {
   auto s = OpenGearbox();
   ASSERT_TRUE(s);
