@@ -120,12 +120,14 @@ fi
 
 # 5. Shape edits (paper 6.2) to a valid state: each of a scale, a second scale, a slab stretch
 #    and back, as an edit script's "shape" steps; the time from the edit to a valid state
-#    (edited mesh, its distance grid and Embree scene, the solve), on car_sports (97k triangles)
-#    and on a copy with every triangle split in six (tools/subdivide_mesh.py, 586k).
+#    (edited mesh, its Embree scene, the loaded field read through the edit, the solve) and, in
+#    the same run, to the edited mesh's own distance field and the re-solve in it (what an edit
+#    took before it had the warped field), on car_sports (97k triangles) and on a copy with every
+#    triangle split in six (tools/subdivide_mesh.py, 586k).
 if [[ -f $meshes/car_sports.obj ]]; then
   echo
-  echo "| shape edit, DRIVETRAIN | triangles | edits | median ms to a valid state | rejected |"
-  echo "|---|---|---|---|---|"
+  echo "| shape edit, DRIVETRAIN | triangles | edits | median ms to a valid state | median ms to its own field, re-solved | ratio | rejected |"
+  echo "|---|---|---|---|---|---|---|"
   cat > "$work/shape_edits.json" << 'EOF'
 {"note": "tools/bench.sh: shape edits of the loaded shape",
  "edits": [{"shape": {"scale": [1.1, 1, 1]}}, {"shape": {"scale": [1.1, 1.1, 1]}},
@@ -141,8 +143,11 @@ EOF
 import json, sys
 key, mesh, path = sys.argv[1:4]
 triangles = sum(1 for line in open(mesh) if line.startswith("f "))
-s = json.load(open(path))["fast"]["shape_edits"]
-print("| %s | %d | %d | %.0f | %d |" % (key, triangles, s["count"], s["median_ms"], s["rejected"]))
+fast = json.load(open(path))["fast"]
+s, own = fast["shape_edits"], fast.get("shape_own_fields")
+own_ms = "%.0f" % own["median_ms"] if own else "-"
+ratio = "%.0fx" % (own["median_ms"] / s["median_ms"]) if own and s["median_ms"] > 0 else "-"
+print("| %s | %d | %d | %.1f | %s | %s | %d |" % (key, triangles, s["count"], s["median_ms"], own_ms, ratio, s["rejected"]))
 EOF
     else
       echo "| $key | failed: $(tail -1 "$work/$key.shape.log" | cut -c1-150) |"
