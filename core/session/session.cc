@@ -316,6 +316,8 @@ Status Session::RestoreSnapshot(const SessionState& state) {
     shape_ = std::move(shape), shape_edit_ = state.shape_edit;
     BuildShapeFieldOnTheSide(exact, false);
   }
+  // A restoration is exact: a field still being built for this shape is taken without a solve.
+  pending_resolves_ = false;
   return Ok{};
 }
 
