@@ -2,6 +2,8 @@
 
 #include <gtest/gtest.h>
 
+#include <random>
+
 #include "support/shapes.h"
 
 namespace cogform {
@@ -64,6 +66,40 @@ TEST(ShapeEdit, RefusesEditsThatCannotBeApplied) {
   EXPECT_NE(out.error().message.find("more than ten times its 20.0 mm along x"), std::string::npos) << out.error().message;
   e.slabs[0] = {0, 0, 150};  // 20 mm long, stretched by 150 to 170: allowed
   EXPECT_TRUE(ApplyShapeEdit(box, e).ok());
+}
+
+// The edit as the paper's steps, one after another on the vertices: the scale, then each slab
+// stretch of the part beyond its cut. ApplyShapeEdit composes them into one map per axis first.
+Mesh EditedStepByStep(Mesh m, const ShapeEdit& e) {
+  for (auto& v : m.vertices) v = v.cwiseProduct(e.scale);
+  for (const auto& s : e.slabs) {
+    const double far = BoundingBox(m).max[s.axis], factor = (far - s.cut_mm + s.amount_mm) / (far - s.cut_mm);
+    for (auto& v : m.vertices)
+      if (v[s.axis] > s.cut_mm) v[s.axis] = s.cut_mm + (v[s.axis] - s.cut_mm) * factor;
+  }
+  return m;
+}
+
+TEST(ShapeEdit, TheComposedMapsAreTheStepsOneAfterAnother) {
+  const Mesh sphere = testing::MakeSphere(20, 4);
+  std::mt19937 random(11);
+  std::uniform_real_distribution<double> unit(0, 1);
+  int applied = 0;
+  for (int trial = 0; trial < 200; ++trial) {
+    ShapeEdit e;
+    for (int k = 0; k < 3; ++k) e.scale[k] = 0.2 + 2.5 * unit(random);
+    const int slabs = trial % 4;
+    for (int i = 0; i < slabs; ++i)
+      e.slabs.push_back({static_cast<int>(random() % 3), -30 + 60 * unit(random), -15 + 40 * unit(random)});
+    auto out = ApplyShapeEdit(sphere, e);
+    if (!out.ok()) continue;  // a cut outside the shape or a fold: refused, as the steps would be
+    ++applied;
+    const Mesh expected = EditedStepByStep(sphere, e);
+    for (size_t i = 0; i < expected.vertices.size(); ++i)
+      ASSERT_LT((out->vertices[i] - expected.vertices[i]).norm(), 1e-9) << "trial " << trial << ", vertex " << i;
+    EXPECT_GT(SignedVolume(*out), 0) << trial;
+  }
+  EXPECT_GT(applied, 60);
 }
 
 }  // namespace
