@@ -16,7 +16,8 @@ namespace {
 class SolverWorkerTest : public ::testing::Test {
  protected:
   void SetUp() override {
-    WorkerView v = OpenAndWait(worker, "templates/gear_train.json", "assets/gearbox.obj");
+    // A coarser field than the default: several tests build the fields of edited shapes.
+    WorkerView v = OpenAndWait(worker, "templates/gear_train.json", "assets/gearbox.obj", 96);
     ASSERT_TRUE(v.has_session) << v.message;
     part = v.mechanism->IndexOf("axle_out");
     start = v.design.position(part);
