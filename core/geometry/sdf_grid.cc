@@ -7,6 +7,8 @@
 #include <cmath>
 #include <cstring>
 #include <limits>
+#include <tuple>
+#include <utility>
 
 #include "geometry/mesh_check.h"
 
@@ -31,12 +33,21 @@ class CancelFlag : public openvdb::util::NullInterrupter {
 
 const char* const kCancelledBuild = "the distance field's build was cancelled";
 
+namespace {
+
+// The least and the largest slope of any of the maps.
+std::pair<double, double> SlopeRange(const std::array<AxisMap, 3>& maps) {
+  return {std::min({maps[0].min_slope(), maps[1].min_slope(), maps[2].min_slope()}),
+          std::max({maps[0].max_slope(), maps[1].max_slope(), maps[2].max_slope()})};
+}
+
+}  // namespace
+
 SdfGrid SdfGrid::Warped(const std::array<AxisMap, 3>& maps) const {
   SdfGrid g = *this;
   if (maps[0].is_identity() && maps[1].is_identity() && maps[2].is_identity()) return g;
   auto warp = std::make_shared<Warp>();
-  warp->least_slope = std::min({maps[0].min_slope(), maps[1].min_slope(), maps[2].min_slope()});
-  warp->largest_slope = std::max({maps[0].max_slope(), maps[1].max_slope(), maps[2].max_slope()});
+  std::tie(warp->least_slope, warp->largest_slope) = SlopeRange(maps);
   // A warp of a warp reads the first field through both maps.
   for (int k = 0; k < 3; ++k) warp->inverse[k] = warp_ ? maps[k].Inverse().Then(warp_->inverse[k]) : maps[k].Inverse();
   if (warp_) warp->least_slope *= warp_->least_slope, warp->largest_slope *= warp_->largest_slope;
@@ -45,8 +56,7 @@ SdfGrid SdfGrid::Warped(const std::array<AxisMap, 3>& maps) const {
 }
 
 bool SdfGrid::WarpIsExact(const std::array<AxisMap, 3>& maps) {
-  const double least = std::min({maps[0].min_slope(), maps[1].min_slope(), maps[2].min_slope()});
-  const double largest = std::max({maps[0].max_slope(), maps[1].max_slope(), maps[2].max_slope()});
+  const auto [least, largest] = SlopeRange(maps);
   return least == largest;
 }
 

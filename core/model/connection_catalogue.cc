@@ -175,11 +175,10 @@ bool IsGearMesh(const ConnectionRule& rule) {
 
 bool MountsOnAxle(ComponentKind kind) {
   // The kinds the fix-on-axle entry takes: the one list a new kind that mounts is added to.
-  static const std::vector<ComponentKind>& mounts = [] () -> const std::vector<ComponentKind>& {
-    for (const auto& r : ConnectionRules())
-      if (r.joint == J::kFixOnAxle) return r.a;
-    return kMounts;
-  }();
+  static const std::vector<ComponentKind>& mounts =
+      std::find_if(ConnectionRules().begin(), ConnectionRules().end(), [](const ConnectionRule& r) {
+        return r.joint == J::kFixOnAxle;
+      })->a;
   return std::find(mounts.begin(), mounts.end(), kind) != mounts.end();
 }
 
