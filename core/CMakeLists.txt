@@ -32,7 +32,7 @@ add_library(cogform_core STATIC
   geometry/sdf_grid.cc
   geometry/shape_edit.cc
   geometry/axis_map.cc
-  geometry/background_sdf_grid.cc
+  geometry/background_shape_field.cc
   geometry/shape_segmentation.cc
   geometry/surface_samples.cc
   geometry/target_shape.cc

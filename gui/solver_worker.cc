@@ -104,11 +104,15 @@ void SolverWorker::Run() {
 }
 
 void SolverWorker::TakeShapeField(bool wait) {
-  if (!session_ || !session_->RefineShape(wait)) return;
-  const StepRecord* last = session_->log().empty() ? nullptr : &session_->log().back();
-  const bool solved = last && last->action == "exact shape field";
-  if (solved) history_.Amend(session_->Snapshot());
-  Publish("the edited shape's own distance field", solved ? &last->report : nullptr);
+  if (!session_) return;
+  switch (session_->RefineShape(wait)) {
+    case ShapeRefinement::kNothing: return;
+    case ShapeRefinement::kTaken: return Publish("the edited shape's own distance field", nullptr);
+    case ShapeRefinement::kReSolved:
+      history_.Amend(session_->Snapshot());
+      return Publish("the edited shape's own distance field", &session_->log().back().report);
+    case ShapeRefinement::kNotBuilt: return Publish("warning: " + session_->warnings().back(), nullptr);
+  }
 }
 
 void SolverWorker::Fail(const std::string& message) {

@@ -4,6 +4,7 @@
 #include <openvdb/tools/MeshToVolume.h>
 
 #include <algorithm>
+#include <cassert>
 #include <cmath>
 #include <cstring>
 #include <limits>
@@ -44,13 +45,12 @@ std::pair<double, double> SlopeRange(const std::array<AxisMap, 3>& maps) {
 }  // namespace
 
 SdfGrid SdfGrid::Warped(const std::array<AxisMap, 3>& maps) const {
+  assert(!warp_ && "a warp is read from a built field");
   SdfGrid g = *this;
   if (maps[0].is_identity() && maps[1].is_identity() && maps[2].is_identity()) return g;
   auto warp = std::make_shared<Warp>();
   std::tie(warp->least_slope, warp->largest_slope) = SlopeRange(maps);
-  // A warp of a warp reads the first field through both maps.
-  for (int k = 0; k < 3; ++k) warp->inverse[k] = warp_ ? maps[k].Inverse().Then(warp_->inverse[k]) : maps[k].Inverse();
-  if (warp_) warp->least_slope *= warp_->least_slope, warp->largest_slope *= warp_->largest_slope;
+  for (int k = 0; k < 3; ++k) warp->inverse[k] = maps[k].Inverse();
   g.warp_ = std::move(warp);
   return g;
 }

@@ -52,7 +52,8 @@ class SdfGrid {
   // one: the warped field has the true field's sign and at most its magnitude, which is the safe
   // side both for parts kept inside (more room is never claimed) and for parts kept outside.
   // It equals the rebuilt field when every slope is the same (a uniform scale); otherwise it is
-  // a bound until the edited mesh's own field is built.
+  // a bound until the edited mesh's own field is built. This field must be a built one (not
+  // itself warped): an edit is always read from the shape as loaded.
   SdfGrid Warped(const std::array<AxisMap, 3>& maps) const;
   bool is_warped() const { return warp_ != nullptr; }
   // True when Warped(maps) is the edited shape's field itself: every slope is the same.

@@ -201,7 +201,7 @@ void Session::BuildShapeFieldOnTheSide(bool exact, bool resolve) {
   // each of which would write a field of megabytes that nothing reads again.
   SdfGridOptions options = options_.shape.grid;
   options.store = nullptr;
-  pending_field_ = std::make_unique<BackgroundSdfGrid>(shape_->mesh, options);
+  pending_field_ = std::make_unique<BackgroundShapeField>(shape_->mesh, options);
   pending_resolves_ = resolve;
 }
 
@@ -236,35 +236,34 @@ Status Session::EditShape(const ShapeEdit& edit, bool build_own_field) {
   return Ok{};
 }
 
-bool Session::RefineShape(bool wait) {
-  if (!pending_field_ || (!wait && !pending_field_->ready())) return false;
-  std::unique_ptr<BackgroundSdfGrid> pending = std::move(pending_field_);
-  auto grid = pending->Take();
-  if (!grid) {
-    warnings_.push_back("the edited shape's own distance field could not be built (" + grid.error().message +
+ShapeRefinement Session::RefineShape(bool wait) {
+  if (!pending_field_ || (!wait && !pending_field_->ready())) return ShapeRefinement::kNothing;
+  std::unique_ptr<BackgroundShapeField> pending = std::move(pending_field_);
+  auto field = pending->Take();
+  if (!field) {
+    warnings_.push_back("the edited shape's own distance field could not be built (" + field.error().message +
                         "); the mechanism is kept inside by the loaded shape's field read through the edit, which "
                         "leaves it less room but never too much");
-    return false;
+    return ShapeRefinement::kNotBuilt;
   }
-  auto own = std::make_unique<SdfGrid>(std::move(*grid));
-  // The exact queries on a tree built for them, now that there is time (the edit's own was built
-  // for speed; both answer the same).
-  if (auto exact = ExactShape::Build(shape_->mesh)) shape_->exact = std::move(*exact);
+  auto own = std::make_unique<SdfGrid>(std::move(field->grid));
   // The solver points into the warped field: it stays alive in `own` until the solver is replaced.
   std::swap(shape_->grid, own);
   auto solver = MakeSolver(*shape_, design(), solver_->fixed_scalars());
   if (!solver) {
     std::swap(shape_->grid, own);
     warnings_.push_back("the edited shape's own distance field was not taken: " + solver.error().message);
-    return false;
+    return ShapeRefinement::kNotBuilt;
   }
   solver_ = std::move(*solver);
-  if (pending_resolves_) {
-    StepReport r = solver_->SolveFully();
-    r.milliseconds = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - pending_since_).count();
-    Record("exact shape field", r);
-  }
-  return true;
+  // The exact queries on the tree built for them (the edit's own was built for speed; both
+  // answer the same).
+  shape_->exact = std::move(field->exact);
+  if (!pending_resolves_) return ShapeRefinement::kTaken;
+  StepReport r = solver_->SolveFully();
+  r.milliseconds = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - pending_since_).count();
+  Record("exact shape field", r);
+  return ShapeRefinement::kReSolved;
 }
 
 Status Session::SetFabrication(const FabricationParameters& f) {

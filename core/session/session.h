@@ -10,7 +10,7 @@
 #include <string>
 #include <vector>
 
-#include "geometry/background_sdf_grid.h"
+#include "geometry/background_shape_field.h"
 #include "geometry/containment_check.h"
 #include "geometry/shape_segmentation.h"
 #include "geometry/target_shape.h"
@@ -102,6 +102,14 @@ struct FitReport {
   double seconds = 0;
 };
 
+// What Session::RefineShape did with the edited shape's own field.
+enum class ShapeRefinement {
+  kNothing,   // none was being built, or (not waiting) it is not ready yet
+  kTaken,     // taken without a solve: the shape was restored (undo, redo, a session file)
+  kReSolved,  // taken, and the design re-solved in it (the log's last entry)
+  kNotBuilt,  // it could not be built or taken: the warped field stays, warnings().back() says why
+};
+
 class Session {
  public:
   static Result<std::unique_ptr<Session>> Open(const std::string& template_path, const std::string& shape_path,
@@ -166,11 +174,12 @@ class Session {
   const ShapeEdit& shape_edit() const { return shape_edit_; }
   // Whether the edited shape's own distance field is still being built.
   bool is_refining_shape() const { return pending_field_ != nullptr; }
-  // Takes the edited shape's own field once it is built (wait: waits for it) and re-solves in it
-  // (logged as "exact shape field", timed from the edit: what the edit took before it had a
-  // warped field to start on); false when there was nothing to take. A field that could not
-  // be built leaves the warped one, which is safe, and a warning.
-  bool RefineShape(bool wait);
+  // Takes the edited shape's own field and Embree's tree for queries once they are built (wait:
+  // waits for them) and re-solves in them (logged as "exact shape field", timed from the edit:
+  // what the edit took before it had a warped field to start on), unless the shape was restored
+  // (RestoreSnapshot). A field that could not be built leaves the warped one, which is safe, and
+  // a warning.
+  ShapeRefinement RefineShape(bool wait);
   // Fabrication parameters changed live (d_O, d_gap, minimum teeth): the constraints are rebuilt
   // and the mechanism re-solved; refused, with the session unchanged, when no valid state exists.
   Status SetFabrication(const FabricationParameters& fabrication);
@@ -217,10 +226,10 @@ class Session {
   Mesh loaded_mesh_;       // the placed shape before any shape edit
   SdfGrid loaded_grid_;    // its distance field, which an edit's warp reads
   ShapeEdit shape_edit_;
-  std::unique_ptr<BackgroundSdfGrid> pending_field_;  // the current edited shape's own field, being built
+  std::unique_ptr<BackgroundShapeField> pending_field_;  // the current edited shape's own field, being built
   bool pending_resolves_ = false;                     // re-solve when it is taken (not after a restore)
   std::chrono::steady_clock::time_point pending_since_;  // the edit's start: the field's step is timed from it
-  std::vector<std::unique_ptr<BackgroundSdfGrid>> cancelled_fields_;  // stopping; dropped once done
+  std::vector<std::unique_ptr<BackgroundShapeField>> cancelled_fields_;  // stopping; dropped once done
   std::unique_ptr<MechanismSolver> solver_;
   std::optional<ShapeSegmentation> segmentation_;
   SessionOptions options_;

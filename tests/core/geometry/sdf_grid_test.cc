@@ -4,7 +4,7 @@
 
 #include <random>
 
-#include "geometry/background_sdf_grid.h"
+#include "geometry/background_shape_field.h"
 #include "geometry/exact_shape.h"
 #include "geometry/shape_edit.h"
 #include "io/mesh_io.h"
@@ -121,18 +121,26 @@ TEST(SdfGrid, AUniformScaleWarpIsTheScaledShapesOwnField) {
   EXPECT_FALSE(grid->Warped({AxisMap(), AxisMap(), AxisMap()}).is_warped());
 }
 
-TEST(SdfGrid, ABuildOnItsOwnThreadGivesTheSameFieldOrStopsWhenCancelled) {
+TEST(SdfGrid, ABuildOnItsOwnThreadGivesTheSameFieldAndTreeOrStopsWhenCancelled) {
   const Mesh car = ProjectCar();
   auto direct = SdfGrid::Build(car, WithVoxels(64));
   ASSERT_TRUE(direct.ok());
-  BackgroundSdfGrid side(car, WithVoxels(64));
+  BackgroundShapeField side(car, WithVoxels(64));
   auto taken = side.Take();
   ASSERT_TRUE(taken.ok()) << taken.error().message;
   EXPECT_TRUE(side.ready());
-  EXPECT_EQ(taken->ToBytes(), direct->ToBytes());
+  EXPECT_EQ(taken->grid.ToBytes(), direct->ToBytes());
+  // Its Embree tree answers as one built here.
+  auto exact = ExactShape::Build(car);
+  ASSERT_TRUE(exact.ok() && taken->exact);
+  const Box3 box = BoundingBox(car);
+  for (double t = 0.05; t < 1; t += 0.1) {
+    const Eigen::Vector3d p = box.min + t * box.size();
+    EXPECT_EQ(taken->exact->SignedDistance(p), (*exact)->SignedDistance(p)) << t;
+  }
   EXPECT_FALSE(side.Take().ok());  // once only
 
-  BackgroundSdfGrid stopped(car, WithVoxels(384));  // long enough to be stopped on the way
+  BackgroundShapeField stopped(car, WithVoxels(384));  // long enough to be stopped on the way
   stopped.Cancel();
   auto none = stopped.Take();
   ASSERT_FALSE(none.ok());

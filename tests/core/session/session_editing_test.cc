@@ -83,7 +83,7 @@ TEST(SessionEditing, AScriptsShapeStepIsTheShapeEditTimedToItsValidState) {
   // A script waits for the edited shape's own field (the same on any machine).
   EXPECT_FALSE(by_script->is_refining_shape());
   ASSERT_TRUE(by_call->EditShape(step.shape).ok());
-  ASSERT_TRUE(by_call->RefineShape(true));
+  ASSERT_EQ(by_call->RefineShape(true), ShapeRefinement::kReSolved);
   EXPECT_EQ(by_script->shape_edit(), step.shape);
   ExpectSameDesign(by_script->design(), by_call->design());
   ASSERT_GE(by_script->log().size(), 2u);
@@ -119,14 +119,14 @@ TEST(SessionEditing, AShapeEditIsValidAtOnceAndTakesItsOwnFieldWhenBuilt) {
   EXPECT_LE(MaxHard(*s), 1e-6);
   ContainmentCheck at_once = s->VerifyContainment();
   EXPECT_TRUE(at_once.is_ok) << at_once.worst_component << " " << at_once.min_margin_mm;
-  ASSERT_TRUE(s->RefineShape(true));
+  ASSERT_EQ(s->RefineShape(true), ShapeRefinement::kReSolved);
   EXPECT_FALSE(s->is_refining_shape());
   EXPECT_FALSE(s->shape().grid->is_warped());
   EXPECT_EQ(s->log().back().action, "exact shape field");
   EXPECT_TRUE(s->log().back().report.accepted());
   EXPECT_LE(MaxHard(*s), 1e-6);
   EXPECT_TRUE(s->VerifyContainment().is_ok);
-  EXPECT_FALSE(s->RefineShape(true));  // nothing more to take
+  EXPECT_EQ(s->RefineShape(true), ShapeRefinement::kNothing);  // nothing more to take
 
   // A uniform scale's warp is the scaled shape's own field: nothing is built on the side.
   ShapeEdit grow;
@@ -140,7 +140,7 @@ TEST(SessionEditing, AShapeEditIsValidAtOnceAndTakesItsOwnFieldWhenBuilt) {
   ShapeEdit other = e;
   other.slabs[0].amount_mm = 4;
   ASSERT_TRUE(s->EditShape(other).ok());
-  ASSERT_TRUE(s->RefineShape(true));
+  ASSERT_EQ(s->RefineShape(true), ShapeRefinement::kReSolved);
   auto own = SdfGrid::Build(s->shape().mesh, s->options().shape.grid);
   ASSERT_TRUE(own.ok());
   EXPECT_EQ(s->shape().grid->ToBytes(), own->ToBytes());
@@ -161,7 +161,7 @@ TEST(SessionEditing, APreviewBuildsNoFieldUntilTheEditIsMadeForGood) {
   ASSERT_TRUE(s->EditShape(e).ok());
   EXPECT_EQ(s->log().size(), steps);  // nothing to solve again
   EXPECT_TRUE(s->is_refining_shape());
-  ASSERT_TRUE(s->RefineShape(true));
+  ASSERT_EQ(s->RefineShape(true), ShapeRefinement::kReSolved);
   EXPECT_FALSE(s->shape().grid->is_warped());
   ASSERT_TRUE(s->EditShape(e).ok());  // in place with its own field: nothing to do
   EXPECT_FALSE(s->is_refining_shape());
@@ -200,7 +200,7 @@ TEST(SessionEditing, FabricationChangeResolvesAndAnImpossibleOneIsRefused) {
 }
 
 TEST(SessionEditing, SnapshotRestoresDesignFixedParametersFabricationAndShapeExactly) {
-  auto s = OpenGearbox();
+  auto s = OpenGearbox(96);  // coarse: the restored shape's own field is waited for below
   ASSERT_TRUE(s);
   SessionState start = s->Snapshot();
   int gear = s->mechanism().IndexOf("gear_mid");
@@ -222,6 +222,12 @@ TEST(SessionEditing, SnapshotRestoresDesignFixedParametersFabricationAndShapeExa
   EXPECT_TRUE(s->solver().IsFixed(gear, slot::kTeeth));
   EXPECT_EQ(s->shape_edit(), e);
   EXPECT_LE(MaxHard(*s), 1e-6);
+  // The restored shape's own field is taken without a solve: the restoration stays exact.
+  const size_t steps = s->log().size();
+  EXPECT_EQ(s->RefineShape(true), ShapeRefinement::kTaken);
+  EXPECT_FALSE(s->shape().grid->is_warped());
+  EXPECT_EQ(s->log().size(), steps);
+  ExpectSameDesign(edited.design, s->design());
 }
 
 TEST(SessionFile, SaveThenOpenGivesTheSameSessionBitForBit) {
