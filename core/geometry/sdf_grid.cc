@@ -150,7 +150,9 @@ Result<SdfGrid> SdfGrid::Build(const Mesh& mesh, const SdfGridOptions& options) 
     float exterior = static_cast<float>(pad / voxel + 2);
     float interior = std::numeric_limits<float>::max();  // true distances all the way in
     CancelFlag cancel(options.cancel.get());
-    auto vdb = openvdb::tools::meshToSignedDistanceField<openvdb::FloatGrid>(
+    // Through the base class: the library's own instantiation is used (OpenVDB declares it extern),
+    // so this file does not compile the mesh-to-volume templates again.
+    auto vdb = openvdb::tools::meshToSignedDistanceField<openvdb::FloatGrid, openvdb::util::NullInterrupter>(
         cancel, *xform, points, triangles, quads, exterior, interior);
     if (cancel.wasInterrupted()) return MakeError(kCancelledBuild);
 

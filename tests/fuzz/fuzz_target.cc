@@ -1,21 +1,25 @@
 // One libFuzzer entry point per loader (issue 13): the input is a file's bytes, the loader must
-// return a value or an error and never crash, hang or throw. COGFORM_FUZZ_TARGET picks the loader:
+// return a value or an error and never crash, hang or throw. The target's name picks the loader
+// (COGFORM_FUZZ_TARGET for libFuzzer, the first argument for the replay):
 //   template     ParseTemplate (a mechanical template, JSON)
 //   edit_script  ParseEditScript against DRIVETRAIN
 //   design       ParseDesign (a design.json) against DRIVETRAIN
 //   segmentation ParseSegmentation against WIND-UP, in a box of a shape
 //   session      ParseSessionFile, then its design against DRIVETRAIN (no file it names is opened)
 //   mesh_obj, mesh_stl, mesh_ply, mesh_off   ReadMesh of a file with that extension
-// Built with clang's -fsanitize=fuzzer,address,undefined by tools/fuzz.sh, and with the project's
-// compiler as a replay of the seed corpus in ctest (replay_main.cc).
+// Built with clang's -fsanitize=fuzzer,address,undefined by tools/fuzz.sh, one binary a target, and
+// with the project's compiler as one replay of the seed corpus for every target in ctest
+// (replay_main.cc).
 #include <cstddef>
 #include <cstdint>
 #include <cstdio>
 #include <exception>
 #include <fstream>
 #include <string>
+#include <utility>
 #include <unistd.h>
 
+#include "fuzz/fuzz_target.h"
 #include "io/design_reader.h"
 #include "io/edit_script.h"
 #include "io/mesh_io.h"
@@ -24,9 +28,6 @@
 #include "io/template_json.h"
 #include "support/shapes.h"
 
-#ifndef COGFORM_FUZZ_TARGET
-#error "define COGFORM_FUZZ_TARGET"
-#endif
 #ifndef COGFORM_SOURCE_DIR
 #error "define COGFORM_SOURCE_DIR"
 #endif
@@ -71,37 +72,63 @@ std::string MeshFile(const std::string& extension) {
   return dir + "/cogform_fuzz_" + std::to_string(getpid()) + extension;
 }
 
-void Run(const std::string& target, const uint8_t* data, size_t size) {
-  const std::string text(reinterpret_cast<const char*>(data), size);
-  if (target == "template") {
-    (void)ParseTemplate(text, "fuzz.json");
-  } else if (target == "edit_script") {
-    (void)ParseEditScript(text, "fuzz.json", Drivetrain());
-  } else if (target == "design") {
-    (void)ParseDesign(text, "fuzz.json", Drivetrain());
-  } else if (target == "segmentation") {
-    (void)ParseSegmentation(text, "fuzz.json", Windup(), BoxShape());
-  } else if (target == "session") {
-    auto contents = ParseSessionFile(text, "fuzz.json");
-    if (contents) (void)ReadSessionState(*contents, "fuzz.json", Drivetrain());
-  } else if (target.rfind("mesh_", 0) == 0) {
-    std::string path = MeshFile("." + target.substr(5));
-    {
-      std::ofstream out(path, std::ios::binary);
-      out.write(reinterpret_cast<const char*>(data), static_cast<std::streamsize>(size));
-    }
-    (void)ReadMesh(path);
-    std::remove(path.c_str());
-  } else {
-    std::fprintf(stderr, "fuzz: unknown target '%s'\n", target.c_str());
-    std::abort();
+void ReadMeshFile(const std::string& extension, const uint8_t* data, size_t size) {
+  std::string path = MeshFile(extension);
+  {
+    std::ofstream out(path, std::ios::binary);
+    out.write(reinterpret_cast<const char*>(data), static_cast<std::streamsize>(size));
   }
+  (void)ReadMesh(path);
+  std::remove(path.c_str());
+}
+
+// Each target's name and what it does with an input.
+using Loader = void (*)(const uint8_t* data, size_t size);
+std::string Text(const uint8_t* data, size_t size) { return std::string(reinterpret_cast<const char*>(data), size); }
+const std::pair<const char*, Loader> kTargets[] = {
+    {"template", [](const uint8_t* d, size_t n) { (void)ParseTemplate(Text(d, n), "fuzz.json"); }},
+    {"edit_script", [](const uint8_t* d, size_t n) { (void)ParseEditScript(Text(d, n), "fuzz.json", Drivetrain()); }},
+    {"design", [](const uint8_t* d, size_t n) { (void)ParseDesign(Text(d, n), "fuzz.json", Drivetrain()); }},
+    {"segmentation",
+     [](const uint8_t* d, size_t n) { (void)ParseSegmentation(Text(d, n), "fuzz.json", Windup(), BoxShape()); }},
+    {"session",
+     [](const uint8_t* d, size_t n) {
+       auto contents = ParseSessionFile(Text(d, n), "fuzz.json");
+       if (contents) (void)ReadSessionState(*contents, "fuzz.json", Drivetrain());
+     }},
+    {"mesh_obj", [](const uint8_t* d, size_t n) { ReadMeshFile(".obj", d, n); }},
+    {"mesh_stl", [](const uint8_t* d, size_t n) { ReadMeshFile(".stl", d, n); }},
+    {"mesh_ply", [](const uint8_t* d, size_t n) { ReadMeshFile(".ply", d, n); }},
+    {"mesh_off", [](const uint8_t* d, size_t n) { ReadMeshFile(".off", d, n); }},
+};
+
+Loader Find(const std::string& target) {
+  for (const auto& [name, loader] : kTargets)
+    if (target == name) return loader;
+  return nullptr;
 }
 
 }  // namespace
 
+namespace cogform::fuzz {
+
+bool IsTarget(const std::string& target) { return Find(target) != nullptr; }
+
+void Run(const std::string& target, const uint8_t* data, size_t size) {
+  Loader loader = Find(target);
+  if (!loader) {
+    std::fprintf(stderr, "fuzz: unknown target '%s'\n", target.c_str());
+    std::abort();
+  }
+  loader(data, size);
+}
+
+}  // namespace cogform::fuzz
+
+#ifdef COGFORM_FUZZ_TARGET
 extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   // An exception escaping a loader is a finding like a crash: let it terminate the run.
-  Run(COGFORM_FUZZ_TARGET, data, size);
+  cogform::fuzz::Run(COGFORM_FUZZ_TARGET, data, size);
   return 0;
 }
+#endif
