@@ -19,6 +19,7 @@ if [[ -e "$out/gui/cogform-gui" ]]; then
   echo "check-core-without-gui: cogform-gui was built" >&2
   exit 1
 fi
+"$root/tools/seed-ctest-costs.sh" "$out" sanitized
 cd "$out"
 # The four templates' exports (CliExport) ran in the full build a moment ago on the very same core
 # code: here they would only double CI's time.

@@ -151,9 +151,18 @@ Result<std::unique_ptr<Session>> OpenSession(const Args& a, const SessionOptions
   return Session::Open(std::move(*t), a.values.at("shape"), o);
 }
 
-void PrintWarnings(const Session& s) {
-  for (const auto& w : s.warnings()) std::fprintf(stderr, "cogform: warning: %s\n", w.c_str());
+// The session's warnings from the first'th on (an edit can add one, e.g. a shape edit whose own
+// field could not be built); returns how many there are now.
+size_t PrintWarningsFrom(const Session& s, size_t first) {
+  for (size_t k = first; k < s.warnings().size(); ++k) std::fprintf(stderr, "cogform: warning: %s\n", s.warnings()[k].c_str());
+  return s.warnings().size();
+}
+
+// What opening the session warned of, and which way the shape was put up.
+size_t PrintWarnings(const Session& s) {
+  const size_t printed = PrintWarningsFrom(s, 0);
   if (!s.shape().up_why.empty()) std::printf("shape: %s\n", s.shape().up_why.c_str());
+  return printed;
 }
 
 // Ctrl+C asks a fit or an export to stop; an export it then removes what it had staged and leaves the folder as it was.
@@ -200,7 +209,7 @@ int Retarget(int argc, char** argv) {
   if (auto folder = PrepareOutputFolder(a.values.at("out")); !folder) return Fail(kBadInput, folder.error().message);
   auto session = OpenSession(a, *options, &edits);
   if (!session) return Fail(kBadInput, session.error().message);
-  PrintWarnings(**session);
+  const size_t warned = PrintWarnings(**session);
   // With neither drags, a design to continue nor an offset of the user's, the template is placed
   // by the automatic fit.
   const bool fit = !a.values.count("edits") && !a.values.count("design") && !a.values.count("offset") &&
@@ -208,6 +217,7 @@ int Retarget(int argc, char** argv) {
   FitReport fit_report;  // the fit's, when it ran
   if (a.values.count("edits")) {
     auto applied = (*session)->ApplyAll(edits);
+    PrintWarningsFrom(**session, warned);
     if (!applied) return Fail(kBadInput, a.values.at("edits") + ": " + applied.error().message);
   } else if (fit) {
     FitOptions fo;
@@ -419,7 +429,7 @@ int Profile(int argc, char** argv) {
   auto session = OpenSession(a, *options, &edits);
   if (!session) return Fail(kBadInput, session.error().message);
   Session& s = **session;
-  PrintWarnings(s);
+  size_t warned = PrintWarnings(s);
   std::vector<ProjectionMethod> methods;
   if (method == "both" || method == "fast") methods.push_back(ProjectionMethod::kFast);
   if (method == "both" || method == "paper") methods.push_back(ProjectionMethod::kPaper);
@@ -436,6 +446,7 @@ int Profile(int argc, char** argv) {
     if (!reset) return Fail(kBadInput, reset.error().message);
     s.solver().set_method(m);
     auto applied = s.ApplyAll(edits);
+    warned = PrintWarningsFrom(s, warned);
     if (!applied) return Fail(kBadInput, applied.error().message);
     nlohmann::json drag = StepStatisticsToJson(StatisticsOf(s.log(), "drag"));
     nlohmann::json rel = StepStatisticsToJson(StatisticsOf(s.log(), "release"));

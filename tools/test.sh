@@ -6,5 +6,6 @@ set -euo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)
 "$root/tools/install-deps.sh" --gui
 "$root/tools/build.sh"
+"$root/tools/seed-ctest-costs.sh" "$root/build" release
 (cd "$root/build" && ctest --output-on-failure -j"$(nproc)" --timeout 900)
 "$root/tools/check-core-without-gui.sh"
