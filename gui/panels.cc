@@ -327,6 +327,8 @@ void Editor::DrawStatusBar() {
     text += " -- refused by: " + Describe(view_.rejected_by, 3);
   }
   if (view_.is_paused) text = "[paused] " + text;
+  // Until then the mechanism is kept inside by the loaded shape's field read through the edit.
+  if (view_.is_refining_shape) text += "  (building the edited shape's own distance field: a little more room may follow)";
   ImGui::TextColored(view_.message_is_error ? kRed : ImVec4(0.15f, 0.15f, 0.15f, 1), "%s", text.c_str());
   ImGui::End();
 }

@@ -82,7 +82,7 @@ void SolverWorker::Run() {
         TakeShapeField(false);
         lock.lock();
         running_command_ = false;
-        refining_shape_ = session_->is_refining_shape();
+        refining_shape_ = view_.is_refining_shape = session_->is_refining_shape();
         lock.unlock();
         idle_.notify_all();
         continue;
@@ -95,7 +95,7 @@ void SolverWorker::Run() {
     {
       std::lock_guard<std::mutex> lock(mutex_);
       running_command_ = false;
-      refining_shape_ = session_ && session_->is_refining_shape();
+      refining_shape_ = view_.is_refining_shape = session_ && session_->is_refining_shape();
       view_.is_busy = !queue_.empty();
     }
     idle_.notify_all();

@@ -74,6 +74,7 @@ struct WorkerView {
   std::vector<Violation> rejected_by;    // hard constraints that refused the last rejected step
   std::vector<ConflictMember> conflict;  // and what it conflicts with (its message says it in words)
   bool is_busy = false;                  // commands waiting or running
+  bool is_refining_shape = false;        // an edited shape's own distance field is being built
   bool is_paused = false;
   bool can_undo = false, can_redo = false;
   std::string undo_label, redo_label;

@@ -96,6 +96,7 @@ TEST_F(SolverWorkerTest, AnEditedShapesOwnFieldArrivesOnItsOwnAndIsReSolvedIn) {
   WorkerView v = worker.View();
   ASSERT_FALSE(v.message_is_error) << v.message;
   EXPECT_EQ(v.last_action, "the edited shape's own distance field");
+  EXPECT_FALSE(v.is_refining_shape);  // the status line no longer says it is being built
   EXPECT_TRUE(v.last_report.accepted());
   EXPECT_LE(v.max_hard_residual, v.hard_tolerance_mm);
   EXPECT_TRUE(v.containment_ok);
@@ -125,6 +126,7 @@ TEST_F(SolverWorkerTest, ASliderPreviewsTheShapeAndItsReleaseIsTheEdit) {
   ASSERT_FALSE(moving.message_is_error) << moving.message;
   EXPECT_EQ(moving.shape_edit.scale.z(), 1.06);
   EXPECT_EQ(moving.last_action, "edit shape (preview)");
+  EXPECT_FALSE(moving.is_refining_shape);  // a preview builds no field
   EXPECT_FALSE(moving.can_undo);
   EXPECT_LE(moving.max_hard_residual, moving.hard_tolerance_mm);
   EXPECT_TRUE(moving.containment_ok);
