@@ -56,7 +56,7 @@ WorkerView SolverWorker::View() const {
 
 void SolverWorker::WaitIdle() const {
   std::unique_lock<std::mutex> lock(mutex_);
-  idle_.wait(lock, [&] { return (queue_.empty() && !running_command_ && !refining_shape_) || stop_; });
+  idle_.wait(lock, [&] { return (queue_.empty() && !running_command_ && !view_.is_refining_shape) || stop_; });
 }
 
 std::vector<double> SolverWorker::step_milliseconds() const {
@@ -82,7 +82,7 @@ void SolverWorker::Run() {
         TakeShapeField(false);
         lock.lock();
         running_command_ = false;
-        refining_shape_ = view_.is_refining_shape = session_->is_refining_shape();
+        view_.is_refining_shape = session_->is_refining_shape();
         lock.unlock();
         idle_.notify_all();
         continue;
@@ -95,7 +95,7 @@ void SolverWorker::Run() {
     {
       std::lock_guard<std::mutex> lock(mutex_);
       running_command_ = false;
-      refining_shape_ = view_.is_refining_shape = session_ && session_->is_refining_shape();
+      view_.is_refining_shape = session_ && session_->is_refining_shape();
       view_.is_busy = !queue_.empty();
     }
     idle_.notify_all();

@@ -74,7 +74,7 @@ struct WorkerView {
   std::vector<Violation> rejected_by;    // hard constraints that refused the last rejected step
   std::vector<ConflictMember> conflict;  // and what it conflicts with (its message says it in words)
   bool is_busy = false;                  // commands waiting or running
-  bool is_refining_shape = false;        // an edited shape's own distance field is being built
+  bool is_refining_shape = false;        // an edited shape's own distance field is being built (WaitIdle waits)
   bool is_paused = false;
   bool can_undo = false, can_redo = false;
   std::string undo_label, redo_label;
@@ -162,7 +162,6 @@ class SolverWorker {
   mutable std::condition_variable wake_, idle_;
   std::deque<Command> queue_;
   bool running_command_ = false;
-  bool refining_shape_ = false;  // an edited shape's own field is being built (WaitIdle waits for it)
   bool stop_ = false;
   std::atomic<bool> cancel_export_{false};
   std::atomic<bool> cancel_fit_{false};

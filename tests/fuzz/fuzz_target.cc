@@ -114,6 +114,12 @@ namespace cogform::fuzz {
 
 bool IsTarget(const std::string& target) { return Find(target) != nullptr; }
 
+std::string TargetNames() {
+  std::string names;
+  for (const auto& [name, loader] : kTargets) names += (names.empty() ? "" : ", ") + std::string(name);
+  return names;
+}
+
 void Run(const std::string& target, const uint8_t* data, size_t size) {
   Loader loader = Find(target);
   if (!loader) {

@@ -8,6 +8,8 @@
 namespace cogform::fuzz {
 
 bool IsTarget(const std::string& target);
+// Every target's name, comma separated (for a usage line).
+std::string TargetNames();
 // Feeds one input to the target's loader; an unknown target aborts.
 void Run(const std::string& target, const uint8_t* data, size_t size);
 

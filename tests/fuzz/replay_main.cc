@@ -13,8 +13,7 @@
 
 int main(int argc, char** argv) {
   if (argc < 3 || !cogform::fuzz::IsTarget(argv[1])) {
-    std::fprintf(stderr, "usage: %s TARGET FILE... (TARGET: template, edit_script, design, segmentation, session, "
-                 "mesh_obj, mesh_stl, mesh_ply or mesh_off)\n", argv[0]);
+    std::fprintf(stderr, "usage: %s TARGET FILE... (TARGET one of: %s)\n", argv[0], cogform::fuzz::TargetNames().c_str());
     return 2;
   }
   const std::string target = argv[1];
