@@ -820,7 +820,7 @@ double MechanismSolver::UserEnergy(const Design& d, int skip) const {
 
 // The containment step of 5.2: move along minus the gradient of the energy (containment, and
 // the user terms when asked), scaled so that the largest coordinate change is step_mm.
-void MechanismSolver::EnergyGradientStep(double step_mm, int pinned, bool with_user) {
+bool MechanismSolver::EnergyGradientStep(double step_mm, int pinned, bool with_user) {
   std::map<double*, std::array<double, kScalarCount>> gradient;
   const auto& comps = template_->components;
   if (with_user)
@@ -855,7 +855,7 @@ void MechanismSolver::EnergyGradientStep(double step_mm, int pinned, bool with_u
   double biggest = 0;
   for (auto& [ptr, g] : gradient)
     for (double v : g) biggest = std::max(biggest, std::abs(v));
-  if (biggest <= 0) return;
+  if (biggest <= 0) return false;
   double scale = step_mm / biggest;
   for (auto& [ptr, g] : gradient)
     for (int k = 0; k < kScalarCount; ++k) ptr[k] -= scale * g[k];
@@ -864,6 +864,7 @@ void MechanismSolver::EnergyGradientStep(double step_mm, int pinned, bool with_u
     for (int k = 0; k < kScalarCount; ++k)
       if (IsScalarFree(comps[i], k))
         work_.parts[i].s[k] = std::clamp(work_.parts[i].s[k], comps[i].bounds[k].lo, comps[i].bounds[k].hi);
+  return true;
 }
 
 bool IsAccepted(StepOutcome o) {
@@ -955,7 +956,7 @@ StepReport MechanismSolver::Drag(int component, const Eigen::Vector3d& target) {
   while (true) {
     work_.parts = valid_.parts;
     work_.SetPosition(component, target);
-    EnergyGradientStep(step, component, false);
+    const bool stepped = EnergyGradientStep(step, component, false);
     r.iterations += ProjectWork();
     if (last_projection_worst_ <= options_.hard_tolerance_mm) {
       double e = ContainmentEnergy(work_);
@@ -968,6 +969,10 @@ StepReport MechanismSolver::Drag(int component, const Eigen::Vector3d& target) {
     } else {
       MaxHardResidual(work_, &violated);  // names them, for the report if no attempt succeeds
     }
+    // With no containment gradient every shorter step starts where this one did, and the
+    // projection (deterministic) would land where it landed: a refused drag of a part well inside
+    // the shape ran its three attempts alike (3 x 600 iterations on WIND-UP).
+    if (!stepped) break;
     if (step / 2 < options_.min_step_mm) break;
     step /= 2;
     ++r.halvings;
@@ -1032,7 +1037,7 @@ StepReport MechanismSolver::SolveFully() {
   double step = options_.initial_step_mm;
   for (int k = 0; k < options_.max_descent_steps && best > 1e-12 && step >= options_.min_step_mm && NowSeconds() < solve_deadline_; ++k) {
     work_.parts = valid_.parts;
-    EnergyGradientStep(step, -1, true);
+    if (!EnergyGradientStep(step, -1, true)) break;  // E is flat here: no step can lower it
     r.iterations += ProjectWork();
     double e = energy(work_);
     if (MaxHardResidual(work_, nullptr) <= options_.hard_tolerance_mm && e < best - 1e-12) {

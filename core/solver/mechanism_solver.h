@@ -218,7 +218,9 @@ class MechanismSolver {
   bool IsValidNearSet() const;
   double ContainmentEnergy(const Design& d) const;
   double UserEnergy(const Design& d, int skip_component) const;
-  void EnergyGradientStep(double step_mm, int pinned, bool with_user);
+  // False when the energy's gradient is zero: nothing moved, and no other step length would move
+  // anything either.
+  bool EnergyGradientStep(double step_mm, int pinned, bool with_user);
   void Pin(int component, bool pinned);
   void HoldScalars(int component, int extra_slot);
   StepReport Finish(StepReport r, double start_seconds);

@@ -69,6 +69,9 @@ TEST_F(DrivetrainSolver, InfeasibleDragIsRejectedWithTheConstraintsThatRefused) 
   // A wheel centre 5 mm above the ground needs a 5 mm radius; the template allows 12 at least.
   StepReport r = s->Drag(wheel, Eigen::Vector3d(55, 35, 5));
   EXPECT_FALSE(r.accepted());
+  // No shape, so no containment gradient: a shorter containment step would start where the
+  // first attempt did, and is not tried.
+  EXPECT_EQ(r.halvings, 0);
   ASSERT_FALSE(r.violated.empty());
   bool names_the_radius_or_ground = false;
   for (const auto& v : r.violated) {
