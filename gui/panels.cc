@@ -7,6 +7,7 @@
 #include <cstdio>
 
 #include "gui/editor.h"
+#include "gui/status_text.h"
 #include "util/statistics.h"
 
 namespace cogform::gui {
@@ -322,13 +323,7 @@ void Editor::DrawStatusBar() {
   ImGui::SetNextWindowSize(ImVec2(width_, kStatusHeight));
   ImGui::Begin("status", nullptr,
                ImGuiWindowFlags_NoDecoration | ImGuiWindowFlags_NoMove | ImGuiWindowFlags_NoSavedSettings);
-  std::string text = view_.message;
-  if (!view_.rejected_by.empty()) {
-    text += " -- refused by: " + Describe(view_.rejected_by, 3);
-  }
-  if (view_.is_paused) text = "[paused] " + text;
-  // Until then the mechanism is kept inside by the loaded shape's field read through the edit.
-  if (view_.is_refining_shape) text += "  (building the edited shape's own distance field: a little more room may follow)";
+  const std::string text = StatusText(view_);
   ImGui::TextColored(view_.message_is_error ? kRed : ImVec4(0.15f, 0.15f, 0.15f, 1), "%s", text.c_str());
   ImGui::End();
 }

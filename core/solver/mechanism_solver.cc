@@ -786,7 +786,7 @@ double MechanismSolver::MaxHardResidual(const Design& d, std::vector<Violation>*
   for (const auto& f : problems_->fixed) {
     double off = std::abs(d.parts[f.component].s[f.slot] - f.value);
     worst = std::max(worst, off);
-    if (off > options_.hard_tolerance_mm) bad.push_back({template_->components[f.component].id + ": fixed parameter", {f.component}, off});
+    if (off > options_.hard_tolerance_mm) bad.push_back({template_->components[f.component].id + ": fixed parameter", {f.component}, off, ""});
   }
   if (violated) SortViolations(std::move(bad), violated);
   return worst;
@@ -1210,7 +1210,7 @@ double MechanismSolver::MaxHardResidual(std::vector<Violation>* violated) const 
   for (const auto& v : Evaluate()) {
     if (!v.term->is_hard) continue;
     worst = std::max(worst, v.max_abs_residual);
-    if (v.max_abs_residual > options_.hard_tolerance_mm) bad.push_back({v.term->name, v.term->components, v.max_abs_residual});
+    if (v.max_abs_residual > options_.hard_tolerance_mm) bad.push_back({v.term->name, v.term->components, v.max_abs_residual, v.term->json_path});
   }
   if (violated) SortViolations(std::move(bad), violated);
   return worst;
