@@ -818,15 +818,15 @@ double MechanismSolver::UserEnergy(const Design& d, int skip) const {
   return e;
 }
 
-// The containment step of 5.2: move along minus the gradient of the energy (containment, and
-// the user terms when asked), scaled so that the largest coordinate change is step_mm.
-bool MechanismSolver::EnergyGradientStep(double step_mm, int pinned, bool with_user) {
-  std::map<double*, std::array<double, kScalarCount>> gradient;
+// The gradient of the energy at work_ (containment, and the user terms when asked), per block
+// the containment step moves: axes move with the projection, the pinned part's place not at all.
+MechanismSolver::EnergyGradient MechanismSolver::EnergyGradientAtWork(int pinned, bool with_user) {
+  EnergyGradient gradient;
   const auto& comps = template_->components;
   if (with_user)
     for (const auto& u : work_.user) {
       if (u.component == pinned) continue;
-      auto& g = gradient[work_.parts[u.component].x];
+      auto& g = gradient.blocks[{u.component, static_cast<int>(Block::kPosition)}];
       for (int k = 0; k < 3; ++k) g[k] += u.priority * (work_.parts[u.component].x[k] - u.target[k]) / options_.containment_weight;
     }
   for (const auto& t : containment_) {
@@ -845,26 +845,32 @@ bool MechanismSolver::EnergyGradientStep(double step_mm, int pinned, bool with_u
       if (t.blocks[b].block == Block::kAxis) continue;  // axes move with the projection
       if (t.blocks[b].block == Block::kPosition && t.blocks[b].component == pinned) continue;
       int size = t.cost->parameter_block_sizes()[b];
-      auto& g = gradient[BlockPointer(&work_, t.blocks[b])];
+      auto& g = gradient.blocks[{t.blocks[b].component, static_cast<int>(t.blocks[b].block)}];
       for (int k = 0; k < size; ++k) {
         if (t.blocks[b].block == Block::kScalars && !IsScalarFree(comps[t.blocks[b].component], k)) continue;
         for (int row = 0; row < m; ++row) g[k] += jac[b][row * size + k] * r[row];
       }
     }
   }
-  double biggest = 0;
-  for (auto& [ptr, g] : gradient)
-    for (double v : g) biggest = std::max(biggest, std::abs(v));
-  if (biggest <= 0) return false;
-  double scale = step_mm / biggest;
-  for (auto& [ptr, g] : gradient)
-    for (int k = 0; k < kScalarCount; ++k) ptr[k] -= scale * g[k];
-  // Keep scalars within their bounds.
+  for (const auto& [key, g] : gradient.blocks)
+    for (double v : g) gradient.biggest = std::max(gradient.biggest, std::abs(v));
+  return gradient;
+}
+
+// The containment step of 5.2: move work_ along minus the gradient, scaled so that the largest
+// coordinate change is step_mm, and keep the scalars within their bounds.
+void MechanismSolver::StepDownEnergy(const EnergyGradient& gradient, double step_mm) {
+  if (gradient.is_flat()) return;
+  const double scale = step_mm / gradient.biggest;
+  for (const auto& [key, g] : gradient.blocks) {
+    double* p = BlockPointer(&work_, {key.first, static_cast<Block>(key.second)});
+    for (int k = 0; k < kScalarCount; ++k) p[k] -= scale * g[k];
+  }
+  const auto& comps = template_->components;
   for (size_t i = 0; i < comps.size(); ++i)
     for (int k = 0; k < kScalarCount; ++k)
       if (IsScalarFree(comps[i], k))
         work_.parts[i].s[k] = std::clamp(work_.parts[i].s[k], comps[i].bounds[k].lo, comps[i].bounds[k].hi);
-  return true;
 }
 
 bool IsAccepted(StepOutcome o) {
@@ -953,10 +959,14 @@ StepReport MechanismSolver::Drag(int component, const Eigen::Vector3d& target) {
   // Containment energy before the step: a step that makes it worse is the oscillation the
   // paper's halving of Delta is there to damp; one that does not is taken at once.
   double before = ContainmentEnergy(valid_);
+  // Every attempt starts at the same state, so at the same gradient: only Delta differs.
+  work_.parts = valid_.parts;
+  work_.SetPosition(component, target);
+  const EnergyGradient gradient = EnergyGradientAtWork(component, false);
   while (true) {
     work_.parts = valid_.parts;
     work_.SetPosition(component, target);
-    const bool stepped = EnergyGradientStep(step, component, false);
+    StepDownEnergy(gradient, step);
     r.iterations += ProjectWork();
     if (last_projection_worst_ <= options_.hard_tolerance_mm) {
       double e = ContainmentEnergy(work_);
@@ -971,8 +981,8 @@ StepReport MechanismSolver::Drag(int component, const Eigen::Vector3d& target) {
     }
     // With no containment gradient every shorter step starts where this one did, and the
     // projection (deterministic) would land where it landed: a refused drag of a part well inside
-    // the shape ran its three attempts alike (3 x 600 iterations on WIND-UP).
-    if (!stepped) break;
+    // the shape ran its three attempts alike.
+    if (gradient.is_flat()) break;
     if (step / 2 < options_.min_step_mm) break;
     step /= 2;
     ++r.halvings;
@@ -1035,14 +1045,19 @@ StepReport MechanismSolver::SolveFully() {
   // 2. Differential manipulation without a pin: gradient steps on E, each projected onto the
   //    manifold, growing while they succeed and halving when they do not.
   double step = options_.initial_step_mm;
+  // The gradient at valid_, made again only when a step moved it.
+  std::optional<EnergyGradient> gradient;
   for (int k = 0; k < options_.max_descent_steps && best > 1e-12 && step >= options_.min_step_mm && NowSeconds() < solve_deadline_; ++k) {
     work_.parts = valid_.parts;
-    if (!EnergyGradientStep(step, -1, true)) break;  // E is flat here: no step can lower it
+    if (!gradient) gradient = EnergyGradientAtWork(-1, true);
+    if (gradient->is_flat()) break;  // E is flat here: no step can lower it
+    StepDownEnergy(*gradient, step);
     r.iterations += ProjectWork();
     double e = energy(work_);
     if (MaxHardResidual(work_, nullptr) <= options_.hard_tolerance_mm && e < best - 1e-12) {
       best = e;
       valid_.parts = work_.parts;
+      gradient.reset();
       step = std::min(step * 1.5, 4 * options_.initial_step_mm);
     } else {
       step /= 2;

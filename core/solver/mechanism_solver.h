@@ -4,11 +4,13 @@
 // names the constraints that stayed violated.
 #pragma once
 
+#include <array>
 #include <functional>
 #include <limits>
 #include <map>
 #include <memory>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "constraints/connected_set.h"
@@ -218,9 +220,15 @@ class MechanismSolver {
   bool IsValidNearSet() const;
   double ContainmentEnergy(const Design& d) const;
   double UserEnergy(const Design& d, int skip_component) const;
-  // False when the energy's gradient is zero: nothing moved, and no other step length would move
-  // anything either.
-  bool EnergyGradientStep(double step_mm, int pinned, bool with_user);
+  // The energy's gradient per (component, block) the containment step moves; flat when zero,
+  // and then no step length moves anything.
+  struct EnergyGradient {
+    std::map<std::pair<int, int>, std::array<double, kScalarCount>> blocks;
+    double biggest = 0;  // largest coordinate
+    bool is_flat() const { return !(biggest > 0); }
+  };
+  EnergyGradient EnergyGradientAtWork(int pinned, bool with_user);
+  void StepDownEnergy(const EnergyGradient& gradient, double step_mm);
   void Pin(int component, bool pinned);
   void HoldScalars(int component, int extra_slot);
   StepReport Finish(StepReport r, double start_seconds);
