@@ -243,6 +243,7 @@ void Editor::Frame() {
   HandleInput();
   if (!options_.script_path.empty()) StepScript();
   else if (options_.exit_after_script && frames_ > 3 && !view_.is_busy) Quit();
+  double waited_ms = WaitForDragStep();
   if (play_motion_ && ShownRun()) motion_sample_ = (motion_sample_ + 1) % static_cast<int>(ShownRun()->inputs.size());
   DrawPanels();
   DrawConstraintPanel();
@@ -261,9 +262,26 @@ void Editor::Frame() {
   }
   glfwSwapBuffers(window_);
   // The work of this frame (input, panels, drawing, swap) without the idle wait for events.
-  double work_ms = (glfwGetTime() - work_start) * 1e3;
+  double work_ms = (glfwGetTime() - work_start) * 1e3 - waited_ms;
   frame_work_ms_.push_back(work_ms);
   if (dragging_ >= 0) drag_frame_work_ms_.push_back(work_ms);
+}
+
+double Editor::WaitForDragStep() {
+  if (!drag_posted_) return 0;
+  drag_posted_ = false;
+  // The step of a target just posted gets the machine to itself for what is left of a display
+  // refresh after drawing: a software rasteriser takes both cores while it draws, so a step
+  // made beside a frame is about twice as slow (TAPPING's worker step was 2.1x the CLI's). When
+  // it finishes in time, this frame shows its result rather than the one before.
+  std::vector<double> recent(frame_work_ms_.end() - std::min<size_t>(frame_work_ms_.size(), 30), frame_work_ms_.end());
+  const double budget = std::max(0.0, kDisplayRefreshSeconds - 1e-3 * Median(recent));
+  const double start = glfwGetTime();
+  if (budget > 0 && worker_->WaitCommandsFor(budget)) {
+    view_ = worker_->View();
+    RebuildComponentMeshes();
+  }
+  return (glfwGetTime() - start) * 1e3;
 }
 
 void Editor::RebuildComponentMeshes() {
@@ -386,6 +404,7 @@ void Editor::BeginDrag(int component, const Eigen::Vector3d& grab, bool along_ax
   c.component = component;
   c.target = position;
   worker_->Post(c);
+  drag_posted_ = true;
 }
 
 void Editor::DragTo(const Eigen::Vector3d& target) {
@@ -395,6 +414,7 @@ void Editor::DragTo(const Eigen::Vector3d& target) {
   c.component = dragging_;
   c.target = target;
   worker_->Post(c);
+  drag_posted_ = true;
 }
 
 void Editor::EndDrag() {

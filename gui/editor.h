@@ -18,6 +18,7 @@ namespace cogform::gui {
 // The fixed layout: panels left and right, a status bar below, the 3D viewport in between (it
 // is drawn only there, which halves the fill work on a software rasteriser).
 constexpr int kLeftPanelWidth = 340, kRightPanelWidth = 290, kStatusBarHeight = 40;
+constexpr double kDisplayRefreshSeconds = 1.0 / 60;  // a common display's; Xvfb has none
 
 struct EditorOptions {
   std::string template_path, shape_path, session_path;
@@ -73,6 +74,8 @@ class Editor {
   int Pick(double px, double py, Eigen::Vector3d* hit) const;
   bool PixelOf(int component, Eigen::Vector2d* pixel) const;  // a pixel where picking finds it
   void RebuildComponentMeshes();
+  // Waits, within a display refresh, for the step of a drag target posted this frame; the ms waited.
+  double WaitForDragStep();
   // The tint a moving part of the segmented shape is drawn in (and named in, in the panel).
   static Eigen::Vector4f PartTint(int part);
   WindowFigures Figures() const;
@@ -98,6 +101,7 @@ class Editor {
   int forced_hover_ = -1;  // the script player's hover
   bool drag_along_axis_ = false;
   Eigen::Vector3d drag_plane_point_, drag_plane_normal_, drag_offset_, drag_target_;
+  bool drag_posted_ = false;  // this frame posted a drag target (Frame waits briefly for its step)
   bool orbiting_ = false, panning_ = false;
   // Shortcut presses from GLFW's key callback: a press and release within one frame still count.
   std::vector<std::pair<int, int>> key_presses_;

@@ -59,6 +59,11 @@ void SolverWorker::WaitIdle() const {
   idle_.wait(lock, [&] { return (queue_.empty() && !running_command_ && !view_.is_refining_shape) || stop_; });
 }
 
+bool SolverWorker::WaitCommandsFor(double seconds) const {
+  std::unique_lock<std::mutex> lock(mutex_);
+  return idle_.wait_for(lock, std::chrono::duration<double>(seconds), [&] { return (queue_.empty() && !running_command_) || stop_; });
+}
+
 std::vector<double> SolverWorker::step_milliseconds() const {
   std::lock_guard<std::mutex> lock(mutex_);
   return step_ms_;

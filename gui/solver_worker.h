@@ -140,6 +140,9 @@ class SolverWorker {
   WorkerView View() const;
   // Blocks until every posted command has run (scripts and the exit path use it).
   void WaitIdle() const;
+  // Blocks until every posted command has run or `seconds` have passed; says whether they ran.
+  // Unlike WaitIdle it does not wait for an edited shape's own field (that takes seconds).
+  bool WaitCommandsFor(double seconds) const;
   std::vector<double> step_milliseconds() const;  // every drag step so far
   // Asks a running export to stop; it then leaves its folder as it was.
   void CancelExport() { cancel_export_ = true; }

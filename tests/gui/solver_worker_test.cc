@@ -185,7 +185,11 @@ TEST_F(SolverWorkerTest, UndoAndRedoCoverShapeAndFabricationEdits) {
 TEST_F(SolverWorkerTest, FitKeepsAValidContainedStateAndUndoesInOneStep) {
   Drag({start + Eigen::Vector3d(0, 0, 2)});
   worker.Post({Command::Kind::kFit});
-  worker.WaitIdle();
+  // What the editor's frame does after posting a drag target: wait a bounded time for the
+  // commands, told whether they ran. A fit takes far longer than no time at all.
+  EXPECT_FALSE(worker.WaitCommandsFor(0.0));
+  EXPECT_TRUE(worker.WaitCommandsFor(600.0));
+  EXPECT_FALSE(worker.View().is_busy);
   WorkerView v = worker.View();
   EXPECT_FALSE(v.is_fitting);
   EXPECT_NE(v.fit_message.find("fitted at"), std::string::npos) << v.fit_message;
