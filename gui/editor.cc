@@ -94,7 +94,7 @@ int Editor::Run() {
     std::fprintf(stderr, "cogform-gui: %s\n", error.c_str());
     return 1;
   }
-  worker_ = std::make_unique<SolverWorker>();
+  worker_ = std::make_unique<SolverWorker>([] { glfwPostEmptyEvent(); });
   if (!options_.session_path.empty()) {
     Command c{Command::Kind::kOpenSession};
     c.path = options_.session_path;
@@ -215,7 +215,11 @@ void Editor::Frame() {
     if (dragging_ >= 0) drag_frame_ms_.push_back(ms);
   }
   last_frame_start_ = start;
-  bool active = dragging_ >= 0 || orbiting_ || panning_ || script_ || view_.is_busy || !options_.script_path.empty();
+  // Frames as fast as they come only while the pointer moves something or a script plays.
+  // Otherwise, solving included, the window waits for input or a finished command (the worker
+  // wakes it), redrawing at most every 50 ms for progress: on a software rasteriser each frame
+  // takes CPU from the solve, the fit or the export it would show.
+  bool active = dragging_ >= 0 || orbiting_ || panning_ || script_ || !options_.script_path.empty();
   if (active) glfwPollEvents();
   else glfwWaitEventsTimeout(0.05);
   double work_start = glfwGetTime();

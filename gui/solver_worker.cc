@@ -19,7 +19,8 @@
 
 namespace cogform::gui {
 
-SolverWorker::SolverWorker() : thread_([this] { Run(); }) {}
+SolverWorker::SolverWorker(std::function<void()> on_command_done)
+    : on_command_done_(std::move(on_command_done)), thread_([this] { Run(); }) {}
 
 SolverWorker::~SolverWorker() {
   {
@@ -103,6 +104,7 @@ void SolverWorker::Run() {
       view_.is_refining_shape = session_ && session_->is_refining_shape();
       view_.is_busy = !queue_.empty();
     }
+    if (on_command_done_) on_command_done_();  // before the waiters are woken: they see it done
     idle_.notify_all();
   }
   idle_.notify_all();

@@ -7,6 +7,7 @@
 #include <atomic>
 #include <condition_variable>
 #include <deque>
+#include <functional>
 #include <memory>
 #include <mutex>
 #include <optional>
@@ -133,7 +134,9 @@ struct Command {
 
 class SolverWorker {
  public:
-  SolverWorker();
+  // on_command_done runs on the worker's thread after each command (the editor wakes its window
+  // with it, so a finished solve is drawn at once while the window otherwise waits for input).
+  explicit SolverWorker(std::function<void()> on_command_done = {});
   ~SolverWorker();
   void Post(Command c);
   // A copy of the newest published view (cheap: the big parts are shared).
@@ -170,6 +173,7 @@ class SolverWorker {
   std::atomic<bool> cancel_fit_{false};
   WorkerView view_;
   std::vector<double> step_ms_;
+  const std::function<void()> on_command_done_;
 
   // Owned by the worker thread only.
   std::unique_ptr<Session> session_;

@@ -4,6 +4,7 @@
 
 #include <gtest/gtest.h>
 
+#include <atomic>
 #include <fstream>
 #include <nlohmann/json.hpp>
 
@@ -202,6 +203,23 @@ TEST_F(SolverWorkerTest, FitKeepsAValidContainedStateAndUndoesInOneStep) {
   v = worker.View();
   ASSERT_EQ(v.design.user.size(), 1u);
   EXPECT_EQ(v.design.user[0].component, part);
+}
+
+// The editor waits for input between frames; the worker wakes it after every command, a failed
+// one included, so what it did is drawn at once.
+TEST(SolverWorkerWakesTheWindow, AfterEveryCommand) {
+  std::atomic<int> wakes{0};
+  SolverWorker worker([&] { ++wakes; });
+  Command open{Command::Kind::kOpen};
+  open.template_path = "no/such/template.json";
+  open.shape_path = "no/such/shape.obj";
+  worker.Post(open);
+  worker.WaitIdle();
+  EXPECT_EQ(wakes.load(), 1);
+  EXPECT_FALSE(worker.View().has_session);
+  worker.Post({Command::Kind::kUndo});
+  worker.WaitIdle();
+  EXPECT_EQ(wakes.load(), 2);
 }
 
 TEST_F(SolverWorkerTest, BadEditsSayWhatIsWrongAndChangeNothing) {
