@@ -1,7 +1,8 @@
 // The solver off the UI thread. The window posts commands; drag targets coalesce (the newest
 // target wins), everything else runs in order. After each command the worker publishes a copy of
-// the last valid state with its figures, so the window never waits and never shows a state that
-// breaks a hard constraint. Undo and redo live here because every edit passes through.
+// the last valid state with its figures, so the window waits only as long as it chooses to and
+// never shows a state that breaks a hard constraint. Undo and redo live here because every edit
+// passes through.
 #pragma once
 
 #include <atomic>
