@@ -897,8 +897,8 @@ Result<Fabrication> Fabricate(const FabInput& in, const Progress& progress) {
   }
 
   // 11. Meshes. Cutaways can leave crumbs of shell with nothing to hold them (between two wheel
-  // arches, say): small pieces away from every fixation and component are dropped, and said so;
-  // anything else apart from the main piece stays, for the check to report.
+  // arches, say, or the skin over a wheel that sits against the side): they are dropped
+  // (IsLooseCrumb), and said so; anything else apart from the main piece stays, for the check to report.
   // The parts are meshed side by side (the body, the largest, first).
   std::vector<Status> meshed(f.parts.size(), Ok{});
   std::vector<std::string> crumb_notes(f.parts.size());
@@ -928,7 +928,7 @@ Result<Fabrication> Fabricate(const FabInput& in, const Progress& progress) {
         bool holds_something = false;
         for (const auto& hb : holds)
           if (!hb.empty() && (b.min.array() <= hb.max.array()).all() && (b.max.array() >= hb.min.array()).all()) holds_something = true;
-        if (v < largest && (v < 1.0 || (v < 0.002 * largest && !holds_something))) {
+        if (IsLooseCrumb(piece, largest, holds_something, o.min_wall_mm)) {
           ++dropped, dropped_volume += v;
           continue;
         }

@@ -245,8 +245,7 @@ FabChecks CheckFabrication(const Fabrication& f, const FabOptions& options, cons
       EdgeCorners corners = SortedEdgeCorners(m);
       r.topology = CheckMesh(m, corners);
       r.volume_mm3 = r.topology.signed_volume;
-      for (const auto& t : m.triangles)
-        r.area_mm2 += 0.5 * (m.vertices[t[1]] - m.vertices[t[0]]).cross(m.vertices[t[2]] - m.vertices[t[0]]).norm();
+      r.area_mm2 = SurfaceArea(m);
       r.box = BoundingBox(m);
       r.pieces = CountPieces(m);
       // Counted when the mesh was made, if it was none (a count above 0 is counted again for where).

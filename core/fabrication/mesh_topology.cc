@@ -83,6 +83,13 @@ std::vector<Mesh> SplitPieces(const Mesh& mesh) {
   return pieces;
 }
 
+bool IsLooseCrumb(const Mesh& piece, double largest_volume, bool holds_something, double min_wall_mm) {
+  const double v = SignedVolume(piece);
+  if (v >= largest_volume) return false;
+  if (v < 1.0) return true;
+  return !holds_something && (v < 0.002 * largest_volume || 2 * v < min_wall_mm * SurfaceArea(piece));
+}
+
 int CountPieces(const Mesh& mesh) { return static_cast<int>(SplitPieces(mesh).size()); }
 
 bool TrianglesIntersect(const Eigen::Vector3d& a0, const Eigen::Vector3d& a1, const Eigen::Vector3d& a2,

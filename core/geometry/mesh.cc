@@ -52,6 +52,13 @@ double SignedVolume(const Mesh& mesh) {
   return volume;
 }
 
+double SurfaceArea(const Mesh& mesh) {
+  double area = 0;
+  for (const auto& t : mesh.triangles)
+    area += 0.5 * (mesh.vertices[t[1]] - mesh.vertices[t[0]]).cross(mesh.vertices[t[2]] - mesh.vertices[t[0]]).norm();
+  return area;
+}
+
 void TransformMesh(const Eigen::Matrix3d& rotation, double scale,
                    const Eigen::Vector3d& translation, Mesh* mesh) {
   for (auto& v : mesh->vertices) v = rotation * v * scale + translation;

@@ -43,6 +43,8 @@ void AddToFingerprint(const Mesh& mesh, Fingerprint* f);
 
 // Signed volume (mm^3): positive when the faces are oriented outwards.
 double SignedVolume(const Mesh& mesh);
+// Surface area (mm^2).
+double SurfaceArea(const Mesh& mesh);
 
 // Applies p -> rotation * p * scale + translation to every vertex.
 void TransformMesh(const Eigen::Matrix3d& rotation, double scale,

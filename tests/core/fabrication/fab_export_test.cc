@@ -161,6 +161,25 @@ TEST(FabExport, AFolderThatCannotBeWrittenIsSaid) {
   EXPECT_FALSE(WriteFabrication(empty, FabChecks(), FabOptions(), ExportInfo(), "", Progress()).ok());
 }
 
+// What a cutaway cut off a part is dropped only when it is a crumb: tiny, or holding nothing and
+// small beside the part or too thin to print. The skin left over a ROTORS wheel that sat against
+// the car's side (a 32 mm disc, 0.3 mm on average, 109 mm^3: 0.22 % of the body) failed the
+// export's one-piece check before the thin rule.
+TEST(FabCrumbs, TheSkinOverAWheelIsDroppedAndAPieceWorthPrintingIsNot) {
+  const double body = 50000, wall = 0.6;
+  Mesh skin = testing::MakeBox({0, 0, 0}, {30, 0.3, 30});       // 270 mm^3, 2 V / A = 0.29 mm
+  Mesh block = testing::MakeBox({0, 0, 0}, {6, 6, 6});          // 216 mm^3, 2 V / A = 2 mm
+  Mesh speck = testing::MakeBox({0, 0, 0}, {0.9, 0.9, 0.9});    // under 1 mm^3
+  Mesh crumb = testing::MakeBox({0, 0, 0}, {4, 4, 4});          // 64 mm^3: 0.13 % of the body
+  EXPECT_TRUE(IsLooseCrumb(skin, body, false, wall));
+  EXPECT_FALSE(IsLooseCrumb(skin, body, true, wall)) << "a thin piece that holds a part stays, for the check to report";
+  EXPECT_FALSE(IsLooseCrumb(block, body, false, wall));
+  EXPECT_TRUE(IsLooseCrumb(speck, body, true, wall));
+  EXPECT_TRUE(IsLooseCrumb(crumb, body, false, wall));
+  EXPECT_FALSE(IsLooseCrumb(crumb, body, true, wall));
+  EXPECT_FALSE(IsLooseCrumb(skin, SignedVolume(skin), false, wall)) << "the largest piece is the part";
+}
+
 TEST(FabCheck, PartsTooCloseAreNamedWithTheirDistance) {
   // Two boxes 0.2 mm apart, still: the check must fail them against d_gap 0.4.
   Fabrication f;
