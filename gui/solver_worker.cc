@@ -57,12 +57,12 @@ WorkerView SolverWorker::View() const {
 
 void SolverWorker::WaitIdle() const {
   std::unique_lock<std::mutex> lock(mutex_);
-  idle_.wait(lock, [&] { return (queue_.empty() && !running_command_ && !view_.is_refining_shape) || stop_; });
+  idle_.wait(lock, [&] { return (AllCommandsRan() && !view_.is_refining_shape) || stop_; });
 }
 
 bool SolverWorker::WaitCommandsFor(double seconds) const {
   std::unique_lock<std::mutex> lock(mutex_);
-  return idle_.wait_for(lock, std::chrono::duration<double>(seconds), [&] { return (queue_.empty() && !running_command_) || stop_; });
+  return idle_.wait_for(lock, std::chrono::duration<double>(seconds), [&] { return AllCommandsRan() || stop_; });
 }
 
 std::vector<double> SolverWorker::step_milliseconds() const {

@@ -155,6 +155,7 @@ class SolverWorker {
 
  private:
   void Run();
+  bool AllCommandsRan() const { return queue_.empty() && !running_command_; }  // with mutex_ held
   void Execute(const Command& c);
   void Publish(const std::string& action, const StepReport* report);
   void PushHistory(const std::string& label);

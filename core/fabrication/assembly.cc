@@ -917,18 +917,20 @@ Result<Fabrication> Fabricate(const FabInput& in, const Progress& progress) {
       if (f.parts[p].is_body)
         for (const auto& fx : f.fixations)
           for (const auto& sol : fx.solids) holds.push_back(sol.Bounds());
-      double largest = 0;
-      for (const auto& piece : pieces) largest = std::max(largest, SignedVolume(piece));
+      std::vector<double> volumes;
+      for (const auto& piece : pieces) volumes.push_back(SignedVolume(piece));
+      const double largest = *std::max_element(volumes.begin(), volumes.end());
       Mesh kept;
       int dropped = 0;
       double dropped_volume = 0;
-      for (const auto& piece : pieces) {
-        double v = SignedVolume(piece);
+      for (size_t k = 0; k < pieces.size(); ++k) {
+        const Mesh& piece = pieces[k];
+        const double v = volumes[k];
         Box3 b = BoundingBox(piece);
         bool holds_something = false;
         for (const auto& hb : holds)
           if (!hb.empty() && (b.min.array() <= hb.max.array()).all() && (b.max.array() >= hb.min.array()).all()) holds_something = true;
-        if (IsLooseCrumb(piece, largest, holds_something, o.min_wall_mm)) {
+        if (IsLooseCrumb(piece, v, largest, holds_something, o.min_wall_mm)) {
           ++dropped, dropped_volume += v;
           continue;
         }

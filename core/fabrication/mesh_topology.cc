@@ -83,8 +83,7 @@ std::vector<Mesh> SplitPieces(const Mesh& mesh) {
   return pieces;
 }
 
-bool IsLooseCrumb(const Mesh& piece, double largest_volume, bool holds_something, double min_wall_mm) {
-  const double v = SignedVolume(piece);
+bool IsLooseCrumb(const Mesh& piece, double v, double largest_volume, bool holds_something, double min_wall_mm) {
   if (v >= largest_volume) return false;
   if (v < 1.0) return true;
   return !holds_something && (v < 0.002 * largest_volume || 2 * v < min_wall_mm * SurfaceArea(piece));

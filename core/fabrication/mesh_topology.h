@@ -16,7 +16,7 @@ int CountPieces(const Mesh& mesh);
 // check to report: under 1 mm^3, or holding nothing and either under 0.2 % of the part's largest
 // piece or thinner on average (2 V / A) than a printable wall (the skin left over a wheel that sits
 // against the side). The largest piece is never one.
-bool IsLooseCrumb(const Mesh& piece, double largest_volume, bool holds_something, double min_wall_mm);
+bool IsLooseCrumb(const Mesh& piece, double volume, double largest_volume, bool holds_something, double min_wall_mm);
 // The connected surfaces (through shared vertices), each a mesh of its own.
 std::vector<Mesh> SplitSurfaces(const Mesh& mesh);
 // Pairs of triangles that cross each other (not sharing a vertex); where each pair is (a corner

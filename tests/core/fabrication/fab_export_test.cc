@@ -171,13 +171,13 @@ TEST(FabCrumbs, TheSkinOverAWheelIsDroppedAndAPieceWorthPrintingIsNot) {
   Mesh block = testing::MakeBox({0, 0, 0}, {6, 6, 6});          // 216 mm^3, 2 V / A = 2 mm
   Mesh speck = testing::MakeBox({0, 0, 0}, {0.9, 0.9, 0.9});    // under 1 mm^3
   Mesh crumb = testing::MakeBox({0, 0, 0}, {4, 4, 4});          // 64 mm^3: 0.13 % of the body
-  EXPECT_TRUE(IsLooseCrumb(skin, body, false, wall));
-  EXPECT_FALSE(IsLooseCrumb(skin, body, true, wall)) << "a thin piece that holds a part stays, for the check to report";
-  EXPECT_FALSE(IsLooseCrumb(block, body, false, wall));
-  EXPECT_TRUE(IsLooseCrumb(speck, body, true, wall));
-  EXPECT_TRUE(IsLooseCrumb(crumb, body, false, wall));
-  EXPECT_FALSE(IsLooseCrumb(crumb, body, true, wall));
-  EXPECT_FALSE(IsLooseCrumb(skin, SignedVolume(skin), false, wall)) << "the largest piece is the part";
+  EXPECT_TRUE(IsLooseCrumb(skin, SignedVolume(skin), body, false, wall));
+  EXPECT_FALSE(IsLooseCrumb(skin, SignedVolume(skin), body, true, wall)) << "a thin piece that holds a part stays, for the check to report";
+  EXPECT_FALSE(IsLooseCrumb(block, SignedVolume(block), body, false, wall));
+  EXPECT_TRUE(IsLooseCrumb(speck, SignedVolume(speck), body, true, wall));
+  EXPECT_TRUE(IsLooseCrumb(crumb, SignedVolume(crumb), body, false, wall));
+  EXPECT_FALSE(IsLooseCrumb(crumb, SignedVolume(crumb), body, true, wall));
+  EXPECT_FALSE(IsLooseCrumb(skin, SignedVolume(skin), SignedVolume(skin), false, wall)) << "the largest piece is the part";
 }
 
 TEST(FabCheck, PartsTooCloseAreNamedWithTheirDistance) {
