@@ -70,6 +70,7 @@ add_library(cogform_core STATIC
   session/session_teeth.cc
   session/session_motion.cc
   session/design_report.cc
+  solver/drag_continuation.cc
   solver/mechanism_solver.cc
   solver/solver_options.cc
 )

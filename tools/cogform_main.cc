@@ -41,9 +41,10 @@ const char* kUsage =
     "usage:\n"
     "  cogform retarget --template T --shape MESH [--shape-size MM] [--shape-up x|y|z|auto] [--shape-yaw DEG]\n"
     "                   [--offset X,Y,Z] [--design DESIGN.json] [--edits EDITS.json] [--method fast|paper]\n"
-    "                   [--segmentation SEG.json] [--fractional-teeth] [--no-fit] [--fit-seconds S] --out DIR\n"
+    "                   [--segmentation SEG.json] [--fractional-teeth] [--no-fit] [--fit-seconds S]\n"
+    "                   [--continue-drags] --out DIR\n"
     "  cogform profile  --template T --shape MESH [shape options] --edits EDITS.json\n"
-    "                   [--method fast|paper|both] [--segmentation SEG.json] [--json FILE]\n"
+    "                   [--method fast|paper|both] [--segmentation SEG.json] [--continue-drags] [--json FILE]\n"
     "  cogform simulate --template T --shape MESH [shape options] [--design DESIGN.json] [--samples N]\n"
     "                   [--segmentation SEG.json] --out DIR\n"
     "  cogform export   --template T --shape MESH [shape options] --design DESIGN.json --out DIR\n"
@@ -133,6 +134,8 @@ Result<SessionOptions> SessionOptionsFrom(const Args& a) {
     else if (m == "paper") o.solver.method = ProjectionMethod::kPaper;
     else if (m != "both") return MakeError("--method takes fast, paper or both, not '" + m + "'");
   }
+  // Each fast drag step starts where the last one's motion goes on (SolverOptions::continue_drags).
+  if (a.values.count("continue-drags")) o.solver.continue_drags = true;
   return o;
 }
 
@@ -200,7 +203,7 @@ class ProgressLine {
 int Retarget(int argc, char** argv) {
   Args a = ParseArgs(argc, argv, {"template", "shape", "shape-size", "shape-up", "shape-yaw", "offset", "design", "edits", "out", "method", "segmentation",
                                   "fit-seconds", "cache"},
-                     {"fractional-teeth", "no-fit"});
+                     {"fractional-teeth", "no-fit", "continue-drags"});
   if (!a.error.empty()) return Fail(kBadUsage, a.error + "\n" + kUsage);
   if (!a.values.count("out")) return Fail(kBadUsage, std::string("--out is required\n") + kUsage);
   auto options = SessionOptionsFrom(a);
@@ -419,7 +422,8 @@ int Simulate(int argc, char** argv) {
 
 int Profile(int argc, char** argv) {
   Args a = ParseArgs(argc, argv, {"template", "shape", "shape-size", "shape-up", "shape-yaw", "offset", "design", "edits",
-                                  "method", "segmentation", "json", "cache"});
+                                  "method", "segmentation", "json", "cache"},
+                     {"continue-drags"});
   if (!a.error.empty()) return Fail(kBadUsage, a.error + "\n" + kUsage);
   if (!a.values.count("edits")) return Fail(kBadUsage, std::string("--edits is required\n") + kUsage);
   auto options = SessionOptionsFrom(a);

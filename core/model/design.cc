@@ -1,6 +1,12 @@
 #include "model/design.h"
 
+#include <cstring>
+
 namespace cogform {
+
+bool SameStates(const std::vector<ComponentState>& a, const std::vector<ComponentState>& b) {
+  return a.size() == b.size() && std::memcmp(a.data(), b.data(), a.size() * sizeof(ComponentState)) == 0;
+}
 
 Design Design::FromTemplate(const MechanismTemplate& t) {
   Design design;

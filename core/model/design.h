@@ -17,6 +17,9 @@ struct ComponentState {
   double s[kScalarCount];  // type scalars
 };
 
+// Bit for bit: whether two states are the one the solver last saw (no tolerance on purpose).
+bool SameStates(const std::vector<ComponentState>& a, const std::vector<ComponentState>& b);
+
 struct UserConstraint {
   int component = -1;
   Eigen::Vector3d target = Eigen::Vector3d::Zero();  // mm

@@ -7,7 +7,6 @@
 #include <algorithm>
 #include <cstdio>
 #include <cstdlib>
-#include <cstring>
 #include <chrono>
 #include <limits>
 #include <functional>
@@ -67,10 +66,6 @@ double TermSquaredNorm(const ConstraintTerm& t, const Design& d) {
   double s = 0;
   for (double v : r) s += v * v;
   return s;
-}
-
-bool SameStates(const std::vector<ComponentState>& a, const std::vector<ComponentState>& b) {
-  return a.size() == b.size() && std::memcmp(a.data(), b.data(), a.size() * sizeof(ComponentState)) == 0;
 }
 
 bool SameFixed(const std::vector<FixedScalar>& a, const std::vector<FixedScalar>& b) {
@@ -547,9 +542,9 @@ void MechanismSolver::Pin(int component, bool pinned) {
   pinned_ = pinned ? component : -1;
 }
 
-int MechanismSolver::ProjectWithCeres() {
+int MechanismSolver::ProjectWithCeres(int max_iterations) {
   anchor_.parts = work_.parts;
-  ceres::Solver::Options o = ProjectionSolverOptions(options_.max_iterations);
+  ceres::Solver::Options o = ProjectionSolverOptions(max_iterations);
   if (std::getenv("COGFORM_TRACE")) o.minimizer_progress_to_stdout = true, o.logging_type = ceres::PER_MINIMIZER_ITERATION;
   double tol = 0.1 * options_.hard_tolerance_mm;
   StopWhenFeasible stop(0.5 * tol * tol, [this] { return IsValidNearSet(); }, options_);
@@ -673,14 +668,15 @@ int MechanismSolver::ProjectWithBfgs() {
   return static_cast<int>(summary.iterations.size());
 }
 
-int MechanismSolver::ProjectWork() {
+int MechanismSolver::ProjectWork(int budget) {
   int iterations = 0;
   // Near pairs may change as parts move: re-solve while the state breaks a hard term, with the
   // pairs the broad phase finds near it. The check covers every sample of every near pair, so a
   // pair that came near without colliding needs no further round.
-  for (int round = 0; round < 3; ++round) {
+  for (int round = 0; round < 3 && iterations < budget; ++round) {
     UpdateCollisionSet();
-    iterations += options_.method == ProjectionMethod::kFast ? ProjectWithCeres() : ProjectWithBfgs();
+    const int round_budget = std::min(options_.max_iterations, budget - iterations);
+    iterations += options_.method == ProjectionMethod::kFast ? ProjectWithCeres(round_budget) : ProjectWithBfgs();
     UpdateCollisionSet();
     last_projection_worst_ = MaxHardResidual(work_, nullptr);
     last_projection_parts_ = work_.parts;
@@ -959,15 +955,28 @@ StepReport MechanismSolver::Drag(int component, const Eigen::Vector3d& target) {
   // Containment energy before the step: a step that makes it worse is the oscillation the
   // paper's halving of Delta is there to damp; one that does not is taken at once.
   double before = ContainmentEnergy(valid_);
-  // Every attempt starts at the same state, so at the same gradient: only Delta differs.
-  work_.parts = valid_.parts;
-  work_.SetPosition(component, target);
-  const EnergyGradient gradient = EnergyGradientAtWork(component, false);
-  while (true) {
+  // Every attempt starts at the same state, so at the same gradient: only Delta differs. In a
+  // steady drag that state continues the last step's motion (DragContinuation), and its projection
+  // gets the continuation's budget; when it fails or runs out, the drag turned, and the same Delta
+  // is tried from where the last step ended.
+  double share = options_.method == ProjectionMethod::kFast && options_.continue_drags
+                     ? last_drag_.ShareFor(component, target - valid_.position(component), valid_.parts)
+                     : 0;
+  const double first_share = share;
+  std::vector<ComponentState> start_parts;
+  EnergyGradient gradient;
+  auto start_at = [&](double continued) {
     work_.parts = valid_.parts;
+    last_drag_.Continue(continued, template_->components, &work_.parts);
     work_.SetPosition(component, target);
+    start_parts = work_.parts;
+    gradient = EnergyGradientAtWork(component, false);
+  };
+  start_at(share);
+  while (true) {
+    work_.parts = start_parts;
     StepDownEnergy(gradient, step);
-    r.iterations += ProjectWork();
+    r.iterations += share > 0 ? ProjectWork(last_drag_.budget()) : ProjectWork();
     if (last_projection_worst_ <= options_.hard_tolerance_mm) {
       double e = ContainmentEnergy(work_);
       if (e < best_energy) {
@@ -978,6 +987,11 @@ StepReport MechanismSolver::Drag(int component, const Eigen::Vector3d& target) {
       if (e <= 1e-12 || e <= before) break;
     } else {
       MaxHardResidual(work_, &violated);  // names them, for the report if no attempt succeeds
+      if (share > 0) {
+        share = 0;
+        start_at(0);
+        continue;
+      }
     }
     // With no containment gradient every shorter step starts where this one did, and the
     // projection (deterministic) would land where it landed: a refused drag of a part well inside
@@ -988,12 +1002,16 @@ StepReport MechanismSolver::Drag(int component, const Eigen::Vector3d& target) {
     ++r.halvings;
   }
   if (found) {
+    last_drag_.Remember(component, valid_.parts, best.parts, r.iterations);
     valid_.parts = best.parts;
     r.Conclude(StepOutcome::kMoved, best_energy > 1e-12);
   } else {
     r.violated = violated;
     r.Conclude(StepOutcome::kRejected, false, "the mechanism cannot follow this drag");
   }
+  if (std::getenv("COGFORM_DEBUG"))
+    std::fprintf(stderr, "drag %s: %d iterations, %d halvings, continued %.2f of the last step, %s\n",
+                 template_->components[component].id.c_str(), r.iterations, r.halvings, first_share, found ? "moved" : "rejected");
   return Finish(r, start);
 }
 

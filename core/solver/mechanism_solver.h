@@ -19,6 +19,7 @@
 #include "geometry/sdf_grid.h"
 #include "geometry/shape_segmentation.h"
 #include "model/design.h"
+#include "solver/drag_continuation.h"
 #include "solver/solver_options.h"
 #include "util/result.h"
 
@@ -200,8 +201,10 @@ class MechanismSolver {
 
   void RebuildSoftTerms();
   void UpdateCollisionSet();
-  int ProjectWork();  // projection rounds until the near set settles; returns iterations
-  int ProjectWithCeres();
+  // Projection rounds until the near set settles, each of at most options_.max_iterations; the
+  // fast method's rounds stop at `budget` iterations in all. Returns the iterations.
+  int ProjectWork(int budget = std::numeric_limits<int>::max());
+  int ProjectWithCeres(int max_iterations);
   int ProjectWithBfgs();
   int SolveFullWork();
   double MaxHardResidual(const Design& d, std::vector<Violation>* violated) const;
@@ -238,6 +241,7 @@ class MechanismSolver {
   SolverOptions options_;
   Design work_;   // parameter memory the Ceres problems point into
   Design valid_;  // last state that satisfied every hard constraint
+  DragContinuation last_drag_;  // the last accepted drag step, where the next one starts
   Design anchor_; // where the current projection started (ProximalAnchor reads it)
   std::vector<ConstraintTerm> hard_;         // mechanical + functional
   std::vector<ConstraintTerm> containment_;  // one per inside component

@@ -187,6 +187,25 @@ TEST(Cli, ProfileComparesBothMethodsOnTheSameSteps) {
               p["fast"]["drag_steps"]["median_ms"].get<double>() / p["newton_limit_ms"].get<double>(), 1e-9);
 }
 
+// --continue-drags: the same script's fast drag steps from continued starts, valid and cheaper.
+TEST(Cli, ProfileWithContinuedDragsTakesFewerIterationsOnTheSameSteps) {
+  int iterations[2] = {0, 0};
+  for (int continued = 0; continued < 2; ++continued) {
+    std::string json = Temp(continued ? "profile_continued.json" : "profile_plain.json");
+    CliRun r = Cli("profile --template " + Source("templates/gear_train.json") + " --shape " + Source("assets/gearbox.obj") +
+                   " --edits " + Source("templates/edits/gear_train_gearbox.json") + (continued ? " --continue-drags" : "") +
+                   " --json " + json);
+    ASSERT_EQ(r.code, 0) << r.output;
+    std::ifstream in(json);
+    nlohmann::json p = nlohmann::json::parse(in);
+    EXPECT_LE(p["fast"]["max_hard_residual"].get<double>(), 1e-6);
+    EXPECT_TRUE(p["fast"]["containment_ok"].get<bool>());
+    EXPECT_EQ(p["fast"]["drag_steps"]["rejected"].get<int>(), 0);
+    iterations[continued] = p["fast"]["drag_steps"]["iterations"].get<int>();
+  }
+  EXPECT_LT(iterations[1], iterations[0]) << "continued against plain starts";
+}
+
 // Each kind of broken input: a non-zero exit code and one line that says what and where.
 class CliBadInput : public ::testing::Test {
  protected:

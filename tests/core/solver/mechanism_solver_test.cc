@@ -165,6 +165,35 @@ TEST_F(DrivetrainSolver, ThePapersBfgsProjectionIsABaselineThatAlsoWorks) {
   EXPECT_LE(MaxHard(*s), 1e-6);
 }
 
+TEST_F(DrivetrainSolver, ASteadyDragStartsEachStepWhereTheLastOnesMotionGoesOn) {
+  // A rear wheel pulled up and back in even steps: the wheels grow, the axles and the gears
+  // follow. Each step from the continued start has less left to correct than from the last state.
+  int iterations[2] = {0, 0};
+  Design ends[2];
+  for (int continued = 0; continued < 2; ++continued) {
+    SolverOptions o;
+    o.continue_drags = continued == 1;
+    auto made = MechanismSolver::Create(template_, Design::FromTemplate(template_), nullptr, o);
+    ASSERT_TRUE(made.ok()) << made.error().message;
+    MechanismSolver& s = **made;
+    ASSERT_TRUE(s.Project().accepted());
+    int wheel = Index("wheel_rr");
+    Eigen::Vector3d start = s.design().position(wheel);
+    for (int k = 1; k <= 8; ++k) {
+      StepReport r = s.Drag(wheel, start + k * Eigen::Vector3d(-0.4, 0, 0.3));
+      ASSERT_TRUE(r.accepted()) << r.message;
+      EXPECT_LE(r.max_hard_residual, 1e-6);
+      if (k > 1) iterations[continued] += r.iterations;
+    }
+    ends[continued] = s.design();
+  }
+  EXPECT_LT(iterations[1], iterations[0]) << "steps 2 to 8, continued against not";
+  int wheel = Index("wheel_rr");
+  EXPECT_LT((ends[1].position(wheel) - ends[0].position(wheel)).norm(), 1e-12) << "both at the last target";
+  EXPECT_NEAR(ends[1].parts[wheel].s[slot::kRadius], ends[0].parts[wheel].s[slot::kRadius], 1e-6)
+      << "the wheel stands on the ground either way";
+}
+
 TEST_F(DrivetrainSolver, DraggingOnePartIntoAnotherKeepsThemTheGapApart) {
   auto s = Make(Design::FromTemplate(template_));
   ASSERT_TRUE(s->Project().accepted());
