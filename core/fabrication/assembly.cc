@@ -1,6 +1,7 @@
 #include "fabrication/assembly.h"
 
 #include <algorithm>
+#include <array>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -513,9 +514,11 @@ Result<Fabrication> Fabricate(const FabInput& in, const Progress& progress) {
       held.note = "'" + id + "' is held at one end only (at its other end " + failed[found[0].first > 0 ? 0 : 1] + ")";
     return held;
   };
-  // A shaft printed longer: its solid and what it sweeps grow with it.
+  // A shaft printed longer: its solid, what it sweeps and the bores it turns in grow with it.
+  std::vector<std::array<double, 2>> printed_longer(n, {0.0, 0.0});  // mm at its - and + ends
   auto lengthen = [&](int i, const double extend[2]) -> Status {
     if (extend[0] <= 0 && extend[1] <= 0) return Ok{};
+    printed_longer[i] = {std::max(0.0, extend[0]), std::max(0.0, extend[1])};
     Eigen::Vector3d x = d.position(i), a = d.axis(i).normalized();
     double half = 0.5 * d.parts[i].s[slot::kLength], r = d.parts[i].s[slot::kRadius];
     ComponentSolid longer;
@@ -645,12 +648,17 @@ Result<Fabrication> Fabricate(const FabInput& in, const Progress& progress) {
       MotionTrack rel = Relative(plan.parts[p].motion, shaft);
       double r, half;
       ProxyDimensions(t.components[j.shaft].kind, d.parts[j.shaft].s, &r, &half);
-      // The shaft's bore runs its whole length and a little past (a bore through the mount).
+      // The shaft's bore runs its whole length as printed (lengthened to be held, it reaches on
+      // through what turns on it) and a little past (a bore through the mount).
+      const Eigen::Vector3d axis = d.axis(j.shaft).normalized();
+      const auto& [longer_minus, longer_plus] = printed_longer[j.shaft];
+      const Eigen::Vector3d centre = d.position(j.shaft) + 0.5 * (longer_plus - longer_minus) * axis;
+      half += 0.5 * (longer_minus + longer_plus);
       std::vector<Primitive> bore;
       if (t.components[j.shaft].kind == K::kRod)
-        bore.push_back(Primitive::Cylinder(d.position(j.shaft), d.axis(j.shaft), r, half));
+        bore.push_back(Primitive::Cylinder(centre, axis, r, half));
       else
-        bore.push_back(Primitive::Cylinder(d.position(j.shaft), d.axis(j.shaft), r, half + 2 * voxel));
+        bore.push_back(Primitive::Cylinder(centre, axis, r, half + 2 * voxel));
       SweepPlan sp = PlanSweep(rel, ShapeOf(bore), tol);
       double g = j.clearance > 0 ? j.clearance + 0.5 * voxel : j.clearance;
       auto cut = SweepPrimitives(bore, sp, g, voxel, progress, "bore " + t.components[j.shaft].id);

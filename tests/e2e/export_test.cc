@@ -45,8 +45,10 @@ std::string Slurp(const std::string& path) {
   return ss.str();
 }
 
-// Retargets with the documented command, then exports the design; every check of the exported
-// meshes passes, and the files are what fabrication.json says.
+nlohmann::json ExportAndCheck(const std::string& name, const std::string& shape, const std::string& design,
+                              const std::string& out, const std::string& more = "");
+
+// Retargets with the documented command, then exports the design (ExportAndCheck).
 nlohmann::json RetargetAndExport(const std::string& name, const std::string& shape, const std::string& edits,
                                  const std::string& more = "") {
   std::string out = Temp(name);
@@ -60,8 +62,15 @@ nlohmann::json RetargetAndExport(const std::string& name, const std::string& sha
       double z = c["parameters"]["teeth"].get<double>();
       EXPECT_EQ(z, std::round(z)) << c["id"] << " ends with fractional teeth";
     }
-  r = Cli("export --template " + Source("templates/" + name + ".json") + shape + " --design " + out + "/design.json --out " +
-          out + "/print" + Cache() + more);
+  return ExportAndCheck(name, shape, out + "/design.json", out, more);
+}
+
+// Exports a design into out/print; every check of the exported meshes passes, and the files are
+// what fabrication.json says.
+nlohmann::json ExportAndCheck(const std::string& name, const std::string& shape, const std::string& design,
+                              const std::string& out, const std::string& more) {
+  CliRun r = Cli("export --template " + Source("templates/" + name + ".json") + shape + " --design " + design + " --out " +
+                 out + "/print" + Cache() + more);
   EXPECT_EQ(r.code, 0) << r.output;
   EXPECT_NE(r.output.find("every check passed"), std::string::npos) << r.output;
   nlohmann::json report = ReadJson(out + "/print/fabrication.json");
@@ -138,6 +147,22 @@ TEST(CliExport, WindupInThePenguinPrintsItsLegsApart) {
   std::set<std::string> names;
   for (const auto& p : r["parts"]) names.insert(p["name"].get<std::string>());
   EXPECT_TRUE(names.count("leg_left") && names.count("leg_right"));
+}
+
+// A pin that ends inside the rockers turning on it is printed longer to be held, through them:
+// their bores run through it as printed. They stopped at the solved end once, and the export's
+// own check found the pin 0.03 mm into the rocker (d_gap 0.4) at every rocker on that side.
+TEST(CliExport, APinPrintedLongerToBeHeldTurnsFreeInTheBoresOfWhatItCarries) {
+  std::string mesh = COGFORM_SHARED_MESHES "/penguin.obj";
+  if (!fs::exists(mesh)) GTEST_SKIP() << "shared meshes are not here";
+  std::string shape = " --shape " + mesh + " --shape-size 250 --shape-up y --offset 20,0,0 --segmentation " +
+                      Source("templates/segmentations/windup_penguin.json");
+  nlohmann::json r = ExportAndCheck("windup", shape, Source("tests/data/windup_penguin_pin_held_past_rockers.design.json"),
+                                    Temp("export_pin_held_past_rockers"));
+  if (r.is_null()) return;
+  bool longer = false;
+  for (const auto& n : r["notes"]) longer = longer || n.get<std::string>().rfind("'shoulder_l' is printed", 0) == 0;
+  EXPECT_TRUE(longer) << "the case this design is for: " << r["notes"].dump();
 }
 
 TEST(CliExport, TappingInTheHandPrints) {
