@@ -42,9 +42,9 @@ const char* kUsage =
     "  cogform retarget --template T --shape MESH [--shape-size MM] [--shape-up x|y|z|auto] [--shape-yaw DEG]\n"
     "                   [--offset X,Y,Z] [--design DESIGN.json] [--edits EDITS.json] [--method fast|paper]\n"
     "                   [--segmentation SEG.json] [--fractional-teeth] [--no-fit] [--fit-seconds S]\n"
-    "                   [--continue-drags] --out DIR\n"
+    "                   [--no-continue-drags] --out DIR\n"
     "  cogform profile  --template T --shape MESH [shape options] --edits EDITS.json\n"
-    "                   [--method fast|paper|both] [--segmentation SEG.json] [--continue-drags] [--json FILE]\n"
+    "                   [--method fast|paper|both] [--segmentation SEG.json] [--no-continue-drags] [--json FILE]\n"
     "  cogform simulate --template T --shape MESH [shape options] [--design DESIGN.json] [--samples N]\n"
     "                   [--segmentation SEG.json] --out DIR\n"
     "  cogform export   --template T --shape MESH [shape options] --design DESIGN.json --out DIR\n"
@@ -134,8 +134,8 @@ Result<SessionOptions> SessionOptionsFrom(const Args& a) {
     else if (m == "paper") o.solver.method = ProjectionMethod::kPaper;
     else if (m != "both") return MakeError("--method takes fast, paper or both, not '" + m + "'");
   }
-  // Each fast drag step starts where the last one's motion goes on (SolverOptions::continue_drags).
-  if (a.values.count("continue-drags")) o.solver.continue_drags = true;
+  // Each fast drag step starts where the last one ended (SolverOptions::continue_drags).
+  if (a.values.count("no-continue-drags")) o.solver.continue_drags = false;
   return o;
 }
 
@@ -203,7 +203,7 @@ class ProgressLine {
 int Retarget(int argc, char** argv) {
   Args a = ParseArgs(argc, argv, {"template", "shape", "shape-size", "shape-up", "shape-yaw", "offset", "design", "edits", "out", "method", "segmentation",
                                   "fit-seconds", "cache"},
-                     {"fractional-teeth", "no-fit", "continue-drags"});
+                     {"fractional-teeth", "no-fit", "no-continue-drags"});
   if (!a.error.empty()) return Fail(kBadUsage, a.error + "\n" + kUsage);
   if (!a.values.count("out")) return Fail(kBadUsage, std::string("--out is required\n") + kUsage);
   auto options = SessionOptionsFrom(a);
@@ -423,7 +423,7 @@ int Simulate(int argc, char** argv) {
 int Profile(int argc, char** argv) {
   Args a = ParseArgs(argc, argv, {"template", "shape", "shape-size", "shape-up", "shape-yaw", "offset", "design", "edits",
                                   "method", "segmentation", "json", "cache"},
-                     {"continue-drags"});
+                     {"no-continue-drags"});
   if (!a.error.empty()) return Fail(kBadUsage, a.error + "\n" + kUsage);
   if (!a.values.count("edits")) return Fail(kBadUsage, std::string("--edits is required\n") + kUsage);
   auto options = SessionOptionsFrom(a);

@@ -23,11 +23,9 @@ struct SolverOptions {
   double min_step_mm = 0.125;          // halving stops below this
   int max_iterations = 200;            // per Ceres solve
   // The fast method starts a drag step where the last step's motion continues, when the same part
-  // is dragged on (solver/drag_continuation.h); off, every step starts where the last one ended.
-  // Off by default: the designs land elsewhere, and WIND-UP's documented one then fails its
-  // export's motion clearance (a rocker's printed boss 0.06 mm into the body, which simulate's
-  // check of the bare components does not see). `--continue-drags` turns it on.
-  bool continue_drags = false;
+  // is dragged on (solver/drag_continuation.h); off (`--no-continue-drags`), every step starts
+  // where the last one ended, as the paper's does.
+  bool continue_drags = true;
   // A projection that stops gaining while far from the manifold ends early (0: never): once its
   // cost is above stall_cost and fell by less than stall_share over the last stall_iterations
   // iterations. A refused step's projection plateaus (WIND-UP's far drag: at 8e3 from iteration

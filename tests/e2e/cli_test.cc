@@ -187,13 +187,14 @@ TEST(Cli, ProfileComparesBothMethodsOnTheSameSteps) {
               p["fast"]["drag_steps"]["median_ms"].get<double>() / p["newton_limit_ms"].get<double>(), 1e-9);
 }
 
-// --continue-drags: the same script's fast drag steps from continued starts, valid and cheaper.
+// The same script's fast drag steps from continued starts (the default) and, with
+// --no-continue-drags, from where each last step ended: both valid, the first cheaper.
 TEST(Cli, ProfileWithContinuedDragsTakesFewerIterationsOnTheSameSteps) {
   int iterations[2] = {0, 0};
   for (int continued = 0; continued < 2; ++continued) {
     std::string json = Temp(continued ? "profile_continued.json" : "profile_plain.json");
     CliRun r = Cli("profile --template " + Source("templates/gear_train.json") + " --shape " + Source("assets/gearbox.obj") +
-                   " --edits " + Source("templates/edits/gear_train_gearbox.json") + (continued ? " --continue-drags" : "") +
+                   " --edits " + Source("templates/edits/gear_train_gearbox.json") + (continued ? "" : " --no-continue-drags") +
                    " --json " + json);
     ASSERT_EQ(r.code, 0) << r.output;
     std::ifstream in(json);
