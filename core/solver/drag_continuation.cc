@@ -6,9 +6,8 @@
 namespace cogform {
 
 void DragContinuation::Remember(int component, const std::vector<ComponentState>& before,
-                                const std::vector<ComponentState>& after, int iterations) {
+                                const std::vector<ComponentState>& after) {
   component_ = component;
-  iterations_ = iterations;
   before_ = before;
   after_ = after;
   for (int k = 0; k < 3; ++k) moved_[k] = after[component].x[k] - before[component].x[k];

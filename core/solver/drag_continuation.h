@@ -5,7 +5,6 @@
 #pragma once
 
 #include <Eigen/Core>
-#include <algorithm>
 #include <vector>
 
 #include "model/design.h"
@@ -15,17 +14,15 @@ namespace cogform {
 
 class DragContinuation {
  public:
-  // The accepted step that took the parts from `before` to `after` while `component` was dragged,
-  // in `iterations` of projection.
-  void Remember(int component, const std::vector<ComponentState>& before, const std::vector<ComponentState>& after,
-                int iterations);
-  int iterations() const { return iterations_; }
-  // The most iterations a projection from the continued start may take. One that needs more than
-  // the whole last step did is crawling along the manifold from a poor guess (a linkage past a
-  // hinge kink: 693 iterations where the plain start took 8), and the plain start is tried.
-  int budget() const { return std::max(kLeastBudget, iterations_); }
-  static constexpr int kLeastBudget = 50;
-  void Forget() { component_ = -1; }
+  // The accepted step that took the parts from `before` to `after` while `component` was dragged.
+  void Remember(int component, const std::vector<ComponentState>& before, const std::vector<ComponentState>& after);
+  // The most iterations a projection from a continued start may take. A good guess needs a few;
+  // one that needs more is crawling along the manifold from a poor one (a linkage past a hinge
+  // kink: 693 iterations where the plain start took 8), and the plain start is tried instead.
+  // 50, measured against the larger of 50 and the last step's iterations on 20 scripts and the
+  // editor's WIND-UP: as fast on the 20 with fewer rejections, and WIND-UP's editor step 20 ms
+  // instead of 45.
+  static constexpr int kBudget = 50;
 
   // How much of the last step a new drag of `component` by `displacement` (of the dragged part,
   // from `current`) continues, in [0, 1]: its projection on the last step's motion. 0 when another
@@ -40,7 +37,6 @@ class DragContinuation {
   int component_ = -1;
   Eigen::Vector3d moved_ = Eigen::Vector3d::Zero();  // the dragged part's displacement in that step
   std::vector<ComponentState> before_, after_;
-  int iterations_ = 0;
 };
 
 }  // namespace cogform

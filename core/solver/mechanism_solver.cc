@@ -957,8 +957,8 @@ StepReport MechanismSolver::Drag(int component, const Eigen::Vector3d& target) {
   double before = ContainmentEnergy(valid_);
   // Every attempt starts at the same state, so at the same gradient: only Delta differs. In a
   // steady drag that state continues the last step's motion (DragContinuation), and its projection
-  // gets the continuation's budget; when it fails or runs out, the drag turned, and the same Delta
-  // is tried from where the last step ended.
+  // gets DragContinuation::kBudget iterations; when it fails or runs out, the drag turned, and the
+  // same Delta is tried from where the last step ended.
   double share = options_.method == ProjectionMethod::kFast && options_.continue_drags
                      ? last_drag_.ShareFor(component, target - valid_.position(component), valid_.parts)
                      : 0;
@@ -976,7 +976,7 @@ StepReport MechanismSolver::Drag(int component, const Eigen::Vector3d& target) {
   while (true) {
     work_.parts = start_parts;
     StepDownEnergy(gradient, step);
-    r.iterations += share > 0 ? ProjectWork(last_drag_.budget()) : ProjectWork();
+    r.iterations += share > 0 ? ProjectWork(DragContinuation::kBudget) : ProjectWork();
     if (last_projection_worst_ <= options_.hard_tolerance_mm) {
       double e = ContainmentEnergy(work_);
       if (e < best_energy) {
@@ -1002,7 +1002,7 @@ StepReport MechanismSolver::Drag(int component, const Eigen::Vector3d& target) {
     ++r.halvings;
   }
   if (found) {
-    last_drag_.Remember(component, valid_.parts, best.parts, r.iterations);
+    last_drag_.Remember(component, valid_.parts, best.parts);
     valid_.parts = best.parts;
     r.Conclude(StepOutcome::kMoved, best_energy > 1e-12);
   } else {

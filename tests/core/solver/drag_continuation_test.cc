@@ -19,8 +19,7 @@ TEST(DragContinuation, TheShareIsHowMuchOfTheLastStepTheNewDragRepeats) {
   const std::vector<ComponentState> after = {Part(1, 0, 5), Part(10.5, 0, 5)};
   const Eigen::Vector3d moved(1, 0, 0);
   EXPECT_EQ(c.ShareFor(0, moved, after), 0) << "nothing remembered yet";
-  c.Remember(0, before, after, 12);
-  EXPECT_EQ(c.iterations(), 12);
+  c.Remember(0, before, after);
   EXPECT_DOUBLE_EQ(c.ShareFor(0, moved, after), 1);
   EXPECT_DOUBLE_EQ(c.ShareFor(0, 0.5 * moved + Eigen::Vector3d(0, 3, 0), after), 0.5) << "the part along the last motion";
   EXPECT_DOUBLE_EQ(c.ShareFor(0, 4 * moved, after), 1) << "never more than the step it knows";
@@ -29,8 +28,6 @@ TEST(DragContinuation, TheShareIsHowMuchOfTheLastStepTheNewDragRepeats) {
   std::vector<ComponentState> since = after;
   since[1].s[0] += 1e-9;
   EXPECT_EQ(c.ShareFor(0, moved, since), 0) << "the parts moved since that step";
-  c.Forget();
-  EXPECT_EQ(c.ShareFor(0, moved, after), 0);
 }
 
 TEST(DragContinuation, EveryPartGoesOnAsItMovedWithItsAxisUnitAndItsScalarsInBounds) {
@@ -41,7 +38,7 @@ TEST(DragContinuation, EveryPartGoesOnAsItMovedWithItsAxisUnitAndItsScalarsInBou
   std::vector<ComponentState> after = {Part(1, 0.2, 5), Part(10.5, -0.1, 5)};
   before[1].s[0] = 4;  // a fixed scalar is left as it is, whatever the step did
   DragContinuation c;
-  c.Remember(0, before, after, 3);
+  c.Remember(0, before, after);
   std::vector<ComponentState> parts = after;
   c.Continue(0.5, specs, &parts);
   EXPECT_DOUBLE_EQ(parts[0].x[0], 1.5);
