@@ -518,7 +518,7 @@ Result<Fabrication> Fabricate(const FabInput& in, const Progress& progress) {
   std::vector<std::array<double, 2>> printed_longer(n, {0.0, 0.0});  // mm at its - and + ends
   auto lengthen = [&](int i, const double extend[2]) -> Status {
     if (extend[0] <= 0 && extend[1] <= 0) return Ok{};
-    printed_longer[i] = {std::max(0.0, extend[0]), std::max(0.0, extend[1])};
+    printed_longer[i] = {extend[0], extend[1]};  // hold_shaft's, never negative
     Eigen::Vector3d x = d.position(i), a = d.axis(i).normalized();
     double half = 0.5 * d.parts[i].s[slot::kLength], r = d.parts[i].s[slot::kRadius];
     ComponentSolid longer;

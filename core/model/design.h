@@ -17,7 +17,7 @@ struct ComponentState {
   double s[kScalarCount];  // type scalars
 };
 
-// Bit for bit: whether two states are the one the solver last saw (no tolerance on purpose).
+// Whether two states are equal bit for bit: the solver's caches key on the very state they saw.
 bool SameStates(const std::vector<ComponentState>& a, const std::vector<ComponentState>& b);
 
 struct UserConstraint {

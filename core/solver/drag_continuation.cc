@@ -10,14 +10,16 @@ void DragContinuation::Remember(int component, const std::vector<ComponentState>
   component_ = component;
   before_ = before;
   after_ = after;
-  for (int k = 0; k < 3; ++k) moved_[k] = after[component].x[k] - before[component].x[k];
 }
 
 double DragContinuation::ShareFor(int component, const Eigen::Vector3d& displacement,
                                   const std::vector<ComponentState>& current) const {
-  const double moved_squared = moved_.squaredNorm();
-  if (component != component_ || !(moved_squared > 0) || !SameStates(after_, current)) return 0;
-  const double share = displacement.dot(moved_) / moved_squared;
+  if (component != component_ || !SameStates(after_, current)) return 0;
+  Eigen::Vector3d moved;  // the dragged part's displacement in that step
+  for (int k = 0; k < 3; ++k) moved[k] = after_[component].x[k] - before_[component].x[k];
+  const double moved_squared = moved.squaredNorm();
+  if (!(moved_squared > 0)) return 0;
+  const double share = displacement.dot(moved) / moved_squared;
   return std::isfinite(share) ? std::clamp(share, 0.0, 1.0) : 0.0;
 }
 

@@ -35,7 +35,6 @@ class DragContinuation {
 
  private:
   int component_ = -1;
-  Eigen::Vector3d moved_ = Eigen::Vector3d::Zero();  // the dragged part's displacement in that step
   std::vector<ComponentState> before_, after_;
 };
 

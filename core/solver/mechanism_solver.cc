@@ -959,9 +959,8 @@ StepReport MechanismSolver::Drag(int component, const Eigen::Vector3d& target) {
   // steady drag that state continues the last step's motion (DragContinuation), and its projection
   // gets DragContinuation::kBudget iterations; when it fails or runs out, the drag turned, and the
   // same Delta is tried from where the last step ended.
-  double share = options_.method == ProjectionMethod::kFast && options_.continue_drags
-                     ? last_drag_.ShareFor(component, target - valid_.position(component), valid_.parts)
-                     : 0;
+  const bool continues = options_.method == ProjectionMethod::kFast && options_.continue_drags;
+  double share = continues ? last_drag_.ShareFor(component, target - valid_.position(component), valid_.parts) : 0;
   const double first_share = share;
   std::vector<ComponentState> start_parts;
   EnergyGradient gradient;
@@ -1002,7 +1001,7 @@ StepReport MechanismSolver::Drag(int component, const Eigen::Vector3d& target) {
     ++r.halvings;
   }
   if (found) {
-    last_drag_.Remember(component, valid_.parts, best.parts);
+    if (continues) last_drag_.Remember(component, valid_.parts, best.parts);
     valid_.parts = best.parts;
     r.Conclude(StepOutcome::kMoved, best_energy > 1e-12);
   } else {
