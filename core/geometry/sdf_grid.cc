@@ -72,6 +72,7 @@ std::string SdfGrid::StoreKey(const Mesh& mesh, const SdfGridOptions& options) {
   AddToFingerprint(mesh, &f);
   f.Add(options.voxel_size_mm);
   f.Add(static_cast<double>(options.max_voxels_per_side));
+  f.Add(static_cast<double>(options.min_voxels_across));
   f.Add(options.exterior_margin_mm);
   f.Add(kBytesMagic, sizeof kBytesMagic);
   return "sdf-" + f.Hex();
@@ -117,6 +118,19 @@ Result<SdfGrid> SdfGrid::FromBytes(const std::string& bytes) {
   return g;
 }
 
+double DefaultVoxelSize(const Box3& box, const SdfGridOptions& options) {
+  const Eigen::Vector3d size = box.size();
+  if (!(size.minCoeff() > 0) || !size.allFinite()) return 0;
+  const double per_side = std::max(8, options.max_voxels_per_side);
+  const double along = size.maxCoeff() / per_side;
+  const double across = size.minCoeff() / std::max(1, options.min_voxels_across);
+  if (across >= along) return along;
+  // The finest voxel the budget allows over the box itself (not its exterior margin, which is in
+  // mm: a scaled shape gets the same voxels, scaled, and a uniform warp stays its own field).
+  const double finest = std::cbrt(size.prod() / (per_side * per_side * per_side));
+  return std::min(along, std::max(across, finest));
+}
+
 Result<SdfGrid> SdfGrid::Build(const Mesh& mesh, const SdfGridOptions& options) {
   MeshCheck check = CheckMesh(mesh);
   if (!check.is_closed())
@@ -127,9 +141,7 @@ Result<SdfGrid> SdfGrid::Build(const Mesh& mesh, const SdfGridOptions& options) 
     if (auto kept = options.store->Find(key)) return std::move(*kept);
   }
   Box3 box = BoundingBox(mesh);
-  double voxel = options.voxel_size_mm > 0
-                     ? options.voxel_size_mm
-                     : box.size().maxCoeff() / std::max(8, options.max_voxels_per_side);
+  double voxel = options.voxel_size_mm > 0 ? options.voxel_size_mm : DefaultVoxelSize(box, options);
   if (!(voxel > 0)) return MakeError("cannot build a distance field: the mesh is flat or empty");
 
   SdfGrid grid;

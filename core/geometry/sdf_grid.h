@@ -20,14 +20,25 @@ namespace cogform {
 class SdfGridStore;
 
 struct SdfGridOptions {
-  double voxel_size_mm = 0;         // 0: longest side of the bounding box / max_voxels_per_side
+  double voxel_size_mm = 0;         // 0: chosen by DefaultVoxelSize (max_voxels_per_side, min_voxels_across)
   int max_voxels_per_side = 256;
   double exterior_margin_mm = 12;   // true distances are kept this far outside (at most 32 voxels)
   // Where fields built before are kept (io/file_cache.h keeps them in files); none: always built.
   std::shared_ptr<const SdfGridStore> store;
   // Set to stop a build under way (it then fails with kCancelledBuild); not part of the field.
   std::shared_ptr<const std::atomic<bool>> cancel;
+  // A long, thin shape (a train of 1000 gears, a sword) would be a voxel or two thick at
+  // max_voxels_per_side along its length: its thinnest side gets at least this many, as long as
+  // the grid holds no more voxels than a cube of max_voxels_per_side a side.
+  // (Last, so that the brace-initialised options above keep their order.)
+  int min_voxels_across = 32;
 };
+
+// The voxel a field of a shape with this bounding box is built at when options.voxel_size_mm is
+// 0: the longest side over max_voxels_per_side, made finer until the thinnest side is
+// min_voxels_across voxels, but never so fine that the box holds more than max_voxels_per_side^3
+// voxels. 0 for a flat or empty box.
+double DefaultVoxelSize(const Box3& box, const SdfGridOptions& options);
 
 // The message of a build stopped through SdfGridOptions::cancel.
 extern const char* const kCancelledBuild;

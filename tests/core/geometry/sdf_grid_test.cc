@@ -23,6 +23,36 @@ TEST(SdfGrid, SphereDistancesAreTrueDeepInside) {
   }
 }
 
+// A shape far longer than it is thick (a row of a thousand gears) keeps its thin side resolved:
+// at the longest side's 64 voxels this bar would be under two voxels thick, and its field there
+// a blur; with 8 voxels across it holds the true distances, within a budget of 64^3 voxels.
+TEST(SdfGrid, AShapeFarLongerThanItIsThickGetsVoxelsAcrossItsThinSide) {
+  SdfGridOptions o;
+  o.max_voxels_per_side = 64;
+  o.min_voxels_across = 8;
+  o.exterior_margin_mm = 4;
+  Mesh bar = testing::MakeBox({0, -5, -5}, {400, 5, 5});
+  const double voxel = DefaultVoxelSize(BoundingBox(bar), o);
+  EXPECT_NEAR(voxel, 10.0 / 8, 1e-12);  // the thin side's, not 400 / 64
+  auto grid = SdfGrid::Build(bar, o);
+  ASSERT_TRUE(grid.ok()) << grid.error().message;
+  EXPECT_DOUBLE_EQ(grid->voxel_size(), voxel);
+  EXPECT_LE(static_cast<double>(grid->dims()[0]) * grid->dims()[1] * grid->dims()[2], 1.1 * 64 * 64 * 64);
+  for (double x : {37.0, 200.0, 391.0})
+    for (double y : {0.0, 2.0, -3.5}) {
+      double p[3] = {x, y, 0};
+      EXPECT_NEAR(grid->Distance(p), std::abs(y) - 5, 0.5 * voxel) << "at x " << x << ", y " << y;
+    }
+  // Thinner still, the budget wins: never more voxels than a cube of 64 a side holds.
+  Mesh needle = testing::MakeBox({0, -0.1, -0.1}, {400, 0.1, 0.1});
+  const double coarse = DefaultVoxelSize(BoundingBox(needle), o);
+  EXPECT_GT(coarse, 0.2 / 8);
+  EXPECT_NEAR(400 * 0.2 * 0.2 / std::pow(coarse, 3), 64.0 * 64 * 64, 1.0);
+  // A shape as thick as it is long keeps the longest side's rule.
+  EXPECT_DOUBLE_EQ(DefaultVoxelSize(BoundingBox(testing::MakeBox({0, 0, 0}, {64, 40, 30})), o), 1.0);
+  EXPECT_EQ(DefaultVoxelSize(BoundingBox(testing::MakeBox({0, 0, 0}, {64, 40, 0})), o), 0.0);
+}
+
 TEST(SdfGrid, GradientOfTheInterpolantPointsOutwards) {
   auto grid = SdfGrid::Build(testing::MakeBox({-20, -20, -20}, {20, 20, 20}), {0.5, 256, 10});
   ASSERT_TRUE(grid.ok());
@@ -99,7 +129,10 @@ TEST(SdfGrid, AWarpedFieldNeverClaimsMoreRoomThanTheEditedShapeHas) {
 
 TEST(SdfGrid, AUniformScaleWarpIsTheScaledShapesOwnField) {
   const Mesh car = ProjectCar();
-  const SdfGridOptions o = WithVoxels(64);
+  SdfGridOptions o = WithVoxels(64);
+  // True distances out to the farthest point compared (19 mm outside the scaled car): beyond its
+  // exterior band (in mm, so not scaled with the shape) a field holds only a bound.
+  o.exterior_margin_mm = 30;
   auto grid = SdfGrid::Build(car, o);
   ASSERT_TRUE(grid.ok());
   ShapeEdit e;
