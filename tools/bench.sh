@@ -7,9 +7,9 @@
 #  2. Drags the scripts do not contain: tools/make_drag_script.py (seed 1) pushes each of the first
 #     COMPONENTS draggable parts (default 8) along a random direction, into its nearest neighbour,
 #     and every fourth part in one long jump; offsets ("by"), so they apply wherever the part is.
-#  3. Scaling: generated gear trains (tools/make_gear_train.py) of 11, 101 and 1001 components,
-#     fast only, with the growth exponent of the median step between sizes and the peak memory;
-#     with LARGE=1 also the 10,001-component one (its release alone takes minutes).
+#  3. Scaling: generated gear trains (tools/make_gear_train.py) of 11, 101, 1001 and 10,001
+#     components, fast only, with the growth exponent of the median step between sizes and the
+#     peak memory (LARGE=0 leaves out the 10,001-part one: about 30 s and 1 GB).
 #  4. The editor (build/gui/cogform-gui under xvfb-run) on each documented script: its median
 #     frame interval and work during drags, and its worker's drag step against the CLI's.
 #  5. Shape edits to a valid state on car_sports and on a 586k-triangle subdivision of it.
@@ -17,7 +17,7 @@
 # Medians are over the steps of one run; the machine is shared, so compare builds in one run of
 # each, side by side. Needs a Release build (tools/build.sh) and python3. The shared meshes
 # (../shared/meshes) are used when present; rows whose mesh is absent are skipped.
-# Usage: [PAPER=0] [COMPONENTS=K] [LARGE=1] [CLI=path] tools/bench.sh
+# Usage: [PAPER=0] [COMPONENTS=K] [LARGE=0] [CLI=path] tools/bench.sh
 #   PAPER=0 skips the paper's method in part 2 (its releases take seconds each).
 set -euo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)
@@ -161,7 +161,7 @@ echo "|---|---|---|---|---|---|"
 previous_n=0
 previous_ms=0
 sizes=(11 101 1001)
-[[ ${LARGE:-0} == 1 ]] && sizes+=(10001)
+[[ ${LARGE:-1} == 0 ]] || sizes+=(10001)
 for n in "${sizes[@]}"; do
   python3 "$root/tools/make_gear_train.py" "$n" "$work/family"
   log=$work/family/profile_$n.log
