@@ -156,8 +156,8 @@ EOF
 fi
 
 echo
-echo "| gear train | components | drag steps | fast median ms | growth exponent from the row above | peak memory MB |"
-echo "|---|---|---|---|---|---|"
+echo "| gear train | components | drag steps | fast median ms | growth exponent from the row above | Newton limit ms | fast / limit | peak memory MB |"
+echo "|---|---|---|---|---|---|---|---|"
 previous_n=0
 previous_ms=0
 sizes=(11 101 1001)
@@ -170,14 +170,16 @@ for n in "${sizes[@]}"; do
     python3 - "$n" "$work/family/$n.json" "$work/family/rss_$n" "$previous_n" "$previous_ms" << 'EOF'
 import json, math, sys
 n, path, rss, pn, pms = int(sys.argv[1]), sys.argv[2], sys.argv[3], int(sys.argv[4]), float(sys.argv[5])
-s = json.load(open(path))["fast"]["drag_steps"]
+p = json.load(open(path))
+s = p["fast"]["drag_steps"]
 mb = int(open(rss).read().split()[-1]) / 1024
 growth = "%.2f" % (math.log(s["median_ms"] / pms) / math.log(n / pn)) if pn > 0 and pms > 0 else "-"
-print("| GEAR-TRAIN-%d | %d | %d | %.2f | %s | %.0f |" % (n, n, s["count"], s["median_ms"], growth, mb))
+limit = "%.3f | %.1fx" % (p["newton_limit_ms"], p["median_step_over_newton_limit"]) if "newton_limit_ms" in p else "- | -"
+print("| GEAR-TRAIN-%d | %d | %d | %.2f | %s | %s | %.0f |" % (n, n, s["count"], s["median_ms"], growth, limit, mb))
 EOF
     previous_n=$n
     previous_ms=$(python3 -c "import json; print(json.load(open('$work/family/$n.json'))['fast']['drag_steps']['median_ms'])")
   else
-    echo "| GEAR-TRAIN-$n | $n | refused | $(grep -m1 'cogform' "$log" | cut -c1-120) | - | - |"
+    echo "| GEAR-TRAIN-$n | $n | refused | $(grep -m1 'cogform' "$log" | cut -c1-120) | - | - | - | - |"
   fi
 done
