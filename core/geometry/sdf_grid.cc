@@ -124,7 +124,6 @@ double DefaultVoxelSize(const Box3& box, const SdfGridOptions& options) {
   const double per_side = std::max(8, options.max_voxels_per_side);
   const double along = size.maxCoeff() / per_side;
   const double across = size.minCoeff() / std::max(1, options.min_voxels_across);
-  if (across >= along) return along;
   // The finest voxel the budget allows over the box itself (not its exterior margin, which is in
   // mm: a scaled shape gets the same voxels, scaled, and a uniform warp stays its own field).
   const double finest = std::cbrt(size.prod() / (per_side * per_side * per_side));
