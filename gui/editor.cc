@@ -40,7 +40,24 @@ Eigen::Vector3d ClosestOnLine(const Eigen::Vector3d& a, const Eigen::Vector3d& u
   return a + s * u;
 }
 
+constexpr int kLeftPanelWidth = 340, kRightPanelWidth = 290, kStatusBarHeight = 40;
+
+// {x, y from the bottom, width, height}: OpenGL's way round.
+std::array<int, 4> FromBottom(const PixelRect& r, int window_height) {
+  return {r.x, window_height - r.y - r.height, r.width, r.height};
+}
+
 }  // namespace
+
+WindowLayout LayoutOf(int width, int height) {
+  const int panels_height = std::max(1, height - kStatusBarHeight);
+  WindowLayout l;
+  l.left_panel = {0, 0, kLeftPanelWidth, panels_height};
+  l.right_panel = {width - kRightPanelWidth, 0, kRightPanelWidth, panels_height};
+  l.status_bar = {0, panels_height, width, kStatusBarHeight};
+  l.viewport = {kLeftPanelWidth, 0, std::max(1, width - kLeftPanelWidth - kRightPanelWidth), panels_height};
+  return l;
+}
 
 Editor::Editor(EditorOptions options) : options_(std::move(options)) {}
 
@@ -224,15 +241,12 @@ void Editor::Frame() {
   else glfwWaitEventsTimeout(0.05);
   double work_start = glfwGetTime();
   glfwGetFramebufferSize(window_, &width_, &height_);
-  vp_x_ = kLeftPanelWidth;
-  vp_y_ = 0;
-  vp_w_ = std::max(1, width_ - kLeftPanelWidth - kRightPanelWidth);
-  vp_h_ = std::max(1, height_ - kStatusBarHeight);
+  layout_ = LayoutOf(width_, height_);
 
   view_ = worker_->View();
   if (view_.has_session && !framed_ && view_.shape_mesh) {
     Box3 b = BoundingBox(*view_.shape_mesh);
-    camera_.Frame(b.min, b.max, double(vp_w_) / vp_h_);
+    camera_.Frame(b.min, b.max, double(layout_.viewport.width) / layout_.viewport.height);
     framed_ = true;
   }
   if (view_.loaded_view_version != applied_view_) {
@@ -257,7 +271,7 @@ void Editor::Frame() {
   ImGui::Render();
 
   DrawScene();
-  ImGui_ImplOpenGL3_RenderDrawData(ImGui::GetDrawData());
+  DrawUi();
   frames_++;
   if (!options_.probe_path.empty() && frames_ % 10 == 0) WriteProbe();
   if (!capture_path_.empty()) {
@@ -359,7 +373,8 @@ void Editor::RebuildComponentMeshes() {
 int Editor::Pick(double px, double py, Eigen::Vector3d* hit) const {
   if (!view_.mechanism || width_ <= 0) return -1;
   Eigen::Vector3d o, d;
-  camera_.Ray(px - vp_x_, py - vp_y_, vp_w_, vp_h_, &o, &d);
+  const PixelRect& vp = layout_.viewport;
+  camera_.Ray(px - vp.x, py - vp.y, vp.width, vp.height, &o, &d);
   int best = -1;
   double best_t = 1e300;
   for (size_t i = 0; i < component_meshes_.size(); ++i) {
@@ -375,12 +390,13 @@ bool Editor::PixelOf(int c, Eigen::Vector2d* pixel) const {
   // Points between the centre and the rim (the centre itself is often where an axle ends flush),
   // kept only where the part is picked in a small neighbourhood too, away from its edges.
   Eigen::Vector3d centre = view_.design.position(c);
+  const PixelRect& vp = layout_.viewport;
   for (const auto& v : component_meshes_[c].vertices) {
     if ((v - centre).norm() < 1e-6) continue;
     Eigen::Vector2d px;
-    if (!camera_.Project(centre + 0.6 * (v - centre), vp_w_, vp_h_, &px)) continue;
-    if (px.x() < 8 || px.x() >= vp_w_ - 8 || px.y() < 8 || px.y() >= vp_h_ - 8) continue;  // under a panel
-    px += Eigen::Vector2d(vp_x_, vp_y_);
+    if (!camera_.Project(centre + 0.6 * (v - centre), vp.width, vp.height, &px)) continue;
+    if (px.x() < 8 || px.x() >= vp.width - 8 || px.y() < 8 || px.y() >= vp.height - 8) continue;  // under a panel
+    px += Eigen::Vector2d(vp.x, vp.y);
     bool is_clear = true;
     for (auto [dx, dy] : {std::pair{0, 0}, {-4, 0}, {4, 0}, {0, -4}, {0, 4}})
       is_clear = is_clear && Pick(px.x() + dx, px.y() + dy, nullptr) == c;
@@ -439,7 +455,7 @@ void Editor::HandleShortcut(int key, int mods) {
   if (!ctrl && (key == GLFW_KEY_F || key == GLFW_KEY_HOME || key == GLFW_KEY_R) && view_.shape_mesh) {
     if (key != GLFW_KEY_F) camera_ = OrbitCamera();  // reset: the default orientation too
     Box3 b = BoundingBox(*view_.shape_mesh);
-    camera_.Frame(b.min, b.max, double(vp_w_) / vp_h_);
+    camera_.Frame(b.min, b.max, double(layout_.viewport.width) / layout_.viewport.height);
   }
 }
 
@@ -487,7 +503,8 @@ void Editor::HandleInput() {
   }
   if (dragging_ >= 0 && !script_ && (dx != 0 || dy != 0)) {
     Eigen::Vector3d o, d, p;
-    camera_.Ray(mx - vp_x_, my - vp_y_, vp_w_, vp_h_, &o, &d);
+    const PixelRect& vp = layout_.viewport;
+    camera_.Ray(mx - vp.x, my - vp.y, vp.width, vp.height, &o, &d);
     if (drag_along_axis_) {
       Eigen::Vector3d axis = view_.design.axis(dragging_);
       DragTo(ClosestOnLine(drag_target_, axis, o, d));
@@ -496,7 +513,7 @@ void Editor::HandleInput() {
     }
   }
   if (orbiting_) camera_.Orbit(dx, dy);
-  if (panning_) camera_.Pan(dx, dy, vp_h_);
+  if (panning_) camera_.Pan(dx, dy, layout_.viewport.height);
   if (ImGui::IsMouseReleased(ImGuiMouseButton_Left)) {
     if (dragging_ >= 0 && !script_) EndDrag();
     orbiting_ = panning_ = false;
@@ -505,8 +522,8 @@ void Editor::HandleInput() {
 }
 
 void Editor::DrawScene() {
-  renderer_.BeginFrame(width_, height_, {vp_x_, height_ - vp_y_ - vp_h_, vp_w_, vp_h_}, camera_.View(),
-                       camera_.Projection(double(vp_w_) / vp_h_));
+  const PixelRect& vp = layout_.viewport;
+  renderer_.BeginFrame(FromBottom(vp, height_), camera_.View(), camera_.Projection(double(vp.width) / vp.height));
   renderer_.DrawLines(gpu_ground_, {0.7f, 0.72f, 0.75f, 1});
   if (!view_.mechanism) return;
   for (size_t i = 0; i < component_meshes_.size(); ++i) {
@@ -541,6 +558,18 @@ void Editor::DrawScene() {
       renderer_.DrawTransparent(*gpu_parts_[p], tint);
     }
   }
+}
+
+void Editor::DrawUi() {
+  // The fixed panels cover their rectangles; their windows draw no background (BeginFixedPanel).
+  std::vector<std::array<int, 4>> panels;
+  for (const PixelRect* panel : {&layout_.left_panel, &layout_.right_panel, &layout_.status_bar})
+    panels.push_back(FromBottom(*panel, height_));
+  const ImVec4 bg = ImGui::GetStyle().Colors[ImGuiCol_WindowBg];
+  const double now = glfwGetTime();
+  const bool pointer_busy = dragging_ >= 0 || orbiting_ || panning_;
+  const bool may_hold = pointer_busy && now - ui_drawn_at_ < kBusyPanelRefreshSeconds;
+  if (ui_layer_.Draw(ImGui::GetDrawData(), width_, height_, may_hold, panels, {bg.x, bg.y, bg.z, 1})) ui_drawn_at_ = now;
 }
 
 Eigen::Vector4f Editor::PartTint(int part) {

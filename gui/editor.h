@@ -10,15 +10,26 @@
 #include "gui/camera.h"
 #include "gui/renderer.h"
 #include "gui/solver_worker.h"
+#include "gui/ui_layer.h"
 
 struct GLFWwindow;
 
 namespace cogform::gui {
 
+// A rectangle of the window in pixels, from its top-left corner.
+struct PixelRect {
+  int x = 0, y = 0, width = 1, height = 1;
+};
 // The fixed layout: panels left and right, a status bar below, the 3D viewport in between (it
 // is drawn only there, which halves the fill work on a software rasteriser).
-constexpr int kLeftPanelWidth = 340, kRightPanelWidth = 290, kStatusBarHeight = 40;
+struct WindowLayout {
+  PixelRect left_panel, right_panel, status_bar, viewport;
+};
+WindowLayout LayoutOf(int width, int height);
 constexpr double kDisplayRefreshSeconds = 1.0 / 60;  // a common display's; Xvfb has none
+// While the pointer moves a part or the view, the panels' figures change with every solver step.
+// They are redrawn at most this often then; the viewport every frame.
+constexpr double kBusyPanelRefreshSeconds = 0.1;
 
 struct EditorOptions {
   std::string template_path, shape_path, session_path;
@@ -56,6 +67,8 @@ class Editor {
   void HandleInput();
   void HandleShortcut(int key, int mods);
   void DrawScene();
+  // The panels, from the UI layer when their draw lists did not change (or may wait).
+  void DrawUi();
   void DrawPanels();
   void DrawConstraintPanel();
   void DrawStatusBar();
@@ -83,9 +96,11 @@ class Editor {
   EditorOptions options_;
   GLFWwindow* window_ = nullptr;
   int width_ = 0, height_ = 0;                 // the window, pixels
-  int vp_x_ = 0, vp_y_ = 0, vp_w_ = 1, vp_h_ = 1;  // the viewport inside it, from the top-left
+  WindowLayout layout_;
   OrbitCamera camera_;
   Renderer renderer_;
+  UiLayer ui_layer_;
+  double ui_drawn_at_ = 0;  // when the panels were last drawn (glfwGetTime)
   std::unique_ptr<SolverWorker> worker_;
   WorkerView view_;
   uint64_t meshes_version_ = ~uint64_t(0), uploaded_shape_ = ~uint64_t(0), applied_view_ = 0;

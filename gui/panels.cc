@@ -13,15 +13,22 @@
 namespace cogform::gui {
 namespace {
 
-constexpr float kLeftWidth = kLeftPanelWidth, kRightWidth = kRightPanelWidth, kStatusHeight = kStatusBarHeight;
 const ImVec4 kRed(0.8f, 0.1f, 0.1f, 1), kGreen(0.1f, 0.5f, 0.2f, 1), kBlue(0.1f, 0.3f, 0.9f, 1);
+
+// A window of the fixed layout. It draws no background: the renderer fills the panels' rectangles
+// before them, with a clear where ImGui would blend a quad over every pixel.
+void BeginFixedPanel(const char* name, const PixelRect& r, ImGuiWindowFlags flags) {
+  ImGui::SetNextWindowPos(ImVec2(r.x, r.y));
+  ImGui::SetNextWindowSize(ImVec2(r.width, r.height));
+  ImGui::PushStyleColor(ImGuiCol_WindowBg, ImVec4(0, 0, 0, 0));
+  ImGui::Begin(name, nullptr, flags | ImGuiWindowFlags_NoMove | ImGuiWindowFlags_NoResize);
+  ImGui::PopStyleColor();
+}
 
 }  // namespace
 
 void Editor::DrawPanels() {
-  ImGui::SetNextWindowPos(ImVec2(0, 0));
-  ImGui::SetNextWindowSize(ImVec2(kLeftWidth, height_ - kStatusHeight));
-  ImGui::Begin("cogform", nullptr, ImGuiWindowFlags_NoMove | ImGuiWindowFlags_NoResize | ImGuiWindowFlags_NoCollapse);
+  BeginFixedPanel("cogform", layout_.left_panel, ImGuiWindowFlags_NoCollapse);
 
   if (ImGui::CollapsingHeader("Template and shape", ImGuiTreeNodeFlags_DefaultOpen)) {
     ImGui::InputText("template", template_buf_, sizeof template_buf_);
@@ -187,9 +194,7 @@ void Editor::DrawPanels() {
 }
 
 void Editor::DrawConstraintPanel() {
-  ImGui::SetNextWindowPos(ImVec2(width_ - kRightWidth, 0));
-  ImGui::SetNextWindowSize(ImVec2(kRightWidth, height_ - kStatusHeight));
-  ImGui::Begin("Constraints", nullptr, ImGuiWindowFlags_NoMove | ImGuiWindowFlags_NoResize | ImGuiWindowFlags_NoCollapse);
+  BeginFixedPanel("Constraints", layout_.right_panel, ImGuiWindowFlags_NoCollapse);
   ImGui::Checkbox("only violated", &show_only_violated_);
   std::vector<int> rows;
   for (size_t i = 0; i < view_.terms.size(); ++i)
@@ -238,7 +243,7 @@ const DriverRun* Editor::ShownRun() const {
 // trajectories drawn, and see the worst clearance and any lock-up.
 void Editor::DrawMotionPanel() {
   if (!view_.has_session) return;
-  ImGui::SetNextWindowPos(ImVec2(kLeftWidth + 10, 10), ImGuiCond_Once);
+  ImGui::SetNextWindowPos(ImVec2(layout_.viewport.x + 10, 10), ImGuiCond_Once);
   ImGui::SetNextWindowSize(ImVec2(300, 0), ImGuiCond_Always);
   ImGui::Begin("Motion", nullptr, ImGuiWindowFlags_NoCollapse | ImGuiWindowFlags_AlwaysAutoResize);
   if (ImGui::Button("Simulate")) worker_->Post({Command::Kind::kSimulate});
@@ -293,7 +298,7 @@ void Editor::PostExport(const std::string& folder) {
 
 void Editor::DrawExportPanel() {
   if (!view_.has_session) return;
-  ImGui::SetNextWindowPos(ImVec2(kLeftWidth + 10, 400), ImGuiCond_Once);
+  ImGui::SetNextWindowPos(ImVec2(layout_.viewport.x + 10, 400), ImGuiCond_Once);
   ImGui::SetNextWindowSize(ImVec2(300, 0), ImGuiCond_Always);
   ImGui::Begin("Export", nullptr, ImGuiWindowFlags_NoCollapse | ImGuiWindowFlags_AlwaysAutoResize);
   ImGui::InputText("folder", export_buf_, sizeof export_buf_);
@@ -319,10 +324,7 @@ void Editor::DrawExportPanel() {
 }
 
 void Editor::DrawStatusBar() {
-  ImGui::SetNextWindowPos(ImVec2(0, height_ - kStatusHeight));
-  ImGui::SetNextWindowSize(ImVec2(width_, kStatusHeight));
-  ImGui::Begin("status", nullptr,
-               ImGuiWindowFlags_NoDecoration | ImGuiWindowFlags_NoMove | ImGuiWindowFlags_NoSavedSettings);
+  BeginFixedPanel("status", layout_.status_bar, ImGuiWindowFlags_NoDecoration | ImGuiWindowFlags_NoSavedSettings);
   const std::string text = StatusText(view_);
   ImGui::TextColored(view_.message_is_error ? kRed : ImVec4(0.15f, 0.15f, 0.15f, 1), "%s", text.c_str());
   ImGui::End();

@@ -125,11 +125,14 @@ bool Renderer::Init(std::string* error) {
   return true;
 }
 
-void Renderer::BeginFrame(int width, int height, const std::array<int, 4>& viewport, const Eigen::Matrix4f& view,
-                          const Eigen::Matrix4f& projection) {
-  glViewport(0, 0, width, height);
+void Renderer::BeginFrame(const std::array<int, 4>& viewport, const Eigen::Matrix4f& view, const Eigen::Matrix4f& projection) {
+  // Only the viewport: the panels around it are copied over their rectangles (gui/ui_layer.h).
+  glDepthMask(GL_TRUE);  // a clear writes depth only through the depth mask
+  glEnable(GL_SCISSOR_TEST);
+  glScissor(viewport[0], viewport[1], viewport[2], viewport[3]);
   glClearColor(0.93f, 0.94f, 0.96f, 1.f);
   glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+  glDisable(GL_SCISSOR_TEST);
   glViewport(viewport[0], viewport[1], viewport[2], viewport[3]);
   glEnable(GL_DEPTH_TEST);
   glDepthFunc(GL_LEQUAL);

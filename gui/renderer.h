@@ -33,9 +33,9 @@ class GpuMesh {
 class Renderer {
  public:
   bool Init(std::string* error);
-  // Clears the window and draws into viewport {x, y from the bottom, width, height} from now on.
-  void BeginFrame(int width, int height, const std::array<int, 4>& viewport, const Eigen::Matrix4f& view,
-                  const Eigen::Matrix4f& projection);
+  // Clears viewport {x, y from the bottom, width, height} (colour and depth) and draws into it
+  // from now on.
+  void BeginFrame(const std::array<int, 4>& viewport, const Eigen::Matrix4f& view, const Eigen::Matrix4f& projection);
   void DrawOpaque(const GpuMesh& mesh, const Eigen::Vector4f& color);
   // Drawn after the opaque ones, without writing depth, front faces only.
   void DrawTransparent(const GpuMesh& mesh, const Eigen::Vector4f& color);

@@ -34,9 +34,9 @@ add_dependencies(e2e_test cogform)
 # The editor's tests: the camera maths, and the real window under Xvfb driven by scripts and by
 # X input events. Built only with the GUI.
 if(COGFORM_HAVE_GUI)
-  add_executable(gui_test gui/camera_test.cc gui/headers_free_of_third_party_test.cc gui/part_colors_test.cc gui/solver_worker_test.cc gui/status_text_test.cc gui/gui_e2e_test.cc)
+  add_executable(gui_test gui/camera_test.cc gui/headers_free_of_third_party_test.cc gui/part_colors_test.cc gui/solver_worker_test.cc gui/status_text_test.cc gui/ui_layer_test.cc gui/gui_e2e_test.cc)
   target_link_libraries(gui_test PRIVATE cogform_gui GTest::gtest_main)
-  target_include_directories(gui_test PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+  target_include_directories(gui_test PRIVATE ${CMAKE_CURRENT_SOURCE_DIR} /usr/include/imgui/backends)
   file(MAKE_DIRECTORY ${CMAKE_BINARY_DIR}/gui_artefacts)
   target_compile_definitions(gui_test PRIVATE
     COGFORM_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
