@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 namespace cogform::gui {
 namespace {
@@ -32,6 +33,12 @@ void OrbitCamera::Pan(double dx, double dy, int viewport_height) {
 }
 
 void OrbitCamera::Zoom(double steps) { distance_ = std::clamp(distance_ * std::pow(0.88, steps), kMinDistance, kMaxDistance); }
+
+double OrbitCamera::PixelsPerMm(const Eigen::Vector3d& p, int viewport_height) const {
+  const double depth = (p - eye()).dot(forward());
+  if (depth <= 1e-9) return std::numeric_limits<double>::infinity();
+  return std::max(1, viewport_height) / (2 * depth * std::tan(0.5 * fov_y_));
+}
 
 Eigen::Vector3d OrbitCamera::eye() const {
   return target_ + distance_ * Eigen::Vector3d(std::cos(pitch_) * std::cos(yaw_), std::cos(pitch_) * std::sin(yaw_),

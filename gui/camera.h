@@ -32,6 +32,8 @@ class OrbitCamera {
   Eigen::Matrix4f Projection(double aspect) const;
   // The ray through a pixel (origin at the eye, unit direction); pixels from the top-left.
   void Ray(double px, double py, int width, int height, Eigen::Vector3d* origin, Eigen::Vector3d* dir) const;
+  // How many pixels a millimetre spans at a world point, across the view (infinite behind the eye).
+  double PixelsPerMm(const Eigen::Vector3d& p, int viewport_height) const;
   // Where a world point lands in the window (pixels from the top-left); false when behind.
   bool Project(const Eigen::Vector3d& p, int width, int height, Eigen::Vector2d* pixel) const;
 

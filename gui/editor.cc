@@ -254,6 +254,7 @@ void Editor::Frame() {
     if (view_.loaded_camera) camera_.SetPose(*view_.loaded_camera);
   }
   RebuildComponentMeshes();
+  UpdateShapeMeshes();
 
   ImGui_ImplOpenGL3_NewFrame();
   ImGui_ImplGlfw_NewFrame();
@@ -298,6 +299,7 @@ double Editor::WaitForDragStep() {
   if (budget > 0 && worker_->WaitCommandsFor(budget)) {
     view_ = worker_->View();
     RebuildComponentMeshes();
+    UpdateShapeMeshes();
   }
   return (glfwGetTime() - start) * 1e3;
 }
@@ -327,36 +329,6 @@ void Editor::RebuildComponentMeshes() {
       for (size_t k = 1; k < traj.points.size(); ++k)
         paths.push_back(traj.points[k - 1].cast<float>()), paths.push_back(traj.points[k].cast<float>());
   gpu_paths_.UploadLines(paths);
-  if (uploaded_shape_ != view_.shape_version && view_.shape_mesh) {
-    uploaded_shape_ = view_.shape_version;
-    gpu_shape_.Upload(view_.display_mesh ? *view_.display_mesh : *view_.shape_mesh);
-    parts_key_ = ~uint64_t(0);
-    Box3 b = BoundingBox(*view_.shape_mesh);
-    double pad = 0.25 * b.size().head<2>().maxCoeff(), step = 10;
-    std::vector<Eigen::Vector3f> lines;
-    double x0 = std::floor((b.min.x() - pad) / step) * step, x1 = b.max.x() + pad;
-    double y0 = std::floor((b.min.y() - pad) / step) * step, y1 = b.max.y() + pad;
-    for (double x = x0; x <= x1; x += step) lines.emplace_back(x, y0, 0), lines.emplace_back(x, y1, 0);
-    for (double y = y0; y <= y1; y += step) lines.emplace_back(x0, y, 0), lines.emplace_back(x1, y, 0);
-    gpu_ground_.UploadLines(lines);
-  }
-  // The segmentation's moving parts; during playback each rides on its first handle, turned as
-  // the link that carries it (paper 3.2).
-  if (parts_key_ != key) {
-    parts_key_ = key;
-    gpu_parts_.resize(view_.part_meshes.size());
-    for (size_t p = 0; p < view_.part_meshes.size(); ++p) {
-      Mesh m = *view_.part_meshes[p];
-      const PartMotion* motion = nullptr;
-      if (run)
-        for (const auto& pm : run->parts)
-          if (pm.part == view_.part_names[p] && motion_sample_ < static_cast<int>(pm.handle.size())) motion = &pm;
-      if (motion)
-        for (auto& v : m.vertices) v = motion->At(motion_sample_, v);
-      if (!gpu_parts_[p]) gpu_parts_[p] = std::make_unique<GpuMesh>();
-      gpu_parts_[p]->Upload(m);
-    }
-  }
   // Blue crosses at the user constraints' targets.
   std::vector<Eigen::Vector3f> marks;
   for (const auto& u : view_.design.user) {
@@ -368,6 +340,52 @@ void Editor::RebuildComponentMeshes() {
     }
   }
   gpu_markers_.UploadLines(marks);
+}
+
+void Editor::UpdateShapeMeshes() {
+  if (!view_.shape_mesh || !view_.display_levels || view_.display_levels->empty()) return;
+  const std::vector<DisplayLevel>& levels = *view_.display_levels;
+  const bool new_shape = uploaded_shape_ != view_.shape_version;
+  if (new_shape) shape_box_ = BoundingBox(*view_.shape_mesh);
+  const Box3& box = shape_box_;
+  const size_t level = ChooseDisplayLevel(levels, box.size().maxCoeff(),
+                                          camera_.PixelsPerMm(0.5 * (box.min + box.max), layout_.viewport.height),
+                                          kMaxDisplayCellPixels);
+  const DriverRun* run = ShownRun();
+  const uint64_t key = run ? (static_cast<uint64_t>(motion_run_) << 32) + motion_sample_ + 1 : 0;
+  if (new_shape || level != shown_level_) {
+    gpu_shape_.Upload(levels[level].body);
+    parts_key_ = ~uint64_t(0);
+  }
+  if (new_shape) {
+    double pad = 0.25 * box.size().head<2>().maxCoeff(), step = 10;
+    std::vector<Eigen::Vector3f> lines;
+    double x0 = std::floor((box.min.x() - pad) / step) * step, x1 = box.max.x() + pad;
+    double y0 = std::floor((box.min.y() - pad) / step) * step, y1 = box.max.y() + pad;
+    for (double x = x0; x <= x1; x += step) lines.emplace_back(x, y0, 0), lines.emplace_back(x, y1, 0);
+    for (double y = y0; y <= y1; y += step) lines.emplace_back(x0, y, 0), lines.emplace_back(x1, y, 0);
+    gpu_ground_.UploadLines(lines);
+  }
+  uploaded_shape_ = view_.shape_version;
+  shown_level_ = level;
+  // The segmentation's moving parts; during playback each rides on its first handle, turned as
+  // the link that carries it (paper 3.2).
+  if (parts_key_ != key) {
+    parts_key_ = key;
+    const std::vector<Mesh>& parts = levels[level].parts;
+    gpu_parts_.resize(parts.size());
+    for (size_t p = 0; p < parts.size(); ++p) {
+      Mesh m = parts[p];
+      const PartMotion* motion = nullptr;
+      if (run)
+        for (const auto& pm : run->parts)
+          if (pm.part == view_.part_names[p] && motion_sample_ < static_cast<int>(pm.handle.size())) motion = &pm;
+      if (motion)
+        for (auto& v : m.vertices) v = motion->At(motion_sample_, v);
+      if (!gpu_parts_[p]) gpu_parts_[p] = std::make_unique<GpuMesh>();
+      gpu_parts_[p]->Upload(m);
+    }
+  }
 }
 
 int Editor::Pick(double px, double py, Eigen::Vector3d* hit) const {

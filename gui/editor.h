@@ -30,6 +30,9 @@ constexpr double kDisplayRefreshSeconds = 1.0 / 60;  // a common display's; Xvfb
 // While the pointer moves a part or the view, the panels' figures change with every solver step.
 // They are redrawn at most this often then; the viewport every frame.
 constexpr double kBusyPanelRefreshSeconds = 0.1;
+// The see-through shape is drawn at the coarsest display level whose grid cell is at most this
+// many pixels across where the camera looks (at 0.3 opacity coarser cells start to show).
+constexpr double kMaxDisplayCellPixels = 8;
 
 struct EditorOptions {
   std::string template_path, shape_path, session_path;
@@ -87,6 +90,8 @@ class Editor {
   int Pick(double px, double py, Eigen::Vector3d* hit) const;
   bool PixelOf(int component, Eigen::Vector2d* pixel) const;  // a pixel where picking finds it
   void RebuildComponentMeshes();
+  // The shape's body and moving parts at the display level the camera needs (and the ground).
+  void UpdateShapeMeshes();
   // Waits, within a display refresh, for the step of a drag target posted this frame; the ms waited.
   double WaitForDragStep();
   // The tint a moving part of the segmented shape is drawn in (and named in, in the panel).
@@ -109,6 +114,8 @@ class Editor {
   GpuMesh gpu_shape_, gpu_ground_, gpu_markers_, gpu_ghost_;
   std::vector<std::unique_ptr<GpuMesh>> gpu_parts_;  // the segmentation's moving parts
   uint64_t parts_key_ = ~uint64_t(0);               // the shown sample they were placed for
+  size_t shown_level_ = ~size_t(0);                 // of the shape's display levels
+  Box3 shape_box_;
   bool framed_ = false;
 
   // Interaction.

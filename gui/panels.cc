@@ -133,10 +133,12 @@ void Editor::DrawPanels() {
       ImGui::Text("stretch %zu: %s beyond %.1f mm by %.1f mm", i + 1, axes[s.axis], s.cut_mm, s.amount_mm);
     }
     // The segmentation's moving parts, in the tints the viewport draws them in.
-    for (size_t p = 0; p < view_.part_names.size(); ++p) {
+    const DisplayLevel* shown =
+        view_.display_levels && shown_level_ < view_.display_levels->size() ? &(*view_.display_levels)[shown_level_] : nullptr;
+    for (size_t p = 0; shown && p < view_.part_names.size() && p < shown->parts.size(); ++p) {
       Eigen::Vector4f t = PartTint(static_cast<int>(p));
       ImGui::TextColored(ImVec4(t[0], t[1], t[2], 1), "part %s: %zu faces shown", view_.part_names[p].c_str(),
-                         view_.part_meshes[p]->triangles.size());
+                         shown->parts[p].triangles.size());
     }
     if (apply) {
       edit.scale = Eigen::Vector3d(shape_scale_[0], shape_scale_[1], shape_scale_[2]);

@@ -401,6 +401,20 @@ void SolverWorker::Publish(const std::string& action, const StepReport* report) 
     for (const auto& v : solver.Evaluate()) add_row(v.term->name, v.term->components, v.term->is_hard, v.max_abs_residual);
   }
 
+  // A new shape's display levels are made before the window's view is locked (tens of ms).
+  std::shared_ptr<const std::vector<DisplayLevel>> display_levels;
+  std::vector<std::string> part_names;
+  if (published_shape_generation_ != shape_generation_) {
+    std::vector<int> face_part;
+    const ShapeSegmentation* seg = session_->segmentation();
+    if (seg && seg->face_part.size() == session_->shape().mesh.triangles.size()) {
+      face_part = seg->face_part;
+      for (const auto& part : seg->parts) part_names.push_back(part.name);
+    }
+    display_levels = std::make_shared<const std::vector<DisplayLevel>>(DisplayLevels(
+        session_->shape().mesh, face_part, static_cast<int>(part_names.size()), kDisplayCellsPerSide));
+  }
+
   std::lock_guard<std::mutex> lock(mutex_);
   WorkerView& v = view_;
   v.has_session = true;
@@ -416,23 +430,8 @@ void SolverWorker::Publish(const std::string& action, const StepReport* report) 
   }
   if (published_shape_generation_ != shape_generation_) {
     v.shape_mesh = std::make_shared<Mesh>(session_->shape().mesh);
-    // About 1/160 of the shape per cell: the see-through shell looks the same at a fraction of
-    // the triangles (the software rasteriser's cost is in its vertices).
-    std::vector<int> source;
-    Mesh light = ClusterVertices(session_->shape().mesh, 160, &source);
-    v.part_meshes.clear();
-    v.part_names.clear();
-    const ShapeSegmentation* seg = session_->segmentation();
-    if (seg && seg->face_part.size() == session_->shape().mesh.triangles.size()) {
-      std::vector<int> label;
-      for (int f : source) label.push_back(seg->face_part[f]);
-      for (size_t p = 0; p < seg->parts.size(); ++p) {
-        v.part_meshes.push_back(std::make_shared<Mesh>(FacesLabelled(light, label, static_cast<int>(p))));
-        v.part_names.push_back(seg->parts[p].name);
-      }
-      light = FacesLabelled(light, label, -1);
-    }
-    v.display_mesh = std::make_shared<Mesh>(std::move(light));
+    v.display_levels = std::move(display_levels);
+    v.part_names = std::move(part_names);
     v.shape_version++;
     published_shape_generation_ = shape_generation_;
   }

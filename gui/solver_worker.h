@@ -17,6 +17,7 @@
 #include <vector>
 
 #include "fabrication/fab_options.h"
+#include "geometry/display_mesh.h"
 #include "gui/camera.h"
 #include "gui/window_figures.h"
 #include "io/edit_script.h"
@@ -46,6 +47,10 @@ struct ExportResult {
   std::shared_ptr<const Mesh> fixations;   // struts, bearings, holders
 };
 
+// The shape's display levels (geometry/display_mesh.h), coarsest first: grids of 90 and 180
+// cells over its longest side, and the mesh itself for close views.
+inline const std::vector<int> kDisplayCellsPerSide = {90, 180, 0};
+
 // What the window draws, published by the worker.
 struct WorkerView {
   uint64_t version = 0;
@@ -60,9 +65,9 @@ struct WorkerView {
   double min_margin = 0;
   std::string verdict_message;  // the design's verdict after whole edits, as the CLI words it ("" when valid)
   std::shared_ptr<const Mesh> shape_mesh;    // replaced when the shape changes
-  std::shared_ptr<const Mesh> display_mesh;  // a lighter copy of it for drawing (the body when segmented)
-  // The segmentation's moving parts, as lighter copies of their faces, and their names.
-  std::vector<std::shared_ptr<const Mesh>> part_meshes;
+  // It as drawn, coarsest first (kDisplayCellsPerSide): the body and the segmentation's moving
+  // parts (named in part_names) at each level.
+  std::shared_ptr<const std::vector<DisplayLevel>> display_levels;
   std::vector<std::string> part_names;
   uint64_t shape_version = 0;
   FabricationParameters fabrication;

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <set>
 #include <unordered_map>
 
@@ -62,6 +63,51 @@ Mesh FacesLabelled(const Mesh& mesh, const std::vector<int>& face_label, int lab
     out.triangles.push_back(t);
   }
   return out;
+}
+
+std::vector<DisplayLevel> DisplayLevels(const Mesh& mesh, const std::vector<int>& face_part, int part_count,
+                                        const std::vector<int>& cells_per_side) {
+  const bool segmented = !face_part.empty() && face_part.size() == mesh.triangles.size();
+  std::vector<DisplayLevel> levels;
+  for (int cells : cells_per_side) {
+    DisplayLevel level;
+    level.cells_per_side = std::max(0, cells);
+    std::vector<int> source;
+    Mesh light = level.cells_per_side > 0 ? ClusterVertices(mesh, level.cells_per_side, &source) : mesh;
+    if (segmented) {
+      std::vector<int> label;
+      if (level.cells_per_side > 0)
+        for (int f : source) label.push_back(face_part[f]);
+      const std::vector<int>& labels = level.cells_per_side > 0 ? label : face_part;
+      for (int p = 0; p < part_count; ++p) level.parts.push_back(FacesLabelled(light, labels, p));
+      level.body = FacesLabelled(light, labels, -1);
+    } else {
+      level.parts.resize(std::max(0, part_count));
+      level.body = std::move(light);
+    }
+    levels.push_back(std::move(level));
+  }
+  return levels;
+}
+
+size_t ChooseDisplayLevel(const std::vector<DisplayLevel>& levels, double longest_side_mm, double pixels_per_mm,
+                          double max_cell_pixels) {
+  size_t best = 0;
+  int finest = -1;
+  for (size_t i = 0; i < levels.size(); ++i) {
+    const int cells = levels[i].cells_per_side;
+    // The mesh itself counts as the finest of all.
+    const int rank = cells == 0 ? std::numeric_limits<int>::max() : cells;
+    if (rank > finest) finest = rank, best = i;
+  }
+  int coarsest_fit = std::numeric_limits<int>::max();
+  for (size_t i = 0; i < levels.size(); ++i) {
+    const int cells = levels[i].cells_per_side;
+    const double cell_pixels = cells == 0 ? 0 : longest_side_mm / cells * pixels_per_mm;
+    const int rank = cells == 0 ? std::numeric_limits<int>::max() : cells;
+    if (cell_pixels <= max_cell_pixels && rank < coarsest_fit) coarsest_fit = rank, best = i;
+  }
+  return best;
 }
 
 }  // namespace cogform

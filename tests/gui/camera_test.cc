@@ -3,6 +3,8 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
+
 namespace cogform::gui {
 namespace {
 
@@ -20,6 +22,21 @@ TEST(OrbitCamera, ProjectAndRayAreInverse) {
   Eigen::Vector3d w = p - o;
   EXPECT_LT((w - w.dot(d) * d).norm(), 1e-9);
   EXPECT_FALSE(c.Project(c.eye() - 10 * c.forward(), 640, 760, &px));  // behind the eye
+}
+
+// A millimetre across the view at a point spans PixelsPerMm pixels where Project puts it.
+TEST(OrbitCamera, PixelsPerMmIsWhatProjectShows) {
+  OrbitCamera c;
+  c.Frame({-100, -40, 0}, {100, 40, 60}, 640.0 / 760);
+  c.Orbit(35, -12);
+  const Eigen::Vector3d p(31, -12, 17);
+  Eigen::Vector2d a, b;
+  ASSERT_TRUE(c.Project(p, 640, 760, &a));
+  ASSERT_TRUE(c.Project(p + 1.0 * c.right(), 640, 760, &b));
+  EXPECT_NEAR((b - a).norm(), c.PixelsPerMm(p, 760), 0.01 * c.PixelsPerMm(p, 760));
+  const double near = c.PixelsPerMm(c.eye() + 10 * c.forward(), 760), far = c.PixelsPerMm(c.eye() + 1000 * c.forward(), 760);
+  EXPECT_NEAR(near / far, 100, 1e-6);
+  EXPECT_TRUE(std::isinf(c.PixelsPerMm(c.eye() - 10 * c.forward(), 760)));  // behind the eye
 }
 
 TEST(OrbitCamera, FrameFitsTheBoxInANarrowView) {

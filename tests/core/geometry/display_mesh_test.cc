@@ -54,5 +54,43 @@ TEST(DisplayMesh, FaceLabelsFollowTheClusteringAndSplitTheMesh) {
   EXPECT_TRUE(FacesLabelled(light, light_label, 7).triangles.empty());
 }
 
+// Each level is the clustering at its grid (or the mesh itself), split into body and parts the
+// same way at every level.
+TEST(DisplayMesh, LevelsAreTheClusteringsSplitByPart) {
+  Mesh sphere = testing::MakeSphere(50, 5);
+  std::vector<int> label;
+  for (const auto& t : sphere.triangles) label.push_back(sphere.vertices[t[0]].z() > 20 ? 0 : -1);
+  std::vector<DisplayLevel> levels = DisplayLevels(sphere, label, 1, {20, 40, 0});
+  ASSERT_EQ(levels.size(), 3u);
+  EXPECT_EQ(levels[2].body.triangles.size() + levels[2].parts[0].triangles.size(), sphere.triangles.size());
+  for (size_t i = 0; i < 2; ++i) {
+    ASSERT_EQ(levels[i].parts.size(), 1u);
+    EXPECT_EQ(levels[i].body.triangles.size() + levels[i].parts[0].triangles.size(),
+              ClusterVertices(sphere, levels[i].cells_per_side).triangles.size());
+    EXPECT_GT(levels[i].parts[0].triangles.size(), 0u);
+    for (const auto& v : levels[i].parts[0].vertices) EXPECT_GT(v.z(), 10);
+  }
+  EXPECT_LT(levels[0].body.triangles.size(), levels[1].body.triangles.size());
+  // Without labels everything is body, and the parts asked for are there, empty.
+  std::vector<DisplayLevel> plain = DisplayLevels(sphere, {}, 0, {40});
+  EXPECT_EQ(plain[0].body.triangles.size(), ClusterVertices(sphere, 40).triangles.size());
+  EXPECT_TRUE(plain[0].parts.empty());
+}
+
+// The coarsest level whose cell is small enough on screen, else the finest; the mesh itself is
+// the finest of all.
+TEST(DisplayMesh, TheLevelShownIsTheCoarsestWhoseCellsAreSmallOnScreen) {
+  std::vector<DisplayLevel> levels(3);
+  levels[0].cells_per_side = 90, levels[1].cells_per_side = 180, levels[2].cells_per_side = 0;
+  // A 200 mm shape: cells of 2.22 and 1.11 mm.
+  EXPECT_EQ(ChooseDisplayLevel(levels, 200, 2.7, 8), 0u);   // 6.0 px
+  EXPECT_EQ(ChooseDisplayLevel(levels, 200, 4.0, 8), 1u);   // 8.9 and 4.4 px
+  EXPECT_EQ(ChooseDisplayLevel(levels, 200, 10.0, 8), 2u);  // 22 and 11 px: the mesh itself
+  std::vector<DisplayLevel> no_mesh(levels.begin(), levels.begin() + 2);
+  EXPECT_EQ(ChooseDisplayLevel(no_mesh, 200, 10.0, 8), 1u);  // none small enough: the finest
+  std::swap(no_mesh[0], no_mesh[1]);
+  EXPECT_EQ(ChooseDisplayLevel(no_mesh, 200, 2.7, 8), 1u);  // by cells, not by position
+}
+
 }  // namespace
 }  // namespace cogform
