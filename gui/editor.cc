@@ -546,7 +546,7 @@ void Editor::DrawScene() {
   if (!view_.mechanism) return;
   for (size_t i = 0; i < component_meshes_.size(); ++i) {
     if (component_meshes_[i].triangles.empty()) continue;
-    renderer_.DrawOpaque(*gpu_components_[i], PartColor(view_, static_cast<int>(i), {hovered_, dragging_, selected_}));
+    renderer_.DrawSolid(*gpu_components_[i], PartColor(view_, static_cast<int>(i), {hovered_, dragging_, selected_}));
   }
   renderer_.DrawLines(gpu_markers_, {0.1f, 0.3f, 1.0f, 1});
   renderer_.DrawLines(gpu_paths_, {0.8f, 0.1f, 0.6f, 1});

@@ -156,6 +156,14 @@ void Renderer::DrawOpaque(const GpuMesh& mesh, const Eigen::Vector4f& color) {
   mesh.Draw();
 }
 
+void Renderer::DrawSolid(const GpuMesh& mesh, const Eigen::Vector4f& color) {
+  Use(color, true);
+  glEnable(GL_CULL_FACE);
+  glCullFace(GL_BACK);
+  mesh.Draw();
+  glDisable(GL_CULL_FACE);
+}
+
 void Renderer::DrawTransparent(const GpuMesh& mesh, const Eigen::Vector4f& color) {
   Use(color, true);
   glEnable(GL_BLEND);

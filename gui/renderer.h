@@ -37,6 +37,10 @@ class Renderer {
   // from now on.
   void BeginFrame(const std::array<int, 4>& viewport, const Eigen::Matrix4f& view, const Eigen::Matrix4f& projection);
   void DrawOpaque(const GpuMesh& mesh, const Eigen::Vector4f& color);
+  // An opaque closed mesh whose faces turn outwards (every component mesh): its back faces are
+  // hidden behind its front ones, and not drawn. On a software rasteriser they cost as much as
+  // the front ones (1.1 ms of the 2.6 ms that ROTORS' parts took).
+  void DrawSolid(const GpuMesh& mesh, const Eigen::Vector4f& color);
   // Drawn after the opaque ones, without writing depth, front faces only.
   void DrawTransparent(const GpuMesh& mesh, const Eigen::Vector4f& color);
   void DrawLines(const GpuMesh& lines, const Eigen::Vector4f& color);

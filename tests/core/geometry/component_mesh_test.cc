@@ -14,6 +14,20 @@ ComponentState State(Eigen::Vector3d x, Eigen::Vector3d d, std::array<double, kS
   return c;
 }
 
+// The editor draws opaque parts with their back faces culled, so every kind's mesh must be a
+// closed solid with its faces turned outwards (or draw nothing).
+TEST(ComponentMesh, EveryKindIsAClosedSolidFacingOutwards) {
+  for (int k = 0; k <= static_cast<int>(ComponentKind::kGroundPlane); ++k) {
+    const ComponentKind kind = static_cast<ComponentKind>(k);
+    for (double spin : {0.0, 0.7}) {
+      Mesh m = ComponentMesh(kind, State({1, 2, 3}, Eigen::Vector3d(0.3, 1, 0.2).normalized(), {10, 4, 20, 1}), 32, spin);
+      if (m.triangles.empty()) continue;
+      const MeshCheck check = CheckMesh(m);
+      EXPECT_TRUE(check.is_valid_solid()) << "kind " << k << " spin " << spin << ": " << check.Describe();
+    }
+  }
+}
+
 TEST(ComponentMesh, CylinderIsClosedOutwardAndHasTheRightVolume) {
   Mesh m = ComponentMesh(ComponentKind::kWheel, State({1, 2, 3}, {0, 1, 0}, {10, 4, 0, 0}), 64);
   EXPECT_TRUE(CheckMesh(m).is_closed());
