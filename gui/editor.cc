@@ -437,12 +437,12 @@ void Editor::BeginDrag(int component, const Eigen::Vector3d& grab, bool along_ax
   // A wheel stays on the ground: drag it in the horizontal plane unless the view is edge-on.
   bool on_ground = view_.mechanism->components[component].kind == ComponentKind::kWheel && view_.mechanism->ground() >= 0;
   if (on_ground && std::abs(camera_.forward().z()) > 0.2) drag_plane_normal_ = Eigen::Vector3d::UnitZ();
+  // Nothing is solved until the pointer moves. A step to where the part already is would cost a
+  // solve and leave the first real step no motion to continue from (DragContinuation), so that a
+  // scripted drag would no longer be the CLI's step for step (WIND-UP's worker steps were 2.7x
+  // the CLI's). A press released without moving pins the part where it is (the release's user
+  // constraint).
   drag_target_ = position;
-  Command c{Command::Kind::kDragTo};
-  c.component = component;
-  c.target = position;
-  worker_->Post(c);
-  drag_posted_ = true;
 }
 
 void Editor::DragTo(const Eigen::Vector3d& target) {

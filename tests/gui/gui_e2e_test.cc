@@ -111,7 +111,9 @@ TEST_F(GuiTest, ScriptedDragOfAWheelEndsAtTheTargetInBlueUnderTheShape) {
   ASSERT_EQ(report["user_constraints"].size(), 1u);
   EXPECT_EQ(report["user_constraints"][0]["component"], "wheel_rr");
   const json& gui = report["gui"];
-  EXPECT_GE(gui["solver_drag_steps"].get<int>(), 10);  // newest target wins: some may be skipped
+  // The script waits for each step and the press solves nothing: the worker takes the steps the
+  // CLI takes on this script, one per point of its path (cogform profile counts 101).
+  EXPECT_EQ(gui["solver_drag_steps"].get<int>(), 101);
   std::printf("[ measure  ] 100-step scripted drag of DRIVETRAIN's wheel_rr under Xvfb: median frame interval %.2f ms, "
               "frame work %.2f ms over %d drag frames; median solver drag step %.2f ms (worker thread, %d steps)\n",
               gui["drag_frame_ms_median"].get<double>(), gui["drag_frame_work_ms_median"].get<double>(),
