@@ -187,7 +187,11 @@ void Editor::DrawPanels() {
     if (!view_.verdict_message.empty()) ImGui::TextColored(kRed, "%s", view_.verdict_message.c_str());
     std::vector<double> steps = worker_->step_milliseconds();
     if (!steps.empty()) ImGui::Text("drag steps: %zu, median %.2f ms", steps.size(), Median(steps));
-    ImGui::Text("frame %.1f ms", frame_ms_.empty() ? 0.0 : frame_ms_.back());
+    // The median work of the last 30 frames in whole ms: a figure that changes with every frame
+    // would make the panels' draw lists differ every frame, and the UI layer draw them again.
+    const size_t recent = std::min<size_t>(frame_work_ms_.size(), 30);
+    const std::vector<double> last(frame_work_ms_.end() - recent, frame_work_ms_.end());
+    ImGui::Text("frame work %.0f ms", last.empty() ? 0.0 : Median(last));
     if (view_.is_busy) ImGui::TextColored(kBlue, "solving...");
   }
   ImGui::TextDisabled("drag: move part (Ctrl: along its axis)\nempty space: orbit, Shift/middle: pan, wheel: zoom\n"
