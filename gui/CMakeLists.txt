@@ -12,7 +12,7 @@ if(NOT COGFORM_GUI_DEPS_FOUND OR NOT OpenGL_OpenGL_FOUND)
 endif()
 set(COGFORM_HAVE_GUI ON PARENT_SCOPE)
 
-add_library(cogform_gui STATIC camera.cc editor.cc panels.cc part_colors.cc renderer.cc script_player.cc solver_worker.cc status_text.cc ui_layer.cc view_json.cc)
+add_library(cogform_gui STATIC camera.cc editor.cc gl_program.cc panels.cc part_colors.cc renderer.cc script_player.cc solver_worker.cc status_text.cc ui_layer.cc view_json.cc)
 target_include_directories(cogform_gui PUBLIC ${PROJECT_SOURCE_DIR} PRIVATE /usr/include/imgui/backends)
 target_link_libraries(cogform_gui PUBLIC cogform_core PkgConfig::COGFORM_GUI_DEPS OpenGL::OpenGL Threads::Threads)
 target_compile_options(cogform_gui PRIVATE -Wall -Wextra -Wno-unused-parameter)

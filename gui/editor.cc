@@ -102,7 +102,7 @@ bool Editor::InitWindow(std::string* error) {
   ImGui::StyleColorsLight();
   ImGui_ImplGlfw_InitForOpenGL(window_, true);
   ImGui_ImplOpenGL3_Init("#version 330 core");
-  return renderer_.Init(error);
+  return renderer_.Init(error) && ui_layer_.Init(error);
 }
 
 int Editor::Run() {

@@ -5,6 +5,8 @@
 #include <GL/glext.h>
 #include <stb_image_write.h>
 
+#include "gui/gl_program.h"
+
 namespace cogform::gui {
 namespace {
 
@@ -32,19 +34,6 @@ void main() {
   frag_color = vec4(color.rgb * shade, color.a);
 }
 )";
-
-bool Compile(GLenum type, const char* source, GLuint* shader, std::string* error) {
-  *shader = glCreateShader(type);
-  glShaderSource(*shader, 1, &source, nullptr);
-  glCompileShader(*shader);
-  GLint ok = 0;
-  glGetShaderiv(*shader, GL_COMPILE_STATUS, &ok);
-  if (ok) return true;
-  char log[1024];
-  glGetShaderInfoLog(*shader, sizeof log, nullptr, log);
-  *error = std::string("shader compile failed: ") + log;
-  return false;
-}
 
 }  // namespace
 
@@ -103,21 +92,8 @@ void GpuMesh::Draw() const {
 }
 
 bool Renderer::Init(std::string* error) {
-  GLuint vs, fs;
-  if (!Compile(GL_VERTEX_SHADER, kVertexShader, &vs, error)) return false;
-  if (!Compile(GL_FRAGMENT_SHADER, kFragmentShader, &fs, error)) return false;
-  program_ = glCreateProgram();
-  glAttachShader(program_, vs);
-  glAttachShader(program_, fs);
-  glLinkProgram(program_);
-  glDeleteShader(vs);
-  glDeleteShader(fs);
-  GLint ok = 0;
-  glGetProgramiv(program_, GL_LINK_STATUS, &ok);
-  if (!ok) {
-    *error = "shader link failed";
-    return false;
-  }
+  program_ = LinkProgram(kVertexShader, kFragmentShader, error);
+  if (!program_) return false;
   mvp_ = glGetUniformLocation(program_, "mvp");
   view_ = glGetUniformLocation(program_, "view");
   color_ = glGetUniformLocation(program_, "color");

@@ -10,6 +10,8 @@
 #include <cmath>
 #include <string_view>
 
+#include "gui/gl_program.h"
+
 namespace cogform::gui {
 namespace {
 
@@ -25,29 +27,6 @@ uniform sampler2D layer;
 out vec4 frag_color;
 void main() { frag_color = texelFetch(layer, ivec2(gl_FragCoord.xy), 0); }
 )";
-
-GLuint CompileProgram() {
-  auto compile = [](GLenum type, const char* source) {
-    GLuint s = glCreateShader(type);
-    glShaderSource(s, 1, &source, nullptr);
-    glCompileShader(s);
-    return s;
-  };
-  GLuint vs = compile(GL_VERTEX_SHADER, kVertexShader), fs = compile(GL_FRAGMENT_SHADER, kFragmentShader);
-  GLuint p = glCreateProgram();
-  glAttachShader(p, vs);
-  glAttachShader(p, fs);
-  glLinkProgram(p);
-  glDeleteShader(vs);
-  glDeleteShader(fs);
-  GLint ok = 0;
-  glGetProgramiv(p, GL_LINK_STATUS, &ok);
-  if (!ok) {
-    glDeleteProgram(p);
-    return 0;
-  }
-  return p;
-}
 
 void Mix(uint64_t* h, std::string_view bytes) { *h = (*h ^ std::hash<std::string_view>()(bytes)) * 0x100000001b3ull; }
 
@@ -121,19 +100,22 @@ UiLayer::~UiLayer() {
   if (vao_) glDeleteVertexArrays(1, &vao_);
 }
 
+bool UiLayer::Init(std::string* error) {
+  program_ = LinkProgram(kVertexShader, kFragmentShader, error);
+  if (!program_) return false;
+  glGenFramebuffers(1, &framebuffer_);
+  glGenTextures(1, &texture_);
+  glGenVertexArrays(1, &vao_);
+  glGenBuffers(1, &vbo_);
+  glBindVertexArray(vao_);
+  glBindBuffer(GL_ARRAY_BUFFER, vbo_);
+  glEnableVertexAttribArray(0);
+  glVertexAttribPointer(0, 2, GL_FLOAT, GL_FALSE, 2 * sizeof(float), nullptr);
+  glBindVertexArray(0);
+  return true;
+}
+
 void UiLayer::Resize(int width, int height) {
-  if (!framebuffer_) {
-    glGenFramebuffers(1, &framebuffer_);
-    glGenTextures(1, &texture_);
-    program_ = CompileProgram();
-    glGenVertexArrays(1, &vao_);
-    glGenBuffers(1, &vbo_);
-    glBindVertexArray(vao_);
-    glBindBuffer(GL_ARRAY_BUFFER, vbo_);
-    glEnableVertexAttribArray(0);
-    glVertexAttribPointer(0, 2, GL_FLOAT, GL_FALSE, 2 * sizeof(float), nullptr);
-    glBindVertexArray(0);
-  }
   glBindTexture(GL_TEXTURE_2D, texture_);
   glTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA8, width, height, 0, GL_BGRA, GL_UNSIGNED_BYTE, nullptr);
   glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_NEAREST);
@@ -148,7 +130,7 @@ void UiLayer::Resize(int width, int height) {
 
 bool UiLayer::Draw(ImDrawData* data, int width, int height, bool may_hold, const std::vector<std::array<int, 4>>& opaque,
                    const std::array<float, 4>& background) {
-  if (width <= 0 || height <= 0) return false;
+  if (width <= 0 || height <= 0 || !program_) return false;
   if (width != width_ || height != height_) Resize(width, height);
   const uint64_t hash = HashDrawData(*data);
   const bool redraw = drawn_hash_ == 0 || (hash != drawn_hash_ && !may_hold);
@@ -203,7 +185,7 @@ void UiLayer::Composite(const std::vector<std::array<int, 4>>& opaque) const {
     const float y0 = 2.f * d[1] / height_ - 1, y1 = 2.f * d[3] / height_ - 1;
     for (float v : {x0, y0, x1, y0, x1, y1, x0, y0, x1, y1, x0, y1}) quads.push_back(v);
   }
-  if (quads.empty() || !program_) return;
+  if (quads.empty()) return;
   glViewport(0, 0, width_, height_);
   glDisable(GL_DEPTH_TEST);
   glDisable(GL_CULL_FACE);

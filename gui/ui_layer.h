@@ -6,6 +6,7 @@
 
 #include <array>
 #include <cstdint>
+#include <string>
 #include <vector>
 
 struct ImDrawData;
@@ -18,6 +19,8 @@ class UiLayer {
   ~UiLayer();
   UiLayer(const UiLayer&) = delete;
   UiLayer& operator=(const UiLayer&) = delete;
+  // Makes its shader and buffers in the current OpenGL context; false with why not.
+  bool Init(std::string* error);
 
   // Draws `data` over the window's framebuffer (width x height pixels). The image is drawn again
   // when the draw lists differ from the ones it holds, unless `may_hold` is set: then the image

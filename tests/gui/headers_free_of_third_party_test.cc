@@ -3,10 +3,12 @@
 // this file fails to build when one does (it holds no test: the build is the check).
 #include "gui/camera.h"
 #include "gui/editor.h"
+#include "gui/gl_program.h"
 #include "gui/part_colors.h"
 #include "gui/renderer.h"
 #include "gui/script_player.h"
 #include "gui/solver_worker.h"
+#include "gui/ui_layer.h"
 #include "gui/window_figures.h"
 
 #ifdef NLOHMANN_JSON_VERSION_MAJOR

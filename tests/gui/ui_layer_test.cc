@@ -36,6 +36,8 @@ class UiLayerTest : public ::testing::Test {
     ImGui::GetIO().IniFilename = nullptr;
     ImGui::StyleColorsLight();
     ASSERT_TRUE(ImGui_ImplOpenGL3_Init("#version 330 core"));
+    std::string error;
+    ASSERT_TRUE(layer_.Init(&error)) << error;
     BuildFrame("warm-up", true);  // new windows settle their layout in their first frame
   }
   void TearDown() override {
