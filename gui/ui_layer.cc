@@ -35,10 +35,11 @@ std::string_view Bytes(const T* data, int count) {
   return {reinterpret_cast<const char*>(data), static_cast<size_t>(count) * sizeof(T)};
 }
 
-// Where a draw list can have drawn, {x0, y0, x1, y1} from the bottom in whole pixels: its
+// Where a draw list can have drawn, {x0, y0, x1, y1} from the bottom in framebuffer pixels: its
 // vertices' bounds, a pixel wider each way for anti-aliased edges, within the scissor of its
-// commands' clip rectangles and the window; empty when it draws nothing.
-std::array<int, 4> DrawnRect(const ImDrawList& list, int width, int height) {
+// commands' clip rectangles and the framebuffer; empty when it draws nothing. ImGui's
+// coordinates are the window's: `scale` (the draw data's FramebufferScale) takes them to pixels.
+std::array<int, 4> DrawnRect(const ImDrawList& list, ImVec2 scale, int width, int height) {
   if (list.VtxBuffer.Size == 0 || list.CmdBuffer.Size == 0) return {0, 0, 0, 0};
   float x0 = 1e9f, y0 = 1e9f, x1 = -1e9f, y1 = -1e9f;
   for (const ImDrawVert& v : list.VtxBuffer)
@@ -47,10 +48,10 @@ std::array<int, 4> DrawnRect(const ImDrawList& list, int width, int height) {
   for (const ImDrawCmd& c : list.CmdBuffer)
     cx0 = std::min(cx0, c.ClipRect.x), cy0 = std::min(cy0, c.ClipRect.y), cx1 = std::max(cx1, c.ClipRect.z), cy1 = std::max(cy1, c.ClipRect.w);
   // The backend scissors to the clip rectangle truncated to whole pixels.
-  const int left = std::max({static_cast<int>(std::floor(x0)) - 1, static_cast<int>(cx0), 0});
-  const int right = std::min({static_cast<int>(std::ceil(x1)) + 1, static_cast<int>(cx1), width});
-  const int top = std::max({static_cast<int>(std::floor(y0)) - 1, static_cast<int>(cy0), 0});
-  const int bottom = std::min({static_cast<int>(std::ceil(y1)) + 1, static_cast<int>(cy1), height});
+  const int left = std::max({static_cast<int>(std::floor(x0 * scale.x)) - 1, static_cast<int>(cx0 * scale.x), 0});
+  const int right = std::min({static_cast<int>(std::ceil(x1 * scale.x)) + 1, static_cast<int>(cx1 * scale.x), width});
+  const int top = std::max({static_cast<int>(std::floor(y0 * scale.y)) - 1, static_cast<int>(cy0 * scale.y), 0});
+  const int bottom = std::min({static_cast<int>(std::ceil(y1 * scale.y)) + 1, static_cast<int>(cy1 * scale.y), height});
   if (right <= left || bottom <= top) return {0, 0, 0, 0};
   return {left, height - bottom, right, height - top};
 }
@@ -153,7 +154,7 @@ bool UiLayer::Draw(ImDrawData* data, int width, int height, bool may_hold, const
     drawn_hash_ = hash;
     drawn_rects_.clear();
     for (int i = 0; i < data->CmdListsCount; ++i) {
-      std::array<int, 4> r = DrawnRect(*data->CmdLists[i], width, height);
+      std::array<int, 4> r = DrawnRect(*data->CmdLists[i], data->FramebufferScale, width, height);
       if (r[2] > r[0] && r[3] > r[1]) drawn_rects_.push_back(r);
     }
   }
