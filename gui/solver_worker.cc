@@ -428,7 +428,7 @@ void SolverWorker::Publish(const std::string& action, const StepReport* report) 
     v.min_margin = whole->containment.min_margin_mm;
     v.verdict_message = whole->VerdictMessage();
   }
-  if (published_shape_generation_ != shape_generation_) {
+  if (display_levels) {  // a new shape, made above
     v.shape_mesh = std::make_shared<Mesh>(session_->shape().mesh);
     v.display_levels = std::move(display_levels);
     v.part_names = std::move(part_names);

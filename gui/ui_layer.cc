@@ -133,8 +133,10 @@ bool UiLayer::Draw(ImDrawData* data, int width, int height, bool may_hold, const
                    const std::array<float, 4>& background) {
   if (width <= 0 || height <= 0 || !program_) return false;
   if (width != width_ || height != height_) Resize(width, height);
-  const uint64_t hash = HashDrawData(*data);
-  const bool redraw = drawn_hash_ == 0 || (hash != drawn_hash_ && !may_hold);
+  // A held image stands whatever the lists hold: they are hashed only when they may replace it.
+  const bool may_change = drawn_hash_ == 0 || !may_hold;
+  const uint64_t hash = may_change ? HashDrawData(*data) : drawn_hash_;
+  const bool redraw = may_change && hash != drawn_hash_;
   if (redraw) {
     glBindFramebuffer(GL_FRAMEBUFFER, framebuffer_);
     glViewport(0, 0, width, height);

@@ -92,22 +92,15 @@ std::vector<DisplayLevel> DisplayLevels(const Mesh& mesh, const std::vector<int>
 
 size_t ChooseDisplayLevel(const std::vector<DisplayLevel>& levels, double longest_side_mm, double pixels_per_mm,
                           double max_cell_pixels) {
-  size_t best = 0;
-  int finest = -1;
+  // Levels ordered by their cells; the mesh itself is the finest of all.
+  auto rank = [&](size_t i) { return levels[i].cells_per_side == 0 ? std::numeric_limits<int>::max() : levels[i].cells_per_side; };
+  size_t finest = 0, coarsest_fit = levels.size();
   for (size_t i = 0; i < levels.size(); ++i) {
-    const int cells = levels[i].cells_per_side;
-    // The mesh itself counts as the finest of all.
-    const int rank = cells == 0 ? std::numeric_limits<int>::max() : cells;
-    if (rank > finest) finest = rank, best = i;
+    if (rank(i) > rank(finest)) finest = i;
+    const double cell_pixels = levels[i].cells_per_side == 0 ? 0 : longest_side_mm / levels[i].cells_per_side * pixels_per_mm;
+    if (cell_pixels <= max_cell_pixels && (coarsest_fit == levels.size() || rank(i) < rank(coarsest_fit))) coarsest_fit = i;
   }
-  int coarsest_fit = std::numeric_limits<int>::max();
-  for (size_t i = 0; i < levels.size(); ++i) {
-    const int cells = levels[i].cells_per_side;
-    const double cell_pixels = cells == 0 ? 0 : longest_side_mm / cells * pixels_per_mm;
-    const int rank = cells == 0 ? std::numeric_limits<int>::max() : cells;
-    if (cell_pixels <= max_cell_pixels && rank < coarsest_fit) coarsest_fit = rank, best = i;
-  }
-  return best;
+  return coarsest_fit < levels.size() ? coarsest_fit : finest;
 }
 
 }  // namespace cogform
