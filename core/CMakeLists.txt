@@ -72,6 +72,7 @@ add_library(cogform_core STATIC
   session/design_report.cc
   solver/drag_continuation.cc
   solver/mechanism_solver.cc
+  solver/part_graph.cc
   solver/solver_options.cc
 )
 target_include_directories(cogform_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})

@@ -462,6 +462,10 @@ int Profile(int argc, char** argv) {
                 drag["max_ms"].get<double>(), drag["count"].get<int>(), drag["iterations"].get<int>(),
                 drag["halvings"].get<int>(), drag["rejected"].get<int>(), rel["median_ms"].get<double>(), max_hard,
                 check.is_ok ? "ok" : "violated", check.min_margin_mm);
+    const double solved = drag["median_parts_solved"].get<double>();
+    const size_t parts = s.mechanism().components.size();
+    if (solved > 0 && solved < parts)
+      std::printf("      a drag step solved a median %.0f of the %zu parts, those near the dragged one\n", solved, parts);
     medians[m] = drag["median_ms"].get<double>();
     out[ProjectionMethodName(m)] = {{"drag_steps", drag}, {"releases", rel}, {"max_hard_residual", max_hard},
                                     {"containment_ok", check.is_ok}, {"min_containment_margin", check.min_margin_mm}};

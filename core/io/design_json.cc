@@ -19,7 +19,8 @@ json ViolationNames(const std::vector<Violation>& violated) {
 
 json StepStatisticsToJson(const StepStatistics& s) {
   return {{"count", s.count},         {"median_ms", s.median_ms}, {"min_ms", s.min_ms},  {"max_ms", s.max_ms},
-          {"iterations", s.iterations}, {"halvings", s.halvings},   {"rejected", s.rejected}};
+          {"iterations", s.iterations}, {"halvings", s.halvings},   {"rejected", s.rejected},
+          {"median_parts_solved", s.median_parts_solved}};
 }
 
 json DesignStateToJson(const Session& session) {

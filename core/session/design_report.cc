@@ -10,7 +10,7 @@
 namespace cogform {
 
 StepStatistics StatisticsOf(const std::vector<StepRecord>& log, const std::string& prefix) {
-  std::vector<double> ms;
+  std::vector<double> ms, solved;
   StepStatistics s;
   for (const auto& r : log) {
     if (r.action.rfind(prefix, 0) != 0) continue;
@@ -18,7 +18,9 @@ StepStatistics StatisticsOf(const std::vector<StepRecord>& log, const std::strin
     s.iterations += r.report.iterations;
     s.halvings += r.report.halvings;
     s.rejected += !r.report.accepted();
+    solved.push_back(r.report.parts_solved);
   }
+  s.median_parts_solved = Median(solved);
   s.count = static_cast<int>(ms.size());
   s.median_ms = Median(ms);
   s.min_ms = ms.empty() ? 0 : *std::min_element(ms.begin(), ms.end());

@@ -19,6 +19,7 @@ struct StepStatistics {
   int count = 0;
   double median_ms = 0, min_ms = 0, max_ms = 0;
   int iterations = 0, halvings = 0, rejected = 0;
+  double median_parts_solved = 0;  // StepReport::parts_solved: fewer than all for a large mechanism's drags
 };
 // Over the steps whose action starts with prefix ("drag", "release").
 StepStatistics StatisticsOf(const std::vector<StepRecord>& log, const std::string& prefix);

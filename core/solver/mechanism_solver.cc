@@ -7,6 +7,7 @@
 #include <algorithm>
 #include <cstdio>
 #include <cstdlib>
+#include <cstring>
 #include <chrono>
 #include <limits>
 #include <functional>
@@ -132,7 +133,7 @@ std::string Describe(const std::vector<Violation>& v, size_t most) {
 }
 
 struct MechanismSolver::Problems {
-  ceres::Problem::Options ProblemOptions() {
+  static ceres::Problem::Options ProblemOptions() {
     ceres::Problem::Options o;
     o.cost_function_ownership = ceres::DO_NOT_TAKE_OWNERSHIP;
     o.loss_function_ownership = ceres::DO_NOT_TAKE_OWNERSHIP;
@@ -147,6 +148,7 @@ struct MechanismSolver::Problems {
   std::vector<std::unique_ptr<ceres::Manifold>> manifolds;
   std::vector<ceres::ResidualBlockId> soft_ids;
   std::vector<std::unique_ptr<ceres::CostFunction>> anchors;
+  std::vector<std::array<ceres::CostFunction*, 3>> anchor_of;  // per part: its x, d and s anchors (null: none)
   std::vector<FixedScalar> fixed;  // scalars the user fixed (integer teeth, ...), held in every solve
 };
 
@@ -160,6 +162,56 @@ struct MechanismSolver::CollisionSlot {
   double extra = 0;             // its gap beyond d_gap (mm), 0 for most
   double worst = 0;             // its worst residual at near_set_parts_ (all samples), when near
   ceres::ResidualBlockId hard_id = nullptr, full_id = nullptr;
+};
+
+// The part of a large mechanism that its drag steps solve (SolverOptions::local_drag_min_parts):
+// the parts within a few hard terms of the dragged one are free, the rest hold still. Its own
+// Ceres problem has the free parts' blocks, the blocks of held parts that its terms read (as
+// constants), the hard terms and near pairs that read a free part, and the free parts' anchors.
+// A term that reads no free part keeps the value it had at valid_, so the step is judged on the
+// scope's terms and the largest residual of the others, found once.
+struct MechanismSolver::LocalScope {
+  enum Role : char { kHeld = 0, kFree = 1, kRead = 2 };  // kRead: held, and read by a term of the scope
+  // A free part may move or grow this much (mm) before the parts near it are looked for again.
+  static constexpr double kCandidateMargin = 10;
+  explicit LocalScope(int n) : role(n, kHeld), hard(Problems::ProblemOptions()) {}
+  bool HasFree(const ConstraintTerm& t) const {
+    for (const BlockRef& b : t.blocks)
+      if (role[b.component] == kFree) return true;
+    return false;
+  }
+  // A part's three blocks in `hard`: a free part's as the whole problem has them (the dragged
+  // part's place and the template's constant blocks stay constant), a held part's constant.
+  void AddPart(const Problems& P, Design* work, int part, bool free) {
+    ComponentState& state = work->parts[part];
+    for (double* block : {state.x, state.d, state.s}) {
+      hard.AddParameterBlock(block, block == state.s ? kScalarCount : 3, const_cast<ceres::Manifold*>(P.hard.GetManifold(block)));
+      if (!free || P.hard.IsParameterBlockConstant(block)) hard.SetParameterBlockConstant(block);
+    }
+    if (!free) role[part] = kRead;
+  }
+  ceres::ResidualBlockId Add(const Problems& P, Design* work, const ConstraintTerm& term) {
+    std::vector<double*> blocks;
+    for (const BlockRef& b : term.blocks) {
+      if (role[b.component] == kHeld) AddPart(P, work, b.component, false);
+      blocks.push_back(BlockPointer(work, b));
+    }
+    return hard.AddResidualBlock(term.cost.get(), nullptr, blocks);
+  }
+  int dragged = -1;
+  std::vector<char> role;              // per part
+  std::vector<int> free_parts;
+  std::vector<int> hard_terms;         // indices into hard_ that read a free part
+  std::vector<int> containment_terms;  // indices into containment_ that read a free part
+  std::vector<int> candidates;         // FindScopeCandidates
+  std::vector<Eigen::Vector3d> candidate_centre;  // per free part, when the candidates were found
+  std::vector<double> candidate_radius;
+  double held_worst = 0;               // the largest residual of the hard terms and near pairs held still
+  double held_containment = 0;         // the squared norm of the containment terms held still
+  std::vector<ComponentState> kept;    // valid_ after the scope's last step: nothing else moved it since
+  std::vector<FixedScalar> fixed;      // the fixed scalars it was made with
+  ceres::Problem hard;
+  std::map<long long, ceres::ResidualBlockId> pair_ids;  // the near pairs' residual blocks in `hard`
 };
 
 MechanismSolver::MechanismSolver() : pairs_(std::make_unique<std::map<long long, CollisionSlot>>()) {}
@@ -255,18 +307,19 @@ Result<std::unique_ptr<MechanismSolver>> MechanismSolver::Create(const Mechanism
   // The proximal anchors of the projection problem: every block is pulled weakly to the
   // projection's start, s->anchor_, which ProjectWithCeres refreshes.
   s->anchor_ = s->work_;
+  P.anchor_of.assign(t.components.size(), {nullptr, nullptr, nullptr});
   if (options.proximal_weight > 0)
     for (size_t i = 0; i < t.components.size(); ++i) {
       if (t.components[i].kind == ComponentKind::kGroundPlane) continue;
       auto& p = s->work_.parts[i];
       auto& a = s->anchor_.parts[i];
       P.anchors.emplace_back(new ProximalAnchor<3>(a.x, options.proximal_weight));
-      P.hard.AddResidualBlock(P.anchors.back().get(), nullptr, p.x);
+      P.hard.AddResidualBlock(P.anchor_of[i][0] = P.anchors.back().get(), nullptr, p.x);
       P.anchors.emplace_back(new ProximalAnchor<3>(a.d, options.proximal_weight));
-      P.hard.AddResidualBlock(P.anchors.back().get(), nullptr, p.d);
+      P.hard.AddResidualBlock(P.anchor_of[i][1] = P.anchors.back().get(), nullptr, p.d);
       if (P.hard.IsParameterBlockConstant(p.s)) continue;
       P.anchors.emplace_back(new ProximalAnchor<kScalarCount>(a.s, options.proximal_weight));
-      P.hard.AddResidualBlock(P.anchors.back().get(), nullptr, p.s);
+      P.hard.AddResidualBlock(P.anchor_of[i][2] = P.anchors.back().get(), nullptr, p.s);
     }
   for (auto& term : s->hard_) {
     std::vector<double*> blocks;
@@ -274,12 +327,16 @@ Result<std::unique_ptr<MechanismSolver>> MechanismSolver::Create(const Mechanism
     P.hard.AddResidualBlock(term.cost.get(), nullptr, blocks);
     P.full.AddResidualBlock(term.cost.get(), P.hard_weight.get(), blocks);
   }
+  std::vector<char> passable(n, 1);
+  for (int i = 0; i < n; ++i) passable[i] = t.components[i].kind != ComponentKind::kGroundPlane && takes_part(i);
+  s->hard_graph_ = PartGraph(n, s->hard_, passable);
   s->RebuildSoftTerms();
   s->UpdateCollisionSet();
   return s;
 }
 
 void MechanismSolver::RebuildSoftTerms() {
+  EndLocalScope();  // valid_ or the soft terms change: the next drag step makes a scope again
   Problems& P = *problems_;
   for (auto id : P.soft_ids) P.full.RemoveResidualBlock(id);
   P.soft_ids.clear();
@@ -368,26 +425,44 @@ void MechanismSolver::UpdateCollisionSet() {
   const auto& comps = template_->components;
   const double margin = options_.broad_phase_margin_mm;
   const int n = static_cast<int>(comps.size());
-  std::vector<Eigen::Vector3d> centre(n);
-  std::vector<double> radius(n);
+  std::vector<Eigen::Vector3d> centre;
+  std::vector<double> radius;
+  ProxyBalls(work_, &centre, &radius);
+  // With a scope, only pairs with a free part can have changed: the others keep their slots.
+  LocalScope* scope = scope_.get();
+  auto in_step = [&](int a, int b) { return !scope || scope->role[a] == LocalScope::kFree || scope->role[b] == LocalScope::kFree; };
+  if (scope)
+    for (size_t k = 0; k < scope->free_parts.size(); ++k) {
+      const int p = scope->free_parts[k];
+      const double moved = (centre[p] - scope->candidate_centre[k]).norm() + radius[p] - scope->candidate_radius[k];
+      if (!(moved < 0.5 * LocalScope::kCandidateMargin)) {
+        FindScopeCandidates();
+        break;
+      }
+    }
   std::vector<int> parts, grounds;
-  for (int i = 0; i < n; ++i) {
-    double r, h;
-    ProxyDimensions(comps[i].kind, work_.parts[i].s, &r, &h);
-    centre[i] = work_.position(i);
-    radius[i] = std::sqrt(r * r + h * h);
-    (comps[i].kind == ComponentKind::kGroundPlane ? grounds : parts).push_back(i);
-  }
+  for (int i = 0; i < n; ++i)
+    if (comps[i].kind == ComponentKind::kGroundPlane) grounds.push_back(i);
+    else if (!scope) parts.push_back(i);
+  if (scope)
+    for (int i : scope->candidates)
+      if (comps[i].kind != ComponentKind::kGroundPlane) parts.push_back(i);
   // A pair held apart beyond d_gap is near that much farther out.
   const double reach = template_->fabrication.min_gap + margin;
-  for (auto& [key, slot] : *pairs_) slot.near = false;
+  for (auto& [key, slot] : *pairs_)
+    if (in_step(slot.term.components[0], slot.term.components[1])) slot.near = false;
   auto mark = [&](int a, int b, double distance, double bound) {
-    if (IsConnected(a, b)) return;
+    if (IsConnected(a, b) || !in_step(a, b)) return;
     if (distance < bound + ExtraCollisionGap(a, b)) SlotOf(a, b)->near = true;
   };
+  auto mark_ground = [&](int g, int j) {
+    if (j != g) mark(g, j, (centre[j] - work_.position(g)).dot(work_.axis(g)), radius[j] + reach);
+  };
   for (int g : grounds)
-    for (int j = 0; j < n; ++j)
-      if (j != g) mark(g, j, (centre[j] - work_.position(g)).dot(work_.axis(g)), radius[j] + reach);
+    if (scope)
+      for (int j : scope->free_parts) mark_ground(g, j);
+    else
+      for (int j = 0; j < n; ++j) mark_ground(g, j);
   SweepAndPrune(parts, centre, radius, reach + most_extra_,
                 [&](int a, int b) { mark(a, b, (centre[a] - centre[b]).norm(), radius[a] + radius[b] + reach); });
   std::vector<int> wanted;
@@ -395,6 +470,7 @@ void MechanismSolver::UpdateCollisionSet() {
   for (auto& [key, slot] : *pairs_) {
     ConstraintTerm& term = slot.term;
     const int a = term.components[0], b = term.components[1];
+    if (!in_step(a, b)) continue;
     wanted.clear();
     held.clear();
     slot.worst = 0;
@@ -415,6 +491,10 @@ void MechanismSolver::UpdateCollisionSet() {
       P.full.RemoveResidualBlock(slot.full_id);
       slot.hard_id = slot.full_id = nullptr;
     }
+    if (scope) {
+      auto it = scope->pair_ids.find(key);
+      if (it != scope->pair_ids.end()) scope->hard.RemoveResidualBlock(it->second), scope->pair_ids.erase(it);
+    }
     slot.samples = wanted;
     slot.held = held;
     if (wanted.empty()) continue;
@@ -426,12 +506,133 @@ void MechanismSolver::UpdateCollisionSet() {
     for (const auto& bl : term.blocks) blocks.push_back(BlockPointer(&work_, bl));
     slot.hard_id = P.hard.AddResidualBlock(term.cost.get(), nullptr, blocks);
     slot.full_id = P.full.AddResidualBlock(term.cost.get(), P.hard_weight.get(), blocks);
+    if (scope) scope->pair_ids[key] = scope->Add(P, &work_, term);
   }
+}
+
+void MechanismSolver::ProxyBalls(const Design& d, std::vector<Eigen::Vector3d>* centre, std::vector<double>* radius) const {
+  const auto& comps = template_->components;
+  centre->resize(comps.size());
+  radius->resize(comps.size());
+  for (size_t i = 0; i < comps.size(); ++i) {
+    double r, h;
+    ProxyDimensions(comps[i].kind, d.parts[i].s, &r, &h);
+    (*centre)[i] = d.position(static_cast<int>(i));
+    (*radius)[i] = std::sqrt(r * r + h * h);
+  }
+}
+
+bool MechanismSolver::BeginLocalScope(int component) {
+  const int n = static_cast<int>(template_->components.size());
+  if (scope_ && scope_->dragged == component && SameStates(scope_->kept, valid_.parts) && SameFixed(scope_->fixed, problems_->fixed))
+    return true;
+  EndLocalScope();
+  if (options_.method != ProjectionMethod::kFast || options_.local_drag_min_parts == 0 || n < options_.local_drag_min_parts)
+    return false;
+  const std::vector<int> region = hard_graph_.Within(component, options_.local_drag_hops);
+  if (region.size() >= static_cast<size_t>(n)) return false;  // nothing would be held still
+  // The terms and pairs held still are judged at valid_, with the near set found there.
+  work_.parts = valid_.parts;
+  if (!SameStates(near_set_parts_, work_.parts)) UpdateCollisionSet();
+  auto scope = std::make_unique<LocalScope>(n);
+  scope->dragged = component;
+  scope->fixed = problems_->fixed;
+  scope->kept = valid_.parts;
+  const auto& comps = template_->components;
+  auto is_movable = [&](int p) { return comps[p].kind != ComponentKind::kGroundPlane && (left_out_.empty() || !left_out_[p]); };
+  auto make_free = [&](int p) {
+    if (scope->role[p] == LocalScope::kFree || !is_movable(p)) return;
+    scope->role[p] = LocalScope::kFree;
+    scope->free_parts.push_back(p);
+  };
+  for (int p : region) make_free(p);
+  // A push passes on through contact: the parts near a free one (its near pairs at valid_) are free too.
+  std::vector<int> touching;
+  for (const auto& [key, slot] : *pairs_) {
+    if (!slot.near) continue;
+    const int a = slot.term.components[0], b = slot.term.components[1];
+    if (scope->role[a] == LocalScope::kFree) touching.push_back(b);
+    if (scope->role[b] == LocalScope::kFree) touching.push_back(a);
+  }
+  for (int p : touching) make_free(p);
+  if (scope->free_parts.size() >= static_cast<size_t>(n)) return false;
+  Problems& P = *problems_;
+  for (int p : scope->free_parts) scope->AddPart(P, &work_, p, true);
+  std::vector<char> taken(hard_.size(), 0);
+  for (int p : scope->free_parts)
+    for (int t : hard_graph_.TermsOf(p))
+      if (!taken[t]) taken[t] = 1, scope->hard_terms.push_back(t);
+  std::sort(scope->hard_terms.begin(), scope->hard_terms.end());  // in the whole problem's order
+  for (size_t t = 0; t < hard_.size(); ++t)
+    if (!taken[t]) scope->held_worst = std::max(scope->held_worst, TermMaxAbs(hard_[t], valid_));
+  for (int t : scope->hard_terms) scope->Add(P, &work_, hard_[t]);
+  for (int p : scope->free_parts) {
+    ComponentState& state = work_.parts[p];
+    double* blocks[3] = {state.x, state.d, state.s};
+    for (int k = 0; k < 3; ++k)
+      if (P.anchor_of[p][k]) scope->hard.AddResidualBlock(P.anchor_of[p][k], nullptr, blocks[k]);
+  }
+  for (const auto& [key, slot] : *pairs_) {
+    if (!scope->HasFree(slot.term)) {
+      if (slot.near) scope->held_worst = std::max(scope->held_worst, slot.worst);
+    } else if (slot.hard_id) {
+      scope->pair_ids[key] = scope->Add(P, &work_, slot.term);
+    }
+  }
+  for (size_t t = 0; t < containment_.size(); ++t)
+    if (scope->HasFree(containment_[t])) scope->containment_terms.push_back(static_cast<int>(t));
+    else scope->held_containment += TermSquaredNorm(containment_[t], valid_);
+  // What is held still must already be valid; a state that is not is solved whole.
+  if (!(scope->held_worst <= options_.hard_tolerance_mm)) return false;
+  scope_ = std::move(scope);
+  FindScopeCandidates();
+  near_set_pinned_ = -2;  // found again with the scope: the dragged part's contacts are held
+  return true;
+}
+
+void MechanismSolver::EndLocalScope() {
+  if (!scope_) return;
+  scope_.reset();
+  // The scope's broad phase looked at its own pairs only: the next whole one looks at all.
+  near_set_parts_.clear();
+  last_projection_parts_.clear();
+}
+
+void MechanismSolver::FindScopeCandidates() {
+  LocalScope& scope = *scope_;
+  const auto& comps = template_->components;
+  std::vector<Eigen::Vector3d> centre;
+  std::vector<double> radius;
+  ProxyBalls(work_, &centre, &radius);
+  std::vector<int> parts;
+  for (size_t i = 0; i < comps.size(); ++i)
+    if (comps[i].kind != ComponentKind::kGroundPlane) parts.push_back(static_cast<int>(i));
+  const double gap = template_->fabrication.min_gap + options_.broad_phase_margin_mm + most_extra_ + LocalScope::kCandidateMargin;
+  std::vector<char> is_candidate(comps.size(), 0);
+  for (int p : scope.free_parts) is_candidate[p] = 1;
+  SweepAndPrune(parts, centre, radius, gap, [&](int a, int b) {
+    if (scope.role[a] != LocalScope::kFree && scope.role[b] != LocalScope::kFree) return;
+    if ((centre[a] - centre[b]).norm() < radius[a] + radius[b] + gap) is_candidate[a] = is_candidate[b] = 1;
+  });
+  scope.candidates.clear();
+  for (size_t i = 0; i < comps.size(); ++i)
+    if (is_candidate[i]) scope.candidates.push_back(static_cast<int>(i));
+  scope.candidate_centre.clear();
+  scope.candidate_radius.clear();
+  for (int p : scope.free_parts) scope.candidate_centre.push_back(centre[p]), scope.candidate_radius.push_back(radius[p]);
+}
+
+double MechanismSolver::StepContainmentEnergy(const Design& d) const {
+  if (!scope_) return ContainmentEnergy(d);
+  double e = scope_->held_containment;
+  for (int t : scope_->containment_terms) e += TermSquaredNorm(containment_[t], d);
+  return e / options_.containment_weight;
 }
 
 bool MechanismSolver::SetExtraCollisionGap(int a, int b, double extra_mm) {
   const int n = static_cast<int>(template_->components.size());
   if (a < 0 || b < 0 || a >= n || b >= n || !(extra_mm >= 0) || !std::isfinite(extra_mm)) return false;
+  EndLocalScope();
   CollisionSlot* slot = SlotOf(a, b);
   if (!slot) return false;
   ConstraintTerm& term = slot->term;
@@ -505,6 +706,7 @@ ceres::Solver::Options ProjectionSolverOptions(int max_iterations) {
 }  // namespace
 
 double MechanismSolver::NewtonLimitMilliseconds() {
+  EndLocalScope();  // measured on the whole problem
   work_.parts = valid_.parts;
   UpdateCollisionSet();
   anchor_.parts = work_.parts;
@@ -533,6 +735,7 @@ int MechanismSolver::active_collision_pairs() const {
 }
 
 void MechanismSolver::Pin(int component, bool pinned) {
+  EndLocalScope();  // the scope's problem has the pin it was made with
   if (component < 0) return;
   double* x = work_.parts[component].x;
   for (ceres::Problem* p : {&problems_->hard, &problems_->full}) {
@@ -551,7 +754,7 @@ int MechanismSolver::ProjectWithCeres(int max_iterations) {
   o.callbacks.push_back(&stop);
   o.update_state_every_iteration = true;
   ceres::Solver::Summary summary;
-  ceres::Solve(o, &problems_->hard, &summary);
+  ceres::Solve(o, scope_ ? &scope_->hard : &problems_->hard, &summary);
   if (std::getenv("COGFORM_DEBUG")) {
     std::fprintf(stderr, "projection: %s\n", summary.BriefReport().c_str());
     auto show = [&](const ConstraintTerm& t) {
@@ -704,10 +907,17 @@ int MechanismSolver::SolveFullWork() {
 }
 
 bool MechanismSolver::IsValidNearSet() const {
-  for (const auto& t : hard_)
-    if (TermMaxAbs(t, work_) > options_.hard_tolerance_mm) return false;
+  const double tol = options_.hard_tolerance_mm;
+  if (scope_) {
+    for (int t : scope_->hard_terms)
+      if (TermMaxAbs(hard_[t], work_) > tol) return false;
+  } else {
+    for (const auto& t : hard_)
+      if (TermMaxAbs(t, work_) > tol) return false;
+  }
   for (const auto& [key, slot] : *pairs_)
-    if (slot.near && CollisionResidual(slot.term.components[0], slot.term.components[1], work_) > options_.hard_tolerance_mm)
+    if (slot.near && (!scope_ || scope_->HasFree(slot.term)) &&
+        CollisionResidual(slot.term.components[0], slot.term.components[1], work_) > tol)
       return false;
   return true;
 }
@@ -755,7 +965,14 @@ double MechanismSolver::MaxHardResidual(const Design& d, std::vector<Violation>*
     worst = std::max(worst, m);
     if (m > options_.hard_tolerance_mm) bad.push_back({t.name, t.components, m, t.json_path});
   };
-  for (const auto& t : hard_) visit(t);
+  // With a scope, d is work_ (a step's state): the terms that read no free part are as at valid_.
+  const bool scoped = scope_ && &d == &work_;
+  if (scoped) {
+    for (int t : scope_->hard_terms) visit(hard_[t]);
+    worst = std::max(worst, scope_->held_worst);
+  } else {
+    for (const auto& t : hard_) visit(t);
+  }
   auto visit_pair = [&](int a, int b, double m) {
     worst = std::max(worst, m);
     if (m <= options_.hard_tolerance_mm) return;
@@ -772,7 +989,7 @@ double MechanismSolver::MaxHardResidual(const Design& d, std::vector<Violation>*
     // when it was found at this very state its pass over the samples already gave each pair's worst.
     const bool is_near_set_state = SameStates(near_set_parts_, work_.parts);
     for (const auto& [key, slot] : *pairs_) {
-      if (!slot.near) continue;
+      if (!slot.near || (scoped && !scope_->HasFree(slot.term))) continue;
       const int a = slot.term.components[0], b = slot.term.components[1];
       visit_pair(a, b, is_near_set_state ? slot.worst : CollisionResidual(a, b, d));
     }
@@ -825,7 +1042,11 @@ MechanismSolver::EnergyGradient MechanismSolver::EnergyGradientAtWork(int pinned
       auto& g = gradient.blocks[{u.component, static_cast<int>(Block::kPosition)}];
       for (int k = 0; k < 3; ++k) g[k] += u.priority * (work_.parts[u.component].x[k] - u.target[k]) / options_.containment_weight;
     }
-  for (const auto& t : containment_) {
+  std::vector<int> terms;
+  if (scope_) terms = scope_->containment_terms;
+  else for (size_t t = 0; t < containment_.size(); ++t) terms.push_back(static_cast<int>(t));
+  for (int term : terms) {
+    const ConstraintTerm& t = containment_[term];
     int m = t.cost->num_residuals();
     std::vector<double> r(m);
     std::vector<const double*> params;
@@ -840,6 +1061,7 @@ MechanismSolver::EnergyGradient MechanismSolver::EnergyGradientAtWork(int pinned
     for (size_t b = 0; b < t.blocks.size(); ++b) {
       if (t.blocks[b].block == Block::kAxis) continue;  // axes move with the projection
       if (t.blocks[b].block == Block::kPosition && t.blocks[b].component == pinned) continue;
+      if (scope_ && scope_->role[t.blocks[b].component] != LocalScope::kFree) continue;  // held still
       int size = t.cost->parameter_block_sizes()[b];
       auto& g = gradient.blocks[{t.blocks[b].component, static_cast<int>(t.blocks[b].block)}];
       for (int k = 0; k < size; ++k) {
@@ -865,7 +1087,7 @@ void MechanismSolver::StepDownEnergy(const EnergyGradient& gradient, double step
   const auto& comps = template_->components;
   for (size_t i = 0; i < comps.size(); ++i)
     for (int k = 0; k < kScalarCount; ++k)
-      if (IsScalarFree(comps[i], k))
+      if (IsScalarFree(comps[i], k) && (!scope_ || scope_->role[i] == LocalScope::kFree))
         work_.parts[i].s[k] = std::clamp(work_.parts[i].s[k], comps[i].bounds[k].lo, comps[i].bounds[k].hi);
 }
 
@@ -911,13 +1133,15 @@ StepReport MechanismSolver::Finish(StepReport r, double start) {
   UpdateCollisionSet();
   bool is_last_projected = SameStates(last_projection_parts_, work_.parts) && SameFixed(last_projection_fixed_, problems_->fixed);
   r.max_hard_residual = is_last_projected ? last_projection_worst_ : MaxHardResidual(work_, nullptr);
-  r.containment_energy = ContainmentEnergy(valid_);
+  r.containment_energy = StepContainmentEnergy(valid_);
   r.energy = UserEnergy(valid_, -1) + options_.containment_weight * r.containment_energy;
+  r.parts_solved = scope_ ? static_cast<int>(scope_->free_parts.size()) : static_cast<int>(valid_.parts.size());
   r.milliseconds = (NowSeconds() - start) * 1e3;
   return r;
 }
 
 StepReport MechanismSolver::Project() {
+  EndLocalScope();
   double start = NowSeconds();
   StepReport r;
   r.iterations = ProjectWork();
@@ -944,9 +1168,29 @@ StepReport MechanismSolver::Drag(int component, const Eigen::Vector3d& target) {
     return Finish(r, start);
   }
   if (pinned_ != component) {
+    EndLocalScope();
     Pin(pinned_, false);
     Pin(component, true);
   }
+  if (BeginLocalScope(component)) {
+    r = DragAttempts(component, target);
+    if (r.accepted()) {
+      scope_->kept = valid_.parts;
+      return Finish(r, start);
+    }
+    // Nothing near the dragged part can follow: the whole mechanism may (a part held still may
+    // have to move). Its iterations count in the step's.
+    EndLocalScope();
+    StepReport whole = DragAttempts(component, target);
+    whole.iterations += r.iterations;
+    whole.halvings += r.halvings;
+    return Finish(whole, start);
+  }
+  return Finish(DragAttempts(component, target), start);
+}
+
+StepReport MechanismSolver::DragAttempts(int component, const Eigen::Vector3d& target) {
+  StepReport r;
   double step = options_.initial_step_mm;
   Design best;
   double best_energy = 1e300;
@@ -954,7 +1198,7 @@ StepReport MechanismSolver::Drag(int component, const Eigen::Vector3d& target) {
   std::vector<Violation> violated;
   // Containment energy before the step: a step that makes it worse is the oscillation the
   // paper's halving of Delta is there to damp; one that does not is taken at once.
-  double before = ContainmentEnergy(valid_);
+  double before = StepContainmentEnergy(valid_);
   // Every attempt starts at the same state, so at the same gradient: only Delta differs. In a
   // steady drag that state continues the last step's motion (DragContinuation), and its projection
   // gets DragContinuation::kBudget iterations; when it fails or runs out, the drag turned, and the
@@ -967,6 +1211,9 @@ StepReport MechanismSolver::Drag(int component, const Eigen::Vector3d& target) {
   auto start_at = [&](double continued) {
     work_.parts = valid_.parts;
     last_drag_.Continue(continued, template_->components, &work_.parts);
+    if (scope_)  // the last step's motion is continued by the free parts alone: the rest hold still
+      for (size_t p = 0; p < work_.parts.size(); ++p)
+        if (scope_->role[p] != LocalScope::kFree) work_.parts[p] = valid_.parts[p];
     work_.SetPosition(component, target);
     start_parts = work_.parts;
     gradient = EnergyGradientAtWork(component, false);
@@ -977,7 +1224,7 @@ StepReport MechanismSolver::Drag(int component, const Eigen::Vector3d& target) {
     StepDownEnergy(gradient, step);
     r.iterations += share > 0 ? ProjectWork(DragContinuation::kBudget) : ProjectWork();
     if (last_projection_worst_ <= options_.hard_tolerance_mm) {
-      double e = ContainmentEnergy(work_);
+      double e = StepContainmentEnergy(work_);
       if (e < best_energy) {
         best_energy = e;
         best = work_;
@@ -1000,6 +1247,11 @@ StepReport MechanismSolver::Drag(int component, const Eigen::Vector3d& target) {
     step /= 2;
     ++r.halvings;
   }
+  // The scope's check reads only the terms of its free parts: it holds only while the others are
+  // where valid_ has them (bit for bit), which is what a scope's step must leave.
+  if (found && scope_)
+    for (size_t p = 0; p < best.parts.size() && found; ++p)
+      found = scope_->role[p] == LocalScope::kFree || std::memcmp(&best.parts[p], &valid_.parts[p], sizeof(ComponentState)) == 0;
   if (found) {
     if (continues) last_drag_.Remember(component, valid_.parts, best.parts);
     valid_.parts = best.parts;
@@ -1009,9 +1261,10 @@ StepReport MechanismSolver::Drag(int component, const Eigen::Vector3d& target) {
     r.Conclude(StepOutcome::kRejected, false, "the mechanism cannot follow this drag");
   }
   if (std::getenv("COGFORM_DEBUG"))
-    std::fprintf(stderr, "drag %s: %d iterations, %d halvings, continued %.2f of the last step, %s\n",
-                 template_->components[component].id.c_str(), r.iterations, r.halvings, first_share, found ? "moved" : "rejected");
-  return Finish(r, start);
+    std::fprintf(stderr, "drag %s: %d iterations, %d halvings, continued %.2f of the last step, %s%s\n",
+                 template_->components[component].id.c_str(), r.iterations, r.halvings, first_share, found ? "moved" : "rejected",
+                 scope_ ? (" (" + std::to_string(scope_->free_parts.size()) + " parts free)").c_str() : "");
+  return r;
 }
 
 StepReport MechanismSolver::Release(int component) {
@@ -1151,6 +1404,7 @@ StepReport MechanismSolver::SetScalars(const std::vector<FixedScalar>& values, b
 // Which scalars of a component the solver may move: the template's free ones, less the fixed
 // ones and the one being set (extra_slot, -1 for none). Held exactly through a subset manifold.
 void MechanismSolver::HoldScalars(int component, int extra_slot) {
+  EndLocalScope();  // the scope's problem has the manifolds it was made with
   const auto& c = template_->components[component];
   std::vector<int> constant;
   for (int k = 0; k < kScalarCount; ++k)

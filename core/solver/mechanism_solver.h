@@ -20,6 +20,7 @@
 #include "geometry/shape_segmentation.h"
 #include "model/design.h"
 #include "solver/drag_continuation.h"
+#include "solver/part_graph.h"
 #include "solver/solver_options.h"
 #include "util/result.h"
 
@@ -77,6 +78,9 @@ struct StepReport {
   double containment_energy = 0;       // its containment part, without lambda
   int iterations = 0;                  // solver iterations over all attempts
   int halvings = 0;                    // times Delta was halved
+  // How many parts the step could move: all of them, but for a large mechanism's drag step that
+  // was solved near the dragged part (SolverOptions::local_drag_min_parts).
+  int parts_solved = 0;
   double milliseconds = 0;
   bool accepted() const { return IsAccepted(outcome); }
   // Sets outcome and message together; detail is added to the words (bounds, paths).
@@ -198,6 +202,7 @@ class MechanismSolver {
   MechanismSolver();
   struct Problems;
   struct CollisionSlot;
+  struct LocalScope;
 
   void RebuildSoftTerms();
   void UpdateCollisionSet();
@@ -235,6 +240,20 @@ class MechanismSolver {
   void Pin(int component, bool pinned);
   void HoldScalars(int component, int extra_slot);
   StepReport Finish(StepReport r, double start_seconds);
+  // The drag step's attempts (containment steps of halving Delta, each projected), on the scope
+  // when there is one.
+  StepReport DragAttempts(int component, const Eigen::Vector3d& target);
+  // A large mechanism's drag step solves the parts near the dragged one (LocalScope). True when
+  // there is a scope for dragging `component` from valid_: kept from the last step, or made now.
+  bool BeginLocalScope(int component);
+  void EndLocalScope();
+  // The parts whose balls may come within reach of a free part's while each free part moves less
+  // than LocalScope's margin: the scope's broad phase looks at these alone.
+  void FindScopeCandidates();
+  // ContainmentEnergy, of a state that differs from valid_ only in the scope's free parts.
+  double StepContainmentEnergy(const Design& d) const;
+  // Each part's proxy ball at d (centre, radius), as the broad phase of the near set sees it.
+  void ProxyBalls(const Design& d, std::vector<Eigen::Vector3d>* centre, std::vector<double>* radius) const;
 
   const MechanismTemplate* template_ = nullptr;
   const SdfGrid* grid_ = nullptr;
@@ -273,6 +292,8 @@ class MechanismSolver {
   mutable double containment_energy_ = 0;
   mutable std::vector<double> slack_scratch_;
   std::unique_ptr<Problems> problems_;
+  PartGraph hard_graph_;               // parts and the hard terms that read them
+  std::unique_ptr<LocalScope> scope_;  // null: every step solves the whole mechanism
 };
 
 }  // namespace cogform

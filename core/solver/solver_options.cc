@@ -15,6 +15,8 @@ Status SolverOptions::Validate() const {
   if (stall_iterations < 0 || !(stall_share >= 0 && stall_share < 1) || !(stall_cost >= 0))
     return MakeError("solver: need stall_iterations >= 0, 0 <= stall_share < 1 and stall_cost >= 0");
   if (broad_phase_margin_mm < 0) return MakeError("solver: broad_phase_margin_mm must not be negative");
+  if (local_drag_min_parts < 0 || local_drag_hops < 1)
+    return MakeError("solver: need local_drag_min_parts >= 0 and local_drag_hops >= 1");
   return Ok{};
 }
 

@@ -35,6 +35,13 @@ struct SolverOptions {
   double stall_share = 0.05;
   double stall_cost = 1;
   double broad_phase_margin_mm = 3;    // pairs closer than this (bounding spheres) get residuals
+  // A drag step of a mechanism of at least local_drag_min_parts parts (0: never) solves only the
+  // parts within local_drag_hops hard terms of the dragged one, and holds the rest where they are
+  // (solver/part_graph.h); when that finds no valid state, the whole mechanism is solved. Every
+  // term the step can change is checked, so what is kept is as valid as a whole solve's. Below the
+  // size, a whole step costs a few ms and moves every part a little, as the paper's does.
+  int local_drag_min_parts = 400;
+  int local_drag_hops = 4;
   // Pull towards the projection's start (0: none). It only has to pin the directions no hard term
   // sees, and its bias on the hard residuals grows with its square: at 1e-3 it left about 2e-5 mm,
   // above the tolerance, so every projection took a second solve. 3e-5 was faster still on
