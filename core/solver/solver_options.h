@@ -34,7 +34,14 @@ struct SolverOptions {
   int stall_iterations = 0;
   double stall_share = 0.05;
   double stall_cost = 1;
-  double broad_phase_margin_mm = 3;    // pairs closer than this (bounding spheres) get residuals
+  // Pairs whose bounding spheres are closer than d_gap plus this are near: checked, and their
+  // samples this close to contact get residuals in the projection. Any margin keeps only valid
+  // states (a pair that comes near during a projection is checked after it and the projection
+  // goes on), so it is a matter of speed: fewer rows against more rounds. 1.5 mm against 3 on
+  // the 6 documented scripts: every median lower (WIND-UP 8.2 -> 3.9 ms, TAPPING 2.0 -> 1.6,
+  // ROTORS 2.4 -> 1.8) and WIND-UP's 4 refused steps met; on 16 generated ones, 96 refused steps
+  // against 105. 1 mm was slower again (WIND-UP 20.9 ms, its 4 refused).
+  double broad_phase_margin_mm = 1.5;
   // A drag step of a mechanism of at least local_drag_min_parts parts (0: never) solves only the
   // parts within local_drag_hops hard terms of the dragged one, and holds the rest where they are
   // (solver/part_graph.h); when that finds no valid state, the whole mechanism is solved. Every

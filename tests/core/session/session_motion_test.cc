@@ -127,8 +127,9 @@ TEST(KeepMotionClear, AGapTooWideToProjectAtOnceWidensStepByStep) {
 }
 
 // With no time for it, the repair makes its first round only, and says when that was not enough.
-// The motor at x = -84 mm takes the unhurried repair two rounds (the worst pose of the steered
-// wheel moves as the pair is pushed apart).
+// The motor at x = -91.5 mm takes the unhurried repair three rounds (the worst pose of the steered
+// wheel moves as the pair is pushed apart). Which positions need more than one depends on the
+// solver's path: at -84 it took two with a 3 mm broad-phase margin and takes one with 1.5.
 TEST(KeepMotionClear, WithNoTimeLeftTheRepairMakesOneRoundAndSaysItRanOut) {
   auto count_rounds = [](const Session& s) {
     int n = 0;
@@ -138,7 +139,7 @@ TEST(KeepMotionClear, WithNoTimeLeftTheRepairMakesOneRoundAndSaysItRanOut) {
   // The case as the unhurried repair mends it: how many rounds it takes.
   int rounds_needed = 0;
   {
-    auto s = OpenWithASpareMotor(-84);
+    auto s = OpenWithASpareMotor(-91.5);
     ASSERT_TRUE(s);
     MotionCheck motion = s->KeepMotionClear();
     ASSERT_TRUE(motion.clear()) << motion.verdict().message;
@@ -147,7 +148,7 @@ TEST(KeepMotionClear, WithNoTimeLeftTheRepairMakesOneRoundAndSaysItRanOut) {
     std::printf("[ motion ] the repair took %d rounds\n", rounds_needed);
   }
   ASSERT_GE(rounds_needed, 2) << "the case must need more than the first round";
-  auto s = OpenWithASpareMotor(-84);
+  auto s = OpenWithASpareMotor(-91.5);
   ASSERT_TRUE(s);
   MotionCheck motion = s->KeepMotionClear(0);
   EXPECT_EQ(count_rounds(*s), 1);
