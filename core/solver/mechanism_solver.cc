@@ -61,6 +61,20 @@ double TermMaxAbs(const ConstraintTerm& t, const Design& d) {
   return m;
 }
 
+// Calls visit(term) for terms[i], i in `only`, or for every term when only is null (a scope's
+// terms, or the whole mechanism's); stops at the first visit that returns false, and says so.
+template <typename Visit>
+bool ForEachTerm(const std::vector<ConstraintTerm>& terms, const std::vector<int>* only, Visit visit) {
+  if (only) {
+    for (int i : *only)
+      if (!visit(terms[i])) return false;
+  } else {
+    for (const ConstraintTerm& t : terms)
+      if (!visit(t)) return false;
+  }
+  return true;
+}
+
 double TermSquaredNorm(const ConstraintTerm& t, const Design& d) {
   std::vector<double> r = CheckResiduals(t, d);
   if (r.empty() && t.check->num_residuals() > 0) return 1e300;
@@ -436,7 +450,7 @@ void MechanismSolver::UpdateCollisionSet() {
       const int p = scope->free_parts[k];
       const double moved = (centre[p] - scope->candidate_centre[k]).norm() + radius[p] - scope->candidate_radius[k];
       if (!(moved < 0.5 * LocalScope::kCandidateMargin)) {
-        FindScopeCandidates();
+        FindScopeCandidates(centre, radius);
         break;
       }
     }
@@ -585,7 +599,10 @@ bool MechanismSolver::BeginLocalScope(int component) {
   // What is held still must already be valid; a state that is not is solved whole.
   if (!(scope->held_worst <= options_.hard_tolerance_mm)) return false;
   scope_ = std::move(scope);
-  FindScopeCandidates();
+  std::vector<Eigen::Vector3d> centre;
+  std::vector<double> radius;
+  ProxyBalls(work_, &centre, &radius);
+  FindScopeCandidates(centre, radius);
   near_set_pinned_ = -2;  // found again with the scope: the dragged part's contacts are held
   return true;
 }
@@ -598,12 +615,9 @@ void MechanismSolver::EndLocalScope() {
   last_projection_parts_.clear();
 }
 
-void MechanismSolver::FindScopeCandidates() {
+void MechanismSolver::FindScopeCandidates(const std::vector<Eigen::Vector3d>& centre, const std::vector<double>& radius) {
   LocalScope& scope = *scope_;
   const auto& comps = template_->components;
-  std::vector<Eigen::Vector3d> centre;
-  std::vector<double> radius;
-  ProxyBalls(work_, &centre, &radius);
   std::vector<int> parts;
   for (size_t i = 0; i < comps.size(); ++i)
     if (comps[i].kind != ComponentKind::kGroundPlane) parts.push_back(static_cast<int>(i));
@@ -625,7 +639,7 @@ void MechanismSolver::FindScopeCandidates() {
 double MechanismSolver::StepContainmentEnergy(const Design& d) const {
   if (!scope_) return ContainmentEnergy(d);
   double e = scope_->held_containment;
-  for (int t : scope_->containment_terms) e += TermSquaredNorm(containment_[t], d);
+  ForEachTerm(containment_, &scope_->containment_terms, [&](const ConstraintTerm& t) { return (e += TermSquaredNorm(t, d)), true; });
   return e / options_.containment_weight;
 }
 
@@ -908,13 +922,8 @@ int MechanismSolver::SolveFullWork() {
 
 bool MechanismSolver::IsValidNearSet() const {
   const double tol = options_.hard_tolerance_mm;
-  if (scope_) {
-    for (int t : scope_->hard_terms)
-      if (TermMaxAbs(hard_[t], work_) > tol) return false;
-  } else {
-    for (const auto& t : hard_)
-      if (TermMaxAbs(t, work_) > tol) return false;
-  }
+  if (!ForEachTerm(hard_, scope_ ? &scope_->hard_terms : nullptr, [&](const ConstraintTerm& t) { return TermMaxAbs(t, work_) <= tol; }))
+    return false;
   for (const auto& [key, slot] : *pairs_)
     if (slot.near && (!scope_ || scope_->HasFree(slot.term)) &&
         CollisionResidual(slot.term.components[0], slot.term.components[1], work_) > tol)
@@ -960,19 +969,15 @@ double MechanismSolver::CollisionSlack(int a, int b) const {
 double MechanismSolver::MaxHardResidual(const Design& d, std::vector<Violation>* violated) const {
   std::vector<Violation> bad;
   double worst = 0;
-  auto visit = [&](const ConstraintTerm& t) {
+  // With a scope, d is work_ (a step's state): the terms that read no free part are as at valid_.
+  const bool scoped = scope_ && &d == &work_;
+  ForEachTerm(hard_, scoped ? &scope_->hard_terms : nullptr, [&](const ConstraintTerm& t) {
     double m = TermMaxAbs(t, d);
     worst = std::max(worst, m);
     if (m > options_.hard_tolerance_mm) bad.push_back({t.name, t.components, m, t.json_path});
-  };
-  // With a scope, d is work_ (a step's state): the terms that read no free part are as at valid_.
-  const bool scoped = scope_ && &d == &work_;
-  if (scoped) {
-    for (int t : scope_->hard_terms) visit(hard_[t]);
-    worst = std::max(worst, scope_->held_worst);
-  } else {
-    for (const auto& t : hard_) visit(t);
-  }
+    return true;
+  });
+  if (scoped) worst = std::max(worst, scope_->held_worst);
   auto visit_pair = [&](int a, int b, double m) {
     worst = std::max(worst, m);
     if (m <= options_.hard_tolerance_mm) return;
@@ -1042,11 +1047,7 @@ MechanismSolver::EnergyGradient MechanismSolver::EnergyGradientAtWork(int pinned
       auto& g = gradient.blocks[{u.component, static_cast<int>(Block::kPosition)}];
       for (int k = 0; k < 3; ++k) g[k] += u.priority * (work_.parts[u.component].x[k] - u.target[k]) / options_.containment_weight;
     }
-  std::vector<int> terms;
-  if (scope_) terms = scope_->containment_terms;
-  else for (size_t t = 0; t < containment_.size(); ++t) terms.push_back(static_cast<int>(t));
-  for (int term : terms) {
-    const ConstraintTerm& t = containment_[term];
+  ForEachTerm(containment_, scope_ ? &scope_->containment_terms : nullptr, [&](const ConstraintTerm& t) {
     int m = t.cost->num_residuals();
     std::vector<double> r(m);
     std::vector<const double*> params;
@@ -1069,7 +1070,8 @@ MechanismSolver::EnergyGradient MechanismSolver::EnergyGradientAtWork(int pinned
         for (int row = 0; row < m; ++row) g[k] += jac[b][row * size + k] * r[row];
       }
     }
-  }
+    return true;
+  });
   for (const auto& [key, g] : gradient.blocks)
     for (double v : g) gradient.biggest = std::max(gradient.biggest, std::abs(v));
   return gradient;

@@ -248,8 +248,9 @@ class MechanismSolver {
   bool BeginLocalScope(int component);
   void EndLocalScope();
   // The parts whose balls may come within reach of a free part's while each free part moves less
-  // than LocalScope's margin: the scope's broad phase looks at these alone.
-  void FindScopeCandidates();
+  // than LocalScope's margin: the scope's broad phase looks at these alone. From the parts'
+  // proxy balls at work_ (ProxyBalls).
+  void FindScopeCandidates(const std::vector<Eigen::Vector3d>& centre, const std::vector<double>& radius);
   // ContainmentEnergy, of a state that differs from valid_ only in the scope's free parts.
   double StepContainmentEnergy(const Design& d) const;
   // Each part's proxy ball at d (centre, radius), as the broad phase of the near set sees it.
