@@ -175,6 +175,11 @@ struct MechanismSolver::CollisionSlot {
   std::vector<char> held;       // which of them are held at contact
   double extra = 0;             // its gap beyond d_gap (mm), 0 for most
   double worst = 0;             // its worst residual at near_set_parts_ (all samples), when near
+  // Every sample's slack and the worst residual as IsValidNearSet measured them, in its check
+  // number checked (check_.number).
+  std::vector<double> checked_slacks;
+  double checked_worst = 0;
+  long long checked = -1;
   ceres::ResidualBlockId hard_id = nullptr, full_id = nullptr;
 };
 
@@ -481,6 +486,7 @@ void MechanismSolver::UpdateCollisionSet() {
                 [&](int a, int b) { mark(a, b, (centre[a] - centre[b]).norm(), radius[a] + radius[b] + reach); });
   std::vector<int> wanted;
   std::vector<char> held;
+  const bool checked = HasValidNearSetCheckAtWork();
   for (auto& [key, slot] : *pairs_) {
     ConstraintTerm& term = slot.term;
     const int a = term.components[0], b = term.components[1];
@@ -490,9 +496,11 @@ void MechanismSolver::UpdateCollisionSet() {
     slot.worst = 0;
     if (slot.near) {
       const bool is_dragged_pair = pinned_ >= 0 && (a == pinned_ || b == pinned_);
-      slot.worst = CollisionResidual(a, b, work_);  // and the slacks, in slack_scratch_
-      for (size_t i = 0; i < slack_scratch_.size(); ++i) {
-        double slack = slack_scratch_[i];
+      const bool was_checked = checked && slot.checked == check_.number;
+      slot.worst = was_checked ? slot.checked_worst : CollisionResidual(a, b, work_);  // and the slacks, in slack_scratch_
+      const std::vector<double>& slacks = was_checked ? slot.checked_slacks : slack_scratch_;
+      for (size_t i = 0; i < slacks.size(); ++i) {
+        double slack = slacks[i];
         if (slack >= margin) continue;
         wanted.push_back(static_cast<int>(i));
         // The dragged part pushed into it: held for this projection (CollisionPair::holds).
@@ -599,6 +607,7 @@ bool MechanismSolver::BeginLocalScope(int component) {
   // What is held still must already be valid; a state that is not is solved whole.
   if (!(scope->held_worst <= options_.hard_tolerance_mm)) return false;
   scope_ = std::move(scope);
+  check_.holds = false;
   std::vector<Eigen::Vector3d> centre;
   std::vector<double> radius;
   ProxyBalls(work_, &centre, &radius);
@@ -609,6 +618,7 @@ bool MechanismSolver::BeginLocalScope(int component) {
 
 void MechanismSolver::EndLocalScope() {
   if (!scope_) return;
+  check_.holds = false;  // it measured the scope's terms
   scope_.reset();
   // The scope's broad phase looked at its own pairs only: the next whole one looks at all.
   near_set_parts_.clear();
@@ -654,6 +664,7 @@ bool MechanismSolver::SetExtraCollisionGap(int a, int b, double extra_mm) {
   wider.gap = template_->fabrication.min_gap + extra_mm;
   term.check.reset(CollisionPair::Create(std::move(wider)));
   slot->extra = extra_mm;
+  check_.holds = false;  // it measured the old gap
   most_extra_ = 0;
   for (const auto& [key, other] : *pairs_) most_extra_ = std::max(most_extra_, other.extra);
   // The near set and the last projection were found with the old gap: both are found again
@@ -887,6 +898,7 @@ int MechanismSolver::ProjectWithBfgs() {
 
 int MechanismSolver::ProjectWork(int budget) {
   int iterations = 0;
+  check_.holds = false;  // read only by this projection's own rounds
   // Near pairs may change as parts move: re-solve while the state breaks a hard term, with the
   // pairs the broad phase finds near it. The check covers every sample of every near pair, so a
   // pair that came near without colliding needs no further round.
@@ -922,13 +934,31 @@ int MechanismSolver::SolveFullWork() {
 
 bool MechanismSolver::IsValidNearSet() const {
   const double tol = options_.hard_tolerance_mm;
-  if (!ForEachTerm(hard_, scope_ ? &scope_->hard_terms : nullptr, [&](const ConstraintTerm& t) { return TermMaxAbs(t, work_) <= tol; }))
+  check_.holds = false;
+  const long long number = ++check_.number;
+  double hard_worst = 0;
+  if (!ForEachTerm(hard_, scope_ ? &scope_->hard_terms : nullptr, [&](const ConstraintTerm& t) {
+        hard_worst = std::max(hard_worst, TermMaxAbs(t, work_));
+        return hard_worst <= tol;
+      }))
     return false;
-  for (const auto& [key, slot] : *pairs_)
-    if (slot.near && (!scope_ || scope_->HasFree(slot.term)) &&
-        CollisionResidual(slot.term.components[0], slot.term.components[1], work_) > tol)
-      return false;
+  for (auto& [key, slot] : *pairs_) {
+    if (!slot.near || (scope_ && !scope_->HasFree(slot.term))) continue;
+    const double m = CollisionResidual(slot.term.components[0], slot.term.components[1], work_);
+    if (m > tol) return false;
+    std::swap(slot.checked_slacks, slack_scratch_);  // the slacks CollisionResidual left there
+    slot.checked_worst = m;
+    slot.checked = number;
+  }
+  check_.parts = work_.parts;
+  check_.scope = scope_.get();
+  check_.hard_worst = hard_worst;
+  check_.holds = true;
   return true;
+}
+
+bool MechanismSolver::HasValidNearSetCheckAtWork() const {
+  return check_.holds && check_.scope == scope_.get() && SameStates(check_.parts, work_.parts);
 }
 
 double MechanismSolver::CollisionResidual(int a, int b, const Design& d) const {
@@ -971,12 +1001,16 @@ double MechanismSolver::MaxHardResidual(const Design& d, std::vector<Violation>*
   double worst = 0;
   // With a scope, d is work_ (a step's state): the terms that read no free part are as at valid_.
   const bool scoped = scope_ && &d == &work_;
-  ForEachTerm(hard_, scoped ? &scope_->hard_terms : nullptr, [&](const ConstraintTerm& t) {
-    double m = TermMaxAbs(t, d);
-    worst = std::max(worst, m);
-    if (m > options_.hard_tolerance_mm) bad.push_back({t.name, t.components, m, t.json_path});
-    return true;
-  });
+  if (&d == &work_ && HasValidNearSetCheckAtWork() && check_.hard_worst <= options_.hard_tolerance_mm) {
+    worst = check_.hard_worst;  // the same terms, measured at this state: none is violated
+  } else {
+    ForEachTerm(hard_, scoped ? &scope_->hard_terms : nullptr, [&](const ConstraintTerm& t) {
+      double m = TermMaxAbs(t, d);
+      worst = std::max(worst, m);
+      if (m > options_.hard_tolerance_mm) bad.push_back({t.name, t.components, m, t.json_path});
+      return true;
+    });
+  }
   if (scoped) worst = std::max(worst, scope_->held_worst);
   auto visit_pair = [&](int a, int b, double m) {
     worst = std::max(worst, m);

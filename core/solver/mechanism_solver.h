@@ -225,7 +225,9 @@ class MechanismSolver {
   double LeastCollisionSlack(int a, int b, const Design& d) const;
   double CollisionResidual(int a, int b, const Design& d) const;
   // The hard terms and the near collision pairs hold at work_ (what one projection can see).
+  // When they do, what it measured is kept (ValidNearSetCheck) for the state it ends the projection at.
   bool IsValidNearSet() const;
+  bool HasValidNearSetCheckAtWork() const;
   double ContainmentEnergy(const Design& d) const;
   double UserEnergy(const Design& d, int skip_component) const;
   // The energy's gradient per (component, block) the containment step moves; flat when zero,
@@ -292,6 +294,18 @@ class MechanismSolver {
   mutable std::vector<ComponentState> containment_energy_parts_;
   mutable double containment_energy_ = 0;
   mutable std::vector<double> slack_scratch_;
+  // The last IsValidNearSet that passed: the state, the largest hard-term residual, and its number,
+  // which the near pairs' slots it measured carry. A projection stops at that state, and the near
+  // set and the largest residual found next there read it instead of measuring every term and
+  // sample again (on TAPPING's continued steps that was a fifth of a step). Bit for bit the same.
+  struct ValidNearSetCheck {
+    std::vector<ComponentState> parts;
+    const void* scope = nullptr;
+    double hard_worst = 0;
+    long long number = 0;
+    bool holds = false;
+  };
+  mutable ValidNearSetCheck check_;
   std::unique_ptr<Problems> problems_;
   PartGraph hard_graph_;               // parts and the hard terms that read them
   std::unique_ptr<LocalScope> scope_;  // null: every step solves the whole mechanism
