@@ -175,8 +175,8 @@ struct MechanismSolver::CollisionSlot {
   std::vector<char> held;       // which of them are held at contact
   double extra = 0;             // its gap beyond d_gap (mm), 0 for most
   double worst = 0;             // its worst residual at near_set_parts_ (all samples), when near
-  // Every sample's slack and the worst residual as IsValidNearSet measured them, in its check
-  // number checked (check_.number).
+  // Every sample's slack and the worst residual as the IsValidNearSet numbered `checked` measured
+  // them (current while it is check_.number and check_ holds).
   std::vector<double> checked_slacks;
   double checked_worst = 0;
   long long checked = -1;
@@ -607,7 +607,7 @@ bool MechanismSolver::BeginLocalScope(int component) {
   // What is held still must already be valid; a state that is not is solved whole.
   if (!(scope->held_worst <= options_.hard_tolerance_mm)) return false;
   scope_ = std::move(scope);
-  check_.holds = false;
+  check_.holds = false;  // it measured the whole mechanism's terms
   std::vector<Eigen::Vector3d> centre;
   std::vector<double> radius;
   ProxyBalls(work_, &centre, &radius);
@@ -951,14 +951,13 @@ bool MechanismSolver::IsValidNearSet() const {
     slot.checked = number;
   }
   check_.parts = work_.parts;
-  check_.scope = scope_.get();
   check_.hard_worst = hard_worst;
   check_.holds = true;
   return true;
 }
 
 bool MechanismSolver::HasValidNearSetCheckAtWork() const {
-  return check_.holds && check_.scope == scope_.get() && SameStates(check_.parts, work_.parts);
+  return check_.holds && SameStates(check_.parts, work_.parts);
 }
 
 double MechanismSolver::CollisionResidual(int a, int b, const Design& d) const {

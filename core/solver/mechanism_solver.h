@@ -297,10 +297,10 @@ class MechanismSolver {
   // The last IsValidNearSet that passed: the state, the largest hard-term residual, and its number,
   // which the near pairs' slots it measured carry. A projection stops at that state, and the near
   // set and the largest residual found next there read it instead of measuring every term and
-  // sample again (on TAPPING's continued steps that was a fifth of a step). Bit for bit the same.
+  // sample again (TAPPING's documented median step 1.60 -> 1.55 ms). Bit for bit the same. It
+  // holds until the next projection, a scope's beginning or end, or a pair's new gap.
   struct ValidNearSetCheck {
     std::vector<ComponentState> parts;
-    const void* scope = nullptr;
     double hard_worst = 0;
     long long number = 0;
     bool holds = false;
