@@ -224,6 +224,45 @@ constexpr size_t kTurnMaxCells = size_t{1} << 28;
 
 }  // namespace
 
+namespace {
+
+// What a user needs to mend a part the cutaways cut apart: each piece apart from the largest, by
+// size and place, and the other part nearest it (within 10 mm), whose room to move is what most
+// likely cut it loose. The largest pieces first; three at most.
+std::string DescribeLoosePieces(const Fabrication& f, size_t p, const std::vector<std::unique_ptr<MeshDistance>>& dist) {
+  std::vector<Mesh> pieces = SplitPieces(f.parts[p].mesh);
+  std::string out = "part '" + f.parts[p].name + "' is in " + std::to_string(pieces.size()) + " pieces";
+  if (pieces.size() < 2) return out;
+  std::vector<double> volumes;
+  for (const auto& piece : pieces) volumes.push_back(std::abs(SignedVolume(piece)));
+  std::vector<size_t> order(pieces.size());
+  for (size_t k = 0; k < order.size(); ++k) order[k] = k;
+  std::sort(order.begin(), order.end(), [&](size_t a, size_t b) { return volumes[a] > volumes[b]; });
+  const double kNear = 10;
+  for (size_t n = 1; n < order.size() && n <= 3; ++n) {
+    const Mesh& piece = pieces[order[n]];
+    const Box3 b = BoundingBox(piece);
+    const Eigen::Vector3d size = b.max - b.min;
+    out += Printf("%s %.1f mm^3 at %s (%.1f x %.1f x %.1f mm) is cut loose from the rest", n == 1 ? ":" : ";", volumes[order[n]],
+                  At(0.5 * (b.min + b.max)).c_str(), size.x(), size.y(), size.z());
+    size_t nearest = p;
+    double least = kNear;
+    const size_t stride = std::max<size_t>(1, piece.vertices.size() / 200);
+    for (size_t q = 0; q < f.parts.size(); ++q) {
+      if (q == p || !dist[q]) continue;
+      for (size_t v = 0; v < piece.vertices.size(); v += stride) {
+        const double d = std::abs(dist[q]->Signed(piece.vertices[v], least));
+        if (d < least) least = d, nearest = q;
+      }
+    }
+    if (nearest != p) out += Printf(", next to '%s' (%.1f mm away), whose room to move may be what cuts it off", f.parts[nearest].name.c_str(), least);
+  }
+  if (order.size() > 4) out += Printf("; and %d more", static_cast<int>(order.size()) - 4);
+  return out + ": move what cuts it off, or give the shape more material there";
+}
+
+}  // namespace
+
 FabChecks CheckFabrication(const Fabrication& f, const FabOptions& options, const Progress& progress) {
   FabChecks out;
   size_t np = f.parts.size();
@@ -289,8 +328,7 @@ FabChecks CheckFabrication(const Fabrication& f, const FabOptions& options, cons
   for (const auto& r : out.parts) {
     if (!r.topology.is_valid_solid() || r.topology.degenerate_triangles > 0)
       out.failures.push_back("part '" + r.name + "': " + r.topology.Describe());
-    if (r.pieces != 1)
-      out.failures.push_back("part '" + r.name + "' is in " + std::to_string(r.pieces) + " pieces: something meant to hold it was cut away");
+    if (r.pieces != 1) out.failures.push_back(DescribeLoosePieces(f, static_cast<size_t>(&r - out.parts.data()), dist));
     if (r.self_intersections > 0)
       out.failures.push_back("part '" + r.name + "' intersects itself (" + std::to_string(r.self_intersections) + " pairs of faces, first at " +
                              At(r.self_intersection_at) + ")");

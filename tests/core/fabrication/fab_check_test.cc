@@ -57,5 +57,30 @@ TEST(MeshDistance, SignsByPseudonormalsInsideAndOutside) {
   EXPECT_NEAR(box.Ray({5, 5, -5}, {0, 0, 1}), 5, 1e-5);
 }
 
+// A part cut in two is named with what a user needs to mend it: the loose piece's size and place,
+// and the part next to it.
+TEST(FabCheck, ALoosePieceIsNamedWithItsPlaceAndThePartBesideIt) {
+  Fabrication f;
+  f.d_gap = 0.4, f.voxel_mm = 0.1;
+  PrintedPart body, axle;
+  body.name = "body", body.is_body = true, body.voxel_mm = 0.1;
+  axle.name = "axle", axle.voxel_mm = 0.1;
+  body.mesh = testing::MakeBox({0, 0, 0}, {20, 20, 10});
+  AppendMesh(testing::MakeBox({4, 4, 12}, {8, 6, 13}), &body.mesh);  // 8 mm^3, 2 mm above the rest
+  axle.mesh = testing::MakeBox({4, 4, 14}, {6, 6, 30});              // 1 mm above the loose piece
+  MotionTrack still;
+  still.poses.assign(1, std::vector<Eigen::Isometry3d>(2, Eigen::Isometry3d::Identity()));
+  body.motion = body.check_motion = axle.motion = axle.check_motion = still;
+  f.parts.push_back(std::move(body));
+  f.parts.push_back(std::move(axle));
+  FabChecks c = CheckFabrication(f, FabOptions(), Progress());
+  ASSERT_FALSE(c.is_ok());
+  ASSERT_EQ(c.parts[0].pieces, 2);
+  EXPECT_EQ(c.failures[0],
+            "part 'body' is in 2 pieces: 8.0 mm^3 at (6.0, 5.0, 12.5) (4.0 x 2.0 x 1.0 mm) is cut loose from the rest, next to "
+            "'axle' (1.0 mm away), whose room to move may be what cuts it off: move what cuts it off, or give the shape more "
+            "material there");
+}
+
 }  // namespace
 }  // namespace cogform
