@@ -25,6 +25,14 @@ void BeginFixedPanel(const char* name, const PixelRect& r, ImGuiWindowFlags flag
   ImGui::PopStyleColor();
 }
 
+// A message in colour that wraps at the panel's edge: a refusal's reasons or a failed check's
+// place are longer than a panel is wide, and a cut line hides the part that says what to do.
+void ColoredWrappedText(const ImVec4& color, const std::string& text) {
+  ImGui::PushStyleColor(ImGuiCol_Text, color);
+  ImGui::TextWrapped("%s", text.c_str());
+  ImGui::PopStyleColor();
+}
+
 }  // namespace
 
 void Editor::DrawPanels() {
@@ -184,7 +192,10 @@ void Editor::DrawPanels() {
     ImGui::TextColored(view_.max_hard_residual <= view_.hard_tolerance_mm ? kGreen : kRed, "max hard residual %.2e mm", view_.max_hard_residual);
     ImGui::TextColored(view_.containment_ok ? kGreen : kRed, "containment %s, margin %.3f mm (Embree)",
                        view_.containment_ok ? "ok" : "violated", view_.min_margin);
-    if (!view_.verdict_message.empty()) ImGui::TextColored(kRed, "%s", view_.verdict_message.c_str());
+    if (view_.has_outside)
+      ImGui::TextColored(view_.outside_ok ? kGreen : kRed, "outside parts %s, margin %.3f mm (Embree)",
+                         view_.outside_ok ? "clear" : "not clear", view_.outside_margin);
+    if (!view_.verdict_message.empty()) ColoredWrappedText(kRed, view_.verdict_message);
     std::vector<double> steps = worker_->step_milliseconds();
     if (!steps.empty()) ImGui::Text("drag steps: %zu, median %.2f ms", steps.size(), Median(steps));
     // The median work of the last 30 frames in whole ms: a figure that changes with every frame
@@ -319,7 +330,7 @@ void Editor::DrawExportPanel() {
   if (const auto& r = view_.export_result) {
     ImGui::Checkbox("show cutaways and fixations", &show_export_);
     ImGui::TextColored(r->is_ok ? kGreen : kRed, "%s", r->summary.c_str());
-    for (const auto& f : r->failures) ImGui::TextColored(kRed, "%s", f.c_str());
+    for (const auto& f : r->failures) ColoredWrappedText(kRed, f);
     if (ImGui::TreeNode("parts and notes")) {
       for (const auto& p : r->parts) ImGui::BulletText("%s", p.c_str());
       for (const auto& n : r->notes) ImGui::TextWrapped("%s", n.c_str());

@@ -426,6 +426,8 @@ void SolverWorker::Publish(const std::string& action, const StepReport* report) 
     v.containment_margins = whole->containment.margins;
     v.containment_ok = whole->containment.is_ok;
     v.min_margin = whole->containment.min_margin_mm;
+    v.has_outside = whole->outside.has_value();
+    if (whole->outside) v.outside_ok = whole->outside->is_ok, v.outside_margin = whole->outside->min_margin_mm;
     v.verdict_message = whole->VerdictMessage();
   }
   if (display_levels) {  // a new shape, made above

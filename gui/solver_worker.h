@@ -63,6 +63,9 @@ struct WorkerView {
   std::vector<std::pair<std::string, double>> containment_margins;
   bool containment_ok = true;
   double min_margin = 0;
+  // Of the parts kept outside the shape (propellers above a body), when the template has any.
+  bool has_outside = false, outside_ok = true;
+  double outside_margin = 0;
   std::string verdict_message;  // the design's verdict after whole edits, as the CLI words it ("" when valid)
   std::shared_ptr<const Mesh> shape_mesh;    // replaced when the shape changes
   // It as drawn, coarsest first (kDisplayCellsPerSide): the body and the segmentation's moving

@@ -345,6 +345,9 @@ int Retarget(int argc, char** argv) {
   std::printf("max hard residual %.3g mm, energy %.4g, containment %s by Embree (min margin %.3f mm at %s)\n",
               report.max_hard_residual, report.energy, report.containment.is_ok ? "ok" : "VIOLATED",
               report.containment.min_margin_mm, report.containment.worst_component.c_str());
+  if (report.outside)
+    std::printf("outside parts %s by Embree (min margin %.3f mm at %s)\n", report.outside->is_ok ? "clear" : "NOT CLEAR",
+                report.outside->min_margin_mm, report.outside->worst_component.c_str());
   for (const auto& [id, v] : report.wheel_speeds) std::printf("  %s rolls %.4f mm per driver radian\n", id.c_str(), v);
   std::printf("wrote %s\n", path.c_str());
   if (report.verdict() != DesignVerdict::kValid) return Fail(kInvalidResult, report.VerdictMessage());

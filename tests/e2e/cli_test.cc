@@ -85,6 +85,8 @@ void ExpectZeroDragFit(const std::string& name, const std::string& mesh, const s
   nlohmann::json d = ReadDesign(out);
   EXPECT_TRUE(d["summary"]["containment_ok"].get<bool>());
   if (d["summary"].contains("outside")) EXPECT_TRUE(d["summary"]["outside"]["ok"].get<bool>());
+  // The summary line of the parts kept outside, printed only for a template that has them.
+  EXPECT_EQ(r.output.find("outside parts clear by Embree") != std::string::npos, d["summary"].contains("outside")) << r.output;
   for (const auto& c : d["components"])
     if (c["parameters"].contains("teeth"))
       EXPECT_NEAR(c["parameters"]["teeth"].get<double>(), std::round(c["parameters"]["teeth"].get<double>()), 1e-9) << c["id"];

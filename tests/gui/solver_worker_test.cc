@@ -205,6 +205,21 @@ TEST_F(SolverWorkerTest, FitKeepsAValidContainedStateAndUndoesInOneStep) {
   EXPECT_EQ(v.design.user[0].component, part);
 }
 
+// The Solver panel's figures of the parts kept outside the shape: shown for a template that has
+// them (ROTORS' propellers), as the design's report measures them; not for one that has none.
+TEST(SolverWorkerOutsideParts, AreReportedForATemplateThatKeepsPartsOutside) {
+  SolverWorker gears;
+  WorkerView none = OpenAndWait(gears, "templates/gear_train.json", "assets/gearbox.obj", 96);
+  ASSERT_TRUE(none.has_session) << none.message;
+  EXPECT_FALSE(none.has_outside);
+  SolverWorker rotors;
+  WorkerView v = OpenAndWait(rotors, "templates/rotors.json", "assets/pickup.obj", 96);
+  ASSERT_TRUE(v.has_session) << v.message;
+  ASSERT_TRUE(v.has_outside);
+  EXPECT_LT(v.outside_margin, 1e300);  // measured, not the empty check's placeholder
+  EXPECT_EQ(v.outside_ok, v.outside_margin >= 0);
+}
+
 // The editor waits for input between frames; the worker wakes it after every command, a failed
 // one included, so what it did is drawn at once.
 TEST(SolverWorkerWakesTheWindow, AfterEveryCommand) {
