@@ -10,8 +10,9 @@ namespace cogform {
 // Exclusion of a part that must stay outside the target shape (a propeller above the body), the
 // mirror of Containment:
 //   r_i = sqrt(lambda) * max(clearance + rho_i - d(l_i, S), 0)     (mm)
-// over the samples of its outer half only (OutsideSamples): the inner half, where it is attached
-// to what carries it, may enter the shape. clearance: d_gap plus the containment safety.
+// over the samples of its outer half (OutsideSamples): the inner half, where it is attached to
+// what carries it, may enter the shape, except on a face nothing is attached to (FreeFace).
+// clearance: d_gap plus the containment safety.
 // blocks: x (3), d (3), s (4)
 struct Exclusion : ComponentSamples {
   const SdfGrid* grid;

@@ -489,7 +489,8 @@ ConstraintTerm MakeExclusionTerm(const MechanismTemplate& t, const Design& desig
                                  double clearance, double weight) {
   double r, h;
   ProxyDimensions(t.components[i].kind, design.parts[i].s, &r, &h);
-  Exclusion term{{t.components[i].kind, OutsideSamples(t.components[i].kind, 2 * h, r)}, grid, clearance, std::sqrt(weight)};
+  Exclusion term{{t.components[i].kind, OutsideSamples(t.components[i].kind, 2 * h, r, 1, FreeFace(t, design, i))}, grid, clearance,
+                 std::sqrt(weight)};
   ConstraintTerm ct = Term(t.components[i].id + " outside the shape", "exclusion", ConstraintCategory::kContainment, {i},
                            Exclusion::Create(std::move(term)), {X(i), D(i), S(i)}, t.components[i].json_path);
   ct.is_hard = false;

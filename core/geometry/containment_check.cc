@@ -79,7 +79,7 @@ ContainmentCheck CheckOutside(const MechanismTemplate& t, const TargetShape& sha
     double r, h;
     ProxyDimensions(c.kind, d.parts[i].s, &r, &h);
     double least = 1e300;
-    for (const auto& sc : OutsideSamples(c.kind, 2 * h, r, 3)) {
+    for (const auto& sc : OutsideSamples(c.kind, 2 * h, r, 3, FreeFace(t, d, static_cast<int>(i)))) {
       double p[3], rho;
       SampleWorld(c.kind, sc, d.parts[i].x, d.parts[i].d, d.parts[i].s, p, &rho);
       least = std::min(least, ExactSignedDistance(shape, Eigen::Vector3d(p[0], p[1], p[2])) - rho);

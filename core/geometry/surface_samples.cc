@@ -47,11 +47,11 @@ bool HasOutsideSamples(ComponentKind kind) {
 }
 
 std::vector<SampleCoefficients> OutsideSamples(ComponentKind kind, double initial_length_mm, double initial_radius_mm,
-                                               int density) {
+                                               int density, int free_face) {
   std::vector<SampleCoefficients> out;
   if (!HasOutsideSamples(kind)) return out;
   for (const auto& c : MakeSamples(kind, initial_length_mm, initial_radius_mm, density))
-    if (c.radial >= 0.5 - 1e-9) out.push_back(c);
+    if (c.radial >= 0.5 - 1e-9 || (free_face != 0 && c.along == free_face)) out.push_back(c);
   return out;
 }
 

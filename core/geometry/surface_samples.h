@@ -24,9 +24,12 @@ std::vector<SampleCoefficients> MakeSamples(ComponentKind kind, double initial_l
                                             double initial_radius_mm, int density = 1);
 
 // The samples of a part kept outside the shape: those of its outer half (at half its radius from
-// its axis or farther); the inner half is where it is attached. Slender parts have none.
+// its axis or farther), where it is attached being within the inner half; and with free_face
+// (+1 or -1, FreeFace in model/design.h) the whole of that face, which nothing is attached to: a
+// propeller flush with the top of its shaft whose hub sat in the shape would have its turn cut
+// through the shape there and leave what lies over the hub loose. Slender parts have none.
 std::vector<SampleCoefficients> OutsideSamples(ComponentKind kind, double initial_length_mm, double initial_radius_mm,
-                                               int density = 1);
+                                               int density = 1, int free_face = 0);
 bool HasOutsideSamples(ComponentKind kind);
 
 // A sample of a part at x along d, with frame u, v, radius r and half length h.

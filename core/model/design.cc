@@ -25,6 +25,20 @@ bool HasWholeTeeth(const MechanismTemplate& t, const Design& d) {
   return true;
 }
 
+int FreeFace(const MechanismTemplate& t, const Design& d, int i) {
+  int face = 0;
+  for (const auto& c : t.connections) {
+    if (c.a != i || (c.type != ConnectionType::kFix && c.type != ConnectionType::kSlide) ||
+        t.components[c.b].kind != ComponentKind::kAxle)
+      continue;
+    if (c.at != "end+" && c.at != "end-") return 0;  // an axle through the part: both faces are held
+    const double along = d.axis(i).dot(d.axis(c.b)) * (c.at == "end+" ? 1 : -1);
+    if (along == 0 || face != 0) return 0;  // at the ends of two axles: nothing is free
+    face = along > 0 ? 1 : -1;
+  }
+  return face;
+}
+
 int Design::UserConstraintOf(int component) const {
   for (size_t i = 0; i < user.size(); ++i)
     if (user[i].component == component) return static_cast<int>(i);

@@ -45,4 +45,10 @@ inline bool IsWholeTeeth(double teeth) { return std::abs(teeth - std::round(teet
 // Every spur and bevel gear of the design has whole teeth (what printing needs).
 bool HasWholeTeeth(const MechanismTemplate& t, const Design& d);
 
+// The face of wide part i that nothing is attached to, as the sign of `along` in its samples
+// (+1: the face at position + axis * half length): a part FIXed flush with an axle's end
+// (`"at": "end+"` / `"end-"`) is carried from one face only, and the other looks away from the
+// axle. 0 when the part has no such face (an axle through it, or no FIX at an end).
+int FreeFace(const MechanismTemplate& t, const Design& d, int i);
+
 }  // namespace cogform

@@ -2,6 +2,7 @@
 // as a soft energy like containment, and measured by Embree's exact distance.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <filesystem>
 #include <fstream>
 
@@ -107,6 +108,47 @@ TEST(OutsideParts, TheSolverLiftsThePropellerOutAndKeepsTheGearIn) {
   int prop = (*free)->mechanism().IndexOf("propeller");
   EXPECT_LT((*free)->design().position(prop).z(), 60);
   EXPECT_TRUE((*free)->VerifyOutside().margins.empty());
+}
+
+// A part flush with its shaft's end is carried from one face: the other (FreeFace) must clear the
+// shape as a whole, hub included. A propeller whose hub sat in the top of a dome would have its
+// turn cut through the dome and leave the cap over the hub loose in the print.
+TEST(OutsideParts, TheFaceNothingIsAttachedToMustClearTheShapeHubIncluded) {
+  auto t = ParseTemplate(PropellerTemplate(R"(, "outside": true)"), "prop.json");
+  ASSERT_TRUE(t.ok()) << t.error().message;
+  const int prop = t->IndexOf("propeller"), gear = t->IndexOf("gear");
+  Design d = Design::FromTemplate(*t);
+  EXPECT_EQ(FreeFace(*t, d, prop), 1);   // flush with the top of the shaft: its top face is free
+  EXPECT_EQ(FreeFace(*t, d, gear), 0);   // the shaft runs through the gear
+  for (int k = 0; k < 3; ++k) d.parts[prop].d[k] = -d.parts[prop].d[k];
+  EXPECT_EQ(FreeFace(*t, d, prop), -1);  // the same face, with the part's axis turned over
+  // The free face's hub and inner ring are sampled; the attached face's are not.
+  auto top = OutsideSamples(ComponentKind::kPropeller, 3, 20, 1, 1);
+  auto plain = OutsideSamples(ComponentKind::kPropeller, 3, 20, 1, 0);
+  auto inner = [](const std::vector<SampleCoefficients>& v, double along) {
+    return std::count_if(v.begin(), v.end(), [&](const SampleCoefficients& c) { return c.radial < 0.5 && c.along == along; });
+  };
+  EXPECT_EQ(inner(plain, 1), 0);
+  EXPECT_GT(inner(top, 1), 0);
+  EXPECT_EQ(inner(top, -1), 0);
+
+  // A dome of radius 12 under the propeller (radius 20): its outer half is clear of the dome,
+  // and its top face's centre is 0.5 mm inside it. The exact check fails it by about that.
+  std::string dome = testing::ScratchPath("outside_dome.obj");
+  ASSERT_TRUE(WriteObj(testing::MakeSphere(12, 5), dome).ok());
+  SessionOptions coarse;
+  coarse.shape.grid.max_voxels_per_side = 64;  // the check is exact (Embree); the field is not read
+  auto s = Session::Open(Write("cogform_prop_dome.json", PropellerTemplate(R"(, "outside": true)")), dome,
+                         testing::WithSharedGridCache(coarse));
+  ASSERT_TRUE(s.ok()) << s.error().message;
+  Design on = (*s)->design();
+  const double top_of_dome = BoundingBox((*s)->shape().mesh).max.z();
+  Eigen::Vector3d centre = BoundingBox((*s)->shape().mesh).center();
+  on.SetPosition(prop, Eigen::Vector3d(centre.x(), centre.y(), top_of_dome - 0.5 - 1.5));
+  for (int k = 0; k < 3; ++k) on.parts[prop].d[k] = k == 2 ? 1 : 0;
+  ContainmentCheck check = CheckOutside((*s)->mechanism(), (*s)->shape(), on);
+  EXPECT_FALSE(check.is_ok);
+  EXPECT_NEAR(check.min_margin_mm, -0.5 - (*s)->mechanism().fabrication.min_gap, 0.1);
 }
 
 }  // namespace
