@@ -489,10 +489,23 @@ ConstraintTerm MakeExclusionTerm(const MechanismTemplate& t, const Design& desig
                                  double clearance, double weight) {
   double r, h;
   ProxyDimensions(t.components[i].kind, design.parts[i].s, &r, &h);
-  Exclusion term{{t.components[i].kind, OutsideSamples(t.components[i].kind, 2 * h, r, 1, FreeFace(t, design, i))}, grid, clearance,
-                 std::sqrt(weight)};
+  Exclusion term{{t.components[i].kind, OutsideSamples(t.components[i].kind, 2 * h, r)}, grid, clearance, std::sqrt(weight)};
   ConstraintTerm ct = Term(t.components[i].id + " outside the shape", "exclusion", ConstraintCategory::kContainment, {i},
                            Exclusion::Create(std::move(term)), {X(i), D(i), S(i)}, t.components[i].json_path);
+  ct.is_hard = false;
+  return ct;
+}
+
+std::optional<ConstraintTerm> MakeFreeFaceExclusionTerm(const MechanismTemplate& t, const Design& design, int i,
+                                                        const SdfGrid* grid, double clearance, double weight) {
+  double r, h;
+  ProxyDimensions(t.components[i].kind, design.parts[i].s, &r, &h);
+  auto samples = FreeFaceSamples(t.components[i].kind, 2 * h, r, 1, FreeFace(t, design, i));
+  if (samples.empty()) return std::nullopt;
+  Exclusion term{{t.components[i].kind, std::move(samples)}, grid, clearance, std::sqrt(weight)};
+  ConstraintTerm ct = Term(t.components[i].id + "'s free face outside the shape", "exclusion_free_face",
+                           ConstraintCategory::kContainment, {i}, Exclusion::Create(std::move(term)), {X(i), D(i), S(i)},
+                           t.components[i].json_path);
   ct.is_hard = false;
   return ct;
 }

@@ -46,6 +46,10 @@ ConstraintTerm MakeContainmentTerm(const MechanismTemplate& t, const Design& des
 // The outer half of a part kept outside the shape stays clearance (d_gap + safety) outside it (soft).
 ConstraintTerm MakeExclusionTerm(const MechanismTemplate& t, const Design& design, int i, const SdfGrid* grid,
                                  double clearance, double weight);
+// The same for the inner half of its face nothing is attached to (FreeFace), when it has one:
+// functor "exclusion_free_face", a term of its own so that the fit's screening can leave it out.
+std::optional<ConstraintTerm> MakeFreeFaceExclusionTerm(const MechanismTemplate& t, const Design& design, int i,
+                                                        const SdfGrid* grid, double clearance, double weight);
 ConstraintTerm MakeUserTerm(const MechanismTemplate& t, const UserConstraint& u);
 // Containment per part (soft, like containment), margin mm clear:
 // - a component of a part stays on the inner side of each of its planes (ShapePart::SolverPlanes:

@@ -9,6 +9,7 @@ namespace {
 SampleCoefficients At(double along, double radial, double angle, double ball) {
   return {along, radial, std::cos(angle), std::sin(angle), ball};
 }
+bool IsOuterHalf(const SampleCoefficients& c) { return c.radial >= 0.5 - 1e-9; }
 }  // namespace
 
 std::vector<SampleCoefficients> MakeSamples(ComponentKind kind, double initial_length_mm,
@@ -51,7 +52,16 @@ std::vector<SampleCoefficients> OutsideSamples(ComponentKind kind, double initia
   std::vector<SampleCoefficients> out;
   if (!HasOutsideSamples(kind)) return out;
   for (const auto& c : MakeSamples(kind, initial_length_mm, initial_radius_mm, density))
-    if (c.radial >= 0.5 - 1e-9 || (free_face != 0 && c.along == free_face)) out.push_back(c);
+    if (IsOuterHalf(c) || (free_face != 0 && c.along == free_face)) out.push_back(c);
+  return out;
+}
+
+std::vector<SampleCoefficients> FreeFaceSamples(ComponentKind kind, double initial_length_mm, double initial_radius_mm,
+                                                int density, int free_face) {
+  std::vector<SampleCoefficients> out;
+  if (!HasOutsideSamples(kind) || free_face == 0) return out;
+  for (const auto& c : MakeSamples(kind, initial_length_mm, initial_radius_mm, density))
+    if (!IsOuterHalf(c) && c.along == free_face) out.push_back(c);
   return out;
 }
 

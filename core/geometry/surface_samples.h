@@ -30,6 +30,9 @@ std::vector<SampleCoefficients> MakeSamples(ComponentKind kind, double initial_l
 // through the shape there and leave what lies over the hub loose. Slender parts have none.
 std::vector<SampleCoefficients> OutsideSamples(ComponentKind kind, double initial_length_mm, double initial_radius_mm,
                                                int density = 1, int free_face = 0);
+// Of those, the ones free_face adds: its inner half (none when free_face is 0).
+std::vector<SampleCoefficients> FreeFaceSamples(ComponentKind kind, double initial_length_mm, double initial_radius_mm,
+                                                int density, int free_face);
 bool HasOutsideSamples(ComponentKind kind);
 
 // A sample of a part at x along d, with frame u, v, radius r and half length h.

@@ -283,13 +283,16 @@ Result<std::unique_ptr<MechanismSolver>> MechanismSolver::Create(const Mechanism
       if (t.components[i].is_inside && takes_part(i))
         s->containment_.push_back(MakeContainmentTerm(t, initial, static_cast<int>(i), grid, clearance,
                                                       options.containment_weight));
-  // Parts kept outside: their outer half d_gap clear of the shape, in the same soft energy.
+  // Parts kept outside: their outer half d_gap clear of the shape, and their free face if they
+  // have one (FreeFace), in the same soft energy.
   if (grid)
     for (size_t i = 0; i < t.components.size(); ++i)
-      if (t.components[i].is_outside && takes_part(i))
-        s->containment_.push_back(MakeExclusionTerm(t, initial, static_cast<int>(i), grid,
-                                                    t.fabrication.min_gap + options.containment_safety_mm,
-                                                    options.containment_weight));
+      if (t.components[i].is_outside && takes_part(i)) {
+        const double clear = t.fabrication.min_gap + options.containment_safety_mm;
+        s->containment_.push_back(MakeExclusionTerm(t, initial, static_cast<int>(i), grid, clear, options.containment_weight));
+        if (auto face = MakeFreeFaceExclusionTerm(t, initial, static_cast<int>(i), grid, clear, options.containment_weight))
+          s->containment_.push_back(std::move(*face));
+      }
   if (segmentation && s->left_out_.empty())
     for (auto& term : MakePartContainmentTerms(t, initial, *segmentation, grid, options.containment_safety_mm,
                                                options.containment_weight))
@@ -1056,6 +1059,7 @@ double MechanismSolver::ContainmentEnergyBelow(const Design& d, double limit) co
   const double most = limit * options_.containment_weight;
   double e = 0;
   for (const auto& t : containment_) {
+    if (t.functor == "exclusion_free_face") continue;  // the solve settles it (see the header)
     e += TermSquaredNorm(t, d);
     if (e > most) return std::numeric_limits<double>::infinity();
   }

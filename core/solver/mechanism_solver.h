@@ -194,6 +194,10 @@ class MechanismSolver {
   double ContainmentEnergyAt(const Design& d) const { return ContainmentEnergy(d); }
   // The same, or infinity as soon as the sum passes `limit` (the terms are squares: the rest can
   // only add). Keeps no cache, so several threads may call it at once (screening placements).
+  // It leaves out the free faces of outside parts (MakeFreeFaceExclusionTerm): a screened
+  // placement has the template's own shaft lengths, and the solve lengthens a shaft to lift a hub
+  // out of the shape; with them the screening ranked ROTORS' one fit in penguin.obj out of the
+  // ten it solves.
   double ContainmentEnergyBelow(const Design& d, double limit) const;
   // The largest hard residual of any state (collisions of every pair included), mm.
   double MaxHardResidualAt(const Design& d) const { return MaxHardResidual(d, nullptr); }
