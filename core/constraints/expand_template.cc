@@ -485,15 +485,23 @@ ConstraintTerm MakeContainmentTerm(const MechanismTemplate& t, const Design& des
   return ct;
 }
 
+namespace {
+ConstraintTerm ExclusionTermOf(const MechanismTemplate& t, int i, std::vector<SampleCoefficients> samples, const SdfGrid* grid,
+                               double clearance, double weight, const std::string& what, const std::string& functor) {
+  Exclusion term{{t.components[i].kind, std::move(samples)}, grid, clearance, std::sqrt(weight)};
+  ConstraintTerm ct = Term(t.components[i].id + what, functor, ConstraintCategory::kContainment, {i}, Exclusion::Create(std::move(term)),
+                           {X(i), D(i), S(i)}, t.components[i].json_path);
+  ct.is_hard = false;
+  return ct;
+}
+}  // namespace
+
 ConstraintTerm MakeExclusionTerm(const MechanismTemplate& t, const Design& design, int i, const SdfGrid* grid,
                                  double clearance, double weight) {
   double r, h;
   ProxyDimensions(t.components[i].kind, design.parts[i].s, &r, &h);
-  Exclusion term{{t.components[i].kind, OutsideSamples(t.components[i].kind, 2 * h, r)}, grid, clearance, std::sqrt(weight)};
-  ConstraintTerm ct = Term(t.components[i].id + " outside the shape", "exclusion", ConstraintCategory::kContainment, {i},
-                           Exclusion::Create(std::move(term)), {X(i), D(i), S(i)}, t.components[i].json_path);
-  ct.is_hard = false;
-  return ct;
+  return ExclusionTermOf(t, i, OutsideSamples(t.components[i].kind, 2 * h, r), grid, clearance, weight, " outside the shape",
+                         "exclusion");
 }
 
 std::optional<ConstraintTerm> MakeFreeFaceExclusionTerm(const MechanismTemplate& t, const Design& design, int i,
@@ -502,12 +510,7 @@ std::optional<ConstraintTerm> MakeFreeFaceExclusionTerm(const MechanismTemplate&
   ProxyDimensions(t.components[i].kind, design.parts[i].s, &r, &h);
   auto samples = FreeFaceSamples(t.components[i].kind, 2 * h, r, 1, FreeFace(t, design, i));
   if (samples.empty()) return std::nullopt;
-  Exclusion term{{t.components[i].kind, std::move(samples)}, grid, clearance, std::sqrt(weight)};
-  ConstraintTerm ct = Term(t.components[i].id + "'s free face outside the shape", "exclusion_free_face",
-                           ConstraintCategory::kContainment, {i}, Exclusion::Create(std::move(term)), {X(i), D(i), S(i)},
-                           t.components[i].json_path);
-  ct.is_hard = false;
-  return ct;
+  return ExclusionTermOf(t, i, std::move(samples), grid, clearance, weight, "'s free face outside the shape", "exclusion_free_face");
 }
 
 ConstraintTerm MakeUserTerm(const MechanismTemplate& t, const UserConstraint& u) {
