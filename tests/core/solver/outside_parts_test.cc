@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <filesystem>
 #include <fstream>
+#include <limits>
 
 #include "geometry/containment_check.h"
 #include "io/mesh_io.h"
@@ -149,6 +150,10 @@ TEST(OutsideParts, TheFaceNothingIsAttachedToMustClearTheShapeHubIncluded) {
   ContainmentCheck check = CheckOutside((*s)->mechanism(), (*s)->shape(), on);
   EXPECT_FALSE(check.is_ok);
   EXPECT_NEAR(check.min_margin_mm, -0.5 - (*s)->mechanism().fabrication.min_gap, 0.1);
+  // The solver's energy holds the hub out; the fit's screening, which ranks placements before the
+  // solve lengthens their shafts, leaves it out.
+  const MechanismSolver& solver = (*s)->solver();
+  EXPECT_LT(solver.ContainmentEnergyBelow(on, std::numeric_limits<double>::infinity()), solver.ContainmentEnergyAt(on));
 }
 
 }  // namespace
