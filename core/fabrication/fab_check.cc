@@ -222,10 +222,6 @@ namespace {
 constexpr double kTurnTolerance = 1e-4, kTurnResolution = 0.05;
 constexpr size_t kTurnMaxCells = size_t{1} << 28;
 
-}  // namespace
-
-namespace {
-
 // What a user needs to mend a part the cutaways cut apart: each piece apart from the largest, by
 // size and place, and the other part nearest it (within 10 mm), whose room to move is what most
 // likely cut it loose. The largest pieces first; three at most.
