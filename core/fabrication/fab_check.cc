@@ -232,7 +232,7 @@ std::string DescribeLoosePieces(const Fabrication& f, size_t p, const std::vecto
   std::vector<double> volumes;
   for (const auto& piece : pieces) volumes.push_back(std::abs(SignedVolume(piece)));
   std::vector<size_t> order(pieces.size());
-  for (size_t k = 0; k < order.size(); ++k) order[k] = k;
+  std::iota(order.begin(), order.end(), size_t{0});
   std::sort(order.begin(), order.end(), [&](size_t a, size_t b) { return volumes[a] > volumes[b]; });
   const double kNear = 10;
   for (size_t n = 1; n < order.size() && n <= 3; ++n) {
