@@ -2,6 +2,8 @@
 
 #include <cstring>
 
+#include "model/connection_catalogue.h"
+
 namespace cogform {
 
 bool SameStates(const std::vector<ComponentState>& a, const std::vector<ComponentState>& b) {
@@ -28,9 +30,7 @@ bool HasWholeTeeth(const MechanismTemplate& t, const Design& d) {
 int FreeFace(const MechanismTemplate& t, const Design& d, int i) {
   int face = 0;
   for (const auto& c : t.connections) {
-    if (c.a != i || (c.type != ConnectionType::kFix && c.type != ConnectionType::kSlide) ||
-        t.components[c.b].kind != ComponentKind::kAxle)
-      continue;
+    if (c.a != i || !(IsJoint(t, c, Joint::kFixOnAxle) || IsJoint(t, c, Joint::kSlideOnAxle))) continue;
     if (c.at != "end+" && c.at != "end-") return 0;  // an axle through the part: both faces are held
     const double along = d.axis(i).dot(d.axis(c.b)) * (c.at == "end+" ? 1 : -1);
     if (along == 0 || face != 0) return 0;  // at the ends of two axles: nothing is free
